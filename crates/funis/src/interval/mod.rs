@@ -1,0 +1,12 @@
+//! Interval arithmetic with outward rounding (SPEC 2.1).
+
+mod arithmetic;
+mod boxes;
+mod elementary;
+mod rotation;
+mod vector;
+
+pub use arithmetic::{down, up, Interval};
+pub use boxes::IntervalBox;
+pub use rotation::{rotate_box, rotation_matrix, rotation_matrix_f64};
+pub use vector::{IMat3, IVec3};

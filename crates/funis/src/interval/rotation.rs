@@ -1,0 +1,258 @@
+//! Rotation matrices over boxes of roll–pitch–yaw angles, enclosed tightly.
+//!
+//! # Angle convention (the one used everywhere in funis)
+//!
+//! The orientation of the platform is given by roll φ, pitch θ and yaw ψ, in
+//! radians, as rotations about the **fixed** axes x, then y, then z:
+//! `R = Rz(ψ)·Ry(θ)·Rx(φ)`, and `R` maps platform-frame coordinates to world
+//! coordinates (`world_from_platform`).
+//!
+//! # Enclosure
+//!
+//! Every entry of `R`, and every coordinate of a rotated vector `R·v`, is a sum
+//! of products in which each angle contributes a factor `cos`, `sin` or 1. Its
+//! partial derivative with respect to an angle is the same expression with that
+//! angle's `(cos, sin, 1)` replaced by `(−sin, cos, 0)`, so it is enclosed by
+//! the same code. Where a partial derivative has a constant sign over the box, the
+//! function is monotone in that variable and its minimum (maximum) lies on one
+//! face: the variable is pinned to that bound (the classical monotonicity
+//! test). The result is intersected with the natural interval evaluation. When
+//! all partial derivatives have a constant sign the enclosure is the exact range
+//! up to rounding.
+
+use super::{IMat3, IVec3, Interval};
+use core_math as cm;
+
+/// `(cos, sin, 1)` of the three angles, as intervals; the third factor is the
+/// one of terms in which the angle does not appear (0 in a derivative).
+type Trig = [(Interval, Interval, Interval); 3];
+
+/// Cosine and sine of an angle box and of its two end points.
+#[derive(Clone, Copy)]
+struct AngleTrig {
+    whole: (Interval, Interval, Interval),
+    at_lo: (Interval, Interval, Interval),
+    at_hi: (Interval, Interval, Interval),
+}
+
+fn point_trig(a: f64) -> (Interval, Interval, Interval) {
+    let c = cm::cos(a);
+    let s = cm::sin(a);
+    let clamp = |r: f64| Interval::from_bounds_unchecked(r.next_down().max(-1.0), r.next_up().min(1.0));
+    (clamp(c), clamp(s), Interval::ONE)
+}
+
+impl AngleTrig {
+    fn new(a: Interval) -> AngleTrig {
+        AngleTrig { whole: (a.cos(), a.sin(), Interval::ONE), at_lo: point_trig(a.lo()), at_hi: point_trig(a.hi()) }
+    }
+}
+
+/// `R` from `(cos, sin)` of roll, pitch, yaw by natural interval evaluation.
+#[inline]
+fn rotation_from_trig(t: &Trig) -> [[Interval; 3]; 3] {
+    let (cf, sf, f1) = t[0];
+    let (ct, st, t1) = t[1];
+    let (cp, sp, p1) = t[2];
+    [
+        [cp * ct * f1, cp * st * sf - sp * cf * t1, cp * st * cf + sp * sf * t1],
+        [sp * ct * f1, sp * st * sf + cp * cf * t1, sp * st * cf - cp * sf * t1],
+        [-st * f1 * p1, ct * sf * p1, ct * cf * p1],
+    ]
+}
+
+/// Replaces angle `k`'s `(cos, sin, 1)` by its derivative `(−sin, cos, 0)`.
+#[inline]
+fn differentiate(mut t: Trig, k: usize) -> Trig {
+    let (c, s, _) = t[k];
+    t[k] = (-s, c, Interval::ZERO);
+    t
+}
+
+/// Sign of an interval: `Some(true)` if ≥ 0, `Some(false)` if ≤ 0.
+#[inline]
+fn sign(d: Interval) -> Option<bool> {
+    if d.lo() >= 0.0 {
+        Some(true)
+    } else if d.hi() <= 0.0 {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+/// How many times an angle on which a coordinate is not monotone may be
+/// bisected (per coordinate) before falling back to the natural evaluation.
+const SPLIT_DEPTH: u32 = 2;
+
+/// Row `i` of `m` times `w`.
+#[inline]
+fn row(m: &[[Interval; 3]; 3], i: usize, w: &IVec3) -> Interval {
+    m[i][0] * w[0] + m[i][1] * w[1] + m[i][2] * w[2]
+}
+
+/// Enclosure of coordinate `i` of `R·v` over the angle box, by the
+/// monotonicity test; angles on which it is not monotone are bisected up to
+/// `depth` times.
+fn rotated_coordinate(angles: &[Interval; 3], trig: &[AngleTrig; 3], v: &IVec3, i: usize, depth: u32) -> Interval {
+    let whole: Trig = trig.map(|a| a.whole);
+    let r = rotation_from_trig(&whole);
+    let natural = row(&r, i, v);
+    let angle_signs = [0, 1, 2].map(|k| sign(row(&rotation_from_trig(&differentiate(whole, k)), i, v)));
+    if depth > 0 {
+        let split = (0..3)
+            .filter(|&k| angle_signs[k].is_none() && angles[k].width() > 0.0)
+            .max_by(|&a, &b| angles[a].width().total_cmp(&angles[b].width()));
+        if let Some(k) = split {
+            let (left, right) = angles[k].bisect();
+            let mut hull = Interval::EMPTY;
+            for half in [left, right] {
+                let mut sub_angles = *angles;
+                let mut sub_trig = *trig;
+                sub_angles[k] = half;
+                sub_trig[k] = AngleTrig::new(half);
+                hull = hull.hull(rotated_coordinate(&sub_angles, &sub_trig, v, i, depth - 1));
+            }
+            return natural.intersect(hull);
+        }
+    }
+    let coord_signs = [0, 1, 2].map(|j| sign(r[i][j]));
+    let bound = |minimise: bool| -> Interval {
+        let mut t = whole;
+        for k in 0..3 {
+            if let Some(increasing) = angle_signs[k] {
+                t[k] = if increasing == minimise { trig[k].at_lo } else { trig[k].at_hi };
+            }
+        }
+        let mut w = *v;
+        for j in 0..3 {
+            if let Some(increasing) = coord_signs[j] {
+                let x = if increasing == minimise { v[j].lo() } else { v[j].hi() };
+                w[j] = Interval::from_bounds_unchecked(x, x);
+            }
+        }
+        row(&rotation_from_trig(&t), i, &w)
+    };
+    natural.intersect(Interval::from_bounds_unchecked(bound(true).lo(), bound(false).hi()))
+}
+
+/// Tight enclosure of `{R(φ, θ, ψ) : (φ, θ, ψ) ∈ angles}` (roll, pitch, yaw in
+/// rad), entry by entry.
+///
+/// # Example
+///
+/// ```
+/// use funis::interval::{rotation_matrix, Interval};
+/// let r = rotation_matrix(&[Interval::ZERO, Interval::ZERO, Interval::new(0.0, 0.1)]);
+/// assert!(r.0[0][0].lo() >= 0.1f64.cos() - 1e-15 && r.0[0][0].hi() >= 1.0);
+/// ```
+#[must_use]
+pub fn rotation_matrix(angles: &[Interval; 3]) -> IMat3 {
+    let trig = angles.map(AngleTrig::new);
+    let mut out = [[Interval::ZERO; 3]; 3];
+    for j in 0..3 {
+        let mut e = IVec3::point([0.0; 3]);
+        e[j] = Interval::ONE;
+        for (i, row) in out.iter_mut().enumerate() {
+            row[j] = rotated_coordinate(angles, &trig, &e, i, SPLIT_DEPTH).intersect(Interval::new(-1.0, 1.0));
+        }
+    }
+    IMat3(out)
+}
+
+/// Tight enclosure of `{R(φ, θ, ψ)·v : angles in the box, v in the box}`,
+/// coordinate by coordinate (monotonicity in the three angles and the three
+/// coordinates of `v`). Used for platform points `R·QB` over pose boxes.
+#[must_use]
+pub fn rotate_box(angles: &[Interval; 3], v: &IVec3) -> IVec3 {
+    let trig = angles.map(AngleTrig::new);
+    IVec3([0, 1, 2].map(|i| rotated_coordinate(angles, &trig, v, i, SPLIT_DEPTH)))
+}
+
+/// The rotation matrix of float angles (roll, pitch, yaw in rad), for
+/// point-wise computations.
+#[must_use]
+pub fn rotation_matrix_f64(angles: [f64; 3]) -> [[f64; 3]; 3] {
+    let (sf, cf) = angles[0].sin_cos();
+    let (st, ct) = angles[1].sin_cos();
+    let (sp, cp) = angles[2].sin_cos();
+    [
+        [cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf],
+        [sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf],
+        [-st, ct * sf, ct * cf],
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn angle_box() -> impl Strategy<Value = [(f64, f64); 3]> {
+        let one = (-4.0f64..4.0, 0.0f64..0.6).prop_map(|(c, w)| (c - w, c + w));
+        [one.clone(), one.clone(), one]
+    }
+
+    fn lerp(lo: f64, hi: f64, t: f64) -> f64 {
+        (lo + t * (hi - lo)).clamp(lo, hi)
+    }
+
+    proptest! {
+        #[test]
+        fn rotation_encloses_points(b in angle_box(), t in prop::array::uniform3(0.0f64..=1.0)) {
+            let angles = b.map(|(lo, hi)| Interval::new(lo, hi));
+            let r = rotation_matrix(&angles);
+            let p = [0, 1, 2].map(|k| lerp(b[k].0, b[k].1, t[k]));
+            // Point values from correctly rounded trig, enclosed tightly.
+            let exact = rotation_from_trig(&p.map(|a| point_trig(a)));
+            for i in 0..3 { for j in 0..3 {
+                prop_assert!(!exact[i][j].disjoint(r.0[i][j]), "R[{i}][{j}] {} vs {}", exact[i][j], r.0[i][j]);
+                // The float evaluation is within a few ulps of the real value.
+                let v = rotation_matrix_f64(p)[i][j];
+                prop_assert!(r.0[i][j].lo() - 1e-14 <= v && v <= r.0[i][j].hi() + 1e-14);
+            }}
+        }
+
+        #[test]
+        fn rotate_box_encloses_points(b in angle_box(), t in prop::array::uniform3(0.0f64..=1.0),
+                                      v in prop::array::uniform3((-2.0f64..2.0, 0.0f64..0.1)),
+                                      s in prop::array::uniform3(0.0f64..=1.0)) {
+            let angles = b.map(|(lo, hi)| Interval::new(lo, hi));
+            let vb = IVec3(v.map(|(c, w)| Interval::new(c - w, c + w)));
+            let out = rotate_box(&angles, &vb);
+            let p = [0, 1, 2].map(|k| lerp(b[k].0, b[k].1, t[k]));
+            let q = [0, 1, 2].map(|k| lerp(vb[k].lo(), vb[k].hi(), s[k]));
+            let exact = IMat3(rotation_from_trig(&p.map(point_trig))).mul_vec(&IVec3::point(q));
+            for i in 0..3 {
+                prop_assert!(!exact[i].disjoint(out[i]), "coordinate {i}: {} vs {}", exact[i], out[i]);
+            }
+        }
+    }
+
+    /// Sum over the entries of `width(enclosure) / width(sampled hull)` − 1,
+    /// the largest relative over-estimation.
+    fn overestimation(lo: [f64; 3], w: f64) -> f64 {
+        let angles = lo.map(|a| Interval::new(a, a + w));
+        let tight = rotation_matrix(&angles);
+        let n = 16;
+        let mut sampled = [[Interval::EMPTY; 3]; 3];
+        for a in 0..=n { for b in 0..=n { for c in 0..=n {
+            let p = [a, b, c].map(|k| k as f64 / n as f64);
+            let m = rotation_matrix_f64([lo[0] + w * p[0], lo[1] + w * p[1], lo[2] + w * p[2]]);
+            for i in 0..3 { for j in 0..3 { sampled[i][j] = sampled[i][j].hull(Interval::point(m[i][j])); } }
+        }}}
+        let mut worst = 0.0f64;
+        for i in 0..3 { for j in 0..3 {
+            worst = worst.max(tight.0[i][j].width() / (sampled[i][j].width() + 1e-12) - 1.0);
+        }}
+        worst
+    }
+
+    #[test]
+    fn enclosure_is_close_to_the_sampled_range() {
+        // 5.7° boxes: within 8 % of the sampled range; 2° boxes: within 1 %.
+        assert!(overestimation([0.1, 0.3, 0.5], 0.1) < 0.08);
+        assert!(overestimation([0.1, 0.3, 0.5], 0.035) < 0.01);
+        assert!(overestimation([-0.2, 0.05, 1.2], 0.035) < 0.01);
+    }
+}

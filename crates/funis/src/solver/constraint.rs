@@ -1,0 +1,47 @@
+//! The three-valued constraint interface that pavers decide boxes with.
+
+use crate::interval::Interval;
+
+/// The answer of a constraint on a box (SPEC 1, "three-valued answers").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Verdict {
+    /// The constraint holds at every point of the box, for every value of the
+    /// uncertain parameters.
+    Inside,
+    /// The constraint holds at no point of the box, for no parameter value.
+    Outside,
+    /// Neither could be proven.
+    Undetermined,
+}
+
+/// A constraint on the points of a box, decided in interval arithmetic.
+///
+/// # Contract
+///
+/// * [`Constraint::evaluate`] returns `Inside` or `Outside` only with a proof
+///   in outward-rounded interval arithmetic covering every parameter value.
+/// * It may contract `region` (make it smaller, never larger) when the removed
+///   points are all certified outside; pavers record the removed slices as
+///   outside boxes.
+/// * `Outside` is a statement about the region as it was passed in.
+pub trait Constraint: Send + Sync {
+    /// Short name used in reports and witnesses (e.g. `"cable_length"`).
+    fn name(&self) -> &str;
+
+    /// Relative evaluation cost; the analysis evaluates cheap constraints
+    /// first.
+    fn cost(&self) -> u32 {
+        1
+    }
+
+    /// Decides (and possibly contracts) `region`.
+    fn evaluate(&self, region: &mut [Interval]) -> Verdict;
+
+    /// Enclosures of the constraint's functions over `region`, appended to
+    /// `out` (used by the smear bisection rule, thesis eq. 2.10). The default
+    /// provides none.
+    fn functions(&self, region: &[Interval], out: &mut Vec<Interval>) {
+        let _ = (region, out);
+    }
+}

@@ -1,0 +1,332 @@
+//! The branch-and-prune paver (thesis Algo. 2.1 and 2.2, SPEC 2.2–2.5).
+//!
+//! Boxes are processed depth first in batches of a fixed size; the boxes of a
+//! batch are evaluated in parallel with rayon and their outcomes applied in
+//! batch order. Because the batch size does not depend on the number of
+//! threads, the paving, the witness and every count are the same with one
+//! thread or many.
+
+use super::{
+    bisection::{choose_dimension, is_small},
+    shaving::shave,
+    Bisection, Constraint, Measure, OutsideBox, Paving, PendingBox, Status, Verdict,
+};
+use crate::interval::IntervalBox;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+/// Goal of the traversal (thesis 2.1.6).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Traversal {
+    /// Stop at the first outside box, which is returned as the witness
+    /// ("fail-first", to certify that the whole box satisfies the
+    /// constraints).
+    Certify,
+    /// Decide the whole box.
+    #[default]
+    Exhaustive,
+}
+
+/// Settings of a paver run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PaveSettings {
+    /// Threshold per dimension (same units as the box: m, rad).
+    pub eps: Vec<f64>,
+    /// Stopping measure.
+    pub measure: Measure,
+    /// Bisection rule.
+    pub bisection: Bisection,
+    /// Traversal goal.
+    pub traversal: Traversal,
+    /// 3B shaving with this many slices per side (0: off).
+    pub shaving_slices: u32,
+    /// Stop after evaluating this many boxes (over every resumed run).
+    pub max_boxes: Option<u64>,
+    /// Stop after this wall time (s, over every resumed run).
+    pub max_time_s: Option<f64>,
+    /// Boxes evaluated in parallel per step; fixed so that results do not
+    /// depend on the number of threads.
+    pub batch_size: usize,
+    /// Where to write checkpoints during the run (atomically), if anywhere.
+    pub checkpoint: Option<PathBuf>,
+    /// Seconds between checkpoints.
+    pub checkpoint_every_s: f64,
+}
+
+impl PaveSettings {
+    /// Default settings for a box of the given thresholds.
+    #[must_use]
+    pub fn new(eps: Vec<f64>) -> PaveSettings {
+        PaveSettings {
+            eps,
+            measure: Measure::Normal,
+            bisection: Bisection::LargestFirst,
+            traversal: Traversal::Exhaustive,
+            shaving_slices: 0,
+            max_boxes: None,
+            max_time_s: None,
+            batch_size: 256,
+            checkpoint: None,
+            checkpoint_every_s: 30.0,
+        }
+    }
+}
+
+/// What a progress callback sees after every batch.
+#[derive(Clone, Copy, Debug)]
+pub struct Progress {
+    /// Boxes evaluated so far.
+    pub evaluated: u64,
+    /// Fraction of the initial volume decided or below ε (0 to 1).
+    pub fraction_done: f64,
+    /// Inside, outside and undetermined boxes so far.
+    pub inside: u64,
+    /// Outside boxes so far.
+    pub outside: u64,
+    /// Undetermined boxes so far.
+    pub undetermined: u64,
+}
+
+/// A problem for the paver: the conjunction of constraints, cheapest first.
+pub struct Problem<'a> {
+    constraints: Vec<(usize, &'a dyn Constraint)>,
+    names: Vec<String>,
+}
+
+impl<'a> Problem<'a> {
+    /// The conjunction of `constraints` (at most 64); indices in pavings refer
+    /// to this order, evaluation follows increasing [`Constraint::cost`].
+    ///
+    /// # Panics
+    ///
+    /// If more than 64 constraints are given.
+    #[must_use]
+    pub fn new(constraints: Vec<&'a dyn Constraint>) -> Problem<'a> {
+        assert!(constraints.len() <= 64, "at most 64 constraints");
+        let names = constraints.iter().map(|c| c.name().to_owned()).collect();
+        let mut ordered: Vec<(usize, &dyn Constraint)> = constraints.into_iter().enumerate().collect();
+        ordered.sort_by_key(|(i, c)| (c.cost(), *i));
+        Problem { constraints: ordered, names }
+    }
+
+    /// Constraint names in index order.
+    #[must_use]
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    fn all_proven(&self) -> u64 {
+        if self.constraints.len() == 64 {
+            u64::MAX
+        } else {
+            (1u64 << self.constraints.len()) - 1
+        }
+    }
+}
+
+/// The outcome of one box.
+enum Outcome {
+    Inside(IntervalBox, Vec<OutsideBox>),
+    Outside(OutsideBox, Vec<OutsideBox>),
+    Undetermined(PendingBox, Vec<OutsideBox>),
+    Split(PendingBox, PendingBox, Vec<OutsideBox>),
+}
+
+fn process(problem: &Problem<'_>, settings: &PaveSettings, item: &PendingBox) -> Outcome {
+    let mut region = item.region.clone();
+    let mut proven = item.proven;
+    let mut removed = Vec::new();
+    for &(index, constraint) in &problem.constraints {
+        if proven & (1 << index) != 0 {
+            continue;
+        }
+        let before = region.clone();
+        match constraint.evaluate(&mut region.0) {
+            Verdict::Outside => {
+                return Outcome::Outside(OutsideBox { region: before, constraint: index }, removed);
+            }
+            Verdict::Inside => proven |= 1 << index,
+            Verdict::Undetermined => {
+                if settings.shaving_slices > 0 {
+                    for slab in shave(constraint, &mut region, &settings.eps, settings.shaving_slices) {
+                        removed.push(OutsideBox { region: slab, constraint: index });
+                    }
+                }
+            }
+        }
+        if region != before {
+            removed.extend(before.difference(&region).into_iter().map(|r| OutsideBox { region: r, constraint: index }));
+        }
+    }
+    if proven == problem.all_proven() {
+        return Outcome::Inside(region, removed);
+    }
+    let open: Vec<&dyn Constraint> =
+        problem.constraints.iter().filter(|(i, _)| proven & (1 << i) == 0).map(|(_, c)| *c).collect();
+    let dim = if is_small(&region, &settings.eps, settings.measure) {
+        None
+    } else {
+        choose_dimension(settings.bisection, &region, &settings.eps, item.next_dim, &open)
+    };
+    let Some(dim) = dim else {
+        return Outcome::Undetermined(PendingBox { region, proven, next_dim: item.next_dim }, removed);
+    };
+    let (a, b) = region.bisect(dim);
+    let next_dim = ((dim + 1) % region.dim()) as u32;
+    Outcome::Split(
+        PendingBox { region: a, proven, next_dim },
+        PendingBox { region: b, proven, next_dim },
+        removed,
+    )
+}
+
+/// Runs (or resumes) a paving until it is complete, a witness is found, or a
+/// budget runs out. `progress` is called after every batch on the calling
+/// thread; returning `false` stops the run with [`Status::Interrupted`].
+///
+/// The paving is returned in every case, with the unprocessed boxes in
+/// `pending` so that [`pave_resume`] can continue it.
+pub fn pave_resume(
+    problem: &Problem<'_>,
+    settings: &PaveSettings,
+    mut paving: Paving,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Result<Paving, super::CheckpointError> {
+    let start = Instant::now();
+    let elapsed_before = paving.elapsed_s;
+    let mut last_checkpoint = Instant::now();
+    let total = paving.initial.volume();
+    let mut settled_volume: f64 = paving.volumes().inside + paving.volumes().outside + paving.volumes().undetermined;
+    let batch_size = settings.batch_size.max(1);
+    paving.status = Status::Complete;
+    while !paving.pending.is_empty() {
+        if settings.max_boxes.is_some_and(|m| paving.evaluated >= m) {
+            paving.status = Status::BoxBudgetExhausted;
+            break;
+        }
+        let elapsed = elapsed_before + start.elapsed().as_secs_f64();
+        if settings.max_time_s.is_some_and(|t| elapsed >= t) {
+            paving.status = Status::TimedOut;
+            break;
+        }
+        let take = batch_size.min(paving.pending.len());
+        let take = match settings.max_boxes {
+            Some(m) => take.min(usize::try_from(m - paving.evaluated).unwrap_or(usize::MAX)).max(1),
+            None => take,
+        };
+        let batch: Vec<PendingBox> = paving.pending.split_off(paving.pending.len() - take);
+        let outcomes: Vec<Outcome> = batch.par_iter().rev().map(|item| process(problem, settings, item)).collect();
+        paving.evaluated += take as u64;
+        let mut children = Vec::new();
+        let mut witness = None;
+        for outcome in outcomes {
+            let removed = match outcome {
+                Outcome::Inside(region, removed) => {
+                    settled_volume += region.volume();
+                    paving.inside.push(region);
+                    removed
+                }
+                Outcome::Outside(b, removed) => {
+                    settled_volume += b.region.volume();
+                    witness = witness.or_else(|| Some(b.clone()));
+                    paving.outside.push(b);
+                    removed
+                }
+                Outcome::Undetermined(b, removed) => {
+                    settled_volume += b.region.volume();
+                    paving.undetermined.push(b);
+                    removed
+                }
+                Outcome::Split(a, b, removed) => {
+                    children.push((a, b));
+                    removed
+                }
+            };
+            for r in removed {
+                settled_volume += r.region.volume();
+                witness = witness.or_else(|| Some(r.clone()));
+                paving.outside.push(r);
+            }
+        }
+        // Depth first: the first box of the batch must be processed next, so
+        // its children go on top of the stack (pushed last).
+        for (a, b) in children.into_iter().rev() {
+            paving.pending.push(b);
+            paving.pending.push(a);
+        }
+        paving.elapsed_s = elapsed_before + start.elapsed().as_secs_f64();
+        if settings.traversal == Traversal::Certify && witness.is_some() {
+            paving.witness = witness;
+            paving.status = Status::WitnessFound;
+            break;
+        }
+        let report = Progress {
+            evaluated: paving.evaluated,
+            fraction_done: if total > 0.0 { (settled_volume / total).min(1.0) } else { 0.0 },
+            inside: paving.inside.len() as u64,
+            outside: paving.outside.len() as u64,
+            undetermined: paving.undetermined.len() as u64,
+        };
+        if !progress(&report) {
+            paving.status = Status::Interrupted;
+            break;
+        }
+        if let Some(path) = &settings.checkpoint {
+            if last_checkpoint.elapsed() >= Duration::from_secs_f64(settings.checkpoint_every_s) {
+                super::write_checkpoint(path, settings, &paving)?;
+                last_checkpoint = Instant::now();
+            }
+        }
+    }
+    paving.elapsed_s = elapsed_before + start.elapsed().as_secs_f64();
+    if let Some(path) = &settings.checkpoint {
+        super::write_checkpoint(path, settings, &paving)?;
+    }
+    Ok(paving)
+}
+
+/// Paves `initial` from scratch; see [`pave_resume`].
+///
+/// # Example
+///
+/// ```
+/// use funis::interval::{Interval, IntervalBox};
+/// use funis::solver::{pave, Constraint, PaveSettings, Problem, Verdict, Status};
+/// /// The disc x² + y² ≤ 1.
+/// struct Disc;
+/// impl Constraint for Disc {
+///     fn name(&self) -> &str { "disc" }
+///     fn evaluate(&self, b: &mut [Interval]) -> Verdict {
+///         let r = b[0].sqr() + b[1].sqr();
+///         if r.hi() <= 1.0 { Verdict::Inside } else if r.lo() > 1.0 { Verdict::Outside } else { Verdict::Undetermined }
+///     }
+/// }
+/// let square = IntervalBox::new(vec![Interval::new(-2.0, 2.0); 2]);
+/// let paving = pave(&Problem::new(vec![&Disc]), &PaveSettings::new(vec![0.05, 0.05]), square, &mut |_| true).unwrap();
+/// let v = paving.volumes();
+/// assert_eq!(paving.status, Status::Complete);
+/// assert!(v.inside < std::f64::consts::PI && v.inside + v.undetermined > std::f64::consts::PI);
+/// ```
+pub fn pave(
+    problem: &Problem<'_>,
+    settings: &PaveSettings,
+    initial: IntervalBox,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Result<Paving, super::CheckpointError> {
+    let paving = Paving::start(initial, problem.names().to_vec());
+    pave_resume(problem, settings, paving, progress)
+}
+
+/// Prepares a finished paving for refinement at a smaller ε (SPEC 2.4): its
+/// undetermined boxes become pending again; inside and outside boxes are kept
+/// and never re-evaluated.
+#[must_use]
+pub fn refine(mut paving: Paving) -> Paving {
+    let mut boxes = std::mem::take(&mut paving.undetermined);
+    boxes.reverse();
+    paving.pending.extend(boxes);
+    paving
+}

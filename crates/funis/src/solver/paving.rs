@@ -1,0 +1,142 @@
+//! Pavings: the result of a branch-and-prune run (SPEC 1, "paving"), with
+//! enough state to resume it (SPEC 2.4).
+
+use crate::interval::IntervalBox;
+use serde::{Deserialize, Serialize};
+
+/// Why a run stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Status {
+    /// Every box was decided or found smaller than ε.
+    Complete,
+    /// Certify traversal: an outside box was found (the witness).
+    WitnessFound,
+    /// The box budget ran out; pending boxes remain.
+    BoxBudgetExhausted,
+    /// The time budget ran out; pending boxes remain.
+    TimedOut,
+    /// The caller asked to stop (e.g. Ctrl-C); pending boxes remain.
+    Interrupted,
+}
+
+/// A box still to be processed, with what is already known of it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PendingBox {
+    /// The box.
+    pub region: IntervalBox,
+    /// Bit `k` set: constraint `k` is proven inside on this box (inherited from
+    /// an ancestor, not re-evaluated).
+    pub proven: u64,
+    /// Next dimension for the round-robin bisection rule.
+    pub next_dim: u32,
+}
+
+/// An outside box and the constraint it violates.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct OutsideBox {
+    /// The box.
+    pub region: IntervalBox,
+    /// Index of the violated constraint.
+    pub constraint: usize,
+}
+
+/// Box counts of a paving.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Counts {
+    /// Boxes proven inside every constraint.
+    pub inside: u64,
+    /// Boxes proven outside a constraint.
+    pub outside: u64,
+    /// Boxes below ε left undetermined.
+    pub undetermined: u64,
+    /// Boxes not processed yet (a run that stopped early).
+    pub pending: u64,
+    /// Boxes evaluated so far.
+    pub evaluated: u64,
+}
+
+/// Volumes of a paving, in the units of the box (e.g. m³·rad³).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Volumes {
+    /// Total volume of the inside boxes.
+    pub inside: f64,
+    /// Total volume of the outside boxes.
+    pub outside: f64,
+    /// Total volume of the undetermined boxes.
+    pub undetermined: f64,
+    /// Total volume of the pending boxes.
+    pub pending: f64,
+    /// Volume of the initial box.
+    pub total: f64,
+}
+
+/// The result of a paver run: inside, outside and undetermined boxes, and the
+/// pending ones if it stopped early.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Paving {
+    /// The box that was paved.
+    pub initial: IntervalBox,
+    /// Names of the constraints, in the order of their indices.
+    pub constraint_names: Vec<String>,
+    /// Boxes proven inside every constraint.
+    pub inside: Vec<IntervalBox>,
+    /// Boxes proven outside a constraint.
+    pub outside: Vec<OutsideBox>,
+    /// Boxes smaller than ε that could not be decided (kept for refinement).
+    pub undetermined: Vec<PendingBox>,
+    /// Boxes not processed yet, in processing order (last first).
+    pub pending: Vec<PendingBox>,
+    /// The first outside box found by a certify run.
+    pub witness: Option<OutsideBox>,
+    /// Why the run stopped.
+    pub status: Status,
+    /// Boxes evaluated so far, over every resumed run.
+    pub evaluated: u64,
+    /// Wall time spent so far, over every resumed run (s).
+    pub elapsed_s: f64,
+}
+
+impl Paving {
+    /// A paving with one pending box: the start of a run.
+    #[must_use]
+    pub fn start(initial: IntervalBox, constraint_names: Vec<String>) -> Paving {
+        let root = PendingBox { region: initial.clone(), proven: 0, next_dim: 0 };
+        Paving {
+            initial,
+            constraint_names,
+            inside: Vec::new(),
+            outside: Vec::new(),
+            undetermined: Vec::new(),
+            pending: vec![root],
+            witness: None,
+            status: Status::Interrupted,
+            evaluated: 0,
+            elapsed_s: 0.0,
+        }
+    }
+
+    /// Box counts.
+    #[must_use]
+    pub fn counts(&self) -> Counts {
+        Counts {
+            inside: self.inside.len() as u64,
+            outside: self.outside.len() as u64,
+            undetermined: self.undetermined.len() as u64,
+            pending: self.pending.len() as u64,
+            evaluated: self.evaluated,
+        }
+    }
+
+    /// Volumes of each kind of box.
+    #[must_use]
+    pub fn volumes(&self) -> Volumes {
+        Volumes {
+            inside: self.inside.iter().map(IntervalBox::volume).sum(),
+            outside: self.outside.iter().map(|b| b.region.volume()).sum(),
+            undetermined: self.undetermined.iter().map(|b| b.region.volume()).sum(),
+            pending: self.pending.iter().map(|b| b.region.volume()).sum(),
+            total: self.initial.volume(),
+        }
+    }
+}

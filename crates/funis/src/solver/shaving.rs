@@ -1,0 +1,41 @@
+//! 3B consistency / shaving (thesis eq. 2.11–2.12).
+
+use super::{Constraint, Verdict};
+use crate::interval::{Interval, IntervalBox};
+
+/// Shaves `region` with `constraint`: slices of width `width_d / slices` (at
+/// least ε_d) at each end of each dimension are evaluated, and removed while
+/// the constraint proves them outside. Returns the removed slices (all proven
+/// outside) and shrinks `region` in place.
+pub fn shave(constraint: &dyn Constraint, region: &mut IntervalBox, eps: &[f64], slices: u32) -> Vec<IntervalBox> {
+    let mut removed = Vec::new();
+    for d in 0..region.dim() {
+        for upper in [false, true] {
+            loop {
+                let side = region.0[d];
+                let nu = (side.width() / f64::from(slices)).max(eps[d]);
+                if !(nu < side.width()) || !side.is_bounded() {
+                    break;
+                }
+                let slice = if upper {
+                    Interval::new((side.hi() - nu).max(side.lo()), side.hi())
+                } else {
+                    Interval::new(side.lo(), (side.lo() + nu).min(side.hi()))
+                };
+                let mut probe = region.clone();
+                probe.0[d] = slice;
+                let mut scratch = probe.0.clone();
+                if constraint.evaluate(&mut scratch) != Verdict::Outside {
+                    break;
+                }
+                removed.push(probe);
+                region.0[d] = if upper {
+                    Interval::new(side.lo(), slice.lo())
+                } else {
+                    Interval::new(slice.hi(), side.hi())
+                };
+            }
+        }
+    }
+    removed
+}
