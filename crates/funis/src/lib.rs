@@ -11,3 +11,6 @@
 
 pub mod interval;
 pub mod solver;
+pub mod robot;
+pub mod workspace;
+pub mod io;

@@ -204,10 +204,10 @@ impl Interval {
     #[inline]
     #[must_use]
     pub fn width(self) -> f64 {
-        if self.is_empty() {
+        if self.is_empty() || self.lo == self.hi {
             0.0
         } else {
-            up(self.hi - self.lo).max(0.0)
+            up(self.hi - self.lo)
         }
     }
 
@@ -372,6 +372,26 @@ fn mul_bound(a: f64, b: f64) -> f64 {
     }
 }
 
+/// Lower bound of a product of bounds: exact (not widened) when a factor is 0.
+#[inline(always)]
+fn mul_down(a: f64, b: f64) -> f64 {
+    if a == 0.0 || b == 0.0 {
+        0.0
+    } else {
+        down(a * b)
+    }
+}
+
+/// Upper bound of a product of bounds: exact (not widened) when a factor is 0.
+#[inline(always)]
+fn mul_up(a: f64, b: f64) -> f64 {
+    if a == 0.0 || b == 0.0 {
+        0.0
+    } else {
+        up(a * b)
+    }
+}
+
 impl Neg for Interval {
     type Output = Interval;
     /// Exact: `[−hi, −lo]`.
@@ -417,13 +437,20 @@ impl Mul for Interval {
         let (a, b, c, d) = (self.lo, self.hi, rhs.lo, rhs.hi);
         if a >= 0.0 && c >= 0.0 {
             // Most frequent case in this project (squared lengths, masses).
-            return Interval { lo: down(mul_bound(a, c)).max(0.0), hi: up(mul_bound(b, d)) };
+            return Interval { lo: mul_down(a, c).max(0.0), hi: mul_up(b, d) };
         }
         let p1 = mul_bound(a, c);
         let p2 = mul_bound(a, d);
         let p3 = mul_bound(b, c);
         let p4 = mul_bound(b, d);
-        Interval { lo: down(p1.min(p2).min(p3.min(p4))), hi: up(p1.max(p2).max(p3.max(p4))) }
+        // A zero factor makes its product exact; rounding is monotone, so the
+        // widened minimum is the minimum of the widened corners.
+        let widen_lo = |p: f64, x: f64, y: f64| if x == 0.0 || y == 0.0 { p } else { down(p) };
+        let widen_hi = |p: f64, x: f64, y: f64| if x == 0.0 || y == 0.0 { p } else { up(p) };
+        Interval {
+            lo: widen_lo(p1, a, c).min(widen_lo(p2, a, d)).min(widen_lo(p3, b, c).min(widen_lo(p4, b, d))),
+            hi: widen_hi(p1, a, c).max(widen_hi(p2, a, d)).max(widen_hi(p3, b, c).max(widen_hi(p4, b, d))),
+        }
     }
 }
 

@@ -37,6 +37,16 @@ impl IntervalBox {
         self.0.iter().map(|x| x.width()).product()
     }
 
+    /// Product of the widths of the dimensions `active` (those in which a
+    /// paving is done: a workspace with a fixed orientation has a 3-D volume).
+    #[must_use]
+    pub fn volume_in(&self, active: &[bool]) -> f64 {
+        if self.is_empty() {
+            return 0.0;
+        }
+        self.0.iter().zip(active).filter(|(_, a)| **a).map(|(x, _)| x.width()).product()
+    }
+
     /// Normal measure (thesis def. 2.1) with per-dimension scales: the largest
     /// `width_i / scale_i`.
     #[must_use]

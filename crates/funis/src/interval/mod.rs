@@ -8,5 +8,5 @@ mod vector;
 
 pub use arithmetic::{down, up, Interval};
 pub use boxes::IntervalBox;
-pub use rotation::{rotate_box, rotation_matrix, rotation_matrix_f64};
+pub use rotation::{rotate_box, rotation_matrix, rotation_matrix_f64, RotationBox};
 pub use vector::{IMat3, IVec3};

@@ -48,17 +48,24 @@ impl AngleTrig {
     }
 }
 
-/// `R` from `(cos, sin)` of roll, pitch, yaw by natural interval evaluation.
+/// Row `i` of `R` from `(cos, sin, 1)` of roll, pitch, yaw, by natural
+/// interval evaluation.
 #[inline]
-fn rotation_from_trig(t: &Trig) -> [[Interval; 3]; 3] {
+fn rotation_row(t: &Trig, i: usize) -> [Interval; 3] {
     let (cf, sf, f1) = t[0];
     let (ct, st, t1) = t[1];
     let (cp, sp, p1) = t[2];
-    [
-        [cp * ct * f1, cp * st * sf - sp * cf * t1, cp * st * cf + sp * sf * t1],
-        [sp * ct * f1, sp * st * sf + cp * cf * t1, sp * st * cf - cp * sf * t1],
-        [-st * f1 * p1, ct * sf * p1, ct * cf * p1],
-    ]
+    match i {
+        0 => [cp * ct * f1, cp * st * sf - sp * cf * t1, cp * st * cf + sp * sf * t1],
+        1 => [sp * ct * f1, sp * st * sf + cp * cf * t1, sp * st * cf - cp * sf * t1],
+        _ => [-st * f1 * p1, ct * sf * p1, ct * cf * p1],
+    }
+}
+
+/// `R` from `(cos, sin, 1)` of roll, pitch, yaw by natural interval evaluation.
+#[cfg(test)]
+fn rotation_from_trig(t: &Trig) -> [[Interval; 3]; 3] {
+    [rotation_row(t, 0), rotation_row(t, 1), rotation_row(t, 2)]
 }
 
 /// Replaces angle `k`'s `(cos, sin, 1)` by its derivative `(−sin, cos, 0)`.
@@ -85,43 +92,45 @@ fn sign(d: Interval) -> Option<bool> {
 /// bisected (per coordinate) before falling back to the natural evaluation.
 const SPLIT_DEPTH: u32 = 2;
 
-/// Row `i` of `m` times `w`.
+/// Angles narrower than this (rad) are not bisected by the enclosure.
+const MIN_SPLIT_WIDTH: f64 = 1e-9;
+
+/// A row of `R` times `w`.
 #[inline]
-fn row(m: &[[Interval; 3]; 3], i: usize, w: &IVec3) -> Interval {
-    m[i][0] * w[0] + m[i][1] * w[1] + m[i][2] * w[2]
+fn dot(row: &[Interval; 3], w: &IVec3) -> Interval {
+    row[0] * w[0] + row[1] * w[1] + row[2] * w[2]
 }
 
 /// Enclosure of coordinate `i` of `R·v` over the angle box, by the
 /// monotonicity test; angles on which it is not monotone are bisected up to
 /// `depth` times.
-fn rotated_coordinate(angles: &[Interval; 3], trig: &[AngleTrig; 3], v: &IVec3, i: usize, depth: u32) -> Interval {
-    let whole: Trig = trig.map(|a| a.whole);
-    let r = rotation_from_trig(&whole);
-    let natural = row(&r, i, v);
-    let angle_signs = [0, 1, 2].map(|k| sign(row(&rotation_from_trig(&differentiate(whole, k)), i, v)));
+fn rotated_coordinate(rb: &RotationBox, v: &IVec3, i: usize, depth: u32) -> Interval {
+    let natural = dot(&rb.rows[i], v);
+    let angle_signs = [0, 1, 2].map(|k| sign(dot(&rb.derivative_rows[k][i], v)));
     if depth > 0 {
         let split = (0..3)
-            .filter(|&k| angle_signs[k].is_none() && angles[k].width() > 0.0)
-            .max_by(|&a, &b| angles[a].width().total_cmp(&angles[b].width()));
+            .filter(|&k| angle_signs[k].is_none() && rb.angles[k].width() > MIN_SPLIT_WIDTH)
+            .max_by(|&a, &b| rb.angles[a].width().total_cmp(&rb.angles[b].width()));
         if let Some(k) = split {
-            let (left, right) = angles[k].bisect();
+            let (left, right) = rb.angles[k].bisect();
             let mut hull = Interval::EMPTY;
             for half in [left, right] {
-                let mut sub_angles = *angles;
-                let mut sub_trig = *trig;
-                sub_angles[k] = half;
-                sub_trig[k] = AngleTrig::new(half);
-                hull = hull.hull(rotated_coordinate(&sub_angles, &sub_trig, v, i, depth - 1));
+                let mut sub = rb.angles;
+                sub[k] = half;
+                let mut trig = rb.trig;
+                trig[k] = AngleTrig::new(half);
+                hull = hull.hull(rotated_coordinate(&RotationBox::from_trig(sub, trig), v, i, depth - 1));
             }
             return natural.intersect(hull);
         }
     }
-    let coord_signs = [0, 1, 2].map(|j| sign(r[i][j]));
+    let whole: Trig = rb.trig.map(|a| a.whole);
+    let coord_signs = [0, 1, 2].map(|j| sign(rb.rows[i][j]));
     let bound = |minimise: bool| -> Interval {
         let mut t = whole;
         for k in 0..3 {
             if let Some(increasing) = angle_signs[k] {
-                t[k] = if increasing == minimise { trig[k].at_lo } else { trig[k].at_hi };
+                t[k] = if increasing == minimise { rb.trig[k].at_lo } else { rb.trig[k].at_hi };
             }
         }
         let mut w = *v;
@@ -131,13 +140,65 @@ fn rotated_coordinate(angles: &[Interval; 3], trig: &[AngleTrig; 3], v: &IVec3, 
                 w[j] = Interval::from_bounds_unchecked(x, x);
             }
         }
-        row(&rotation_from_trig(&t), i, &w)
+        dot(&rotation_row(&t, i), &w)
     };
     natural.intersect(Interval::from_bounds_unchecked(bound(true).lo(), bound(false).hi()))
 }
 
+/// The rotations of a box of roll–pitch–yaw angles, with the sines, cosines,
+/// the natural enclosure of `R` and of its partial derivatives computed once,
+/// to enclose many rotated vectors of the same box.
+#[derive(Clone, Copy)]
+pub struct RotationBox {
+    angles: [Interval; 3],
+    trig: [AngleTrig; 3],
+    rows: [[Interval; 3]; 3],
+    derivative_rows: [[[Interval; 3]; 3]; 3],
+}
+
+impl RotationBox {
+    /// The rotations of the angle box `[roll, pitch, yaw]` (rad).
+    #[must_use]
+    pub fn new(angles: [Interval; 3]) -> RotationBox {
+        RotationBox::from_trig(angles, angles.map(AngleTrig::new))
+    }
+
+    fn from_trig(angles: [Interval; 3], trig: [AngleTrig; 3]) -> RotationBox {
+        let whole: Trig = trig.map(|a| a.whole);
+        let rows = [0, 1, 2].map(|i| rotation_row(&whole, i));
+        let derivative_rows = [0, 1, 2].map(|k| {
+            let d = differentiate(whole, k);
+            [0, 1, 2].map(|i| rotation_row(&d, i))
+        });
+        RotationBox { angles, trig, rows, derivative_rows }
+    }
+
+    /// Tight enclosure of `{R·v : R in the box, v in the box v}`, coordinate by
+    /// coordinate (monotonicity in the three angles and the three coordinates
+    /// of `v`). Used for platform points `R·QB` over pose boxes.
+    #[must_use]
+    pub fn rotate(&self, v: &IVec3) -> IVec3 {
+        IVec3([0, 1, 2].map(|i| rotated_coordinate(self, v, i, SPLIT_DEPTH)))
+    }
+
+    /// Tight enclosure of the rotation matrices, entry by entry.
+    #[must_use]
+    pub fn matrix(&self) -> IMat3 {
+        let mut out = [[Interval::ZERO; 3]; 3];
+        for j in 0..3 {
+            let mut e = IVec3::point([0.0; 3]);
+            e[j] = Interval::ONE;
+            let column = self.rotate(&e);
+            for i in 0..3 {
+                out[i][j] = column[i].intersect(Interval::new(-1.0, 1.0));
+            }
+        }
+        IMat3(out)
+    }
+}
+
 /// Tight enclosure of `{R(φ, θ, ψ) : (φ, θ, ψ) ∈ angles}` (roll, pitch, yaw in
-/// rad), entry by entry.
+/// rad), entry by entry; see [`RotationBox`].
 ///
 /// # Example
 ///
@@ -148,25 +209,14 @@ fn rotated_coordinate(angles: &[Interval; 3], trig: &[AngleTrig; 3], v: &IVec3, 
 /// ```
 #[must_use]
 pub fn rotation_matrix(angles: &[Interval; 3]) -> IMat3 {
-    let trig = angles.map(AngleTrig::new);
-    let mut out = [[Interval::ZERO; 3]; 3];
-    for j in 0..3 {
-        let mut e = IVec3::point([0.0; 3]);
-        e[j] = Interval::ONE;
-        for (i, row) in out.iter_mut().enumerate() {
-            row[j] = rotated_coordinate(angles, &trig, &e, i, SPLIT_DEPTH).intersect(Interval::new(-1.0, 1.0));
-        }
-    }
-    IMat3(out)
+    RotationBox::new(*angles).matrix()
 }
 
-/// Tight enclosure of `{R(φ, θ, ψ)·v : angles in the box, v in the box}`,
-/// coordinate by coordinate (monotonicity in the three angles and the three
-/// coordinates of `v`). Used for platform points `R·QB` over pose boxes.
+/// Tight enclosure of `{R(φ, θ, ψ)·v}` over an angle box and a box of `v`;
+/// see [`RotationBox::rotate`].
 #[must_use]
 pub fn rotate_box(angles: &[Interval; 3], v: &IVec3) -> IVec3 {
-    let trig = angles.map(AngleTrig::new);
-    IVec3([0, 1, 2].map(|i| rotated_coordinate(angles, &trig, v, i, SPLIT_DEPTH)))
+    RotationBox::new(*angles).rotate(v)
 }
 
 /// The rotation matrix of float angles (roll, pitch, yaw in rad), for
@@ -204,7 +254,7 @@ mod tests {
             let r = rotation_matrix(&angles);
             let p = [0, 1, 2].map(|k| lerp(b[k].0, b[k].1, t[k]));
             // Point values from correctly rounded trig, enclosed tightly.
-            let exact = rotation_from_trig(&p.map(|a| point_trig(a)));
+            let exact = rotation_from_trig(&p.map(point_trig));
             for i in 0..3 { for j in 0..3 {
                 prop_assert!(!exact[i][j].disjoint(r.0[i][j]), "R[{i}][{j}] {} vs {}", exact[i][j], r.0[i][j]);
                 // The float evaluation is within a few ulps of the real value.

@@ -5,7 +5,7 @@ use super::Interval;
 use std::ops::{Add, Index, IndexMut, Neg, Sub};
 
 /// A 3-vector of intervals (a box in ℝ³), e.g. a point known to a tolerance.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct IVec3(pub [Interval; 3]);
 
 /// A 3×3 matrix of intervals, row-major: `m.0[row][column]`.

@@ -198,8 +198,10 @@ pub fn pave_resume(
     let start = Instant::now();
     let elapsed_before = paving.elapsed_s;
     let mut last_checkpoint = Instant::now();
-    let total = paving.initial.volume();
-    let mut settled_volume: f64 = paving.volumes().inside + paving.volumes().outside + paving.volumes().undetermined;
+    let active = paving.active_dimensions();
+    let volumes = paving.volumes();
+    let total = volumes.total;
+    let mut settled_volume = volumes.inside + volumes.outside + volumes.undetermined;
     let batch_size = settings.batch_size.max(1);
     paving.status = Status::Complete;
     while !paving.pending.is_empty() {
@@ -225,18 +227,18 @@ pub fn pave_resume(
         for outcome in outcomes {
             let removed = match outcome {
                 Outcome::Inside(region, removed) => {
-                    settled_volume += region.volume();
+                    settled_volume += region.volume_in(&active);
                     paving.inside.push(region);
                     removed
                 }
                 Outcome::Outside(b, removed) => {
-                    settled_volume += b.region.volume();
+                    settled_volume += b.region.volume_in(&active);
                     witness = witness.or_else(|| Some(b.clone()));
                     paving.outside.push(b);
                     removed
                 }
                 Outcome::Undetermined(b, removed) => {
-                    settled_volume += b.region.volume();
+                    settled_volume += b.region.volume_in(&active);
                     paving.undetermined.push(b);
                     removed
                 }
@@ -246,7 +248,7 @@ pub fn pave_resume(
                 }
             };
             for r in removed {
-                settled_volume += r.region.volume();
+                settled_volume += r.region.volume_in(&active);
                 witness = witness.or_else(|| Some(r.clone()));
                 paving.outside.push(r);
             }

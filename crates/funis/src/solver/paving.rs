@@ -128,15 +128,24 @@ impl Paving {
         }
     }
 
-    /// Volumes of each kind of box.
+    /// The dimensions of non-zero width in the initial box: volumes are
+    /// measured in these.
+    #[must_use]
+    pub fn active_dimensions(&self) -> Vec<bool> {
+        self.initial.0.iter().map(|x| x.width() > 0.0).collect()
+    }
+
+    /// Volumes of each kind of box, in the active dimensions.
     #[must_use]
     pub fn volumes(&self) -> Volumes {
+        let active = self.active_dimensions();
+        let sum = |it: &mut dyn Iterator<Item = &IntervalBox>| it.map(|b| b.volume_in(&active)).fold(0.0, |a, b| a + b);
         Volumes {
-            inside: self.inside.iter().map(IntervalBox::volume).sum(),
-            outside: self.outside.iter().map(|b| b.region.volume()).sum(),
-            undetermined: self.undetermined.iter().map(|b| b.region.volume()).sum(),
-            pending: self.pending.iter().map(|b| b.region.volume()).sum(),
-            total: self.initial.volume(),
+            inside: sum(&mut self.inside.iter()),
+            outside: sum(&mut self.outside.iter().map(|b| &b.region)),
+            undetermined: sum(&mut self.undetermined.iter().map(|b| &b.region)),
+            pending: sum(&mut self.pending.iter().map(|b| &b.region)),
+            total: self.initial.volume_in(&active),
         }
     }
 }

@@ -1,0 +1,185 @@
+//! Job files (TOML): a robot, the required workspace, constraints, solver
+//! settings and outputs. See `docs/FORMAT.md`.
+
+use super::robot_file::read_robot;
+use super::toml_reader::{Document, FileError, Table, Value};
+use crate::interval::{Interval, IntervalBox};
+use crate::solver::{Bisection, Measure, PaveSettings, Traversal};
+use crate::workspace::{ConstraintSpec, Job};
+use std::path::{Path, PathBuf};
+
+/// π/180 as an interval.
+fn degree() -> Interval {
+    Interval::PI / Interval::point(180.0)
+}
+
+/// Reads and validates a job file and the robot file it names.
+pub fn read_job(path: &Path) -> Result<Job, FileError> {
+    let doc = Document::read(path)?;
+    parse_job(&doc)
+}
+
+/// Validates the job described by `doc` (the robot path is relative to the
+/// job file's folder).
+pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
+    doc.with_root(|root| {
+        root.deny_unknown(&["name", "robot", "workspace", "constraint", "solver", "output"])?;
+        let robot_value = root.required("robot", "the path of the robot file, relative to this file")?;
+        let base = doc.path().parent().unwrap_or(Path::new("."));
+        let robot_file = base.join(robot_value.as_str()?);
+        if !robot_file.is_file() {
+            return Err(robot_value.error(format!("robot file {} not found", robot_file.display())));
+        }
+        let robot = read_robot(&robot_file)?;
+        let name = match root.get("name") {
+            Some(v) => v.as_str()?.to_string(),
+            None => doc.path().file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default(),
+        };
+        let ws_value = root.required("workspace", "a [workspace] table with position and orientation boxes")?;
+        let workspace = parse_workspace(&ws_value.as_table()?)?;
+        let constraints_value = root.required("constraint", "one or more [[constraint]] tables")?;
+        let mut constraints = Vec::new();
+        for item in constraints_value.as_array()? {
+            constraints.push(parse_constraint(&item.as_table()?)?);
+        }
+        if constraints.is_empty() {
+            return Err(constraints_value.error("at least one [[constraint]] is needed"));
+        }
+        let solver_value = root.get("solver");
+        let solver = solver_value.as_ref().map(|v| v.as_table()).transpose()?;
+        let output_value = root.get("output");
+        let output = output_value.as_ref().map(|v| v.as_table()).transpose()?;
+        let (settings, output_dir) = parse_settings(solver.as_ref(), output.as_ref(), &name)?;
+        Ok(Job { name, robot_file, robot, workspace, constraints, settings, output_dir })
+    })
+}
+
+/// An angle in radians from `key` (rad) or `key_deg` (degrees); exactly one
+/// of them may be given.
+fn angle(table: &Table<'_>, key: &str) -> Result<Option<Interval>, FileError> {
+    let deg_key = format!("{key}_deg");
+    match (table.get(key), table.get(&deg_key)) {
+        (Some(_), Some(v)) => Err(v.error(format!("give either `{key}` (rad) or `{deg_key}` (degrees), not both"))),
+        (Some(v), None) => Ok(Some(v.as_interval()?)),
+        (None, Some(v)) => Ok(Some(v.as_interval()? * degree())),
+        (None, None) => Ok(None),
+    }
+}
+
+fn three_intervals(v: &Value<'_>, what: &str) -> Result<[Interval; 3], FileError> {
+    let items = v.as_array()?;
+    if items.len() != 3 {
+        return Err(v.error(format!("expected three intervals for {what}, found {}", items.len())));
+    }
+    Ok([items[0].as_interval()?, items[1].as_interval()?, items[2].as_interval()?])
+}
+
+fn parse_workspace(t: &Table<'_>) -> Result<IntervalBox, FileError> {
+    t.deny_unknown(&["position", "orientation", "orientation_deg"])?;
+    let p = three_intervals(&t.required("position", "[[x_lo, x_hi], [y_lo, y_hi], [z_lo, z_hi]] (m)")?, "x, y, z (m)")?;
+    let o = match (t.get("orientation"), t.get("orientation_deg")) {
+        (Some(_), Some(v)) => return Err(v.error("give either `orientation` (rad) or `orientation_deg`, not both")),
+        (Some(v), None) => three_intervals(&v, "roll, pitch, yaw (rad)")?,
+        (None, Some(v)) => three_intervals(&v, "roll, pitch, yaw (degrees)")?.map(|a| a * degree()),
+        (None, None) => [Interval::ZERO; 3],
+    };
+    Ok(IntervalBox::new(vec![p[0], p[1], p[2], o[0], o[1], o[2]]))
+}
+
+fn parse_constraint(t: &Table<'_>) -> Result<ConstraintSpec, FileError> {
+    let kind_value = t.required("kind", &format!("one of {}", ConstraintSpec::NAMES.join(", ")))?;
+    match kind_value.as_str()? {
+        "cable_length" => {
+            t.deny_unknown(&["kind"])?;
+            Ok(ConstraintSpec::CableLength)
+        }
+        "inclination" => {
+            t.deny_unknown(&["kind", "min", "min_deg", "max", "max_deg"])?;
+            let min = angle(t, "min")?.unwrap_or(Interval::ZERO);
+            let max = angle(t, "max")?.ok_or_else(|| t.error("missing key `max_deg` (or `max`, rad): the largest inclination from the vertical"))?;
+            if min.lo() < 0.0 || max.hi() > Interval::PI.hi() || min.lo() > max.hi() {
+                return Err(t.error(format!("inclination limits must satisfy 0 ≤ min ≤ max ≤ π rad, found {min} and {max}")));
+            }
+            Ok(ConstraintSpec::Inclination { min, max })
+        }
+        other => Err(kind_value.error(format!("unknown constraint \"{other}\"; known: {}", ConstraintSpec::NAMES.join(", ")))),
+    }
+}
+
+fn parse_settings(solver: Option<&Table<'_>>, output: Option<&Table<'_>>, name: &str) -> Result<(PaveSettings, PathBuf), FileError> {
+    let mut eps_position = 0.05;
+    let mut eps_orientation = 2.0f64.to_radians();
+    let mut s = PaveSettings::new(Vec::new());
+    s.traversal = Traversal::Certify;
+    if let Some(t) = solver {
+        t.deny_unknown(&[
+            "eps_position", "eps_orientation", "eps_orientation_deg", "bisection", "measure", "traversal",
+            "shaving_slices", "max_boxes", "max_time_s", "batch_size",
+        ])?;
+        if let Some(v) = t.get("eps_position") {
+            eps_position = positive(&v)?;
+        }
+        if let Some(a) = angle(t, "eps_orientation")? {
+            eps_orientation = a.mid();
+            if !(eps_orientation > 0.0) {
+                return Err(t.error("eps_orientation must be positive"));
+            }
+        }
+        if let Some(v) = t.get("bisection") {
+            s.bisection = match v.as_str()? {
+                "round-robin" => Bisection::RoundRobin,
+                "largest-first" => Bisection::LargestFirst,
+                "smear" => Bisection::Smear,
+                other => return Err(v.error(format!("unknown bisection \"{other}\"; use round-robin, largest-first or smear"))),
+            };
+        }
+        if let Some(v) = t.get("measure") {
+            s.measure = match v.as_str()? {
+                "normal" => Measure::Normal,
+                "minimal" => Measure::Minimal,
+                other => return Err(v.error(format!("unknown measure \"{other}\"; use normal or minimal"))),
+            };
+        }
+        if let Some(v) = t.get("traversal") {
+            s.traversal = match v.as_str()? {
+                "certify" => Traversal::Certify,
+                "exhaustive" => Traversal::Exhaustive,
+                other => return Err(v.error(format!("unknown traversal \"{other}\"; use certify or exhaustive"))),
+            };
+        }
+        if let Some(v) = t.get("shaving_slices") {
+            s.shaving_slices = u32::try_from(v.as_u64()?).map_err(|_| v.error("too large"))?;
+        }
+        if let Some(v) = t.get("max_boxes") {
+            s.max_boxes = Some(v.as_u64()?);
+        }
+        if let Some(v) = t.get("max_time_s") {
+            s.max_time_s = Some(positive(&v)?);
+        }
+        if let Some(v) = t.get("batch_size") {
+            s.batch_size = usize::try_from(v.as_u64()?).map_err(|_| v.error("too large"))?.max(1);
+        }
+    }
+    s.eps = vec![eps_position, eps_position, eps_position, eps_orientation, eps_orientation, eps_orientation];
+    let mut dir = PathBuf::from("funis-out").join(name);
+    if let Some(t) = output {
+        t.deny_unknown(&["dir", "checkpoint_every_s"])?;
+        if let Some(v) = t.get("dir") {
+            dir = PathBuf::from(v.as_str()?);
+        }
+        if let Some(v) = t.get("checkpoint_every_s") {
+            s.checkpoint_every_s = positive(&v)?;
+        }
+    }
+    s.checkpoint = Some(dir.join("checkpoint.json"));
+    Ok((s, dir))
+}
+
+fn positive(v: &Value<'_>) -> Result<f64, FileError> {
+    let x = v.as_f64()?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(v.error(format!("expected a positive number, found {x}")))
+    }
+}

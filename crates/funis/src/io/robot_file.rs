@@ -1,0 +1,141 @@
+//! Robot files (TOML, SI units): see `docs/FORMAT.md`.
+
+use super::toml_reader::{Document, FileError, Table};
+use crate::interval::{IVec3, Interval};
+use crate::robot::{Cable, CableModel, Platform, Robot};
+use std::path::Path;
+
+/// Keys a `[[cable]]` table and `[cable_defaults]` may hold.
+const CABLE_KEYS: [&str; 12] = [
+    "exit_point",
+    "platform_point",
+    "exit_point_tolerance",
+    "platform_point_tolerance",
+    "length_min",
+    "length_max",
+    "linear_mass",
+    "axial_stiffness",
+    "diameter",
+    "breaking_load",
+    "tension_min",
+    "tension_max",
+];
+
+/// Reads and validates a robot file.
+pub fn read_robot(path: &Path) -> Result<Robot, FileError> {
+    parse_robot(&Document::read(path)?)
+}
+
+/// Validates the robot described by `doc`.
+pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
+    doc.with_root(|root| {
+        root.deny_unknown(&["name", "gravity", "cable_model", "platform", "cable_defaults", "cable"])?;
+        let name = match root.get("name") {
+            Some(v) => v.as_str()?.to_string(),
+            None => doc.path().file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default(),
+        };
+        let gravity = match root.get("gravity") {
+            None => IVec3([Interval::ZERO, Interval::ZERO, -Interval::around(9.81)]),
+            Some(v) if v.as_array().is_ok() => v.as_ivec3(Interval::ZERO)?,
+            Some(v) => {
+                let g = v.as_interval_within(0.0, 1e3, "gravity (m/s², along −z)")?;
+                IVec3([Interval::ZERO, Interval::ZERO, -g])
+            }
+        };
+        let cable_model = match root.get("cable_model") {
+            None => CableModel::Segment,
+            Some(v) => match v.as_str()? {
+                "segment" => CableModel::Segment,
+                other => {
+                    return Err(v.error(format!(
+                        "unknown cable model \"{other}\"; this version supports \"segment\""
+                    )))
+                }
+            },
+        };
+        let platform_value = root.required("platform", "a [platform] table with mass (kg) and centre_of_mass (m)")?;
+        let platform_table = platform_value.as_table()?;
+        platform_table.deny_unknown(&["mass", "centre_of_mass"])?;
+        let platform = Platform {
+            mass: platform_table.required("mass", "the platform mass (kg)")?.as_interval_within(0.0, 1e9, "mass (kg)")?,
+            centre_of_mass: match platform_table.get("centre_of_mass") {
+                Some(v) => v.as_ivec3(Interval::ZERO)?,
+                None => IVec3::point([0.0; 3]),
+            },
+        };
+        let defaults_value = root.get("cable_defaults");
+        let defaults = match &defaults_value {
+            Some(v) => {
+                let t = v.as_table()?;
+                t.deny_unknown(&CABLE_KEYS)?;
+                Some(t)
+            }
+            None => None,
+        };
+        let cables_value = root.required("cable", "one [[cable]] table per cable")?;
+        let mut cables = Vec::new();
+        for item in cables_value.as_array()? {
+            let table = item.as_table()?;
+            table.deny_unknown(&CABLE_KEYS)?;
+            cables.push(parse_cable(&table, defaults.as_ref())?);
+        }
+        if cables.is_empty() {
+            return Err(cables_value.error("a robot needs at least one [[cable]]"));
+        }
+        Ok(Robot { name, cables, platform, gravity, cable_model })
+    })
+}
+
+fn parse_cable(table: &Table<'_>, defaults: Option<&Table<'_>>) -> Result<Cable, FileError> {
+    let lookup = |key: &str| table.get(key).or_else(|| defaults.and_then(|d| d.get(key)));
+    let optional = |key: &str, what: &str| -> Result<Option<Interval>, FileError> {
+        lookup(key).map(|v| v.as_interval_within(0.0, f64::MAX, what)).transpose()
+    };
+    let tolerance = |key: &str| -> Result<Interval, FileError> {
+        Ok(optional(key, "a tolerance (m, ± on each coordinate)")?.unwrap_or(Interval::ZERO))
+    };
+    let point = |key: &str, tol_key: &str, what: &str| -> Result<IVec3, FileError> {
+        let tol = tolerance(tol_key)?;
+        match lookup(key) {
+            Some(v) => v.as_ivec3(tol),
+            None => Err(table.error(format!("missing key `{key}`: expected {what}"))),
+        }
+    };
+    let exit_point = point("exit_point", "exit_point_tolerance", "the exit point A_i [x, y, z] (m, world frame)")?;
+    let platform_point = point(
+        "platform_point",
+        "platform_point_tolerance",
+        "the attachment point B_i [x, y, z] (m, platform frame)",
+    )?;
+    let length_min = optional("length_min", "a length (m)")?.unwrap_or(Interval::ZERO);
+    let length_max = match lookup("length_max") {
+        Some(v) => v.as_interval_within(0.0, f64::MAX, "a length (m)")?,
+        None => {
+            return Err(table.error(
+                "missing key `length_max`: the maximal cable length (m), here or in [cable_defaults]",
+            ))
+        }
+    };
+    if length_min.lo() > length_max.hi() {
+        return Err(table.error(format!("length_min {length_min} exceeds length_max {length_max}")));
+    }
+    let tension_min = optional("tension_min", "a tension (N)")?;
+    let tension_max = optional("tension_max", "a tension (N)")?;
+    if let (Some(a), Some(b)) = (tension_min, tension_max) {
+        if a.lo() > b.hi() {
+            return Err(table.error(format!("tension_min {a} exceeds tension_max {b}")));
+        }
+    }
+    Ok(Cable {
+        exit_point,
+        platform_point,
+        length_min,
+        length_max,
+        linear_mass: optional("linear_mass", "a linear mass (kg/m)")?,
+        axial_stiffness: optional("axial_stiffness", "an axial stiffness E·S0 (N)")?,
+        diameter: optional("diameter", "a diameter (m)")?,
+        breaking_load: optional("breaking_load", "a breaking load (N)")?,
+        tension_min,
+        tension_max,
+    })
+}

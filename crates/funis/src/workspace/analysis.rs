@@ -1,0 +1,159 @@
+//! The analysis process v1 (thesis 5.6, fig. 5.1; SPEC 6.2): bisect the
+//! required workspace, decide every constraint on every box (inheriting what
+//! is proven), and conclude valid / invalid / undetermined.
+
+use super::{CableLength, Inclination, POSE_DIM};
+use crate::interval::{Interval, IntervalBox};
+use crate::robot::Robot;
+use crate::solver::{
+    pave_resume, CheckpointError, Constraint, OutsideBox, PaveSettings, Paving, Problem, Progress, Status,
+};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+/// A constraint of a job, with its parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum ConstraintSpec {
+    /// Geometric workspace GW (eq. 5.7): each cable's `length_min ≤ ‖A_iB_i‖ ≤
+    /// length_max`.
+    CableLength,
+    /// Allowed inclinations (eq. 5.8): the angle between each chord B_i→A_i and
+    /// +z within `[min, max]` (rad).
+    Inclination {
+        /// Smallest allowed angle (rad).
+        min: Interval,
+        /// Largest allowed angle (rad).
+        max: Interval,
+    },
+}
+
+impl ConstraintSpec {
+    /// The constraint names accepted in job files and on the command line.
+    pub const NAMES: [&'static str; 2] = ["cable_length", "inclination"];
+
+    /// The constraint for `robot`.
+    #[must_use]
+    pub fn build(&self, robot: &Robot) -> Box<dyn Constraint> {
+        match self {
+            ConstraintSpec::CableLength => Box::new(CableLength::new(robot)),
+            ConstraintSpec::Inclination { min, max } => Box::new(Inclination::new(robot, *min, *max)),
+        }
+    }
+}
+
+/// An analysis job: a robot, a required workspace, constraints and settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Job {
+    /// A name for reports.
+    pub name: String,
+    /// Where the robot was read from.
+    pub robot_file: PathBuf,
+    /// The robot.
+    pub robot: Robot,
+    /// The required workspace, a pose box `[x, y, z, roll, pitch, yaw]` (m, rad).
+    pub workspace: IntervalBox,
+    /// The constraints to prove over the workspace.
+    pub constraints: Vec<ConstraintSpec>,
+    /// Paver settings (ε, bisection, traversal, budgets, checkpoint).
+    pub settings: PaveSettings,
+    /// Folder for results and checkpoints.
+    pub output_dir: PathBuf,
+}
+
+/// The conclusion of an analysis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AnalysisVerdict {
+    /// Every box of the workspace is proven inside every constraint.
+    Valid,
+    /// Some box is proven outside a constraint (the witness).
+    Invalid,
+    /// Neither: some boxes are undetermined or were not processed.
+    Undetermined,
+}
+
+/// The result of an analysis: verdict, witness and the whole paving.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Analysis {
+    /// The verdict.
+    pub verdict: AnalysisVerdict,
+    /// A box of the workspace outside a constraint, if the verdict is invalid.
+    pub witness: Option<OutsideBox>,
+    /// Every box with its status.
+    pub paving: Paving,
+}
+
+/// The verdict a paving supports.
+#[must_use]
+pub fn conclude(paving: Paving) -> Analysis {
+    let witness = paving.witness.clone().or_else(|| paving.outside.first().cloned());
+    let verdict = if witness.is_some() {
+        AnalysisVerdict::Invalid
+    } else if paving.status == Status::Complete && paving.undetermined.is_empty() {
+        AnalysisVerdict::Valid
+    } else {
+        AnalysisVerdict::Undetermined
+    };
+    Analysis { verdict, witness, paving }
+}
+
+/// Errors of the analysis process.
+#[derive(Debug, thiserror::Error)]
+pub enum AnalysisError {
+    /// The workspace does not have the pose dimension.
+    #[error("the workspace has {found} dimensions, expected {POSE_DIM} (x, y, z, roll, pitch, yaw)")]
+    WorkspaceDimension {
+        /// Dimensions found.
+        found: usize,
+    },
+    /// ε has the wrong dimension or a non-positive entry.
+    #[error("eps must have {POSE_DIM} positive entries, found {found:?}")]
+    Eps {
+        /// The ε given.
+        found: Vec<f64>,
+    },
+    /// A checkpoint could not be read or written.
+    #[error(transparent)]
+    Checkpoint(#[from] CheckpointError),
+    /// A resumed paving does not belong to this job.
+    #[error("the checkpoint does not match this job: {0}")]
+    Mismatch(String),
+}
+
+/// Runs the analysis of `job` from scratch, or continues `resume` (a paving
+/// of the same job read from a checkpoint; with `refine`, its undetermined
+/// boxes are bisected further at the job's ε, which may be smaller than the
+/// checkpoint's).
+pub fn analyze(
+    job: &Job,
+    resume: Option<Paving>,
+    refine: bool,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Result<Analysis, AnalysisError> {
+    if job.workspace.dim() != POSE_DIM {
+        return Err(AnalysisError::WorkspaceDimension { found: job.workspace.dim() });
+    }
+    if job.settings.eps.len() != POSE_DIM || job.settings.eps.iter().any(|e| !(*e > 0.0)) {
+        return Err(AnalysisError::Eps { found: job.settings.eps.clone() });
+    }
+    let built: Vec<Box<dyn Constraint>> = job.constraints.iter().map(|c| c.build(&job.robot)).collect();
+    let problem = Problem::new(built.iter().map(|b| b.as_ref()).collect());
+    let paving = match resume {
+        Some(p) => {
+            if p.initial != job.workspace || p.constraint_names != problem.names() {
+                return Err(AnalysisError::Mismatch(
+                    "different workspace or constraints (run without --resume to start over)".into(),
+                ));
+            }
+            if refine {
+                crate::solver::refine(p)
+            } else {
+                p
+            }
+        }
+        None => Paving::start(job.workspace.clone(), problem.names().to_vec()),
+    };
+    let paving = pave_resume(&problem, &job.settings, paving, progress)?;
+    Ok(conclude(paving))
+}

@@ -1,0 +1,100 @@
+//! The geometric workspace GW (thesis 5.2.1, eq. 5.7): every cable's chord
+//! length within its limits, `ρ_min ≤ ‖A_iB_i‖ ≤ ρ_max`.
+
+use super::pose_box::{chord_offset, orientation, POSE_DIM};
+use crate::interval::{IVec3, Interval};
+use crate::robot::Robot;
+use crate::solver::{Constraint, Expr, ExprBuilder, Revision, Verdict};
+
+/// GW over pose boxes, with every tolerance of A_i, B_i and the limits.
+///
+/// Evaluated on squared lengths `‖OQ + (R·B_i − A_i)‖²`, in which each
+/// position coordinate appears once and `R·B_i − A_i` is enclosed tightly
+/// ([`crate::interval::rotate_box`]); the position is contracted by HC4-revise
+/// (2B consistency) against the loosest length limits.
+pub struct CableLength {
+    cables: Vec<CableData>,
+    squared_length: Expr,
+}
+
+struct CableData {
+    exit_point: IVec3,
+    platform_point: IVec3,
+    /// Enclosure of ρ_min².
+    min_sq: Interval,
+    /// Enclosure of ρ_max².
+    max_sq: Interval,
+}
+
+impl CableLength {
+    /// The GW constraint of `robot` with each cable's `length_min`/`length_max`.
+    #[must_use]
+    pub fn new(robot: &Robot) -> CableLength {
+        let cables = robot
+            .cables
+            .iter()
+            .map(|c| CableData {
+                exit_point: c.exit_point,
+                platform_point: c.platform_point,
+                min_sq: c.length_min.max(Interval::ZERO).sqr(),
+                max_sq: c.length_max.max(Interval::ZERO).sqr(),
+            })
+            .collect();
+        // Inputs: x, y, z (0–2) and the offset R·B − A (3–5).
+        let mut b = ExprBuilder::default();
+        let mut squares = Vec::new();
+        for k in 0..3 {
+            let p = b.input(k);
+            let q = b.input(3 + k);
+            let s = b.add(p, q);
+            squares.push(b.sqr(s));
+        }
+        let s = b.add(squares[0], squares[1]);
+        let root = b.add(s, squares[2]);
+        CableLength { cables, squared_length: b.finish(root) }
+    }
+
+    fn inputs(region: &[Interval], offset: &IVec3) -> [Interval; 6] {
+        [region[0], region[1], region[2], offset[0], offset[1], offset[2]]
+    }
+}
+
+impl Constraint for CableLength {
+    fn name(&self) -> &str {
+        "cable_length"
+    }
+
+    fn evaluate(&self, region: &mut [Interval]) -> Verdict {
+        debug_assert_eq!(region.len(), POSE_DIM);
+        let angles = orientation(region);
+        let mut all_inside = true;
+        for cable in &self.cables {
+            let offset = chord_offset(&angles, &cable.exit_point, &cable.platform_point);
+            let mut inputs = Self::inputs(region, &offset);
+            let sq = self.squared_length.eval(&inputs);
+            if sq.lo() >= cable.min_sq.hi() && sq.hi() <= cable.max_sq.lo() {
+                continue;
+            }
+            all_inside = false;
+            let loose = Interval::new(cable.min_sq.lo(), cable.max_sq.hi());
+            match self.squared_length.revise(&mut inputs, loose) {
+                Revision::Empty => return Verdict::Outside,
+                Revision::Contracted => region[..3].copy_from_slice(&inputs[..3]),
+                Revision::Unchanged => {}
+            }
+        }
+        if all_inside {
+            Verdict::Inside
+        } else {
+            Verdict::Undetermined
+        }
+    }
+
+    fn functions(&self, region: &[Interval], out: &mut Vec<Interval>) {
+        let angles = orientation(region);
+        for cable in &self.cables {
+            let offset = chord_offset(&angles, &cable.exit_point, &cable.platform_point);
+            out.push(self.squared_length.eval(&Self::inputs(region, &offset)));
+        }
+    }
+}

@@ -1,0 +1,11 @@
+//! Workspace constraints over pose boxes and the analysis process.
+
+mod analysis;
+mod cable_length;
+mod inclination;
+mod pose_box;
+
+pub use cable_length::CableLength;
+pub use inclination::Inclination;
+pub use pose_box::{chord_offset, orientation, position, POSE_DIM, POSE_NAMES};
+pub use analysis::{analyze, conclude, Analysis, AnalysisError, AnalysisVerdict, ConstraintSpec, Job};
