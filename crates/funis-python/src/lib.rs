@@ -1,1 +1,311 @@
-use pyo3::prelude::*; #[pymodule] fn _core(_m: &Bound<PyModule>) -> PyResult<()> { Ok(()) }
+//! The Python binding of funis: `funis._core`. Newtypes around core types,
+//! the error mapping and the module; no logic (each function converts its
+//! arguments and calls one core function).
+
+use funis::interval::{apply_named, Interval, IntervalBox};
+use funis::robot::{inverse_kinematics, Geometry, Robot};
+use funis::solver::{read_checkpoint, BoxTable, PaveSettings, Progress};
+use funis::workspace::{analyze, Analysis, ConstraintSpec, Job};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+
+/// Maps every core error onto the exception hierarchy of `funis.errors`.
+fn to_py_err(e: funis::Error) -> PyErr {
+    let (class, details): (&str, Vec<(&str, String)>) = match &e {
+        funis::Error::File(f) => match f {
+            funis::io::FileError::Io { file, .. } => ("InputFileError", vec![("file", file.display().to_string())]),
+            funis::io::FileError::Syntax { file, line, .. } => {
+                ("InputFileError", vec![("file", file.display().to_string()), ("line", line.to_string())])
+            }
+            funis::io::FileError::Invalid { file, line, key, .. } => (
+                "InputFileError",
+                vec![("file", file.display().to_string()), ("line", line.to_string()), ("key", key.clone())],
+            ),
+        },
+        funis::Error::Analysis(_) => ("AnalysisError", vec![]),
+        funis::Error::Checkpoint(_) => ("CheckpointError", vec![]),
+        funis::Error::InvalidArgument(_) => ("InvalidArgumentError", vec![]),
+    };
+    let message = e.to_string();
+    Python::attach(|py| {
+        let build = || -> PyResult<PyErr> {
+            let errors = py.import("funis.errors")?;
+            let kwargs = PyDict::new(py);
+            for (k, v) in details {
+                kwargs.set_item(k, v)?;
+            }
+            let instance = errors.getattr(class)?.call((message.clone(),), Some(&kwargs))?;
+            Ok(PyErr::from_value(instance))
+        };
+        build().unwrap_or_else(|err| err)
+    })
+}
+
+fn core<T>(r: Result<T, impl Into<funis::Error>>) -> PyResult<T> {
+    r.map_err(|e| to_py_err(e.into()))
+}
+
+fn to_json<T: serde::Serialize>(value: &T) -> PyResult<String> {
+    serde_json::to_string(value).map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
+}
+
+/// A robot with its tolerances (see `funis.Robot`).
+#[pyclass(name = "Robot", module = "funis._core", frozen)]
+struct PyRobot(Robot);
+
+#[pymethods]
+impl PyRobot {
+    /// The robot's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.0.name.clone()
+    }
+
+    /// Number of cables.
+    #[getter]
+    fn n_cables(&self) -> usize {
+        self.0.n_cables()
+    }
+
+    /// The resolved robot as JSON (every parameter `[lo, hi]`, SI units).
+    fn to_json(&self) -> PyResult<String> {
+        to_json(&self.0)
+    }
+
+    /// Nominal exit points (world frame) and platform points (platform
+    /// frame), `(n_cables, 3)` arrays in m.
+    fn nominal_points<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+        let g = Geometry::nominal(&self.0);
+        Ok((array2(py, &g.exit_points)?, array2(py, &g.platform_points)?))
+    }
+
+    /// Point-wise inverse kinematics with the nominal geometry at
+    /// `pose = (x, y, z, roll, pitch, yaw)` (m, rad).
+    fn inverse_kinematics<'py>(&self, py: Python<'py>, pose: [f64; 6]) -> PyResult<Bound<'py, PyDict>> {
+        let ik = inverse_kinematics(&Geometry::nominal(&self.0), pose);
+        let d = PyDict::new(py);
+        d.set_item("attachment_points", array2(py, &ik.attachment_points)?)?;
+        d.set_item("chords", array2(py, &ik.chords)?)?;
+        d.set_item("lengths", PyArray1::from_vec(py, ik.lengths))?;
+        d.set_item("unit_vectors", array2(py, &ik.unit_vectors)?)?;
+        Ok(d)
+    }
+}
+
+fn array2<'py>(py: Python<'py>, rows: &[[f64; 3]]) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let flat: Vec<f64> = rows.iter().flatten().copied().collect();
+    PyArray1::from_vec(py, flat).reshape([rows.len(), 3])
+}
+
+/// An analysis job (see `funis.Job`).
+#[pyclass(name = "Job", module = "funis._core", frozen)]
+struct PyJob(Job);
+
+#[pymethods]
+impl PyJob {
+    /// The job's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.0.name.clone()
+    }
+
+    /// The robot.
+    #[getter]
+    fn robot(&self) -> PyRobot {
+        PyRobot(self.0.robot.clone())
+    }
+
+    /// The output folder.
+    #[getter]
+    fn output_dir(&self) -> PathBuf {
+        self.0.output_dir.clone()
+    }
+
+    /// The checkpoint file written during the run.
+    #[getter]
+    fn checkpoint(&self) -> Option<PathBuf> {
+        self.0.settings.checkpoint.clone()
+    }
+
+    /// The job as JSON.
+    fn to_json(&self) -> PyResult<String> {
+        to_json(&self.0)
+    }
+
+    /// A copy with other settings: ε (`eps_position` m, `eps_orientation`
+    /// rad), box and time budgets, traversal, output folder.
+    #[pyo3(signature = (eps_position=None, eps_orientation=None, max_boxes=None, max_time_s=None, traversal=None, output_dir=None))]
+    fn with_settings(
+        &self,
+        eps_position: Option<f64>,
+        eps_orientation: Option<f64>,
+        max_boxes: Option<u64>,
+        max_time_s: Option<f64>,
+        traversal: Option<&str>,
+        output_dir: Option<PathBuf>,
+    ) -> PyResult<PyJob> {
+        let traversal = traversal.map(parse_traversal).transpose()?;
+        Ok(PyJob(funis::workspace::Job::with_settings(
+            &self.0, eps_position, eps_orientation, max_boxes, max_time_s, traversal, output_dir,
+        )))
+    }
+}
+
+fn parse_traversal(name: &str) -> PyResult<funis::solver::Traversal> {
+    core(funis::solver::Traversal::from_name(name))
+}
+
+/// The result of an analysis or a paving (see `funis.Analysis`).
+#[pyclass(name = "Analysis", module = "funis._core", frozen)]
+struct PyAnalysis(Analysis);
+
+#[pymethods]
+impl PyAnalysis {
+    /// The analysis as JSON: verdict, witness, status, counts, volumes, time
+    /// and constraint names (not the boxes: see `boxes`).
+    fn summary_json(&self) -> PyResult<String> {
+        to_json(&self.0.summary())
+    }
+
+    /// Every box: `(lo, hi, status, constraint)`, with `lo`, `hi` of shape
+    /// `(n, dim)`; status 1 inside, 0 outside, 2 undetermined, 3 pending;
+    /// `constraint` the violated constraint of outside boxes (−1 otherwise).
+    fn boxes<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<i8>>, Bound<'py, PyArray1<i16>>)> {
+        let BoxTable { dim, lo, hi, status, constraint } = self.0.paving.box_table();
+        let n = status.len();
+        Ok((
+            PyArray1::from_vec(py, lo).reshape([n, dim])?,
+            PyArray1::from_vec(py, hi).reshape([n, dim])?,
+            PyArray1::from_vec(py, status),
+            PyArray1::from_vec(py, constraint),
+        ))
+    }
+}
+
+/// Runs `f` without the GIL on a pool of `threads` threads (0: all cores),
+/// calling the Python `progress(evaluated, fraction_done, inside, outside,
+/// undetermined) -> bool` after every batch.
+fn run_parallel<T: Send>(
+    py: Python<'_>,
+    threads: usize,
+    progress: Option<Py<PyAny>>,
+    f: impl FnOnce(&mut dyn FnMut(&Progress) -> bool) -> T + Send,
+) -> PyResult<T> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+    let mut pending_error: Option<PyErr> = None;
+    let result = py.detach(|| {
+        pool.install(|| {
+            let mut callback = |p: &Progress| -> bool {
+                Python::attach(|py| {
+                    if let Err(e) = py.check_signals() {
+                        pending_error = Some(e);
+                        return false;
+                    }
+                    let Some(cb) = &progress else { return true };
+                    match cb.call1(py, (p.evaluated, p.fraction_done, p.inside, p.outside, p.undetermined)) {
+                        Ok(v) => v.extract::<bool>(py).unwrap_or(true),
+                        Err(e) => {
+                            pending_error = Some(e);
+                            false
+                        }
+                    }
+                })
+            };
+            f(&mut callback)
+        })
+    });
+    match pending_error {
+        Some(e) if !e.is_instance_of::<pyo3::exceptions::PyKeyboardInterrupt>(py) => Err(e),
+        _ => Ok(result),
+    }
+}
+
+/// Reads and validates a robot file.
+#[pyfunction]
+fn read_robot(path: PathBuf) -> PyResult<PyRobot> {
+    core(funis::io::read_robot(&path)).map(PyRobot)
+}
+
+/// Reads and validates a job file (and its robot file).
+#[pyfunction]
+fn read_job(path: PathBuf) -> PyResult<PyJob> {
+    core(funis::io::read_job(&path)).map(PyJob)
+}
+
+/// Runs a job's analysis; `resume` names a checkpoint to continue, `refine`
+/// re-opens its undetermined boxes at the job's (smaller) ε.
+#[pyfunction]
+#[pyo3(signature = (job, resume=None, refine=false, threads=0, progress=None))]
+fn run_analysis(py: Python<'_>, job: &PyJob, resume: Option<PathBuf>, refine: bool, threads: usize, progress: Option<Py<PyAny>>) -> PyResult<PyAnalysis> {
+    let start = resume.map(|p| core(read_checkpoint(&p)).map(|c| c.paving)).transpose()?;
+    let job = &job.0;
+    let out = run_parallel(py, threads, progress, |cb| analyze(job, start, refine, cb))?;
+    core(out).map(PyAnalysis)
+}
+
+/// Paves `region` (`lo`, `hi` of the pose box, m and rad) for a robot and
+/// constraints given as `(name, {param: value})`.
+#[pyfunction]
+#[pyo3(signature = (robot, constraints, lo, hi, eps, bisection="largest-first", traversal="exhaustive", max_boxes=None, max_time_s=None, checkpoint=None, threads=0, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn pave(
+    py: Python<'_>,
+    robot: &PyRobot,
+    constraints: Vec<(String, Vec<(String, f64)>)>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    eps: Vec<f64>,
+    bisection: &str,
+    traversal: &str,
+    max_boxes: Option<u64>,
+    max_time_s: Option<f64>,
+    checkpoint: Option<PathBuf>,
+    threads: usize,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<PyAnalysis> {
+    let specs = core(constraints.iter().map(|(n, p)| ConstraintSpec::from_name(n, p)).collect::<Result<Vec<_>, _>>())?;
+    let region = core(IntervalBox::from_bounds(&lo, &hi))?;
+    let mut settings = PaveSettings::new(eps);
+    settings.bisection = core(funis::solver::Bisection::from_name(bisection))?;
+    settings.traversal = parse_traversal(traversal)?;
+    settings.max_boxes = max_boxes;
+    settings.max_time_s = max_time_s;
+    settings.checkpoint = checkpoint;
+    let job = Job::for_region(robot.0.clone(), specs, region, settings);
+    let out = run_parallel(py, threads, progress, |cb| analyze(&job, None, false, cb))?;
+    core(out).map(PyAnalysis)
+}
+
+/// Applies an interval operation by name to `[lo, hi]` pairs (for
+/// cross-checks against other interval libraries); `None` if unknown.
+#[pyfunction]
+fn interval_op(op: &str, args: Vec<(f64, f64)>) -> PyResult<Option<(f64, f64)>> {
+    let args = args
+        .into_iter()
+        .map(|(lo, hi)| Interval::try_new(lo, hi).ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("invalid interval [{lo}, {hi}]"))))
+        .collect::<PyResult<Vec<_>>>()?;
+    Ok(apply_named(op, &args).map(|r| if r.is_empty() { (f64::INFINITY, f64::NEG_INFINITY) } else { (r.lo(), r.hi()) }))
+}
+
+/// The native module.
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyRobot>()?;
+    m.add_class::<PyJob>()?;
+    m.add_class::<PyAnalysis>()?;
+    m.add_function(wrap_pyfunction!(read_robot, m)?)?;
+    m.add_function(wrap_pyfunction!(read_job, m)?)?;
+    m.add_function(wrap_pyfunction!(run_analysis, m)?)?;
+    m.add_function(wrap_pyfunction!(pave, m)?)?;
+    m.add_function(wrap_pyfunction!(interval_op, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

@@ -14,3 +14,5 @@ pub mod solver;
 pub mod robot;
 pub mod workspace;
 pub mod io;
+mod error;
+pub use error::Error;

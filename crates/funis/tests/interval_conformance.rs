@@ -6,7 +6,7 @@
 //! passes when the result contains the expected interval and each bound is at
 //! most one float beyond it; empty and unbounded results must match exactly.
 
-use funis::interval::Interval;
+use funis::interval::{apply_named, Interval};
 
 fn parse_hex_float(s: &str) -> f64 {
     let (neg, body) = match s.strip_prefix('-') {
@@ -65,34 +65,6 @@ fn accurate(result: Interval, expected: Interval) -> bool {
     lo_ok && hi_ok
 }
 
-fn apply(op: &str, args: &[Interval]) -> Interval {
-    match (op, args) {
-        ("neg", [x]) => -*x,
-        ("add", [x, y]) => *x + *y,
-        ("sub", [x, y]) => *x - *y,
-        ("mul", [x, y]) => *x * *y,
-        ("div", [x, y]) => *x / *y,
-        ("sqr", [x]) => x.sqr(),
-        ("sqrt", [x]) => x.sqrt(),
-        ("exp", [x]) => x.exp(),
-        ("log", [x]) => x.ln(),
-        ("sin", [x]) => x.sin(),
-        ("cos", [x]) => x.cos(),
-        ("tan", [x]) => x.tan(),
-        ("asin", [x]) => x.asin(),
-        ("acos", [x]) => x.acos(),
-        ("atan", [x]) => x.atan(),
-        ("atan2", [y, x]) => y.atan2(*x),
-        ("sinh", [x]) => x.sinh(),
-        ("cosh", [x]) => x.cosh(),
-        ("tanh", [x]) => x.tanh(),
-        ("asinh", [x]) => x.asinh(),
-        ("acosh", [x]) => x.acosh(),
-        ("pow", [x, y]) => x.pow(*y),
-        _ => panic!("operation {op} with {} arguments", args.len()),
-    }
-}
-
 fn run_file(text: &str) -> usize {
     let mut count = 0;
     let mut failures = Vec::new();
@@ -109,7 +81,7 @@ fn run_file(text: &str) -> usize {
             .map(|s| parse_interval(&format!("{}]", s.trim())))
             .collect();
         let expected = parse_interval(rhs);
-        let got = apply(op, &args);
+        let got = apply_named(op, &args).unwrap_or_else(|| panic!("unknown operation {op}"));
         count += 1;
         if !accurate(got, expected) {
             failures.push(format!("{stmt}: got {got}"));

@@ -16,6 +16,21 @@ impl IntervalBox {
         IntervalBox(sides)
     }
 
+    /// The box of the given bounds (same lengths, `lo ≤ hi`).
+    pub fn from_bounds(lo: &[f64], hi: &[f64]) -> Result<IntervalBox, crate::Error> {
+        if lo.len() != hi.len() {
+            return Err(crate::Error::InvalidArgument(format!("{} lower bounds for {} upper bounds", lo.len(), hi.len())));
+        }
+        lo.iter()
+            .zip(hi)
+            .enumerate()
+            .map(|(d, (&a, &b))| {
+                Interval::try_new(a, b).ok_or_else(|| crate::Error::InvalidArgument(format!("dimension {d}: invalid interval [{a}, {b}]")))
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .map(IntervalBox)
+    }
+
     /// Number of dimensions.
     #[must_use]
     pub fn dim(&self) -> usize {

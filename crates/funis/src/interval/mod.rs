@@ -3,10 +3,12 @@
 mod arithmetic;
 mod boxes;
 mod elementary;
+mod named;
 mod rotation;
 mod vector;
 
 pub use arithmetic::{down, up, Interval};
 pub use boxes::IntervalBox;
+pub use named::{apply_named, OPERATIONS};
 pub use rotation::{rotate_box, rotation_matrix, rotation_matrix_f64, RotationBox};
 pub use vector::{IMat3, IVec3};

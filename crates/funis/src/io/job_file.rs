@@ -126,26 +126,13 @@ fn parse_settings(solver: Option<&Table<'_>>, output: Option<&Table<'_>>, name: 
             }
         }
         if let Some(v) = t.get("bisection") {
-            s.bisection = match v.as_str()? {
-                "round-robin" => Bisection::RoundRobin,
-                "largest-first" => Bisection::LargestFirst,
-                "smear" => Bisection::Smear,
-                other => return Err(v.error(format!("unknown bisection \"{other}\"; use round-robin, largest-first or smear"))),
-            };
+            s.bisection = Bisection::from_name(v.as_str()?).map_err(|e| v.error(e.to_string()))?;
         }
         if let Some(v) = t.get("measure") {
-            s.measure = match v.as_str()? {
-                "normal" => Measure::Normal,
-                "minimal" => Measure::Minimal,
-                other => return Err(v.error(format!("unknown measure \"{other}\"; use normal or minimal"))),
-            };
+            s.measure = Measure::from_name(v.as_str()?).map_err(|e| v.error(e.to_string()))?;
         }
         if let Some(v) = t.get("traversal") {
-            s.traversal = match v.as_str()? {
-                "certify" => Traversal::Certify,
-                "exhaustive" => Traversal::Exhaustive,
-                other => return Err(v.error(format!("unknown traversal \"{other}\"; use certify or exhaustive"))),
-            };
+            s.traversal = Traversal::from_name(v.as_str()?).map_err(|e| v.error(e.to_string()))?;
         }
         if let Some(v) = t.get("shaving_slices") {
             s.shaving_slices = u32::try_from(v.as_u64()?).map_err(|_| v.error("too large"))?;

@@ -34,6 +34,31 @@ pub enum Measure {
     Minimal,
 }
 
+impl Bisection {
+    /// The rule named `round-robin`, `largest-first` or `smear`.
+    pub fn from_name(name: &str) -> Result<Bisection, crate::Error> {
+        match name {
+            "round-robin" => Ok(Bisection::RoundRobin),
+            "largest-first" => Ok(Bisection::LargestFirst),
+            "smear" => Ok(Bisection::Smear),
+            other => Err(crate::Error::InvalidArgument(format!(
+                "unknown bisection \"{other}\"; use round-robin, largest-first or smear"
+            ))),
+        }
+    }
+}
+
+impl Measure {
+    /// The measure named `normal` or `minimal`.
+    pub fn from_name(name: &str) -> Result<Measure, crate::Error> {
+        match name {
+            "normal" => Ok(Measure::Normal),
+            "minimal" => Ok(Measure::Minimal),
+            other => Err(crate::Error::InvalidArgument(format!("unknown measure \"{other}\"; use normal or minimal"))),
+        }
+    }
+}
+
 /// Whether `region` is small enough to stop (each width compared with its ε).
 #[must_use]
 pub fn is_small(region: &IntervalBox, eps: &[f64], measure: Measure) -> bool {

@@ -13,5 +13,5 @@ pub use checkpoint::{read_checkpoint, write_atomically, write_checkpoint, Checkp
 pub use constraint::{Constraint, Verdict};
 pub use hc4::{Expr, ExprBuilder, NodeId, Revision, MAX_NODES};
 pub use pave::{pave, pave_resume, refine, PaveSettings, Problem, Progress, Traversal};
-pub use paving::{Counts, OutsideBox, Paving, PendingBox, Status, Volumes};
+pub use paving::{BoxTable, Counts, OutsideBox, Paving, PendingBox, Status, Volumes};
 pub use shaving::shave;

@@ -30,6 +30,17 @@ pub enum Traversal {
     Exhaustive,
 }
 
+impl Traversal {
+    /// The traversal named `certify` or `exhaustive`.
+    pub fn from_name(name: &str) -> Result<Traversal, crate::Error> {
+        match name {
+            "certify" => Ok(Traversal::Certify),
+            "exhaustive" => Ok(Traversal::Exhaustive),
+            other => Err(crate::Error::InvalidArgument(format!("unknown traversal \"{other}\"; use certify or exhaustive"))),
+        }
+    }
+}
+
 /// Settings of a paver run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PaveSettings {

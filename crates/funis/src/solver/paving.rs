@@ -149,3 +149,60 @@ impl Paving {
         }
     }
 }
+
+/// Every box of a paving as flat arrays (for NumPy and files): row-major
+/// bounds, a status code per box and the violated constraint of outside
+/// boxes.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct BoxTable {
+    /// Number of dimensions.
+    pub dim: usize,
+    /// Lower bounds, `n_boxes × dim`, row-major.
+    pub lo: Vec<f64>,
+    /// Upper bounds, `n_boxes × dim`, row-major.
+    pub hi: Vec<f64>,
+    /// [`BoxTable::INSIDE`], [`BoxTable::OUTSIDE`], [`BoxTable::UNDETERMINED`]
+    /// or [`BoxTable::PENDING`].
+    pub status: Vec<i8>,
+    /// Index of the violated constraint for outside boxes, −1 otherwise.
+    pub constraint: Vec<i16>,
+}
+
+impl BoxTable {
+    /// Status code of inside boxes.
+    pub const INSIDE: i8 = 1;
+    /// Status code of outside boxes.
+    pub const OUTSIDE: i8 = 0;
+    /// Status code of undetermined boxes.
+    pub const UNDETERMINED: i8 = 2;
+    /// Status code of pending (unprocessed) boxes.
+    pub const PENDING: i8 = 3;
+
+    fn push(&mut self, region: &IntervalBox, status: i8, constraint: i16) {
+        self.lo.extend(region.0.iter().map(|x| x.lo()));
+        self.hi.extend(region.0.iter().map(|x| x.hi()));
+        self.status.push(status);
+        self.constraint.push(constraint);
+    }
+}
+
+impl Paving {
+    /// Every box with its status.
+    #[must_use]
+    pub fn box_table(&self) -> BoxTable {
+        let mut t = BoxTable { dim: self.initial.dim(), ..BoxTable::default() };
+        for b in &self.inside {
+            t.push(b, BoxTable::INSIDE, -1);
+        }
+        for b in &self.outside {
+            t.push(&b.region, BoxTable::OUTSIDE, i16::try_from(b.constraint).unwrap_or(i16::MAX));
+        }
+        for b in &self.undetermined {
+            t.push(&b.region, BoxTable::UNDETERMINED, -1);
+        }
+        for b in &self.pending {
+            t.push(&b.region, BoxTable::PENDING, -1);
+        }
+        t
+    }
+}

@@ -32,6 +32,43 @@ impl ConstraintSpec {
     /// The constraint names accepted in job files and on the command line.
     pub const NAMES: [&'static str; 2] = ["cable_length", "inclination"];
 
+    /// A constraint from its name and numeric parameters (angles in
+    /// degrees with the `_deg` suffix, or in radians without it), as given on
+    /// the command line: `inclination` takes `max_deg`/`max` and optionally
+    /// `min_deg`/`min`.
+    pub fn from_name(name: &str, params: &[(String, f64)]) -> Result<ConstraintSpec, crate::Error> {
+        let bad = |m: String| crate::Error::InvalidArgument(m);
+        let get = |key: &str| -> Result<Option<Interval>, crate::Error> {
+            let rad = params.iter().find(|(k, _)| k == key).map(|(_, v)| *v);
+            let deg = params.iter().find(|(k, _)| *k == format!("{key}_deg")).map(|(_, v)| *v);
+            match (rad, deg) {
+                (Some(_), Some(_)) => Err(bad(format!("give {key} or {key}_deg, not both"))),
+                (Some(r), None) => Ok(Some(Interval::point(r))),
+                (None, Some(d)) => Ok(Some(Interval::point(d) * (Interval::PI / Interval::point(180.0)))),
+                (None, None) => Ok(None),
+            }
+        };
+        let known: &[&str] = match name {
+            "cable_length" => &[],
+            "inclination" => &["min", "min_deg", "max", "max_deg"],
+            other => return Err(bad(format!("unknown constraint \"{other}\"; known: {}", Self::NAMES.join(", ")))),
+        };
+        if let Some((k, _)) = params.iter().find(|(k, _)| !known.contains(&k.as_str())) {
+            return Err(bad(format!("constraint {name} has no parameter {k}")));
+        }
+        match name {
+            "cable_length" => Ok(ConstraintSpec::CableLength),
+            _ => {
+                let min = get("min")?.unwrap_or(Interval::ZERO);
+                let max = get("max")?.ok_or_else(|| bad("inclination needs max_deg (or max, rad)".into()))?;
+                if min.lo() < 0.0 || max.hi() > Interval::PI.hi() || min.lo() > max.hi() {
+                    return Err(bad(format!("inclination limits must satisfy 0 ≤ min ≤ max ≤ π rad, found {min} and {max}")));
+                }
+                Ok(ConstraintSpec::Inclination { min, max })
+            }
+        }
+    }
+
     /// The constraint for `robot`.
     #[must_use]
     pub fn build(&self, robot: &Robot) -> Box<dyn Constraint> {
@@ -61,6 +98,51 @@ pub struct Job {
     pub output_dir: PathBuf,
 }
 
+impl Job {
+    /// A job paving `region` for `robot` (no file, results in memory).
+    #[must_use]
+    pub fn for_region(robot: Robot, constraints: Vec<ConstraintSpec>, region: IntervalBox, settings: PaveSettings) -> Job {
+        Job {
+            name: robot.name.clone(),
+            robot_file: PathBuf::new(),
+            robot,
+            workspace: region,
+            constraints,
+            settings,
+            output_dir: PathBuf::from("."),
+        }
+    }
+
+    /// A copy with some settings replaced (ε in m and rad; the checkpoint
+    /// follows the output folder).
+    #[must_use]
+    pub fn with_settings(
+        &self,
+        eps_position: Option<f64>,
+        eps_orientation: Option<f64>,
+        max_boxes: Option<u64>,
+        max_time_s: Option<f64>,
+        traversal: Option<crate::solver::Traversal>,
+        output_dir: Option<PathBuf>,
+    ) -> Job {
+        let mut job = self.clone();
+        if let Some(e) = eps_position {
+            job.settings.eps[..3].fill(e);
+        }
+        if let Some(e) = eps_orientation {
+            job.settings.eps[3..].fill(e);
+        }
+        job.settings.max_boxes = max_boxes.or(job.settings.max_boxes);
+        job.settings.max_time_s = max_time_s.or(job.settings.max_time_s);
+        job.settings.traversal = traversal.unwrap_or(job.settings.traversal);
+        if let Some(dir) = output_dir {
+            job.settings.checkpoint = Some(dir.join("checkpoint.json"));
+            job.output_dir = dir;
+        }
+        job
+    }
+}
+
 /// The conclusion of an analysis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -82,6 +164,55 @@ pub struct Analysis {
     pub witness: Option<OutsideBox>,
     /// Every box with its status.
     pub paving: Paving,
+}
+
+/// What an analysis reports besides its boxes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    /// The verdict.
+    pub verdict: AnalysisVerdict,
+    /// The witness box (`[lo, hi]` per dimension) and the constraint it
+    /// violates, if invalid.
+    pub witness: Option<WitnessSummary>,
+    /// Why the run stopped.
+    pub status: Status,
+    /// Box counts.
+    pub counts: crate::solver::Counts,
+    /// Volumes (in the workspace's non-degenerate dimensions, m³·rad³ for a
+    /// full pose box).
+    pub volumes: crate::solver::Volumes,
+    /// Wall time (s).
+    pub time_s: f64,
+    /// Constraint names, in index order.
+    pub constraints: Vec<String>,
+}
+
+/// A witness box and the name of the constraint it violates.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WitnessSummary {
+    /// The box.
+    pub region: IntervalBox,
+    /// The violated constraint's name.
+    pub constraint: String,
+}
+
+impl Analysis {
+    /// The summary of the analysis.
+    #[must_use]
+    pub fn summary(&self) -> Summary {
+        Summary {
+            verdict: self.verdict,
+            witness: self.witness.as_ref().map(|w| WitnessSummary {
+                region: w.region.clone(),
+                constraint: self.paving.constraint_names[w.constraint].clone(),
+            }),
+            status: self.paving.status,
+            counts: self.paving.counts(),
+            volumes: self.paving.volumes(),
+            time_s: self.paving.elapsed_s,
+            constraints: self.paving.constraint_names.clone(),
+        }
+    }
 }
 
 /// The verdict a paving supports.

@@ -8,4 +8,4 @@ mod pose_box;
 pub use cable_length::CableLength;
 pub use inclination::Inclination;
 pub use pose_box::{chord_offset, orientation, position, POSE_DIM, POSE_NAMES};
-pub use analysis::{analyze, conclude, Analysis, AnalysisError, AnalysisVerdict, ConstraintSpec, Job};
+pub use analysis::{analyze, conclude, Analysis, AnalysisError, AnalysisVerdict, ConstraintSpec, Job, Summary, WitnessSummary};

@@ -1,0 +1,23 @@
+"""funis — guaranteed analysis and design of cable-driven parallel robots.
+
+The package's interface: read robots and jobs, run analyses and pavings, plot
+them. Every answer is proven in interval arithmetic with outward rounding.
+"""
+
+from ._core import __version__
+from .analysis import Analysis, Boxes, Job, analyze, load_boxes, pave
+from .errors import (
+    AnalysisError,
+    CheckpointError,
+    FunisError,
+    InputFileError,
+    InvalidArgumentError,
+    ResultFileError,
+)
+from .robot import InverseKinematics, Robot
+
+__all__ = [
+    "Analysis", "AnalysisError", "Boxes", "CheckpointError", "FunisError", "InputFileError",
+    "InvalidArgumentError", "InverseKinematics", "Job", "ResultFileError", "Robot", "__version__",
+    "analyze", "load_boxes", "pave",
+]

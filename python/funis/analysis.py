@@ -1,0 +1,324 @@
+"""Analyses and pavings: running them, their results, saving and loading them."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from os import PathLike
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from . import _core
+from ._files import write_json_atomically, write_npz_atomically
+from .errors import InvalidArgumentError, ResultFileError
+from .robot import Robot
+
+#: Status codes of boxes in :attr:`Boxes.status`.
+OUTSIDE, INSIDE, UNDETERMINED, PENDING = 0, 1, 2, 3
+STATUS_NAMES = {OUTSIDE: "outside", INSIDE: "inside", UNDETERMINED: "undetermined", PENDING: "pending"}
+POSE_NAMES = ("x", "y", "z", "roll", "pitch", "yaw")
+
+#: ``progress(evaluated, fraction_done, inside, outside, undetermined) -> bool``; False stops the run.
+ProgressCallback = Callable[[int, float, int, int, int], bool]
+
+
+@dataclass(frozen=True)
+class Boxes:
+    """Every box of a paving.
+
+    Attributes
+    ----------
+    lo, hi : numpy.ndarray
+        ``(n, 6)`` bounds of each pose box (m, rad).
+    status : numpy.ndarray
+        ``(n,)`` int8: 1 inside, 0 outside, 2 undetermined, 3 pending.
+    constraint : numpy.ndarray
+        ``(n,)`` int16: index of the violated constraint for outside boxes, −1 otherwise.
+    """
+
+    lo: np.ndarray
+    hi: np.ndarray
+    status: np.ndarray
+    constraint: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.status)
+
+
+class Job:
+    """An analysis job: a robot, a required workspace, constraints, settings and outputs.
+
+    Examples
+    --------
+    >>> import funis
+    >>> job = funis.Job.from_file("examples/thesis6/analysis_small.toml")
+    >>> job.name, job.robot.n_cables
+    ('thesis6-small', 6)
+    """
+
+    def __init__(self, native: _core.Job) -> None:
+        self._native = native
+
+    @classmethod
+    def from_file(cls, path: str | PathLike[str]) -> "Job":
+        """Read and validate a job file and its robot file (see ``docs/FORMAT.md``)."""
+        return cls(_core.read_job(path))
+
+    @property
+    def name(self) -> str:
+        """The job's name."""
+        return self._native.name
+
+    @property
+    def robot(self) -> Robot:
+        """The robot."""
+        return Robot(self._native.robot)
+
+    @property
+    def output_dir(self) -> Path:
+        """Folder of the results and the checkpoint."""
+        return Path(self._native.output_dir)
+
+    @property
+    def checkpoint(self) -> Path | None:
+        """The checkpoint file written during the run."""
+        c = self._native.checkpoint
+        return None if c is None else Path(c)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The resolved job (robot, workspace, constraints, settings)."""
+        return json.loads(self._native.to_json())
+
+    def with_settings(
+        self,
+        *,
+        eps_position: float | None = None,
+        eps_orientation: float | None = None,
+        max_boxes: int | None = None,
+        max_time_s: float | None = None,
+        traversal: str | None = None,
+        output_dir: str | PathLike[str] | None = None,
+    ) -> "Job":
+        """A copy with other settings (ε in m and rad, budgets, ``"certify"``/``"exhaustive"``, output folder)."""
+        return Job(
+            self._native.with_settings(
+                eps_position, eps_orientation, max_boxes, max_time_s, traversal,
+                None if output_dir is None else str(output_dir),
+            )
+        )
+
+
+@dataclass
+class Analysis:
+    """The result of an analysis or a paving.
+
+    Attributes
+    ----------
+    verdict : str
+        ``"valid"``, ``"invalid"`` or ``"undetermined"``.
+    witness : dict or None
+        For an invalid verdict: ``{"region": [[lo, hi], ...], "constraint": name}``.
+    status : str
+        Why the run stopped: ``complete``, ``witness_found``, ``box_budget_exhausted``,
+        ``timed_out`` or ``interrupted``.
+    counts, volumes : dict
+        Boxes and volumes that are inside, outside, undetermined, pending.
+    time_s : float
+        Wall time of the run (s), over every resumed part.
+    constraints : list of str
+        Constraint names; ``boxes.constraint`` indexes this list.
+    boxes : Boxes
+        Every box with its status.
+    """
+
+    verdict: str
+    witness: dict[str, Any] | None
+    status: str
+    counts: dict[str, int]
+    volumes: dict[str, float]
+    time_s: float
+    constraints: list[str]
+    boxes: Boxes
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def _from_native(cls, native: _core.Analysis) -> "Analysis":
+        s = json.loads(native.summary_json())
+        lo, hi, status, constraint = native.boxes()
+        return cls(
+            verdict=s["verdict"], witness=s["witness"], status=s["status"], counts=s["counts"],
+            volumes=s["volumes"], time_s=s["time_s"], constraints=s["constraints"],
+            boxes=Boxes(lo, hi, status, constraint),
+        )
+
+    @property
+    def undetermined_fraction(self) -> float:
+        """Volume of the undetermined and pending boxes over the total volume."""
+        total = self.volumes["total"]
+        if total <= 0:
+            return 0.0 if self.verdict == "valid" else 1.0
+        return (self.volumes["undetermined"] + self.volumes["pending"]) / total
+
+    def summary(self) -> dict[str, Any]:
+        """The JSON-ready summary (without the boxes)."""
+        return {
+            "verdict": self.verdict,
+            "witness": self.witness,
+            "status": self.status,
+            "counts": self.counts,
+            "volumes": self.volumes,
+            "undetermined_fraction": self.undetermined_fraction,
+            "time_s": self.time_s,
+            "constraints": self.constraints,
+            **self.extra,
+        }
+
+    def save(self, result_file: str | PathLike[str], boxes_file: str | PathLike[str],
+             robot: Robot | None = None) -> None:
+        """Write the summary (JSON) and every box (NPZ), each atomically.
+
+        The NPZ holds ``lo``, ``hi``, ``status``, ``constraint``, ``constraint_names`` and, with a
+        robot, its nominal ``exit_points`` (for plots); the JSON names it as ``boxes_file``.
+        """
+        arrays: dict[str, np.ndarray] = {
+            "lo": self.boxes.lo, "hi": self.boxes.hi, "status": self.boxes.status,
+            "constraint": self.boxes.constraint, "constraint_names": np.array(self.constraints),
+        }
+        if robot is not None:
+            arrays["exit_points"] = robot.nominal_points()[0]
+        write_npz_atomically(Path(boxes_file), **arrays)
+        write_json_atomically(Path(result_file), {**self.summary(), "boxes_file": str(boxes_file)})
+
+
+def load_boxes(path: str | PathLike[str]) -> dict[str, np.ndarray]:
+    """Read a ``boxes.npz`` written by :meth:`Analysis.save` (or the folder holding it)."""
+    path = Path(path)
+    if path.is_dir():
+        path = path / "boxes.npz"
+    if path.suffix == ".json":
+        try:
+            path = Path(json.loads(path.read_text())["boxes_file"])
+        except (OSError, KeyError, ValueError) as e:
+            raise ResultFileError(f"{path}: not a funis result.json ({e})") from None
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            arrays = {k: data[k] for k in data.files}
+    except (OSError, ValueError) as e:
+        raise ResultFileError(f"{path}: cannot read the boxes file ({e})") from None
+    missing = {"lo", "hi", "status"} - arrays.keys()
+    if missing:
+        raise ResultFileError(f"{path}: not a funis boxes file (missing {', '.join(sorted(missing))})")
+    return arrays
+
+
+def analyze(
+    job: Job | str | PathLike[str],
+    *,
+    threads: int = 0,
+    progress: ProgressCallback | None = None,
+    resume: bool = False,
+    refine: bool = False,
+) -> Analysis:
+    """Run the analysis of a job: is its workspace valid for every robot within the tolerances?
+
+    Parameters
+    ----------
+    job : Job or path
+        The job, or the path of a job file.
+    threads : int
+        Worker threads (0: one per core). Results do not depend on it.
+    progress : callable, optional
+        Called after every batch of boxes; see :data:`ProgressCallback`.
+    resume : bool
+        Continue from the job's checkpoint (after an interruption or a budget).
+    refine : bool
+        With ``resume``: bisect the checkpoint's undetermined boxes further, at the job's ε
+        (set a smaller one with :meth:`Job.with_settings`); decided boxes are kept as they are.
+
+    Returns
+    -------
+    Analysis
+
+    Examples
+    --------
+    >>> import funis
+    >>> result = funis.analyze("examples/thesis6/analysis_small.toml")
+    >>> result.verdict
+    'valid'
+    """
+    if not isinstance(job, Job):
+        job = Job.from_file(job)
+    checkpoint = job.checkpoint if (resume or refine) else None
+    if checkpoint is not None and not checkpoint.is_file():
+        raise InvalidArgumentError(f"no checkpoint to resume: {checkpoint} does not exist (run without --resume first)")
+    native = _core.run_analysis(job._native, None if checkpoint is None else str(checkpoint), refine, threads, progress)
+    return Analysis._from_native(native)
+
+
+def _constraint_list(constraints: str | Sequence[Any]) -> list[tuple[str, list[tuple[str, float]]]]:
+    if isinstance(constraints, str):
+        constraints = [constraints]
+    out = []
+    for c in constraints:
+        if isinstance(c, str):
+            out.append((c, []))
+        else:
+            name, params = c
+            out.append((name, [(k, float(v)) for k, v in dict(params).items()]))
+    return out
+
+
+def pave(
+    robot: Robot | str | PathLike[str],
+    constraints: str | Sequence[str | tuple[str, dict[str, float]]],
+    region: Sequence[Sequence[float]],
+    eps: Sequence[float],
+    *,
+    bisection: str = "largest-first",
+    traversal: str = "exhaustive",
+    max_boxes: int | None = None,
+    max_time_s: float | None = None,
+    threads: int = 0,
+    progress: ProgressCallback | None = None,
+) -> Analysis:
+    """Pave a pose box for one or more constraints.
+
+    Parameters
+    ----------
+    robot : Robot or path
+    constraints : str or list
+        ``"cable_length"``, ``("inclination", {"max_deg": 45})``, or a list of them.
+    region : sequence of 6 (lo, hi)
+        The pose box: x, y, z (m), roll, pitch, yaw (rad).
+    eps : sequence of 6 floats, or of 2 (position m, orientation rad)
+        Bisection thresholds.
+    bisection : {"largest-first", "round-robin", "smear"}
+    traversal : {"exhaustive", "certify"}
+
+    Examples
+    --------
+    >>> import funis
+    >>> p = funis.pave("examples/point_mass/robot.toml", "cable_length",
+    ...                [(0, 4), (0, 3), (0, 2.5), (0, 0), (0, 0), (0, 0)], eps=[0.2, 0.1])
+    >>> p.status, p.volumes["inside"] > 10
+    ('complete', True)
+    """
+    if not isinstance(robot, Robot):
+        robot = Robot.from_file(robot)
+    region = [tuple(map(float, r)) for r in region]
+    if len(region) != 6 or any(len(r) != 2 for r in region):
+        raise InvalidArgumentError("region needs 6 (lo, hi) pairs: x, y, z (m), roll, pitch, yaw (rad)")
+    eps = [float(e) for e in eps]
+    if len(eps) == 2:
+        eps = [eps[0]] * 3 + [eps[1]] * 3
+    if len(eps) != 6 or not all(e > 0 and math.isfinite(e) for e in eps):
+        raise InvalidArgumentError("eps needs 6 positive values (or 2: position m, orientation rad)")
+    native = _core.pave(
+        robot._native, _constraint_list(constraints), [r[0] for r in region], [r[1] for r in region], eps,
+        bisection=bisection, traversal=traversal, max_boxes=max_boxes, max_time_s=max_time_s,
+        threads=threads, progress=progress,
+    )
+    return Analysis._from_native(native)

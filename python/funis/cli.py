@@ -1,0 +1,285 @@
+"""The ``funis`` command line.
+
+Units are SI everywhere: lengths in m, angles in rad (or degrees where an option
+says so, e.g. ``--deg``), masses in kg, forces in N. Poses are
+``x,y,z,roll,pitch,yaw``: the platform frame's origin in the world frame and
+roll–pitch–yaw about the fixed axes x, y, z; z points up.
+
+Exit codes: 0 success (for ``analyze``: the verdict is valid), 1 ``analyze``
+verdict invalid or undetermined, 2 bad usage or bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+from typing import Any, Sequence
+
+from rich.console import Console
+from rich.table import Table
+
+from . import __version__
+from .analysis import POSE_NAMES, Analysis, Job, analyze, pave
+from .errors import FunisError, InvalidArgumentError
+from .progress import progress_bar
+from .robot import Robot
+
+EPILOG = """units: m, rad (degrees where an option says so), kg, N; z up.
+poses: x,y,z,roll,pitch,yaw with roll-pitch-yaw about the fixed axes x, y, z.
+exit codes: 0 success (analyze: valid), 1 analyze invalid or undetermined, 2 bad usage or input."""
+
+
+def _floats(text: str, n: int, what: str) -> list[float]:
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise InvalidArgumentError(f"{what}: expected {n} comma-separated numbers, got {text!r}") from None
+    if len(values) != n or not all(math.isfinite(v) for v in values):
+        raise InvalidArgumentError(f"{what}: expected {n} finite comma-separated numbers, got {text!r}")
+    return values
+
+
+def _parse_region(text: str, degrees: bool) -> list[tuple[float, float]]:
+    parts = text.split(",")
+    if len(parts) != 6:
+        raise InvalidArgumentError(
+            f"--region: expected 6 comma-separated lo:hi (x,y,z in m; roll,pitch,yaw in rad, or degrees with --deg), got {text!r}"
+        )
+    region = []
+    for name, part in zip(POSE_NAMES, parts):
+        bounds = part.split(":")
+        try:
+            lo, hi = (float(bounds[0]), float(bounds[-1])) if len(bounds) in (1, 2) else (math.nan, math.nan)
+        except ValueError:
+            lo = hi = math.nan
+        if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
+            raise InvalidArgumentError(f"--region: {name} must be lo:hi with lo <= hi, got {part!r}")
+        if degrees and name in ("roll", "pitch", "yaw"):
+            lo, hi = math.radians(lo), math.radians(hi)
+        region.append((lo, hi))
+    return region
+
+
+def _parse_constraint(text: str) -> tuple[str, dict[str, float]]:
+    name, _, params = text.partition(":")
+    values: dict[str, float] = {}
+    for item in filter(None, params.split(",")):
+        key, eq, value = item.partition("=")
+        try:
+            values[key.strip()] = float(value)
+        except ValueError:
+            raise InvalidArgumentError(f"--constraint {text!r}: parameters are key=number, e.g. inclination:max_deg=45") from None
+        if not eq:
+            raise InvalidArgumentError(f"--constraint {text!r}: parameters are key=number")
+    return name.strip(), values
+
+
+def _interval_text(x: Sequence[float]) -> str:
+    lo, hi = x
+    if lo == hi:
+        return f"{lo:g}"
+    mid, half = (lo + hi) / 2, (hi - lo) / 2
+    return f"{mid:.6g} ± {half:.3g}"
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    robot = Robot.from_file(args.robot)
+    data = robot.to_dict()
+    if args.json:
+        print(json.dumps(data, indent=2))
+        return 0
+    console = Console()
+    console.print(f"[bold]{robot.name}[/bold]: {robot.n_cables} cables, cable model {data['cable_model']}, "
+                  f"platform mass {_interval_text(data['platform']['mass'])} kg, "
+                  f"gravity ({', '.join(_interval_text(g) for g in data['gravity'])}) m/s²")
+    table = Table("cable", "exit point A_i (m, world)", "platform point B_i (m, platform)", "length (m)", "tension (N)")
+    for i, c in enumerate(data["cables"]):
+        point = lambda p: "(" + ", ".join(_interval_text(x) for x in p) + ")"
+        tension = "—"
+        if c["tension_min"] is not None or c["tension_max"] is not None:
+            tension = f"{_interval_text(c['tension_min'] or [0, 0])} … {_interval_text(c['tension_max'] or [math.inf, math.inf])}"
+        table.add_row(str(i + 1), point(c["exit_point"]), point(c["platform_point"]),
+                      f"{_interval_text(c['length_min'])} … {_interval_text(c['length_max'])}", tension)
+    console.print(table)
+    console.print("valid robot file")
+    return 0
+
+
+def cmd_ik(args: argparse.Namespace) -> int:
+    robot = Robot.from_file(args.robot)
+    pose = _floats(args.pose, 6, "--pose")
+    if args.deg:
+        pose[3:] = [math.radians(a) for a in pose[3:]]
+    ik = robot.inverse_kinematics(pose)
+    if args.json:
+        print(json.dumps({"pose": pose, "lengths": ik.lengths.tolist(), "chords": ik.chords.tolist(),
+                          "unit_vectors": ik.unit_vectors.tolist(),
+                          "attachment_points": ik.attachment_points.tolist()}, indent=2))
+        return 0
+    table = Table("cable", "length (m)", "chord A_iB_i (m)", "unit vector B_i→A_i", "B_i world (m)",
+                  title=f"{robot.name} at x,y,z = {pose[0]:g}, {pose[1]:g}, {pose[2]:g} m; "
+                        f"roll,pitch,yaw = {', '.join(f'{math.degrees(a):g}' for a in pose[3:])}°")
+    vec = lambda v: "(" + ", ".join(f"{x:.4f}" for x in v) + ")"
+    for i in range(robot.n_cables):
+        table.add_row(str(i + 1), f"{ik.lengths[i]:.6f}", vec(ik.chords[i]), vec(ik.unit_vectors[i]),
+                      vec(ik.attachment_points[i]))
+    Console().print(table)
+    return 0
+
+
+def _report(name: str, result: Analysis, files: list[Path], console: Console) -> None:
+    colour = {"valid": "green", "invalid": "red", "undetermined": "yellow"}[result.verdict]
+    console.print(f"[bold]{name}[/bold]: [bold {colour}]{result.verdict.upper()}[/bold {colour}] "
+                  f"(constraints: {', '.join(result.constraints)}; run {result.status.replace('_', ' ')})")
+    c, v = result.counts, result.volumes
+    console.print(f"  boxes: {c['inside']:,} inside · {c['outside']:,} outside · {c['undetermined']:,} undetermined"
+                  + (f" · {c['pending']:,} pending" if c["pending"] else "")
+                  + f"  ({c['evaluated']:,} evaluated in {result.time_s:.2f} s)")
+    if v["total"] > 0:
+        pct = lambda x: 100.0 * x / v["total"]
+        console.print(f"  volume: {pct(v['inside']):.2f}% inside · {pct(v['outside']):.2f}% outside · "
+                      f"{pct(v['undetermined'] + v['pending']):.2f}% undetermined")
+    if result.witness:
+        w = result.witness
+        box = ", ".join(f"{n} ∈ [{lo:.6g}, {hi:.6g}]" for n, (lo, hi) in zip(POSE_NAMES, w["region"]))
+        console.print(f"  witness: [red]{w['constraint']}[/red] fails everywhere in {box} (angles in rad)")
+    for f in files:
+        console.print(f"  wrote {f}")
+
+
+def cmd_analyze(args: argparse.Namespace) -> int:
+    job = Job.from_file(args.job)
+    eps_pos = eps_ori = None
+    if args.refine_eps:
+        eps_pos, eps_deg = _floats(args.refine_eps, 2, "--refine-eps")
+        eps_ori = math.radians(eps_deg)
+    job = job.with_settings(eps_position=eps_pos, eps_orientation=eps_ori, max_boxes=args.max_boxes,
+                            max_time_s=args.max_time, traversal=args.traversal, output_dir=args.out)
+    with progress_bar(job.name, enabled=not args.no_progress) as bar:
+        result = analyze(job, threads=args.threads, progress=bar, resume=args.resume or bool(args.refine_eps),
+                         refine=bool(args.refine_eps))
+    result_file, boxes_file = job.output_dir / "result.json", job.output_dir / "boxes.npz"
+    result.save(result_file, boxes_file, robot=job.robot)
+    if args.json:
+        print(json.dumps({**result.summary(), "boxes_file": str(boxes_file), "result_file": str(result_file)}))
+    else:
+        _report(job.name, result, [result_file, boxes_file], Console())
+        if result.status == "interrupted":
+            Console(stderr=True).print(f"interrupted: resume with  funis analyze {args.job} --resume")
+    return 0 if result.verdict == "valid" else 1
+
+
+def cmd_pave(args: argparse.Namespace) -> int:
+    robot = Robot.from_file(args.robot)
+    region = _parse_region(args.region, args.deg)
+    eps_pos, eps_ori = _floats(args.eps, 2, "--eps")
+    if args.deg:
+        eps_ori = math.radians(eps_ori)
+    constraints = [_parse_constraint(c) for c in args.constraint]
+    with progress_bar(f"pave {robot.name}", enabled=not args.no_progress) as bar:
+        result = pave(robot, constraints, region, [eps_pos, eps_ori], bisection=args.bisection,
+                      traversal=args.traversal or "exhaustive", max_boxes=args.max_boxes, max_time_s=args.max_time,
+                      threads=args.threads, progress=bar)
+    out = Path(args.out)
+    result_file = out.with_suffix(".json")
+    result.save(result_file, out, robot=robot)
+    if args.json:
+        print(json.dumps({**result.summary(), "boxes_file": str(out), "result_file": str(result_file)}))
+    else:
+        _report(f"pave {robot.name}", result, [result_file, out], Console())
+    return 0
+
+
+def cmd_plot(args: argparse.Namespace) -> int:
+    from .plot import plot_paving
+
+    path = plot_paving(args.result, args.out, axes=args.axes, slice_at=args.slice, title=args.title)
+    print(f"wrote {path}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="funis", description="Guaranteed analysis of cable-driven parallel robots.",
+        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument("--version", action="version", version=f"funis {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    def command(name: str, help: str) -> argparse.ArgumentParser:
+        return sub.add_parser(name, help=help, description=help, epilog=EPILOG,
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+
+    p = command("check", "validate a robot file and summarise it")
+    p.add_argument("robot", help="robot file (TOML)")
+    p.add_argument("--json", action="store_true", help="print the resolved robot: every parameter as [lo, hi] in SI units")
+    p.set_defaults(run=cmd_check)
+
+    p = command("ik", "point-wise inverse kinematics (segment cables, nominal geometry)")
+    p.add_argument("robot", help="robot file (TOML)")
+    p.add_argument("--pose", required=True, help="x,y,z,roll,pitch,yaw: m and rad (degrees with --deg)")
+    p.add_argument("--deg", action="store_true", help="the pose's angles are in degrees")
+    p.add_argument("--json", action="store_true", help="print JSON (m, rad)")
+    p.set_defaults(run=cmd_ik)
+
+    def run_options(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--threads", type=int, default=0, help="worker threads (default: one per core); results do not depend on it")
+        p.add_argument("--max-boxes", type=int, help="stop after evaluating this many boxes")
+        p.add_argument("--max-time", type=float, help="stop after this many seconds (resumable)")
+        p.add_argument("--traversal", choices=["certify", "exhaustive"],
+                       help="certify: stop at the first box proven outside (the witness); exhaustive: decide every box")
+        p.add_argument("--json", action="store_true", help="print one JSON object on standard output")
+        p.add_argument("--no-progress", action="store_true", help="do not draw the progress bar")
+
+    p = command("analyze", "the analysis process: prove a job's constraints over its whole workspace")
+    p.add_argument("job", help="job file (TOML)")
+    p.add_argument("--resume", action="store_true", help="continue from the job's checkpoint")
+    p.add_argument("--refine-eps", metavar="POS,ORI",
+                   help="resume and bisect the undetermined boxes further down to ε = POS m, ORI degrees")
+    p.add_argument("--out", help="output folder (default: the job's [output] dir)")
+    run_options(p)
+    p.set_defaults(run=cmd_analyze)
+
+    p = command("pave", "pave a pose box for some constraints")
+    p.add_argument("robot", help="robot file (TOML)")
+    p.add_argument("--constraint", action="append", required=True, metavar="NAME[:KEY=VALUE,...]",
+                   help="cable_length, or inclination:max_deg=45[,min_deg=0]; repeat for several")
+    p.add_argument("--region", required=True, metavar="X,Y,Z,ROLL,PITCH,YAW",
+                   help="six lo:hi ranges: m, and rad (degrees with --deg)")
+    p.add_argument("--eps", required=True, metavar="POS,ORI", help="bisection thresholds: m, and rad (degrees with --deg)")
+    p.add_argument("--deg", action="store_true", help="angles of --region and --eps are in degrees")
+    p.add_argument("--bisection", default="largest-first", choices=["largest-first", "round-robin", "smear"])
+    p.add_argument("--out", required=True, help="boxes file (.npz); the summary goes beside it (.json)")
+    run_options(p)
+    p.set_defaults(run=cmd_pave)
+
+    p = command("plot", "draw a paving: inside / undetermined / outside boxes in a plane, exit points, axes in m")
+    p.add_argument("result", help="boxes.npz, result.json, or the output folder of an analysis")
+    p.add_argument("--axes", default="x,y", help="the two pose coordinates to draw (default x,y)")
+    p.add_argument("--slice", metavar="NAME=VALUE,...",
+                   help="where to cut the other coordinates (m, rad; e.g. z=-21,roll=7.5deg); default: their middle")
+    p.add_argument("--title", help="title of the figure")
+    p.add_argument("--out", required=True, help="image file (.png, .svg, .pdf)")
+    p.set_defaults(run=cmd_plot)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``funis`` command."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.run(args)
+    except FunisError as e:
+        print(f"funis: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("funis: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,45 @@
+"""The exceptions funis raises.
+
+Every error of the Rust core maps onto one class here (the mapping is in
+``crates/funis-python/src/lib.rs``); the command line prints their message and
+exits with status 2.
+"""
+
+from __future__ import annotations
+
+
+class FunisError(Exception):
+    """Base class of every funis error."""
+
+    def __init__(self, message: str, **details: str) -> None:
+        super().__init__(message)
+        self.message = message
+        for key, value in details.items():
+            setattr(self, key, value)
+
+
+class InputFileError(FunisError, ValueError):
+    """A robot or job file is missing, malformed or invalid.
+
+    Attributes ``file``, ``line`` and ``key`` say where, when known.
+    """
+
+    file: str | None = None
+    line: str | None = None
+    key: str | None = None
+
+
+class InvalidArgumentError(FunisError, ValueError):
+    """An argument of an API call or a command-line option is invalid."""
+
+
+class AnalysisError(FunisError, ValueError):
+    """An analysis cannot run with these inputs (e.g. a workspace of the wrong dimension)."""
+
+
+class CheckpointError(FunisError, OSError):
+    """A checkpoint could not be written or read."""
+
+
+class ResultFileError(FunisError, ValueError):
+    """A result file (``boxes.npz``) is missing or not a funis result."""

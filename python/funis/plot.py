@@ -1,0 +1,126 @@
+"""Pictures of pavings: the boxes that meet a plane of the pose space, coloured by status."""
+
+from __future__ import annotations
+
+import math
+from os import PathLike
+from pathlib import Path
+
+import numpy as np
+
+from .analysis import INSIDE, OUTSIDE, PENDING, POSE_NAMES, UNDETERMINED, load_boxes
+from .errors import InvalidArgumentError
+
+COLOURS = {INSIDE: "#2e9e44", UNDETERMINED: "#f2c230", OUTSIDE: "#d9483b", PENDING: "#9aa0a6"}
+LABELS = {INSIDE: "inside", UNDETERMINED: "undetermined", OUTSIDE: "outside", PENDING: "not processed"}
+ANGLES = ("roll", "pitch", "yaw")
+
+
+def _parse_slice(text: str | None) -> dict[int, float]:
+    """``"z=-21,roll=7.5deg"`` → {2: -21.0, 3: 0.1309}; values in m and rad, or degrees with ``deg``."""
+    out: dict[int, float] = {}
+    for item in filter(None, (text or "").split(",")):
+        name, eq, value = item.partition("=")
+        name = name.strip()
+        if not eq or name not in POSE_NAMES:
+            raise InvalidArgumentError(f"--slice: expected NAME=VALUE with NAME in {', '.join(POSE_NAMES)}, got {item!r}")
+        value = value.strip()
+        degrees = value.endswith("deg")
+        try:
+            v = float(value[:-3] if degrees else value)
+        except ValueError:
+            raise InvalidArgumentError(f"--slice: {item!r} is not NAME=number") from None
+        out[POSE_NAMES.index(name)] = math.radians(v) if degrees else v
+    return out
+
+
+def plot_paving(
+    result: str | PathLike[str],
+    out: str | PathLike[str],
+    *,
+    axes: str = "x,y",
+    slice_at: str | None = None,
+    title: str | None = None,
+) -> Path:
+    """Draw the boxes of a paving that contain the slice point, projected on two pose coordinates.
+
+    Parameters
+    ----------
+    result : path
+        ``boxes.npz``, ``result.json`` or an analysis output folder.
+    out : path
+        Image file to write (format from its suffix).
+    axes : str
+        Two pose coordinates, e.g. ``"x,y"`` or ``"x,z"``; angles are drawn in degrees.
+    slice_at : str, optional
+        Values of the other coordinates, e.g. ``"z=-21,roll=7.5deg"``; default: the middle of the
+        paved box.
+    title : str, optional
+
+    Returns
+    -------
+    pathlib.Path
+        The image written.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Patch, Rectangle
+
+    data = load_boxes(result)
+    lo, hi, status = data["lo"], data["hi"], data["status"]
+    names = [a.strip() for a in axes.split(",")]
+    if len(names) != 2 or any(n not in POSE_NAMES for n in names) or names[0] == names[1]:
+        raise InvalidArgumentError(f"--axes: two different names among {', '.join(POSE_NAMES)}, got {axes!r}")
+    a, b = (POSE_NAMES.index(n) for n in names)
+    cut = {d: 0.5 * (lo[:, d].min() + hi[:, d].max()) for d in range(lo.shape[1]) if d not in (a, b)} if len(lo) else {}
+    cut.update({d: v for d, v in _parse_slice(slice_at).items() if d not in (a, b)})
+    keep = np.ones(len(status), dtype=bool)
+    for d, v in cut.items():
+        keep &= (lo[:, d] <= v) & (v <= hi[:, d])
+    scale = [180.0 / math.pi if POSE_NAMES[d] in ANGLES else 1.0 for d in (a, b)]
+
+    fig, ax = plt.subplots(figsize=(8, 6.5), dpi=120)
+    handles = []
+    for code in (OUTSIDE, UNDETERMINED, PENDING, INSIDE):
+        sel = keep & (status == code)
+        if not sel.any():
+            continue
+        rects = [
+            Rectangle((l[a] * scale[0], l[b] * scale[1]), (h[a] - l[a]) * scale[0], (h[b] - l[b]) * scale[1])
+            for l, h in zip(lo[sel], hi[sel])
+        ]
+        ax.add_collection(PatchCollection(rects, facecolor=COLOURS[code], edgecolor="black", linewidth=0.15, alpha=0.9))
+        handles.append(Patch(facecolor=COLOURS[code], edgecolor="black", label=f"{LABELS[code]} ({int(sel.sum()):,})"))
+    if "exit_points" in data and all(POSE_NAMES[d] in ("x", "y", "z") for d in (a, b)):
+        pts = data["exit_points"]
+        ax.scatter(pts[:, a], pts[:, b], marker="^", s=60, color="black", zorder=5, label="exit points A_i")
+        for i, p in enumerate(pts):
+            ax.annotate(f"A{i + 1}", (p[a], p[b]), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        handles.append(ax.collections[-1])
+    if keep.any():
+        ax.set_xlim(min(lo[keep, a].min() * scale[0], ax.get_xlim()[0]), max(hi[keep, a].max() * scale[0], ax.get_xlim()[1]))
+        ax.set_ylim(min(lo[keep, b].min() * scale[1], ax.get_ylim()[0]), max(hi[keep, b].max() * scale[1], ax.get_ylim()[1]))
+        ax.autoscale_view()
+    unit = lambda d: "°" if POSE_NAMES[d] in ANGLES else "m"
+    ax.set_xlabel(f"{POSE_NAMES[a]} ({unit(a)})")
+    ax.set_ylabel(f"{POSE_NAMES[b]} ({unit(b)})")
+    if scale == [1.0, 1.0]:
+        ax.set_aspect("equal", adjustable="datalim")
+    where = ", ".join(
+        f"{POSE_NAMES[d]} = {math.degrees(v):.3g}°" if POSE_NAMES[d] in ANGLES else f"{POSE_NAMES[d]} = {v:.4g} m"
+        for d, v in sorted(cut.items())
+    )
+    ax.set_title((title + "\n" if title else "") + (f"slice at {where}" if where else ""), fontsize=10)
+    ax.legend(handles=handles, loc="upper right", fontsize=8, framealpha=0.9)
+    ax.grid(True, linewidth=0.3, alpha=0.5)
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()
+    tmp = out.with_name(f".{out.name}.tmp{out.suffix}")
+    fig.savefig(tmp)
+    plt.close(fig)
+    tmp.replace(out)
+    return out

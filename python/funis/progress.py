@@ -1,0 +1,43 @@
+"""A progress bar for long runs (rich), drawn on standard error."""
+
+from __future__ import annotations
+
+import sys
+import time
+from contextlib import contextmanager
+from typing import Iterator
+
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+from .analysis import ProgressCallback
+
+
+@contextmanager
+def progress_bar(label: str, enabled: bool = True) -> Iterator[ProgressCallback | None]:
+    """Yield a progress callback that draws a bar (volume decided, boxes, counts), or None if disabled.
+
+    The bar is drawn only on a terminal; it is refreshed at most ten times a second.
+    """
+    console = Console(stderr=True)
+    if not enabled or not console.is_terminal:
+        yield None
+        return
+    columns = (
+        TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.percentage:>5.1f}% of the volume"),
+        TextColumn("{task.fields[boxes]}"), TimeElapsedColumn(),
+    )
+    with Progress(*columns, console=console, transient=False) as bar:
+        task = bar.add_task(label, total=1.0, boxes="")
+        last = [0.0]
+
+        def update(evaluated: int, fraction: float, inside: int, outside: int, undetermined: int) -> bool:
+            now = time.monotonic()
+            if now - last[0] >= 0.1:
+                last[0] = now
+                text = f"{evaluated:,} boxes · {inside:,} in · {outside:,} out · {undetermined:,} undet."
+                bar.update(task, completed=fraction, boxes=text)
+            return True
+
+        yield update
+    sys.stderr.flush()
