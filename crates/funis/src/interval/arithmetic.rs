@@ -362,35 +362,8 @@ impl Interval {
     }
 }
 
-/// Product of two bounds with IEEE 1788's convention `0 × ±∞ = 0`.
-#[inline(always)]
-fn mul_bound(a: f64, b: f64) -> f64 {
-    if a == 0.0 || b == 0.0 {
-        0.0
-    } else {
-        a * b
-    }
-}
 
-/// Lower bound of a product of bounds: exact (not widened) when a factor is 0.
-#[inline(always)]
-fn mul_down(a: f64, b: f64) -> f64 {
-    if a == 0.0 || b == 0.0 {
-        0.0
-    } else {
-        down(a * b)
-    }
-}
 
-/// Upper bound of a product of bounds: exact (not widened) when a factor is 0.
-#[inline(always)]
-fn mul_up(a: f64, b: f64) -> f64 {
-    if a == 0.0 || b == 0.0 {
-        0.0
-    } else {
-        up(a * b)
-    }
-}
 
 impl Neg for Interval {
     type Output = Interval;
@@ -428,30 +401,83 @@ impl Sub for Interval {
 
 impl Mul for Interval {
     type Output = Interval;
-    /// Hull of the four bound products (with `0 × ∞ = 0`), rounded outward.
+    /// The product by the sign cases of the bounds (bounded intervals) or the
+    /// hull of the four bound products with `0 × ∞ = 0` (unbounded ones),
+    /// rounded outward; a product with an exactly zero factor is not widened.
     #[inline(always)]
     fn mul(self, rhs: Interval) -> Interval {
         if self.is_empty() || rhs.is_empty() {
             return Interval::EMPTY;
         }
         let (a, b, c, d) = (self.lo, self.hi, rhs.lo, rhs.hi);
-        if a >= 0.0 && c >= 0.0 {
-            // Most frequent case in this project (squared lengths, masses).
-            return Interval { lo: mul_down(a, c).max(0.0), hi: mul_up(b, d) };
+        if !(a.is_finite() && b.is_finite() && c.is_finite() && d.is_finite()) {
+            return mul_unbounded(a, b, c, d);
         }
-        let p1 = mul_bound(a, c);
-        let p2 = mul_bound(a, d);
-        let p3 = mul_bound(b, c);
-        let p4 = mul_bound(b, d);
-        // A zero factor makes its product exact; rounding is monotone, so the
-        // widened minimum is the minimum of the widened corners.
-        let widen_lo = |p: f64, x: f64, y: f64| if x == 0.0 || y == 0.0 { p } else { down(p) };
-        let widen_hi = |p: f64, x: f64, y: f64| if x == 0.0 || y == 0.0 { p } else { up(p) };
-        Interval {
-            lo: widen_lo(p1, a, c).min(widen_lo(p2, a, d)).min(widen_lo(p3, b, c).min(widen_lo(p4, b, d))),
-            hi: widen_hi(p1, a, c).max(widen_hi(p2, a, d)).max(widen_hi(p3, b, c).max(widen_hi(p4, b, d))),
-        }
+        let (lo, hi) = if a >= 0.0 {
+            if c >= 0.0 {
+                (prod_down(a, c).max(0.0), prod_up(b, d))
+            } else if d <= 0.0 {
+                (prod_down(b, c), prod_up(a, d).min(0.0))
+            } else {
+                (prod_down(b, c), prod_up(b, d))
+            }
+        } else if b <= 0.0 {
+            if c >= 0.0 {
+                (prod_down(a, d), prod_up(b, c).min(0.0))
+            } else if d <= 0.0 {
+                (prod_down(b, d).max(0.0), prod_up(a, c))
+            } else {
+                (prod_down(a, d), prod_up(a, c))
+            }
+        } else if c >= 0.0 {
+            (prod_down(a, d), prod_up(b, d))
+        } else if d <= 0.0 {
+            (prod_down(b, c), prod_up(a, c))
+        } else {
+            (prod_down(a, d).min(prod_down(b, c)), prod_up(a, c).max(prod_up(b, d)))
+        };
+        Interval { lo, hi }
     }
+}
+
+/// Lower bound of the product of two finite bounds (exact when it is 0 by a
+/// zero factor).
+#[inline(always)]
+fn prod_down(x: f64, y: f64) -> f64 {
+    let p = x * y;
+    if p == 0.0 && (x == 0.0 || y == 0.0) {
+        0.0
+    } else {
+        down(p)
+    }
+}
+
+/// Upper bound of the product of two finite bounds (exact when it is 0 by a
+/// zero factor).
+#[inline(always)]
+fn prod_up(x: f64, y: f64) -> f64 {
+    let p = x * y;
+    if p == 0.0 && (x == 0.0 || y == 0.0) {
+        0.0
+    } else {
+        up(p)
+    }
+}
+
+/// The product when a bound is infinite: hull of the four corner products
+/// with `0 × ±∞ = 0`.
+#[cold]
+fn mul_unbounded(a: f64, b: f64, c: f64, d: f64) -> Interval {
+    let corners = [(a, c), (a, d), (b, c), (b, d)];
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    for (x, y) in corners {
+        let exact_zero = x == 0.0 || y == 0.0;
+        let p = if exact_zero { 0.0 } else { x * y };
+        lo = lo.min(if exact_zero { p } else { down(p) });
+        hi = hi.max(if exact_zero { p } else { up(p) });
+    }
+    Interval { lo, hi }
 }
 
 impl Div for Interval {

@@ -22,29 +22,31 @@
 
 use super::{IMat3, IVec3, Interval};
 use core_math as cm;
+use std::cell::OnceCell;
 
-/// `(cos, sin, 1)` of the three angles, as intervals; the third factor is the
-/// one of terms in which the angle does not appear (0 in a derivative).
-type Trig = [(Interval, Interval, Interval); 3];
+/// `(cos, sin, 1)` of the three angles, as intervals; the third factor, of the
+/// terms in which the angle does not appear, is `true` for 1 and `false` for 0
+/// (in a derivative with respect to that angle).
+type Trig = [(Interval, Interval, bool); 3];
 
 /// Cosine and sine of an angle box and of its two end points.
 #[derive(Clone, Copy)]
 struct AngleTrig {
-    whole: (Interval, Interval, Interval),
-    at_lo: (Interval, Interval, Interval),
-    at_hi: (Interval, Interval, Interval),
+    whole: (Interval, Interval, bool),
+    at_lo: (Interval, Interval, bool),
+    at_hi: (Interval, Interval, bool),
 }
 
-fn point_trig(a: f64) -> (Interval, Interval, Interval) {
+fn point_trig(a: f64) -> (Interval, Interval, bool) {
     let c = cm::cos(a);
     let s = cm::sin(a);
     let clamp = |r: f64| Interval::from_bounds_unchecked(r.next_down().max(-1.0), r.next_up().min(1.0));
-    (clamp(c), clamp(s), Interval::ONE)
+    (clamp(c), clamp(s), true)
 }
 
 impl AngleTrig {
     fn new(a: Interval) -> AngleTrig {
-        AngleTrig { whole: (a.cos(), a.sin(), Interval::ONE), at_lo: point_trig(a.lo()), at_hi: point_trig(a.hi()) }
+        AngleTrig { whole: (a.cos(), a.sin(), true), at_lo: point_trig(a.lo()), at_hi: point_trig(a.hi()) }
     }
 }
 
@@ -55,10 +57,13 @@ fn rotation_row(t: &Trig, i: usize) -> [Interval; 3] {
     let (cf, sf, f1) = t[0];
     let (ct, st, t1) = t[1];
     let (cp, sp, p1) = t[2];
+    // A term without a factor of an angle vanishes in the derivative with
+    // respect to that angle.
+    let keep = |present: bool, x: Interval| if present { x } else { Interval::ZERO };
     match i {
-        0 => [cp * ct * f1, cp * st * sf - sp * cf * t1, cp * st * cf + sp * sf * t1],
-        1 => [sp * ct * f1, sp * st * sf + cp * cf * t1, sp * st * cf - cp * sf * t1],
-        _ => [-st * f1 * p1, ct * sf * p1, ct * cf * p1],
+        0 => [keep(f1, cp * ct), cp * st * sf - keep(t1, sp * cf), cp * st * cf + keep(t1, sp * sf)],
+        1 => [keep(f1, sp * ct), sp * st * sf + keep(t1, cp * cf), sp * st * cf - keep(t1, cp * sf)],
+        _ => [keep(f1 && p1, -st), keep(p1, ct * sf), keep(p1, ct * cf)],
     }
 }
 
@@ -72,7 +77,7 @@ fn rotation_from_trig(t: &Trig) -> [[Interval; 3]; 3] {
 #[inline]
 fn differentiate(mut t: Trig, k: usize) -> Trig {
     let (c, s, _) = t[k];
-    t[k] = (-s, c, Interval::ZERO);
+    t[k] = (-s, c, false);
     t
 }
 
@@ -112,15 +117,8 @@ fn rotated_coordinate(rb: &RotationBox, v: &IVec3, i: usize, depth: u32) -> Inte
             .filter(|&k| angle_signs[k].is_none() && rb.angles[k].width() > MIN_SPLIT_WIDTH)
             .max_by(|&a, &b| rb.angles[a].width().total_cmp(&rb.angles[b].width()));
         if let Some(k) = split {
-            let (left, right) = rb.angles[k].bisect();
-            let mut hull = Interval::EMPTY;
-            for half in [left, right] {
-                let mut sub = rb.angles;
-                sub[k] = half;
-                let mut trig = rb.trig;
-                trig[k] = AngleTrig::new(half);
-                hull = hull.hull(rotated_coordinate(&RotationBox::from_trig(sub, trig), v, i, depth - 1));
-            }
+            let (left, right) = rb.halves(k);
+            let hull = rotated_coordinate(left, v, i, depth - 1).hull(rotated_coordinate(right, v, i, depth - 1));
             return natural.intersect(hull);
         }
     }
@@ -147,13 +145,16 @@ fn rotated_coordinate(rb: &RotationBox, v: &IVec3, i: usize, depth: u32) -> Inte
 
 /// The rotations of a box of roll–pitch–yaw angles, with the sines, cosines,
 /// the natural enclosure of `R` and of its partial derivatives computed once,
-/// to enclose many rotated vectors of the same box.
-#[derive(Clone, Copy)]
+/// to enclose many rotated vectors of the same box. The halves of the box
+/// (used where a coordinate is not monotone in an angle) are computed on first
+/// use and shared by every vector.
+#[derive(Clone)]
 pub struct RotationBox {
     angles: [Interval; 3],
     trig: [AngleTrig; 3],
     rows: [[Interval; 3]; 3],
     derivative_rows: [[[Interval; 3]; 3]; 3],
+    halves: [OnceCell<Box<(RotationBox, RotationBox)>>; 3],
 }
 
 impl RotationBox {
@@ -170,7 +171,23 @@ impl RotationBox {
             let d = differentiate(whole, k);
             [0, 1, 2].map(|i| rotation_row(&d, i))
         });
-        RotationBox { angles, trig, rows, derivative_rows }
+        RotationBox { angles, trig, rows, derivative_rows, halves: Default::default() }
+    }
+
+    /// The two halves of the box bisected along angle `k`.
+    fn halves(&self, k: usize) -> (&RotationBox, &RotationBox) {
+        let pair = self.halves[k].get_or_init(|| {
+            let (left, right) = self.angles[k].bisect();
+            let half = |x: Interval| {
+                let mut angles = self.angles;
+                let mut trig = self.trig;
+                angles[k] = x;
+                trig[k] = AngleTrig::new(x);
+                RotationBox::from_trig(angles, trig)
+            };
+            Box::new((half(left), half(right)))
+        });
+        (&pair.0, &pair.1)
     }
 
     /// Tight enclosure of `{R·v : R in the box, v in the box v}`, coordinate by

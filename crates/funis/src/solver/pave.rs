@@ -54,7 +54,8 @@ pub struct PaveSettings {
     pub traversal: Traversal,
     /// 3B shaving with this many slices per side (0: off).
     pub shaving_slices: u32,
-    /// Stop after evaluating this many boxes (over every resumed run).
+    /// Stop once this many boxes have been evaluated (over every resumed run;
+    /// checked between batches, so up to `batch_size − 1` more may be).
     pub max_boxes: Option<u64>,
     /// Stop after this wall time (s, over every resumed run).
     pub max_time_s: Option<f64>,
@@ -225,11 +226,9 @@ pub fn pave_resume(
             paving.status = Status::TimedOut;
             break;
         }
+        // Whole batches only, so that a run stopped by a budget and resumed
+        // processes exactly the batches of an uninterrupted run.
         let take = batch_size.min(paving.pending.len());
-        let take = match settings.max_boxes {
-            Some(m) => take.min(usize::try_from(m - paving.evaluated).unwrap_or(usize::MAX)).max(1),
-            None => take,
-        };
         let batch: Vec<PendingBox> = paving.pending.split_off(paving.pending.len() - take);
         let outcomes: Vec<Outcome> = batch.par_iter().rev().map(|item| process(problem, settings, item)).collect();
         paving.evaluated += take as u64;

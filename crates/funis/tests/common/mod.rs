@@ -1,0 +1,88 @@
+//! Helpers shared by the scenario tests: example files, a seeded random
+//! generator, and plain-float evaluation of the workspace constraints.
+#![allow(dead_code)]
+
+use funis::interval::{rotation_matrix_f64, Interval, IntervalBox};
+use funis::robot::Robot;
+use std::path::PathBuf;
+
+/// Path of a file of the repository's `examples/` folder.
+pub fn example(path: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(path)
+}
+
+/// xorshift64*: a small seeded generator (tests must be reproducible).
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next_f64(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// A uniform point of the interval.
+    pub fn in_interval(&mut self, x: Interval) -> f64 {
+        (x.lo() + self.next_f64() * (x.hi() - x.lo())).clamp(x.lo(), x.hi())
+    }
+
+    pub fn in_box(&mut self, b: &IntervalBox) -> Vec<f64> {
+        b.0.iter().map(|x| self.in_interval(*x)).collect()
+    }
+
+    pub fn index(&mut self, n: usize) -> usize {
+        ((self.next_f64() * n as f64) as usize).min(n - 1)
+    }
+}
+
+/// One robot drawn from its tolerance boxes: per cable A, B, ρ_min, ρ_max.
+pub struct SampledRobot {
+    pub cables: Vec<([f64; 3], [f64; 3], f64, f64)>,
+}
+
+pub fn sample_robot(robot: &Robot, rng: &mut Rng) -> SampledRobot {
+    let mut p = |v: &funis::interval::IVec3| [rng.in_interval(v[0]), rng.in_interval(v[1]), rng.in_interval(v[2])];
+    let cables = robot
+        .cables
+        .iter()
+        .map(|c| {
+            let a = p(&c.exit_point);
+            let b = p(&c.platform_point);
+            (a, b, 0.0, 0.0)
+        })
+        .collect::<Vec<_>>();
+    let cables = cables
+        .into_iter()
+        .zip(&robot.cables)
+        .map(|((a, b, _, _), c)| (a, b, rng.in_interval(c.length_min), rng.in_interval(c.length_max)))
+        .collect();
+    SampledRobot { cables }
+}
+
+/// Chord vectors B_i − A_i at a float pose.
+pub fn chords(robot: &SampledRobot, pose: &[f64]) -> Vec<[f64; 3]> {
+    let r = rotation_matrix_f64([pose[3], pose[4], pose[5]]);
+    robot
+        .cables
+        .iter()
+        .map(|(a, b, _, _)| [0, 1, 2].map(|i| pose[i] + r[i][0] * b[0] + r[i][1] * b[1] + r[i][2] * b[2] - a[i]))
+        .collect()
+}
+
+/// The geometric workspace constraint in plain floats.
+pub fn cable_length_holds(robot: &SampledRobot, pose: &[f64]) -> bool {
+    chords(robot, pose).iter().zip(&robot.cables).all(|(c, (_, _, lo, hi))| {
+        let l = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
+        *lo <= l && l <= *hi
+    })
+}
+
+/// The inclination constraint in plain floats (angle from +z of B→A).
+pub fn inclination_holds(robot: &SampledRobot, pose: &[f64], min: f64, max: f64) -> bool {
+    chords(robot, pose).iter().all(|c| {
+        let l = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
+        let angle = (-c[2] / l).acos();
+        min <= angle && angle <= max
+    })
+}

@@ -1,0 +1,158 @@
+//! The paver's run-level guarantees: identical results with 1 and 2 threads,
+//! budgets that stop cleanly, checkpoints that resume to the same paving,
+//! refinement that never re-decides a decided box, certify stopping at a
+//! witness.
+
+mod common;
+
+use common::example;
+use funis::interval::{Interval, IntervalBox};
+use funis::io::read_robot;
+use funis::solver::{
+    pave, pave_resume, read_checkpoint, refine, Bisection, PaveSettings, Paving, Problem, Status, Traversal,
+};
+use funis::workspace::{CableLength, Inclination};
+
+fn region() -> IntervalBox {
+    IntervalBox::new(vec![
+        Interval::new(-1.0, 5.0),
+        Interval::new(-1.0, 4.0),
+        Interval::new(-2.0, 3.0),
+        Interval::ZERO,
+        Interval::ZERO,
+        Interval::ZERO,
+    ])
+}
+
+fn settings(eps: f64) -> PaveSettings {
+    let mut s = PaveSettings::new(vec![eps, eps, eps, 1.0, 1.0, 1.0]);
+    s.batch_size = 64;
+    s
+}
+
+fn with_threads(n: usize, f: impl FnOnce() -> Paving + Send) -> Paving {
+    rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap().install(f)
+}
+
+fn same_boxes(a: &Paving, b: &Paving) {
+    // Compared without printing: the lists hold thousands of boxes.
+    assert!(a.inside == b.inside, "inside boxes differ ({} vs {})", a.inside.len(), b.inside.len());
+    assert!(a.outside == b.outside, "outside boxes differ ({} vs {})", a.outside.len(), b.outside.len());
+    assert!(a.undetermined == b.undetermined, "undetermined boxes differ");
+    assert!(a.pending == b.pending, "pending boxes differ");
+    assert_eq!(a.witness, b.witness);
+    assert_eq!(a.status, b.status);
+    assert_eq!(a.evaluated, b.evaluated);
+}
+
+#[test]
+fn one_and_two_threads_give_identical_pavings() {
+    let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
+    let gw = CableLength::new(&robot);
+    let incl = Inclination::new(&robot, Interval::ZERO, Interval::point(1.0));
+    for bisection in [Bisection::LargestFirst, Bisection::RoundRobin, Bisection::Smear] {
+        for traversal in [Traversal::Exhaustive, Traversal::Certify] {
+            let mut s = settings(0.1);
+            s.bisection = bisection;
+            s.traversal = traversal;
+            let run = || pave(&Problem::new(vec![&gw, &incl]), &s, region(), &mut |_| true).unwrap();
+            let one = with_threads(1, run);
+            let two = with_threads(2, run);
+            same_boxes(&one, &two);
+        }
+    }
+}
+
+#[test]
+fn budget_then_resume_from_checkpoint_equals_one_run() {
+    let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
+    let gw = CableLength::new(&robot);
+    let problem = Problem::new(vec![&gw]);
+    let full = pave(&problem, &settings(0.1), region(), &mut |_| true).unwrap();
+    assert_eq!(full.status, Status::Complete);
+
+    let dir = std::env::temp_dir().join(format!("funis-test-{}", std::process::id()));
+    let path = dir.join("checkpoint.json");
+    let mut s = settings(0.1);
+    s.max_boxes = Some(500);
+    s.checkpoint = Some(path.clone());
+    let partial = pave(&problem, &s, region(), &mut |_| true).unwrap();
+    assert_eq!(partial.status, Status::BoxBudgetExhausted);
+    assert!(partial.evaluated >= 500 && partial.evaluated < 564, "{}", partial.evaluated);
+    assert!(!partial.pending.is_empty());
+
+    let cp = read_checkpoint(&path).unwrap();
+    assert!(cp.paving == partial, "the checkpoint holds the paving exactly (floats round-trip)");
+    let mut s2 = settings(0.1);
+    s2.checkpoint = None;
+    let resumed = pave_resume(&problem, &s2, cp.paving, &mut |_| true).unwrap();
+    same_boxes(&full, &resumed);
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn interruption_by_the_progress_callback_keeps_pending_boxes() {
+    let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
+    let gw = CableLength::new(&robot);
+    let problem = Problem::new(vec![&gw]);
+    let mut calls = 0;
+    let p = pave(&problem, &settings(0.1), region(), &mut |_| {
+        calls += 1;
+        calls < 3
+    })
+    .unwrap();
+    assert_eq!(p.status, Status::Interrupted);
+    assert!(!p.pending.is_empty());
+    let v = p.volumes();
+    let sum = v.inside + v.outside + v.undetermined + v.pending;
+    assert!((sum - v.total).abs() < 1e-9 * v.total, "volumes partition the box: {v:?}");
+}
+
+#[test]
+fn time_budget_stops_with_status() {
+    let robot = read_robot(&example("thesis6/robot.toml")).unwrap();
+    let gw = CableLength::new(&robot);
+    let problem = Problem::new(vec![&gw]);
+    let mut s = PaveSettings::new(vec![1e-4; 6]);
+    s.max_time_s = Some(0.2);
+    let big = IntervalBox::new(vec![Interval::new(-20.0, 20.0); 6]);
+    let t = std::time::Instant::now();
+    let p = pave(&problem, &s, big, &mut |_| true).unwrap();
+    assert_eq!(p.status, Status::TimedOut);
+    assert!(t.elapsed().as_secs_f64() < 5.0);
+}
+
+#[test]
+fn refinement_keeps_every_decided_box() {
+    let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
+    let gw = CableLength::new(&robot);
+    let problem = Problem::new(vec![&gw]);
+    let coarse = pave(&problem, &settings(0.4), region(), &mut |_| true).unwrap();
+    assert!(!coarse.undetermined.is_empty());
+    let refined = pave_resume(&problem, &settings(0.1), refine(coarse.clone()), &mut |_| true).unwrap();
+    assert_eq!(refined.status, Status::Complete);
+    assert!(refined.inside[..coarse.inside.len()] == coarse.inside[..], "coarse inside boxes kept as they were");
+    assert!(refined.outside[..coarse.outside.len()] == coarse.outside[..], "coarse outside boxes kept as they were");
+    let (vc, vr) = (coarse.volumes(), refined.volumes());
+    assert!(vr.undetermined < 0.6 * vc.undetermined, "{vr:?} vs {vc:?}");
+    assert!((vr.inside + vr.outside + vr.undetermined - vr.total).abs() < 1e-9 * vr.total);
+    // Refining at ε/4 directly from scratch decides the same volume up to the
+    // order of bisections: the refined paving is as complete.
+    let direct = pave(&problem, &settings(0.1), region(), &mut |_| true).unwrap();
+    assert!((direct.volumes().undetermined - vr.undetermined).abs() <= 0.5 * vc.undetermined);
+}
+
+#[test]
+fn certify_stops_at_the_first_outside_box() {
+    let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
+    let gw = CableLength::new(&robot);
+    let problem = Problem::new(vec![&gw]);
+    let mut s = settings(0.1);
+    s.traversal = Traversal::Certify;
+    let p = pave(&problem, &s, region(), &mut |_| true).unwrap();
+    assert_eq!(p.status, Status::WitnessFound);
+    let w = p.witness.expect("a witness");
+    assert_eq!(w.constraint, 0);
+    let full = pave(&problem, &settings(0.1), region(), &mut |_| true).unwrap();
+    assert!(full.evaluated > p.evaluated, "certify does less work than an exhaustive run");
+}
