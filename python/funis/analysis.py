@@ -259,7 +259,9 @@ def analyze(
 
 
 def _constraint_list(constraints: str | Sequence[Any]) -> list[tuple[str, list[tuple[str, float]]]]:
-    if isinstance(constraints, str):
+    if isinstance(constraints, str) or (
+        isinstance(constraints, tuple) and len(constraints) == 2 and isinstance(constraints[1], dict)
+    ):
         constraints = [constraints]
     out = []
     for c in constraints:

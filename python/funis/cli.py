@@ -248,7 +248,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--constraint", action="append", required=True, metavar="NAME[:KEY=VALUE,...]",
                    help="cable_length, or inclination:max_deg=45[,min_deg=0]; repeat for several")
     p.add_argument("--region", required=True, metavar="X,Y,Z,ROLL,PITCH,YAW",
-                   help="six lo:hi ranges: m, and rad (degrees with --deg)")
+                   help="six lo:hi ranges (or single values): m, and rad (degrees with --deg); write --region=... when it starts with a minus sign")
     p.add_argument("--eps", required=True, metavar="POS,ORI", help="bisection thresholds: m, and rad (degrees with --deg)")
     p.add_argument("--deg", action="store_true", help="angles of --region and --eps are in degrees")
     p.add_argument("--bisection", default="largest-first", choices=["largest-first", "round-robin", "smear"])

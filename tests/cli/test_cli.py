@@ -1,0 +1,89 @@
+"""End-to-end tests of the ``funis`` command: outputs, exit codes, errors without tracebacks."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+
+from ..conftest import funis_command
+
+
+def run(*args: str, check_code: int | None = None) -> subprocess.CompletedProcess:
+    p = subprocess.run([*funis_command(), *args], capture_output=True, text=True, timeout=300)
+    if check_code is not None:
+        assert p.returncode == check_code, (p.returncode, p.stdout, p.stderr)
+    return p
+
+
+def test_help_states_units() -> None:
+    p = run("--help", check_code=0)
+    assert "units: m, rad" in p.stdout and "exit codes" in p.stdout
+    for command in ("check", "ik", "analyze", "pave", "plot"):
+        h = run(command, "--help", check_code=0).stdout
+        assert "units" in h
+
+
+def test_check_and_json() -> None:
+    p = run("check", "examples/cogiro/robot.toml", check_code=0)
+    assert "cogiro" in p.stdout and "valid robot file" in p.stdout
+    d = json.loads(run("check", "examples/cogiro/robot.toml", "--json", check_code=0).stdout)
+    assert len(d["cables"]) == 8 and len(d["cables"][0]["exit_point"][0]) == 2
+
+
+def test_ik() -> None:
+    d = json.loads(run("ik", "examples/point_mass/robot.toml", "--pose", "2,1.5,1,0,0,0", "--json", check_code=0).stdout)
+    assert abs(d["lengths"][0] - (4 + 2.25 + 4) ** 0.5) < 1e-12
+    p = run("ik", "examples/thesis6/robot.toml", "--pose", "0,-1.25,-21,7.5,0,5", "--deg", check_code=0)
+    assert "23.8" in p.stdout
+
+
+def test_analyze_json_and_exit_codes(tmp_path) -> None:
+    p = run("analyze", "examples/thesis6/analysis.toml", "--json", "--out", str(tmp_path / "a"), check_code=0)
+    d = json.loads(p.stdout)
+    for key in ("verdict", "witness", "counts", "volumes", "time_s", "boxes_file"):
+        assert key in d
+    assert d["verdict"] == "valid" and d["witness"] is None
+    p = run("analyze", "examples/point_mass/analysis.toml", "--json", "--out", str(tmp_path / "b"), check_code=1)
+    d = json.loads(p.stdout)
+    assert d["verdict"] == "invalid" and d["witness"]["constraint"]
+    assert (tmp_path / "b" / "boxes.npz").is_file() and (tmp_path / "b" / "result.json").is_file()
+
+
+def test_analyze_resume_and_refine(tmp_path) -> None:
+    out = str(tmp_path / "r")
+    d = json.loads(run("analyze", "examples/point_mass/analysis.toml", "--json", "--out", out, "--max-boxes", "1000").stdout)
+    assert d["status"] == "box_budget_exhausted"
+    d = json.loads(run("analyze", "examples/point_mass/analysis.toml", "--json", "--out", out, "--resume").stdout)
+    assert d["status"] == "complete"
+    d2 = json.loads(run("analyze", "examples/point_mass/analysis.toml", "--json", "--out", out,
+                        "--refine-eps", "0.025,1").stdout)
+    assert d2["volumes"]["undetermined"] < d["volumes"]["undetermined"]
+
+
+def test_pave_and_plot(tmp_path) -> None:
+    out = tmp_path / "p.npz"
+    p = run("pave", "examples/thesis6/robot.toml", "--constraint", "inclination:max_deg=38", "--constraint", "cable_length",
+            "--region=-3:3,-2:-0.5,-24:-18,7.5,0,5", "--deg", "--eps", "0.2,2", "--out", str(out), check_code=0)
+    assert "pave thesis6" in p.stdout and out.is_file() and out.with_suffix(".json").is_file()
+    png = tmp_path / "p.png"
+    run("plot", str(out), "--slice", "z=-21", "--out", str(png), check_code=0)
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+    run("plot", str(out), "--axes", "x,z", "--out", str(tmp_path / "xz.png"), check_code=0)
+
+
+def test_bad_input_exits_2_without_traceback(tmp_path) -> None:
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[platform]\nmass = \"heavy\"\n")
+    p = run("check", str(bad), check_code=2)
+    assert f"{bad}:2: `platform.mass`" in p.stderr and "Traceback" not in p.stderr
+    p = run("check", str(tmp_path / "none.toml"), check_code=2)
+    assert "cannot read" in p.stderr and "Traceback" not in p.stderr
+    p = run("ik", "examples/thesis6/robot.toml", "--pose", "1,2", check_code=2)
+    assert "--pose" in p.stderr and "Traceback" not in p.stderr
+    p = run("pave", "examples/thesis6/robot.toml", "--constraint", "nope", "--region", "0:1,0:1,0:1,0,0,0",
+            "--eps", "0.1,0.1", "--out", str(tmp_path / "x.npz"), check_code=2)
+    assert "unknown constraint" in p.stderr
+    p = run("plot", str(tmp_path / "none.npz"), "--out", str(tmp_path / "x.png"), check_code=2)
+    assert "Traceback" not in p.stderr
+    run("analyze", "examples/point_mass/analysis.toml", "--resume", "--out", str(tmp_path / "empty"), check_code=2)
+    run("frobnicate", check_code=2)

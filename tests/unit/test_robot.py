@@ -1,0 +1,68 @@
+"""Robots from the Python API: loading, the resolved parameters, point-wise inverse kinematics."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import funis
+
+
+def rotation(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """R = Rz(yaw) Ry(pitch) Rx(roll), written independently of the core."""
+    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
+                              math.cos(yaw), math.sin(yaw))
+    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+    return rz @ ry @ rx
+
+
+def test_examples_load(examples) -> None:
+    for name, n in [("thesis6", 6), ("cogiro", 8), ("point_mass", 4)]:
+        robot = funis.Robot.from_file(examples / name / "robot.toml")
+        assert robot.n_cables == n
+        assert robot.name == name
+
+
+def test_resolved_parameters_are_intervals(examples) -> None:
+    d = funis.Robot.from_file(examples / "cogiro" / "robot.toml").to_dict()
+    lo, hi = d["cables"][0]["exit_point"][0]
+    assert lo <= -7.1775 <= hi and hi - lo < 1e-14
+    assert d["cables"][0]["axial_stiffness"][0] <= 139486.7
+    assert d["platform"]["mass"][0] <= 91.058 <= d["platform"]["mass"][1]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.floats(-0.5, 0.5), min_size=6, max_size=6))
+def test_inverse_kinematics_matches_an_independent_computation(p) -> None:
+    robot = funis.Robot.from_file("examples/thesis6/robot.toml")
+    pose = [p[0] * 6, p[1] * 3, -21 + p[2] * 6, p[3], p[4], p[5]]
+    ik = robot.inverse_kinematics(pose)
+    a, b = robot.nominal_points()
+    world_b = pose[:3] + b @ rotation(*pose[3:]).T
+    chords = world_b - a
+    np.testing.assert_allclose(ik.chords, chords, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(ik.lengths, np.linalg.norm(chords, axis=1), rtol=1e-14)
+    np.testing.assert_allclose(ik.unit_vectors, -chords / np.linalg.norm(chords, axis=1)[:, None], atol=1e-14)
+
+
+def test_bad_pose_is_a_clean_error() -> None:
+    robot = funis.Robot.from_file("examples/thesis6/robot.toml")
+    with pytest.raises(funis.InvalidArgumentError):
+        robot.inverse_kinematics([0, 0, 0])
+
+
+def test_file_errors_are_input_file_errors(tmp_path) -> None:
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[platform]\nmass = 1\n[[cable]]\nexit_point = [0, 0]\nplatform_point = [0,0,0]\nlength_max = 1\n")
+    with pytest.raises(funis.InputFileError) as e:
+        funis.Robot.from_file(bad)
+    assert e.value.line == "4" and e.value.key == "cable[0].exit_point"
+    assert isinstance(e.value, ValueError) and "expected three coordinates" in str(e.value)
+    with pytest.raises(funis.InputFileError, match="cannot read"):
+        funis.Robot.from_file(tmp_path / "missing.toml")
