@@ -82,7 +82,7 @@ def plot_paving(
         keep &= (lo[:, d] <= v) & (v <= hi[:, d])
     scale = [180.0 / math.pi if POSE_NAMES[d] in ANGLES else 1.0 for d in (a, b)]
 
-    fig, ax = plt.subplots(figsize=(8, 6.5), dpi=120)
+    fig, ax = plt.subplots(figsize=(9.5, 6.5), dpi=120)
     handles = []
     for code in (OUTSIDE, UNDETERMINED, PENDING, INSIDE):
         sel = keep & (status == code)
@@ -94,27 +94,33 @@ def plot_paving(
         ]
         ax.add_collection(PatchCollection(rects, facecolor=COLOURS[code], edgecolor="black", linewidth=0.15, alpha=0.9))
         handles.append(Patch(facecolor=COLOURS[code], edgecolor="black", label=f"{LABELS[code]} ({int(sel.sum()):,})"))
+    xs: list[float] = []
+    ys: list[float] = []
+    if keep.any():
+        xs += [lo[keep, a].min() * scale[0], hi[keep, a].max() * scale[0]]
+        ys += [lo[keep, b].min() * scale[1], hi[keep, b].max() * scale[1]]
     if "exit_points" in data and all(POSE_NAMES[d] in ("x", "y", "z") for d in (a, b)):
         pts = data["exit_points"]
-        ax.scatter(pts[:, a], pts[:, b], marker="^", s=60, color="black", zorder=5, label="exit points A_i")
+        handles.append(ax.scatter(pts[:, a], pts[:, b], marker="^", s=60, color="black", zorder=5, label="exit points A_i"))
         for i, p in enumerate(pts):
             ax.annotate(f"A{i + 1}", (p[a], p[b]), textcoords="offset points", xytext=(4, 4), fontsize=8)
-        handles.append(ax.collections[-1])
-    if keep.any():
-        ax.set_xlim(min(lo[keep, a].min() * scale[0], ax.get_xlim()[0]), max(hi[keep, a].max() * scale[0], ax.get_xlim()[1]))
-        ax.set_ylim(min(lo[keep, b].min() * scale[1], ax.get_ylim()[0]), max(hi[keep, b].max() * scale[1], ax.get_ylim()[1]))
-        ax.autoscale_view()
+        xs += [pts[:, a].min(), pts[:, a].max()]
+        ys += [pts[:, b].min(), pts[:, b].max()]
+    if xs:
+        pad = lambda v: 0.04 * (max(v) - min(v)) or 0.5
+        ax.set_xlim(min(xs) - pad(xs), max(xs) + pad(xs))
+        ax.set_ylim(min(ys) - pad(ys), max(ys) + pad(ys))
     unit = lambda d: "°" if POSE_NAMES[d] in ANGLES else "m"
     ax.set_xlabel(f"{POSE_NAMES[a]} ({unit(a)})")
     ax.set_ylabel(f"{POSE_NAMES[b]} ({unit(b)})")
     if scale == [1.0, 1.0]:
-        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_aspect("equal", adjustable="box")
     where = ", ".join(
         f"{POSE_NAMES[d]} = {math.degrees(v):.3g}°" if POSE_NAMES[d] in ANGLES else f"{POSE_NAMES[d]} = {v:.4g} m"
         for d, v in sorted(cut.items())
     )
     ax.set_title((title + "\n" if title else "") + (f"slice at {where}" if where else ""), fontsize=10)
-    ax.legend(handles=handles, loc="upper right", fontsize=8, framealpha=0.9)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, framealpha=0.9)
     ax.grid(True, linewidth=0.3, alpha=0.5)
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)

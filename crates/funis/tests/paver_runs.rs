@@ -14,14 +14,7 @@ use funis::solver::{
 use funis::workspace::{CableLength, Inclination};
 
 fn region() -> IntervalBox {
-    IntervalBox::new(vec![
-        Interval::new(-1.0, 5.0),
-        Interval::new(-1.0, 4.0),
-        Interval::new(-2.0, 3.0),
-        Interval::ZERO,
-        Interval::ZERO,
-        Interval::ZERO,
-    ])
+    common::position_box((-1.0, 5.0), (-1.0, 4.0), (-2.0, 3.0))
 }
 
 fn settings(eps: f64) -> PaveSettings {

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{cable_length_holds, example, inclination_holds, sample_robot, Rng};
+use common::{cable_length_holds, example, inclination_holds, position_box, sample_robot, Rng};
 use funis::interval::{Interval, IntervalBox};
 use funis::io::read_robot;
 use funis::robot::Robot;
@@ -42,6 +42,8 @@ fn run(constraint: &dyn Constraint, region: IntervalBox, eps: Vec<f64>) -> Pavin
     let problem = Problem::new(vec![constraint]);
     let paving = pave(&problem, &PaveSettings::new(eps), region, &mut |_| true).unwrap();
     assert_eq!(paving.status, Status::Complete);
+    let v = paving.volumes();
+    assert!((v.inside + v.outside + v.undetermined - v.total).abs() < 1e-9 * v.total, "volumes partition the box: {v:?}");
     paving
 }
 
@@ -84,14 +86,7 @@ fn inclination_paving_of_thesis6_is_sound() {
 #[test]
 fn point_mass_paving_with_contraction_is_sound() {
     let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
-    let region = IntervalBox::new(vec![
-        Interval::new(-1.0, 5.0),
-        Interval::new(-1.0, 4.0),
-        Interval::new(-2.0, 3.0),
-        Interval::ZERO,
-        Interval::ZERO,
-        Interval::ZERO,
-    ]);
+    let region = position_box((-1.0, 5.0), (-1.0, 4.0), (-2.0, 3.0));
     let paving = run(&CableLength::new(&robot), region, vec![0.05, 0.05, 0.05, 1.0, 1.0, 1.0]);
     check(&robot, &paving, &cable_length_holds, 3);
 }
@@ -114,5 +109,24 @@ fn conjunction_paving_is_sound() {
         let pose = rng.in_box(&o.region);
         let holds = if o.constraint == 0 { cable_length_holds(&r, &pose) } else { inclination_holds(&r, &pose, 0.0, deg(38.0)) };
         assert!(!holds, "outside box of constraint {} holds at {pose:?}", o.constraint);
+    }
+}
+
+#[test]
+fn shaving_and_minimal_measure_pavings_are_sound() {
+    use funis::solver::Measure;
+    let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
+    let incl = Inclination::new(&robot, Interval::ZERO, Interval::point(deg(50.0)));
+    let region = position_box((-1.0, 5.0), (-1.0, 4.0), (-1.0, 2.9));
+    for (slices, measure) in [(4, Measure::Normal), (0, Measure::Minimal)] {
+        let mut s = PaveSettings::new(vec![0.05, 0.05, 0.05, 1.0, 1.0, 1.0]);
+        s.shaving_slices = slices;
+        s.measure = measure;
+        let problem = Problem::new(vec![&incl]);
+        let paving = pave(&problem, &s, region.clone(), &mut |_| true).unwrap();
+        assert_eq!(paving.status, Status::Complete);
+        let v = paving.volumes();
+        assert!((v.inside + v.outside + v.undetermined - v.total).abs() < 1e-9 * v.total, "{v:?}");
+        check(&robot, &paving, &|r, p| inclination_holds(r, p, 0.0, deg(50.0)), 5 + u64::from(slices));
     }
 }

@@ -93,8 +93,11 @@ fn sign(d: Interval) -> Option<bool> {
     }
 }
 
-/// How many times an angle on which a coordinate is not monotone may be
-/// bisected (per coordinate) before falling back to the natural evaluation.
+/// How many times [`RotationBox::matrix`] may bisect an angle on which an
+/// entry is not monotone. [`RotationBox::rotate`], used in the pavers' hot
+/// loops, does not bisect: there, bisecting the pose box recovers the same
+/// tightness for less work (measured on the thesis6 GW paving: same paving
+/// within 0.3 % of undetermined volume, 5× less time).
 const SPLIT_DEPTH: u32 = 2;
 
 /// Angles narrower than this (rad) are not bisected by the enclosure.
@@ -195,7 +198,7 @@ impl RotationBox {
     /// of `v`). Used for platform points `R·QB` over pose boxes.
     #[must_use]
     pub fn rotate(&self, v: &IVec3) -> IVec3 {
-        IVec3([0, 1, 2].map(|i| rotated_coordinate(self, v, i, SPLIT_DEPTH)))
+        IVec3([0, 1, 2].map(|i| rotated_coordinate(self, v, i, 0)))
     }
 
     /// Tight enclosure of the rotation matrices, entry by entry.
@@ -205,7 +208,7 @@ impl RotationBox {
         for j in 0..3 {
             let mut e = IVec3::point([0.0; 3]);
             e[j] = Interval::ONE;
-            let column = self.rotate(&e);
+            let column = [0, 1, 2].map(|i| rotated_coordinate(self, &e, i, SPLIT_DEPTH));
             for i in 0..3 {
                 out[i][j] = column[i].intersect(Interval::new(-1.0, 1.0));
             }

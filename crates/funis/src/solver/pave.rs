@@ -161,14 +161,12 @@ fn process(problem: &Problem<'_>, settings: &PaveSettings, item: &PendingBox) ->
                 return Outcome::Outside(OutsideBox { region: before, constraint: index }, removed);
             }
             Verdict::Inside => proven |= 1 << index,
-            Verdict::Undetermined => {
-                if settings.shaving_slices > 0 {
-                    for slab in shave(constraint, &mut region, &settings.eps, settings.shaving_slices) {
-                        removed.push(OutsideBox { region: slab, constraint: index });
-                    }
-                }
+            Verdict::Undetermined if settings.shaving_slices > 0 => {
+                shave(constraint, &mut region, &settings.eps, settings.shaving_slices);
             }
+            Verdict::Undetermined => {}
         }
+        // What the constraint contracted or shaved away is proven outside it.
         if region != before {
             removed.extend(before.difference(&region).into_iter().map(|r| OutsideBox { region: r, constraint: index }));
         }

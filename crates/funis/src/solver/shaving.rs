@@ -5,10 +5,9 @@ use crate::interval::{Interval, IntervalBox};
 
 /// Shaves `region` with `constraint`: slices of width `width_d / slices` (at
 /// least ε_d) at each end of each dimension are evaluated, and removed while
-/// the constraint proves them outside. Returns the removed slices (all proven
-/// outside) and shrinks `region` in place.
-pub fn shave(constraint: &dyn Constraint, region: &mut IntervalBox, eps: &[f64], slices: u32) -> Vec<IntervalBox> {
-    let mut removed = Vec::new();
+/// the constraint proves them outside. `region` shrinks in place; every point
+/// removed is proven outside the constraint.
+pub fn shave(constraint: &dyn Constraint, region: &mut IntervalBox, eps: &[f64], slices: u32) {
     for d in 0..region.dim() {
         for upper in [false, true] {
             loop {
@@ -28,7 +27,6 @@ pub fn shave(constraint: &dyn Constraint, region: &mut IntervalBox, eps: &[f64],
                 if constraint.evaluate(&mut scratch) != Verdict::Outside {
                     break;
                 }
-                removed.push(probe);
                 region.0[d] = if upper {
                     Interval::new(side.lo(), slice.lo())
                 } else {
@@ -37,5 +35,4 @@ pub fn shave(constraint: &dyn Constraint, region: &mut IntervalBox, eps: &[f64],
             }
         }
     }
-    removed
 }

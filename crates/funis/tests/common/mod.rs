@@ -86,3 +86,15 @@ pub fn inclination_holds(robot: &SampledRobot, pose: &[f64], min: f64, max: f64)
         min <= angle && angle <= max
     })
 }
+
+/// A pose box of positions `[lo, hi]³` (m) at the fixed orientation 0.
+pub fn position_box(x: (f64, f64), y: (f64, f64), z: (f64, f64)) -> IntervalBox {
+    IntervalBox::new(vec![
+        Interval::new(x.0, x.1),
+        Interval::new(y.0, y.1),
+        Interval::new(z.0, z.1),
+        Interval::ZERO,
+        Interval::ZERO,
+        Interval::ZERO,
+    ])
+}

@@ -1,0 +1,208 @@
+"""Benchmarks of funis, side by side with a baseline run in the same invocation; writes docs/BENCHMARKS.md.
+
+Run with ``make bench`` (which first runs the criterion benches, whose results this script reads),
+or ``python benchmarks/run.py [--quick]``.
+
+Baseline: Codac 2 (``codac`` on PyPI), its ``sivia`` on the same geometric-workspace constraint
+(squared cable lengths within limits) over the same pose box and the same ε. Codac takes one ε
+for every dimension, so its angles are scaled (1 unit = ε_orientation / ε_position rad) to make
+its single ε equal to funis's per-dimension ε. Codac is given the nominal geometry (its
+expressions have no tolerance boxes); funis is run on the nominal geometry too, and again with
+the example's tolerances.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import platform
+import subprocess
+import sys
+import time
+from datetime import datetime, timezone
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "python"))
+
+import funis  # noqa: E402
+
+A = [(-10, -7.5, 0), (-10, 7.5, 0), (0, 7.5, 0), (0, -7.5, 0), (10, -7.5, 0), (10, 7.5, 0)]
+B = [(-0.5, -0.5, 0), (-0.5, 0.5, 0), (0, 0.5, -1), (0, -0.5, -1), (0.5, -0.5, 0), (0.5, 0.5, 0)]
+LARGE_DEG = [(-3, 3), (-2, -0.5), (-24, -18), (-1, 16), (-11, 11), (-1, 11)]
+
+
+def robot_file(folder: Path, lmin: float, lmax: float, tolerances: bool) -> Path:
+    text = (ROOT / "examples/thesis6/robot.toml").read_text()
+    text = text.replace("length_min = 19.5", f"length_min = {lmin}").replace("length_max = 28.72", f"length_max = {lmax}")
+    if not tolerances:
+        text = text.replace("exit_point_tolerance = 0.025", "exit_point_tolerance = 0.0")
+        text = text.replace("platform_point_tolerance = 0.0125", "platform_point_tolerance = 0.0")
+    path = folder / f"thesis6_{lmin}_{lmax}_{'tol' if tolerances else 'nominal'}.toml"
+    path.write_text(text)
+    return path
+
+
+def region_rad() -> list[tuple[float, float]]:
+    return [r if i < 3 else (math.radians(r[0]), math.radians(r[1])) for i, r in enumerate(LARGE_DEG)]
+
+
+def run_funis(robot: Path, eps_pos: float, eps_deg: float, budget_s: float) -> dict:
+    t = time.perf_counter()
+    p = funis.pave(robot, "cable_length", region_rad(), eps=[eps_pos, math.radians(eps_deg)], max_time_s=budget_s)
+    wall = time.perf_counter() - t
+    v = p.volumes
+    return {
+        "time_s": wall, "status": p.status, "boxes": len(p.boxes), "evaluated": p.counts["evaluated"],
+        "inside": v["inside"] / v["total"], "outside": v["outside"] / v["total"],
+        "undetermined": (v["undetermined"] + v["pending"]) / v["total"],
+    }
+
+
+def run_codac(lmin: float, lmax: float, eps_pos: float, eps_deg: float) -> dict | None:
+    try:
+        import codac as cd
+    except ImportError:
+        return None
+    scale = math.radians(eps_deg) / eps_pos  # rad per unit of the scaled angle coordinates
+    x = cd.VectorVar(6)
+    r, p, w = scale * x[3], scale * x[4], scale * x[5]
+    cr, sr, cp, sp, cw, sw = cd.cos(r), cd.sin(r), cd.cos(p), cd.sin(p), cd.cos(w), cd.sin(w)
+    R = [[cw * cp, cw * sp * sr - sw * cr, cw * sp * cr + sw * sr],
+         [sw * cp, sw * sp * sr + cw * cr, sw * sp * cr - cw * sr],
+         [-sp, cp * sr, cp * cr]]
+    exprs = []
+    for a, b in zip(A, B):
+        c = [x[i] + R[i][0] * b[0] + R[i][1] * b[1] + R[i][2] * b[2] - a[i] for i in range(3)]
+        exprs.append(cd.sqr(c[0]) + cd.sqr(c[1]) + cd.sqr(c[2]))
+    f = cd.AnalyticFunction([x], cd.vec(*exprs))
+    y = cd.IntervalVector([[lmin * lmin, lmax * lmax]] * 6)
+    x0 = cd.IntervalVector([list(r) if i < 3 else [math.radians(r[0]) / scale, math.radians(r[1]) / scale]
+                            for i, r in enumerate(LARGE_DEG)])
+    t = time.perf_counter()
+    paving = cd.sivia(x0, f, y, eps_pos)
+    wall = time.perf_counter() - t
+    vol = lambda kind: sum(b.volume() for b in paving.boxes(getattr(cd.PavingInOut, kind)))
+    total = x0.volume()
+    inner, bound, out = vol("inner"), vol("bound"), vol("outer_complem")
+    n = len(paving.boxes(cd.PavingInOut.all))
+    return {"time_s": wall, "boxes": n, "inside": inner / total, "outside": out / total, "undetermined": bound / total}
+
+
+def run_codac_with_timeout(args: tuple, timeout_s: float) -> dict | None:
+    """Codac in a child process, stopped after ``timeout_s`` (its sivia has no budget of its own)."""
+    import multiprocessing as mp
+
+    with mp.get_context("spawn").Pool(1) as pool:
+        job = pool.apply_async(run_codac, args)
+        try:
+            return job.get(timeout=timeout_s)
+        except mp.TimeoutError:
+            pool.terminate()
+            return {"time_s": timeout_s, "status": "timed_out", "boxes": 0, "inside": math.nan,
+                    "outside": math.nan, "undetermined": math.nan}
+
+
+def criterion_results() -> dict[str, float]:
+    """Mean times (ns) of the criterion benches, if they were run."""
+    out = {}
+    base = ROOT / "target" / "criterion"
+    for est in base.glob("**/new/estimates.json"):
+        name = str(est.parent.parent.relative_to(base))
+        out[name] = json.loads(est.read_text())["mean"]["point_estimate"]
+    return out
+
+
+def cpu_name() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def fmt_case(label: str, f: dict | None) -> str:
+    if f is None:
+        return f"| {label} | not run (codac missing) | | | | |"
+    status = f" ({f['status'].replace('_', ' ')})" if f.get("status", "complete") != "complete" else ""
+    if f.get("status") == "timed_out" and not f["boxes"]:
+        return f"| {label} | did not finish in {f['time_s']:.0f} s | | | | |"
+    return (f"| {label} | {f['time_s']:.3f} s{status} | {f['boxes']:,} | {100 * f['inside']:.2f} % | "
+            f"{100 * f['outside']:.2f} % | {100 * f['undetermined']:.2f} % |")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true", help="coarser cases only (a smoke run)")
+    parser.add_argument("--budget", type=float, default=300.0, help="time budget per funis case (s)")
+    parser.add_argument("--out", default=str(ROOT / "docs" / "BENCHMARKS.md"))
+    args = parser.parse_args()
+
+    tmp = ROOT / "target" / "bench-inputs"
+    tmp.mkdir(parents=True, exist_ok=True)
+    cases = [  # (title, lmin, lmax, eps_pos, eps_deg)
+        ("example limits 19.5–28.72 m, ε = 50 mm / 2°", 19.5, 28.72, 0.05, 2.0),
+        ("limits 21–27 m (crossing the domain), ε = 0.4 m / 8°", 21.0, 27.0, 0.4, 8.0),
+    ]
+    if not args.quick:
+        cases.append(("limits 21–27 m (crossing the domain), ε = 0.2 m / 4°", 21.0, 27.0, 0.2, 4.0))
+    rows = []
+    for title, lmin, lmax, ep, ed in cases:
+        print(f"case: {title}", file=sys.stderr)
+        nominal = run_funis(robot_file(tmp, lmin, lmax, False), ep, ed, args.budget)
+        tolerant = run_funis(robot_file(tmp, lmin, lmax, True), ep, ed, args.budget)
+        codac = run_codac_with_timeout((lmin, lmax, ep, ed), args.budget)
+        rows.append((title, nominal, tolerant, codac))
+
+    crit = criterion_results()
+    lines = [
+        "# Benchmarks",
+        "",
+        f"Measured {datetime.now(timezone.utc).strftime('%Y-%m-%d %H:%M UTC')} on {cpu_name()}, "
+        f"{os.cpu_count()} cores, Python {platform.python_version()}, funis {funis.__version__}. "
+        "Regenerate with `make bench`. Ratios are taken within one run of the script (these machines are noisy).",
+        "",
+        "## Geometric workspace of the thesis's 6-cable robot, large pose domain (SPEC 5.5)",
+        "",
+        "Pose box 6 m × 1.5 m × 6 m × 17° × 22° × 12° centred on U0 = (0, −1.25, −21 m, 7.5°, 0°, 5°); "
+        "constraint: every cable's chord length within the limits (GW, eq. 5.7). Volumes are fractions of "
+        "the pose box. funis: exhaustive paving, largest-first bisection, both cores. "
+        "Codac 2.1: `sivia` on the same squared lengths (one thread), angles scaled so that its single ε "
+        "equals funis's ε per dimension.",
+        "",
+    ]
+    for title, nominal, tolerant, codac in rows:
+        lines += [f"### {title}", "",
+                  "| run | time | boxes | inside | outside | undetermined |",
+                  "|---|---|---|---|---|---|",
+                  fmt_case("funis, nominal geometry", nominal),
+                  fmt_case("Codac `sivia`, nominal geometry", codac),
+                  fmt_case("funis, with the tolerances (A ± 25 mm, B ± 12.5 mm)", tolerant),
+                  ""]
+        if codac is not None and nominal.get("status") == "complete" and codac.get("status") != "timed_out":
+            undetermined = (f"undetermined volume × {codac['undetermined'] / nominal['undetermined']:.2f}"
+                            if nominal["undetermined"] > 0 else "no undetermined volume in either")
+            lines += [f"Ratio Codac / funis (nominal): time × {codac['time_s'] / max(nominal['time_s'], 1e-9):.1f}, "
+                      f"boxes × {codac['boxes'] / max(nominal['boxes'], 1):.1f}, {undetermined}.", ""]
+    if crit:
+        lines += ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",
+                  "| bench | mean time | per item |", "|---|---|---|"]
+        per_item = {"interval_op/add": 2046, "interval_op/mul": 1023, "interval_op/sqr": 1024, "interval_op/sin": 1024}
+        for name, ns in sorted(crit.items()):
+            n = per_item.get(name)
+            item = f"{ns / n:.1f} ns per operation" if n else ""
+            shown = f"{ns / 1e6:.2f} ms" if ns > 1e6 else f"{ns / 1e3:.2f} µs"
+            lines.append(f"| `{name}` | {shown} | {item} |")
+        lines += ["", "Interval operations are measured in loops that also take hulls or sums of the results "
+                  "(the per-operation figure includes that work)."]
+    lines.append("")
+    Path(args.out).write_text("\n".join(lines))
+    print(f"wrote {args.out}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
