@@ -227,8 +227,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     def run_options(p: argparse.ArgumentParser) -> None:
         p.add_argument("--threads", type=int, default=0, help="worker threads (default: one per core); results do not depend on it")
-        p.add_argument("--max-boxes", type=int, help="stop after evaluating this many boxes")
-        p.add_argument("--max-time", type=float, help="stop after this many seconds (resumable)")
+        p.add_argument("--max-boxes", type=int, help="stop after evaluating this many boxes in this run (resumable)")
+        p.add_argument("--max-time", type=float, help="stop after this many seconds in this run (resumable)")
         p.add_argument("--traversal", choices=["certify", "exhaustive"],
                        help="certify: stop at the first box proven outside (the witness); exhaustive: decide every box")
         p.add_argument("--json", action="store_true", help="print one JSON object on standard output")

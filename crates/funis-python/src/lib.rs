@@ -189,42 +189,57 @@ impl PyAnalysis {
 
 /// Runs `f` without the GIL on a pool of `threads` threads (0: all cores),
 /// calling the Python `progress(evaluated, fraction_done, inside, outside,
-/// undetermined) -> bool` after every batch.
+/// undetermined) -> bool` after every batch. The calling (main) thread stays
+/// out of the pool and checks for Ctrl-C every 50 ms: Python runs signal
+/// handlers on the main thread only. An interruption stops the run cleanly
+/// (status `interrupted`, checkpoint written) instead of raising.
 fn run_parallel<T: Send>(
     py: Python<'_>,
     threads: usize,
     progress: Option<Py<PyAny>>,
     f: impl FnOnce(&mut dyn FnMut(&Progress) -> bool) -> T + Send,
 ) -> PyResult<T> {
+    use std::sync::atomic::{AtomicBool, Ordering};
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
-    let mut pending_error: Option<PyErr> = None;
+    let stop = AtomicBool::new(false);
+    let mut callback_error: Option<PyErr> = None;
     let result = py.detach(|| {
-        pool.install(|| {
-            let mut callback = |p: &Progress| -> bool {
-                Python::attach(|py| {
-                    if let Err(e) = py.check_signals() {
-                        pending_error = Some(e);
-                        return false;
-                    }
-                    let Some(cb) = &progress else { return true };
-                    match cb.call1(py, (p.evaluated, p.fraction_done, p.inside, p.outside, p.undetermined)) {
-                        Ok(v) => v.extract::<bool>(py).unwrap_or(true),
-                        Err(e) => {
-                            pending_error = Some(e);
-                            false
+        std::thread::scope(|scope| {
+            let worker = scope.spawn(|| {
+                pool.install(|| {
+                    let mut callback = |p: &Progress| -> bool {
+                        if stop.load(Ordering::Relaxed) {
+                            return false;
                         }
-                    }
+                        let Some(cb) = &progress else { return true };
+                        Python::attach(|py| {
+                            match cb.call1(py, (p.evaluated, p.fraction_done, p.inside, p.outside, p.undetermined)) {
+                                Ok(v) => v.extract::<bool>(py).unwrap_or(true),
+                                Err(e) => {
+                                    callback_error = Some(e);
+                                    false
+                                }
+                            }
+                        })
+                    };
+                    f(&mut callback)
                 })
-            };
-            f(&mut callback)
+            });
+            while !worker.is_finished() {
+                std::thread::sleep(std::time::Duration::from_millis(50));
+                if Python::attach(|py| py.check_signals().is_err()) {
+                    stop.store(true, Ordering::Relaxed);
+                }
+            }
+            worker.join().expect("the paver thread panicked")
         })
     });
-    match pending_error {
-        Some(e) if !e.is_instance_of::<pyo3::exceptions::PyKeyboardInterrupt>(py) => Err(e),
-        _ => Ok(result),
+    match callback_error {
+        Some(e) => Err(e),
+        None => Ok(result),
     }
 }
 

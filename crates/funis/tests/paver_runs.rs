@@ -75,6 +75,9 @@ fn budget_then_resume_from_checkpoint_equals_one_run() {
     assert!(!partial.pending.is_empty());
 
     let cp = read_checkpoint(&path).unwrap();
+    // A resumed run gets its budget afresh.
+    let again = pave_resume(&problem, &s, cp.paving.clone(), &mut |_| true).unwrap();
+    assert!(again.evaluated >= partial.evaluated + 500, "{} then {}", partial.evaluated, again.evaluated);
     assert!(cp.paving == partial, "the checkpoint holds the paving exactly (floats round-trip)");
     let mut s2 = settings(0.1);
     s2.checkpoint = None;

@@ -54,10 +54,11 @@ pub struct PaveSettings {
     pub traversal: Traversal,
     /// 3B shaving with this many slices per side (0: off).
     pub shaving_slices: u32,
-    /// Stop once this many boxes have been evaluated (over every resumed run;
-    /// checked between batches, so up to `batch_size − 1` more may be).
+    /// Stop once this many boxes have been evaluated in this run (a resumed
+    /// run gets the budget afresh; checked between batches, so up to
+    /// `batch_size − 1` more may be).
     pub max_boxes: Option<u64>,
-    /// Stop after this wall time (s, over every resumed run).
+    /// Stop after this wall time in this run (s; a resumed run gets it afresh).
     pub max_time_s: Option<f64>,
     /// Boxes evaluated in parallel per step; fixed so that results do not
     /// depend on the number of threads.
@@ -208,19 +209,20 @@ pub fn pave_resume(
     let start = Instant::now();
     let elapsed_before = paving.elapsed_s;
     let mut last_checkpoint = Instant::now();
+    let mut last_write_s = 0.0f64;
     let active = paving.active_dimensions();
     let volumes = paving.volumes();
     let total = volumes.total;
     let mut settled_volume = volumes.inside + volumes.outside + volumes.undetermined;
     let batch_size = settings.batch_size.max(1);
+    let evaluated_before = paving.evaluated;
     paving.status = Status::Complete;
     while !paving.pending.is_empty() {
-        if settings.max_boxes.is_some_and(|m| paving.evaluated >= m) {
+        if settings.max_boxes.is_some_and(|m| paving.evaluated - evaluated_before >= m) {
             paving.status = Status::BoxBudgetExhausted;
             break;
         }
-        let elapsed = elapsed_before + start.elapsed().as_secs_f64();
-        if settings.max_time_s.is_some_and(|t| elapsed >= t) {
+        if settings.max_time_s.is_some_and(|t| start.elapsed().as_secs_f64() >= t) {
             paving.status = Status::TimedOut;
             break;
         }
@@ -285,8 +287,13 @@ pub fn pave_resume(
             break;
         }
         if let Some(path) = &settings.checkpoint {
-            if last_checkpoint.elapsed() >= Duration::from_secs_f64(settings.checkpoint_every_s) {
+            // At most every `checkpoint_every_s`, and never more than a tenth
+            // of the time in writing (large pavings make large files).
+            let every = settings.checkpoint_every_s.max(10.0 * last_write_s);
+            if last_checkpoint.elapsed() >= Duration::from_secs_f64(every) {
+                let t = Instant::now();
                 super::write_checkpoint(path, settings, &paving)?;
+                last_write_s = t.elapsed().as_secs_f64();
                 last_checkpoint = Instant::now();
             }
         }
