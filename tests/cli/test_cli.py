@@ -87,3 +87,30 @@ def test_bad_input_exits_2_without_traceback(tmp_path) -> None:
     assert "Traceback" not in p.stderr
     run("analyze", "examples/point_mass/analysis.toml", "--resume", "--out", str(tmp_path / "empty"), check_code=2)
     run("frobnicate", check_code=2)
+
+
+def test_ctrl_c_stops_cleanly_and_the_run_resumes(tmp_path) -> None:
+    import signal
+    import time
+    from pathlib import Path
+
+    robot = Path("examples/thesis6/robot.toml").read_text().replace("length_min = 19.5", "length_min = 21.0")
+    robot = robot.replace("length_max = 28.72", "length_max = 27.0")
+    (tmp_path / "robot.toml").write_text(robot)
+    job = tmp_path / "job.toml"
+    job.write_text(
+        'robot = "robot.toml"\n[workspace]\nposition = [[-3, 3], [-2, -0.5], [-24, -18]]\n'
+        "orientation_deg = [[-1, 16], [-11, 11], [-1, 11]]\n[[constraint]]\nkind = \"cable_length\"\n"
+        f'[solver]\neps_position = 0.05\ntraversal = "exhaustive"\n[output]\ndir = "{tmp_path / "out"}"\n'
+    )
+    p = subprocess.Popen([*funis_command(), "analyze", str(job), "--no-progress", "--json"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(2.0)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=120)
+    assert p.returncode == 1, (out, err)
+    d = json.loads(out)
+    assert d["status"] == "interrupted" and d["counts"]["pending"] > 0
+    assert (tmp_path / "out" / "checkpoint.json").is_file()
+    d2 = json.loads(run("analyze", str(job), "--json", "--resume", "--max-boxes", "1000", check_code=1).stdout)
+    assert d2["counts"]["evaluated"] >= d["counts"]["evaluated"] + 1000
