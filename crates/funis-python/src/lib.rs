@@ -15,13 +15,25 @@ use std::path::PathBuf;
 fn to_py_err(e: funis::Error) -> PyErr {
     let (class, details): (&str, Vec<(&str, String)>) = match &e {
         funis::Error::File(f) => match f {
-            funis::io::FileError::Io { file, .. } => ("InputFileError", vec![("file", file.display().to_string())]),
-            funis::io::FileError::Syntax { file, line, .. } => {
-                ("InputFileError", vec![("file", file.display().to_string()), ("line", line.to_string())])
+            funis::io::FileError::Io { file, .. } => {
+                ("InputFileError", vec![("file", file.display().to_string())])
             }
-            funis::io::FileError::Invalid { file, line, key, .. } => (
+            funis::io::FileError::Syntax { file, line, .. } => (
                 "InputFileError",
-                vec![("file", file.display().to_string()), ("line", line.to_string()), ("key", key.clone())],
+                vec![
+                    ("file", file.display().to_string()),
+                    ("line", line.to_string()),
+                ],
+            ),
+            funis::io::FileError::Invalid {
+                file, line, key, ..
+            } => (
+                "InputFileError",
+                vec![
+                    ("file", file.display().to_string()),
+                    ("line", line.to_string()),
+                    ("key", key.clone()),
+                ],
             ),
         },
         funis::Error::Analysis(_) => ("AnalysisError", vec![]),
@@ -36,7 +48,9 @@ fn to_py_err(e: funis::Error) -> PyErr {
             for (k, v) in details {
                 kwargs.set_item(k, v)?;
             }
-            let instance = errors.getattr(class)?.call((message.clone(),), Some(&kwargs))?;
+            let instance = errors
+                .getattr(class)?
+                .call((message.clone(),), Some(&kwargs))?;
             Ok(PyErr::from_value(instance))
         };
         build().unwrap_or_else(|err| err)
@@ -48,8 +62,20 @@ fn core<T>(r: Result<T, impl Into<funis::Error>>) -> PyResult<T> {
 }
 
 fn to_json<T: serde::Serialize>(value: &T) -> PyResult<String> {
-    serde_json::to_string(value).map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
+    serde_json::to_string(value)
+        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
 }
+
+/// Two `(n, 3)` arrays.
+type PointArrays<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>);
+
+/// `lo`, `hi`, `status`, `constraint` of every box.
+type BoxArrays<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray1<i8>>,
+    Bound<'py, PyArray1<i16>>,
+);
 
 /// A robot with its tolerances (see `funis.Robot`).
 #[pyclass(name = "Robot", module = "funis._core", frozen)]
@@ -76,14 +102,18 @@ impl PyRobot {
 
     /// Nominal exit points (world frame) and platform points (platform
     /// frame), `(n_cables, 3)` arrays in m.
-    fn nominal_points<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+    fn nominal_points<'py>(&self, py: Python<'py>) -> PyResult<PointArrays<'py>> {
         let g = Geometry::nominal(&self.0);
         Ok((array2(py, &g.exit_points)?, array2(py, &g.platform_points)?))
     }
 
     /// Point-wise inverse kinematics with the nominal geometry at
     /// `pose = (x, y, z, roll, pitch, yaw)` (m, rad).
-    fn inverse_kinematics<'py>(&self, py: Python<'py>, pose: [f64; 6]) -> PyResult<Bound<'py, PyDict>> {
+    fn inverse_kinematics<'py>(
+        &self,
+        py: Python<'py>,
+        pose: [f64; 6],
+    ) -> PyResult<Bound<'py, PyDict>> {
         let ik = inverse_kinematics(&Geometry::nominal(&self.0), pose);
         let d = PyDict::new(py);
         d.set_item("attachment_points", array2(py, &ik.attachment_points)?)?;
@@ -148,7 +178,13 @@ impl PyJob {
     ) -> PyResult<PyJob> {
         let traversal = traversal.map(parse_traversal).transpose()?;
         Ok(PyJob(funis::workspace::Job::with_settings(
-            &self.0, eps_position, eps_orientation, max_boxes, max_time_s, traversal, output_dir,
+            &self.0,
+            eps_position,
+            eps_orientation,
+            max_boxes,
+            max_time_s,
+            traversal,
+            output_dir,
         )))
     }
 }
@@ -172,11 +208,14 @@ impl PyAnalysis {
     /// Every box: `(lo, hi, status, constraint)`, with `lo`, `hi` of shape
     /// `(n, dim)`; status 1 inside, 0 outside, 2 undetermined, 3 pending;
     /// `constraint` the violated constraint of outside boxes (−1 otherwise).
-    fn boxes<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<i8>>, Bound<'py, PyArray1<i16>>)> {
-        let BoxTable { dim, lo, hi, status, constraint } = self.0.paving.box_table();
+    fn boxes<'py>(&self, py: Python<'py>) -> PyResult<BoxArrays<'py>> {
+        let BoxTable {
+            dim,
+            lo,
+            hi,
+            status,
+            constraint,
+        } = self.0.paving.box_table();
         let n = status.len();
         Ok((
             PyArray1::from_vec(py, lo).reshape([n, dim])?,
@@ -216,7 +255,16 @@ fn run_parallel<T: Send>(
                         }
                         let Some(cb) = &progress else { return true };
                         Python::attach(|py| {
-                            match cb.call1(py, (p.evaluated, p.fraction_done, p.inside, p.outside, p.undetermined)) {
+                            match cb.call1(
+                                py,
+                                (
+                                    p.evaluated,
+                                    p.fraction_done,
+                                    p.inside,
+                                    p.outside,
+                                    p.undetermined,
+                                ),
+                            ) {
                                 Ok(v) => v.extract::<bool>(py).unwrap_or(true),
                                 Err(e) => {
                                     callback_error = Some(e);
@@ -259,8 +307,17 @@ fn read_job(path: PathBuf) -> PyResult<PyJob> {
 /// re-opens its undetermined boxes at the job's (smaller) ε.
 #[pyfunction]
 #[pyo3(signature = (job, resume=None, refine=false, threads=0, progress=None))]
-fn run_analysis(py: Python<'_>, job: &PyJob, resume: Option<PathBuf>, refine: bool, threads: usize, progress: Option<Py<PyAny>>) -> PyResult<PyAnalysis> {
-    let start = resume.map(|p| core(read_checkpoint(&p)).map(|c| c.paving)).transpose()?;
+fn run_analysis(
+    py: Python<'_>,
+    job: &PyJob,
+    resume: Option<PathBuf>,
+    refine: bool,
+    threads: usize,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<PyAnalysis> {
+    let start = resume
+        .map(|p| core(read_checkpoint(&p)).map(|c| c.paving))
+        .transpose()?;
     let job = &job.0;
     let out = run_parallel(py, threads, progress, |cb| analyze(job, start, refine, cb))?;
     core(out).map(PyAnalysis)
@@ -286,7 +343,12 @@ fn pave(
     threads: usize,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<PyAnalysis> {
-    let specs = core(constraints.iter().map(|(n, p)| ConstraintSpec::from_name(n, p)).collect::<Result<Vec<_>, _>>())?;
+    let specs = core(
+        constraints
+            .iter()
+            .map(|(n, p)| ConstraintSpec::from_name(n, p))
+            .collect::<Result<Vec<_>, _>>(),
+    )?;
     let region = core(IntervalBox::from_bounds(&lo, &hi))?;
     let mut settings = PaveSettings::new(eps);
     settings.bisection = core(funis::solver::Bisection::from_name(bisection))?;
@@ -305,9 +367,19 @@ fn pave(
 fn interval_op(op: &str, args: Vec<(f64, f64)>) -> PyResult<Option<(f64, f64)>> {
     let args = args
         .into_iter()
-        .map(|(lo, hi)| Interval::try_new(lo, hi).ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("invalid interval [{lo}, {hi}]"))))
+        .map(|(lo, hi)| {
+            Interval::try_new(lo, hi).ok_or_else(|| {
+                pyo3::exceptions::PyValueError::new_err(format!("invalid interval [{lo}, {hi}]"))
+            })
+        })
         .collect::<PyResult<Vec<_>>>()?;
-    Ok(apply_named(op, &args).map(|r| if r.is_empty() { (f64::INFINITY, f64::NEG_INFINITY) } else { (r.lo(), r.hi()) }))
+    Ok(apply_named(op, &args).map(|r| {
+        if r.is_empty() {
+            (f64::INFINITY, f64::NEG_INFINITY)
+        } else {
+            (r.lo(), r.hi())
+        }
+    }))
 }
 
 /// The native module.

@@ -38,10 +38,33 @@ fn thesis6_region() -> IntervalBox {
 fn interval_ops(c: &mut Criterion) {
     let xs = inputs(1024);
     let mut g = c.benchmark_group("interval_op");
-    g.bench_function("add", |b| b.iter(|| xs.windows(2).fold(Interval::ZERO, |acc, w| acc + black_box(w[0]) + w[1])));
-    g.bench_function("mul", |b| b.iter(|| xs.windows(2).map(|w| black_box(w[0]) * w[1]).fold(Interval::ZERO, |a, x| a.hull(x))));
-    g.bench_function("sqr", |b| b.iter(|| xs.iter().map(|x| black_box(*x).sqr()).fold(Interval::ZERO, |a, x| a.hull(x))));
-    g.bench_function("sin", |b| b.iter(|| xs.iter().map(|x| black_box(*x).sin()).fold(Interval::ZERO, |a, x| a.hull(x))));
+    g.bench_function("add", |b| {
+        b.iter(|| {
+            xs.windows(2)
+                .fold(Interval::ZERO, |acc, w| acc + black_box(w[0]) + w[1])
+        })
+    });
+    g.bench_function("mul", |b| {
+        b.iter(|| {
+            xs.windows(2)
+                .map(|w| black_box(w[0]) * w[1])
+                .fold(Interval::ZERO, |a, x| a.hull(x))
+        })
+    });
+    g.bench_function("sqr", |b| {
+        b.iter(|| {
+            xs.iter()
+                .map(|x| black_box(*x).sqr())
+                .fold(Interval::ZERO, |a, x| a.hull(x))
+        })
+    });
+    g.bench_function("sin", |b| {
+        b.iter(|| {
+            xs.iter()
+                .map(|x| black_box(*x).sin())
+                .fold(Interval::ZERO, |a, x| a.hull(x))
+        })
+    });
     g.finish();
 }
 
@@ -55,10 +78,16 @@ fn gw_constraint(c: &mut Criterion) {
         *x = Interval::new(x.mid() - w, x.mid() + w);
     }
     c.bench_function("gw_evaluate_small_box_6_cables", |b| {
-        b.iter_batched(|| small.0.clone(), |mut r| black_box(gw.evaluate(&mut r)), BatchSize::SmallInput)
+        b.iter_batched(
+            || small.0.clone(),
+            |mut r| black_box(gw.evaluate(&mut r)),
+            BatchSize::SmallInput,
+        )
     });
     let angles = [small.0[3], small.0[4], small.0[5]];
-    c.bench_function("rotation_box_new", |b| b.iter(|| RotationBox::new(black_box(angles))));
+    c.bench_function("rotation_box_new", |b| {
+        b.iter(|| RotationBox::new(black_box(angles)))
+    });
     let mut robot_crossing = robot.clone();
     for cable in &mut robot_crossing.cables {
         cable.length_min = Interval::point(21.0);
@@ -70,7 +99,16 @@ fn gw_constraint(c: &mut Criterion) {
     let mut g = c.benchmark_group("paving");
     g.sample_size(10);
     g.bench_function("gw_thesis6_large_eps_0.4m_8deg", |b| {
-        b.iter(|| pave(&Problem::new(vec![&gw_crossing]), &settings, thesis6_region(), &mut |_| true).unwrap().evaluated)
+        b.iter(|| {
+            pave(
+                &Problem::new(vec![&gw_crossing]),
+                &settings,
+                thesis6_region(),
+                &mut |_| true,
+            )
+            .unwrap()
+            .evaluated
+        })
     });
     g.finish();
 }

@@ -4,7 +4,9 @@ use funis::io::read_job;
 use funis::workspace::analyze;
 
 fn main() {
-    let path = std::env::args().nth(1).expect("usage: analyze_job JOB.toml");
+    let path = std::env::args()
+        .nth(1)
+        .expect("usage: analyze_job JOB.toml");
     let mut job = read_job(std::path::Path::new(&path)).unwrap_or_else(|e| {
         eprintln!("{e}");
         std::process::exit(2)
@@ -17,6 +19,9 @@ fn main() {
         a.verdict, a.paving.status, a.paving.counts(), v.inside, v.outside, v.undetermined, v.total, a.paving.elapsed_s
     );
     if let Some(w) = a.witness {
-        println!("witness: {} {:?}", a.paving.constraint_names[w.constraint], w.region);
+        println!(
+            "witness: {} {:?}",
+            a.paving.constraint_names[w.constraint], w.region
+        );
     }
 }

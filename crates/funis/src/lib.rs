@@ -9,10 +9,10 @@
 //! roll–pitch–yaw about the fixed axes x, y, z (see
 //! [`interval::rotation_matrix`]).
 
-pub mod interval;
-pub mod solver;
-pub mod robot;
-pub mod workspace;
-pub mod io;
 mod error;
+pub mod interval;
+pub mod io;
+pub mod robot;
+pub mod solver;
+pub mod workspace;
 pub use error::Error;

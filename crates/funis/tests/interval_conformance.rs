@@ -70,8 +70,12 @@ fn run_file(text: &str) -> usize {
     let mut failures = Vec::new();
     for line in text.lines() {
         let line = line.trim();
-        let Some(stmt) = line.strip_suffix(';') else { continue };
-        let Some((lhs, rhs)) = stmt.split_once('=') else { continue };
+        let Some(stmt) = line.strip_suffix(';') else {
+            continue;
+        };
+        let Some((lhs, rhs)) = stmt.split_once('=') else {
+            continue;
+        };
         let mut parts = lhs.trim().splitn(2, ' ');
         let op = parts.next().unwrap();
         let rest = parts.next().unwrap_or("");
@@ -87,7 +91,12 @@ fn run_file(text: &str) -> usize {
             failures.push(format!("{stmt}: got {got}"));
         }
     }
-    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
     count
 }
 

@@ -32,26 +32,74 @@ macro_rules! unary {
 }
 
 unary!(sqr_encloses, 1e3, |x: Interval| x.sqr(), |p: f64| p * p);
-unary!(sqrt_encloses, 1e3, |x: Interval| x.sqrt(), |p: f64| p.sqrt());
+unary!(sqrt_encloses, 1e3, |x: Interval| x.sqrt(), |p: f64| p
+    .sqrt());
 unary!(exp_encloses, 30.0, |x: Interval| x.exp(), cm::exp);
-unary!(ln_encloses, 1e3, |x: Interval| x.ln(), |p: f64| if p > 0.0 { cm::log(p) } else { f64::NAN });
+unary!(
+    ln_encloses,
+    1e3,
+    |x: Interval| x.ln(),
+    |p: f64| if p > 0.0 { cm::log(p) } else { f64::NAN }
+);
 unary!(sin_encloses, 20.0, |x: Interval| x.sin(), cm::sin);
 unary!(cos_encloses, 20.0, |x: Interval| x.cos(), cm::cos);
 unary!(tan_encloses, 5.0, |x: Interval| x.tan(), cm::tan);
-unary!(asin_encloses, 1.5, |x: Interval| x.asin(), |p: f64| if p.abs() <= 1.0 { cm::asin(p) } else { f64::NAN });
-unary!(acos_encloses, 1.5, |x: Interval| x.acos(), |p: f64| if p.abs() <= 1.0 { cm::acos(p) } else { f64::NAN });
+unary!(
+    asin_encloses,
+    1.5,
+    |x: Interval| x.asin(),
+    |p: f64| if p.abs() <= 1.0 {
+        cm::asin(p)
+    } else {
+        f64::NAN
+    }
+);
+unary!(
+    acos_encloses,
+    1.5,
+    |x: Interval| x.acos(),
+    |p: f64| if p.abs() <= 1.0 {
+        cm::acos(p)
+    } else {
+        f64::NAN
+    }
+);
 unary!(atan_encloses, 50.0, |x: Interval| x.atan(), cm::atan);
 unary!(sinh_encloses, 20.0, |x: Interval| x.sinh(), cm::sinh);
 unary!(cosh_encloses, 20.0, |x: Interval| x.cosh(), cm::cosh);
 unary!(tanh_encloses, 10.0, |x: Interval| x.tanh(), cm::tanh);
 unary!(asinh_encloses, 1e3, |x: Interval| x.asinh(), cm::asinh);
-unary!(acosh_encloses, 1e3, |x: Interval| x.acosh(), |p: f64| if p >= 1.0 { cm::acosh(p) } else { f64::NAN });
-unary!(powi3_encloses, 50.0, |x: Interval| x.powi(3), |p: f64| cm::pow(p, 3.0));
-unary!(powi4_encloses, 50.0, |x: Interval| x.powi(4), |p: f64| cm::pow(p, 4.0));
-unary!(powi_neg3_encloses, 50.0, |x: Interval| x.powi(-3), |p: f64| if p != 0.0 { cm::pow(p, -3.0) } else { f64::NAN });
-unary!(powi_neg2_encloses, 50.0, |x: Interval| x.powi(-2), |p: f64| if p != 0.0 { cm::pow(p, -2.0) } else { f64::NAN });
+unary!(
+    acosh_encloses,
+    1e3,
+    |x: Interval| x.acosh(),
+    |p: f64| if p >= 1.0 { cm::acosh(p) } else { f64::NAN }
+);
+unary!(powi3_encloses, 50.0, |x: Interval| x.powi(3), |p: f64| {
+    cm::pow(p, 3.0)
+});
+unary!(powi4_encloses, 50.0, |x: Interval| x.powi(4), |p: f64| {
+    cm::pow(p, 4.0)
+});
+unary!(
+    powi_neg3_encloses,
+    50.0,
+    |x: Interval| x.powi(-3),
+    |p: f64| if p != 0.0 { cm::pow(p, -3.0) } else { f64::NAN }
+);
+unary!(
+    powi_neg2_encloses,
+    50.0,
+    |x: Interval| x.powi(-2),
+    |p: f64| if p != 0.0 { cm::pow(p, -2.0) } else { f64::NAN }
+);
 unary!(abs_encloses, 1e3, |x: Interval| x.abs(), f64::abs);
-unary!(recip_encloses, 10.0, |x: Interval| x.recip(), |p: f64| if p != 0.0 { 1.0 / p } else { f64::NAN });
+unary!(
+    recip_encloses,
+    10.0,
+    |x: Interval| x.recip(),
+    |p: f64| if p != 0.0 { 1.0 / p } else { f64::NAN }
+);
 
 macro_rules! binary {
     ($name:ident, $range:expr, $iv:expr, $pt:expr) => {
@@ -68,14 +116,54 @@ macro_rules! binary {
     };
 }
 
-binary!(add_encloses, 1e6, |x: Interval, y: Interval| x + y, |p: f64, q: f64| p + q);
-binary!(sub_encloses, 1e6, |x: Interval, y: Interval| x - y, |p: f64, q: f64| p - q);
-binary!(mul_encloses, 1e6, |x: Interval, y: Interval| x * y, |p: f64, q: f64| p * q);
-binary!(div_encloses, 1e3, |x: Interval, y: Interval| x / y, |p: f64, q: f64| if q != 0.0 { p / q } else { f64::NAN });
-binary!(atan2_encloses, 10.0, |y: Interval, x: Interval| y.atan2(x), |p: f64, q: f64| cm::atan2(p + 0.0, q));
-binary!(pow_encloses, 10.0, |x: Interval, y: Interval| x.pow(y), |p: f64, q: f64| if p > 0.0 { cm::pow(p, q) } else { f64::NAN });
-binary!(min_encloses, 1e3, |x: Interval, y: Interval| x.min(y), f64::min);
-binary!(max_encloses, 1e3, |x: Interval, y: Interval| x.max(y), f64::max);
+binary!(
+    add_encloses,
+    1e6,
+    |x: Interval, y: Interval| x + y,
+    |p: f64, q: f64| p + q
+);
+binary!(
+    sub_encloses,
+    1e6,
+    |x: Interval, y: Interval| x - y,
+    |p: f64, q: f64| p - q
+);
+binary!(
+    mul_encloses,
+    1e6,
+    |x: Interval, y: Interval| x * y,
+    |p: f64, q: f64| p * q
+);
+binary!(
+    div_encloses,
+    1e3,
+    |x: Interval, y: Interval| x / y,
+    |p: f64, q: f64| if q != 0.0 { p / q } else { f64::NAN }
+);
+binary!(
+    atan2_encloses,
+    10.0,
+    |y: Interval, x: Interval| y.atan2(x),
+    |p: f64, q: f64| cm::atan2(p + 0.0, q)
+);
+binary!(
+    pow_encloses,
+    10.0,
+    |x: Interval, y: Interval| x.pow(y),
+    |p: f64, q: f64| if p > 0.0 { cm::pow(p, q) } else { f64::NAN }
+);
+binary!(
+    min_encloses,
+    1e3,
+    |x: Interval, y: Interval| x.min(y),
+    f64::min
+);
+binary!(
+    max_encloses,
+    1e3,
+    |x: Interval, y: Interval| x.max(y),
+    f64::max
+);
 
 proptest! {
     /// Intervals near the critical points of the periodic functions.

@@ -9,7 +9,8 @@ use common::example;
 use funis::interval::{Interval, IntervalBox};
 use funis::io::read_robot;
 use funis::solver::{
-    pave, pave_resume, read_checkpoint, refine, Bisection, PaveSettings, Paving, Problem, Status, Traversal,
+    pave, pave_resume, read_checkpoint, refine, Bisection, PaveSettings, Paving, Problem, Status,
+    Traversal,
 };
 use funis::workspace::{CableLength, Inclination};
 
@@ -24,14 +25,31 @@ fn settings(eps: f64) -> PaveSettings {
 }
 
 fn with_threads(n: usize, f: impl FnOnce() -> Paving + Send) -> Paving {
-    rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap().install(f)
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .build()
+        .unwrap()
+        .install(f)
 }
 
 fn same_boxes(a: &Paving, b: &Paving) {
     // Compared without printing: the lists hold thousands of boxes.
-    assert!(a.inside == b.inside, "inside boxes differ ({} vs {})", a.inside.len(), b.inside.len());
-    assert!(a.outside == b.outside, "outside boxes differ ({} vs {})", a.outside.len(), b.outside.len());
-    assert!(a.undetermined == b.undetermined, "undetermined boxes differ");
+    assert!(
+        a.inside == b.inside,
+        "inside boxes differ ({} vs {})",
+        a.inside.len(),
+        b.inside.len()
+    );
+    assert!(
+        a.outside == b.outside,
+        "outside boxes differ ({} vs {})",
+        a.outside.len(),
+        b.outside.len()
+    );
+    assert!(
+        a.undetermined == b.undetermined,
+        "undetermined boxes differ"
+    );
     assert!(a.pending == b.pending, "pending boxes differ");
     assert_eq!(a.witness, b.witness);
     assert_eq!(a.status, b.status);
@@ -43,12 +61,17 @@ fn one_and_two_threads_give_identical_pavings() {
     let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
     let gw = CableLength::new(&robot);
     let incl = Inclination::new(&robot, Interval::ZERO, Interval::point(1.0));
-    for bisection in [Bisection::LargestFirst, Bisection::RoundRobin, Bisection::Smear] {
+    for bisection in [
+        Bisection::LargestFirst,
+        Bisection::RoundRobin,
+        Bisection::Smear,
+    ] {
         for traversal in [Traversal::Exhaustive, Traversal::Certify] {
             let mut s = settings(0.1);
             s.bisection = bisection;
             s.traversal = traversal;
-            let run = || pave(&Problem::new(vec![&gw, &incl]), &s, region(), &mut |_| true).unwrap();
+            let run =
+                || pave(&Problem::new(vec![&gw, &incl]), &s, region(), &mut |_| true).unwrap();
             let one = with_threads(1, run);
             let two = with_threads(2, run);
             same_boxes(&one, &two);
@@ -71,14 +94,26 @@ fn budget_then_resume_from_checkpoint_equals_one_run() {
     s.checkpoint = Some(path.clone());
     let partial = pave(&problem, &s, region(), &mut |_| true).unwrap();
     assert_eq!(partial.status, Status::BoxBudgetExhausted);
-    assert!(partial.evaluated >= 500 && partial.evaluated < 564, "{}", partial.evaluated);
+    assert!(
+        partial.evaluated >= 500 && partial.evaluated < 564,
+        "{}",
+        partial.evaluated
+    );
     assert!(!partial.pending.is_empty());
 
     let cp = read_checkpoint(&path).unwrap();
     // A resumed run gets its budget afresh.
     let again = pave_resume(&problem, &s, cp.paving.clone(), &mut |_| true).unwrap();
-    assert!(again.evaluated >= partial.evaluated + 500, "{} then {}", partial.evaluated, again.evaluated);
-    assert!(cp.paving == partial, "the checkpoint holds the paving exactly (floats round-trip)");
+    assert!(
+        again.evaluated >= partial.evaluated + 500,
+        "{} then {}",
+        partial.evaluated,
+        again.evaluated
+    );
+    assert!(
+        cp.paving == partial,
+        "the checkpoint holds the paving exactly (floats round-trip)"
+    );
     let mut s2 = settings(0.1);
     s2.checkpoint = None;
     let resumed = pave_resume(&problem, &s2, cp.paving, &mut |_| true).unwrap();
@@ -101,7 +136,10 @@ fn interruption_by_the_progress_callback_keeps_pending_boxes() {
     assert!(!p.pending.is_empty());
     let v = p.volumes();
     let sum = v.inside + v.outside + v.undetermined + v.pending;
-    assert!((sum - v.total).abs() < 1e-9 * v.total, "volumes partition the box: {v:?}");
+    assert!(
+        (sum - v.total).abs() < 1e-9 * v.total,
+        "volumes partition the box: {v:?}"
+    );
 }
 
 #[test]
@@ -125,10 +163,22 @@ fn refinement_keeps_every_decided_box() {
     let problem = Problem::new(vec![&gw]);
     let coarse = pave(&problem, &settings(0.4), region(), &mut |_| true).unwrap();
     assert!(!coarse.undetermined.is_empty());
-    let refined = pave_resume(&problem, &settings(0.1), refine(coarse.clone()), &mut |_| true).unwrap();
+    let refined = pave_resume(
+        &problem,
+        &settings(0.1),
+        refine(coarse.clone()),
+        &mut |_| true,
+    )
+    .unwrap();
     assert_eq!(refined.status, Status::Complete);
-    assert!(refined.inside[..coarse.inside.len()] == coarse.inside[..], "coarse inside boxes kept as they were");
-    assert!(refined.outside[..coarse.outside.len()] == coarse.outside[..], "coarse outside boxes kept as they were");
+    assert!(
+        refined.inside[..coarse.inside.len()] == coarse.inside[..],
+        "coarse inside boxes kept as they were"
+    );
+    assert!(
+        refined.outside[..coarse.outside.len()] == coarse.outside[..],
+        "coarse outside boxes kept as they were"
+    );
     let (vc, vr) = (coarse.volumes(), refined.volumes());
     assert!(vr.undetermined < 0.6 * vc.undetermined, "{vr:?} vs {vc:?}");
     assert!((vr.inside + vr.outside + vr.undetermined - vr.total).abs() < 1e-9 * vr.total);
@@ -150,5 +200,8 @@ fn certify_stops_at_the_first_outside_box() {
     let w = p.witness.expect("a witness");
     assert_eq!(w.constraint, 0);
     let full = pave(&problem, &settings(0.1), region(), &mut |_| true).unwrap();
-    assert!(full.evaluated > p.evaluated, "certify does less work than an exhaustive run");
+    assert!(
+        full.evaluated > p.evaluated,
+        "certify does less work than an exhaustive run"
+    );
 }

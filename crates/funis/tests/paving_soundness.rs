@@ -17,21 +17,35 @@ fn deg(x: f64) -> f64 {
     x.to_radians()
 }
 
-fn check(robot: &Robot, paving: &Paving, holds: &dyn Fn(&common::SampledRobot, &[f64]) -> bool, seed: u64) -> (usize, usize) {
+fn check(
+    robot: &Robot,
+    paving: &Paving,
+    holds: &dyn Fn(&common::SampledRobot, &[f64]) -> bool,
+    seed: u64,
+) -> (usize, usize) {
     let mut rng = Rng(seed);
     let (mut inside_checked, mut outside_checked) = (0, 0);
-    assert!(!paving.inside.is_empty() && !paving.outside.is_empty(), "the scenario must have both kinds of boxes");
+    assert!(
+        !paving.inside.is_empty() && !paving.outside.is_empty(),
+        "the scenario must have both kinds of boxes"
+    );
     for k in 0..SAMPLES {
         let robot_sample = sample_robot(robot, &mut rng);
         if k % 2 == 0 {
             let b = &paving.inside[rng.index(paving.inside.len())];
             let pose = rng.in_box(b);
-            assert!(holds(&robot_sample, &pose), "inside box {b:?} fails at pose {pose:?}");
+            assert!(
+                holds(&robot_sample, &pose),
+                "inside box {b:?} fails at pose {pose:?}"
+            );
             inside_checked += 1;
         } else {
             let b = &paving.outside[rng.index(paving.outside.len())].region;
             let pose = rng.in_box(b);
-            assert!(!holds(&robot_sample, &pose), "outside box {b:?} holds at pose {pose:?}");
+            assert!(
+                !holds(&robot_sample, &pose),
+                "outside box {b:?} holds at pose {pose:?}"
+            );
             outside_checked += 1;
         }
     }
@@ -43,7 +57,10 @@ fn run(constraint: &dyn Constraint, region: IntervalBox, eps: Vec<f64>) -> Pavin
     let paving = pave(&problem, &PaveSettings::new(eps), region, &mut |_| true).unwrap();
     assert_eq!(paving.status, Status::Complete);
     let v = paving.volumes();
-    assert!((v.inside + v.outside + v.undetermined - v.total).abs() < 1e-9 * v.total, "volumes partition the box: {v:?}");
+    assert!(
+        (v.inside + v.outside + v.undetermined - v.total).abs() < 1e-9 * v.total,
+        "volumes partition the box: {v:?}"
+    );
     paving
 }
 
@@ -70,7 +87,11 @@ fn thesis6_region() -> IntervalBox {
 #[test]
 fn cable_length_paving_of_thesis6_is_sound() {
     let robot = thesis6_with_limits(21.0, 26.0);
-    let paving = run(&CableLength::new(&robot), thesis6_region(), vec![0.4, 0.4, 0.4, deg(6.0), deg(6.0), deg(6.0)]);
+    let paving = run(
+        &CableLength::new(&robot),
+        thesis6_region(),
+        vec![0.4, 0.4, 0.4, deg(6.0), deg(6.0), deg(6.0)],
+    );
     let (i, o) = check(&robot, &paving, &cable_length_holds, 1);
     assert_eq!(i + o, SAMPLES);
 }
@@ -79,15 +100,28 @@ fn cable_length_paving_of_thesis6_is_sound() {
 fn inclination_paving_of_thesis6_is_sound() {
     let robot = thesis6_with_limits(0.0, 100.0);
     let (min, max) = (Interval::point(deg(5.0)), Interval::point(deg(35.0)));
-    let paving = run(&Inclination::new(&robot, min, max), thesis6_region(), vec![0.4, 0.4, 0.4, deg(6.0), deg(6.0), deg(6.0)]);
-    check(&robot, &paving, &|r, p| inclination_holds(r, p, deg(5.0), deg(35.0)), 2);
+    let paving = run(
+        &Inclination::new(&robot, min, max),
+        thesis6_region(),
+        vec![0.4, 0.4, 0.4, deg(6.0), deg(6.0), deg(6.0)],
+    );
+    check(
+        &robot,
+        &paving,
+        &|r, p| inclination_holds(r, p, deg(5.0), deg(35.0)),
+        2,
+    );
 }
 
 #[test]
 fn point_mass_paving_with_contraction_is_sound() {
     let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
     let region = position_box((-1.0, 5.0), (-1.0, 4.0), (-2.0, 3.0));
-    let paving = run(&CableLength::new(&robot), region, vec![0.05, 0.05, 0.05, 1.0, 1.0, 1.0]);
+    let paving = run(
+        &CableLength::new(&robot),
+        region,
+        vec![0.05, 0.05, 0.05, 1.0, 1.0, 1.0],
+    );
     check(&robot, &paving, &cable_length_holds, 3);
 }
 
@@ -98,7 +132,13 @@ fn conjunction_paving_is_sound() {
     let incl = Inclination::new(&robot, Interval::ZERO, Interval::point(deg(38.0)));
     let problem = Problem::new(vec![&gw, &incl]);
     let eps = vec![0.4, 0.4, 0.4, deg(6.0), deg(6.0), deg(6.0)];
-    let paving = pave(&problem, &PaveSettings::new(eps), thesis6_region(), &mut |_| true).unwrap();
+    let paving = pave(
+        &problem,
+        &PaveSettings::new(eps),
+        thesis6_region(),
+        &mut |_| true,
+    )
+    .unwrap();
     let mut rng = Rng(4);
     for _ in 0..SAMPLES / 2 {
         let r = sample_robot(&robot, &mut rng);
@@ -107,8 +147,16 @@ fn conjunction_paving_is_sound() {
         assert!(cable_length_holds(&r, &pose) && inclination_holds(&r, &pose, 0.0, deg(38.0)));
         let o = &paving.outside[rng.index(paving.outside.len())];
         let pose = rng.in_box(&o.region);
-        let holds = if o.constraint == 0 { cable_length_holds(&r, &pose) } else { inclination_holds(&r, &pose, 0.0, deg(38.0)) };
-        assert!(!holds, "outside box of constraint {} holds at {pose:?}", o.constraint);
+        let holds = if o.constraint == 0 {
+            cable_length_holds(&r, &pose)
+        } else {
+            inclination_holds(&r, &pose, 0.0, deg(38.0))
+        };
+        assert!(
+            !holds,
+            "outside box of constraint {} holds at {pose:?}",
+            o.constraint
+        );
     }
 }
 
@@ -126,7 +174,15 @@ fn shaving_and_minimal_measure_pavings_are_sound() {
         let paving = pave(&problem, &s, region.clone(), &mut |_| true).unwrap();
         assert_eq!(paving.status, Status::Complete);
         let v = paving.volumes();
-        assert!((v.inside + v.outside + v.undetermined - v.total).abs() < 1e-9 * v.total, "{v:?}");
-        check(&robot, &paving, &|r, p| inclination_holds(r, p, 0.0, deg(50.0)), 5 + u64::from(slices));
+        assert!(
+            (v.inside + v.outside + v.undetermined - v.total).abs() < 1e-9 * v.total,
+            "{v:?}"
+        );
+        check(
+            &robot,
+            &paving,
+            &|r, p| inclination_holds(r, p, 0.0, deg(50.0)),
+            5 + u64::from(slices),
+        );
     }
 }

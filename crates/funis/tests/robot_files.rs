@@ -9,7 +9,9 @@ use std::path::Path;
 
 fn robot_error(text: &str) -> String {
     let doc = Document::from_text(Path::new("bad.toml"), text);
-    parse_robot(&doc).expect_err("the file is invalid").to_string()
+    parse_robot(&doc)
+        .expect_err("the file is invalid")
+        .to_string()
 }
 
 const GOOD: &str = r#"
@@ -24,11 +26,20 @@ length_max = 5
 
 #[test]
 fn examples_load() {
-    for r in ["thesis6/robot.toml", "cogiro/robot.toml", "point_mass/robot.toml"] {
+    for r in [
+        "thesis6/robot.toml",
+        "cogiro/robot.toml",
+        "point_mass/robot.toml",
+    ] {
         let robot = read_robot(&example(r)).unwrap_or_else(|e| panic!("{r}: {e}"));
         assert!(robot.n_cables() >= 4);
     }
-    for j in ["thesis6/analysis.toml", "thesis6/analysis_small.toml", "cogiro/analysis.toml", "point_mass/analysis.toml"] {
+    for j in [
+        "thesis6/analysis.toml",
+        "thesis6/analysis_small.toml",
+        "cogiro/analysis.toml",
+        "point_mass/analysis.toml",
+    ] {
         read_job(&example(j)).unwrap_or_else(|e| panic!("{j}: {e}"));
     }
 }
@@ -44,19 +55,38 @@ fn tolerances_and_intervals_are_read_soundly() {
     let pm = read_robot(&example("point_mass/robot.toml")).unwrap();
     let l = pm.cables[0].length_max;
     assert!(l.lo() <= 4.49 && l.hi() >= 4.51);
-    assert_eq!(parse_robot(&Document::from_text(Path::new("g.toml"), GOOD)).unwrap().cables[0].length_max.lo(), 5.0);
+    assert_eq!(
+        parse_robot(&Document::from_text(Path::new("g.toml"), GOOD))
+            .unwrap()
+            .cables[0]
+            .length_max
+            .lo(),
+        5.0
+    );
 }
 
 #[test]
 fn errors_name_line_key_and_expectation() {
     let e = robot_error(&GOOD.replace("length_max = 5", "length_max = 5\nlenght_min = 1"));
-    assert!(e.starts_with("bad.toml:9: `cable[0].lenght_min`: unknown key"), "{e}");
+    assert!(
+        e.starts_with("bad.toml:9: `cable[0].lenght_min`: unknown key"),
+        "{e}"
+    );
     let e = robot_error(&GOOD.replace("length_max = 5", ""));
-    assert!(e.contains("bad.toml:5: `cable[0]`: missing key `length_max`"), "{e}");
+    assert!(
+        e.contains("bad.toml:5: `cable[0]`: missing key `length_max`"),
+        "{e}"
+    );
     let e = robot_error(&GOOD.replace("exit_point = [0, 0, 3]", "exit_point = [0, 3]"));
-    assert!(e.contains("bad.toml:6: `cable[0].exit_point`: expected three coordinates"), "{e}");
+    assert!(
+        e.contains("bad.toml:6: `cable[0].exit_point`: expected three coordinates"),
+        "{e}"
+    );
     let e = robot_error(&GOOD.replace("mass = 2.0", "mass = \"2 ± x\""));
-    assert!(e.contains("bad.toml:3: `platform.mass`") && e.contains("value ± tolerance"), "{e}");
+    assert!(
+        e.contains("bad.toml:3: `platform.mass`") && e.contains("value ± tolerance"),
+        "{e}"
+    );
     let e = robot_error(&GOOD.replace("mass = 2.0", "mass = [3, 1]"));
     assert!(e.contains("lo > hi"), "{e}");
     let e = robot_error(&GOOD.replace("mass = 2.0", "mass = -1"));
@@ -73,19 +103,38 @@ fn job_errors_name_the_key() {
     let job = |body: &str| {
         let text = format!("robot = {:?}\n{body}", robot.display().to_string());
         let doc = Document::from_text(Path::new("job.toml"), &text);
-        parse_job(&doc).map(|_| ()).map_err(|e: FileError| e.to_string())
+        parse_job(&doc)
+            .map(|_| ())
+            .map_err(|e: FileError| e.to_string())
     };
     let ws = "[workspace]\nposition = [[0, 1], [0, 1], [0, 1]]\n";
     assert!(job(&format!("{ws}[[constraint]]\nkind = \"cable_length\"\n")).is_ok());
     let e = job(&format!("{ws}[[constraint]]\nkind = \"cable_lenght\"\n")).unwrap_err();
-    assert!(e.contains("job.toml:5: `constraint[0].kind`: unknown constraint"), "{e}");
+    assert!(
+        e.contains("job.toml:5: `constraint[0].kind`: unknown constraint"),
+        "{e}"
+    );
     let e = job(&format!("{ws}[[constraint]]\nkind = \"inclination\"\n")).unwrap_err();
     assert!(e.contains("max_deg"), "{e}");
-    let e = job(&format!("{ws}[[constraint]]\nkind = \"cable_length\"\n[solver]\nbisection = \"middle\"\n")).unwrap_err();
-    assert!(e.contains("job.toml:7: `solver.bisection`") && e.contains("largest-first"), "{e}");
-    let e = job("[workspace]\nposition = [[0, 1], [0, 1]]\n[[constraint]]\nkind = \"cable_length\"\n").unwrap_err();
-    assert!(e.contains("`workspace.position`: expected three intervals"), "{e}");
+    let e = job(&format!(
+        "{ws}[[constraint]]\nkind = \"cable_length\"\n[solver]\nbisection = \"middle\"\n"
+    ))
+    .unwrap_err();
+    assert!(
+        e.contains("job.toml:7: `solver.bisection`") && e.contains("largest-first"),
+        "{e}"
+    );
+    let e =
+        job("[workspace]\nposition = [[0, 1], [0, 1]]\n[[constraint]]\nkind = \"cable_length\"\n")
+            .unwrap_err();
+    assert!(
+        e.contains("`workspace.position`: expected three intervals"),
+        "{e}"
+    );
     let doc = Document::from_text(Path::new("j.toml"), "robot = \"nowhere.toml\"\n");
     let e = parse_job(&doc).unwrap_err().to_string();
-    assert!(e.contains("j.toml:1: `robot`: robot file") && e.contains("not found"), "{e}");
+    assert!(
+        e.contains("j.toml:1: `robot`: robot file") && e.contains("not found"),
+        "{e}"
+    );
 }

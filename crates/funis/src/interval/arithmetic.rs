@@ -79,9 +79,15 @@ pub fn up(x: f64) -> f64 {
 
 impl Interval {
     /// The empty set.
-    pub const EMPTY: Interval = Interval { lo: f64::INFINITY, hi: f64::NEG_INFINITY };
+    pub const EMPTY: Interval = Interval {
+        lo: f64::INFINITY,
+        hi: f64::NEG_INFINITY,
+    };
     /// The whole real line `[−∞, +∞]`.
-    pub const ENTIRE: Interval = Interval { lo: f64::NEG_INFINITY, hi: f64::INFINITY };
+    pub const ENTIRE: Interval = Interval {
+        lo: f64::NEG_INFINITY,
+        hi: f64::INFINITY,
+    };
     /// `[0, 0]`.
     pub const ZERO: Interval = Interval { lo: 0.0, hi: 0.0 };
     /// `[1, 1]`.
@@ -139,7 +145,10 @@ impl Interval {
     #[inline]
     #[must_use]
     pub fn around(r: f64) -> Interval {
-        Interval { lo: down(r), hi: up(r) }
+        Interval {
+            lo: down(r),
+            hi: up(r),
+        }
     }
 
     /// Lower bound (`+∞` for the empty set).
@@ -159,6 +168,7 @@ impl Interval {
     /// Whether this is the empty set.
     #[inline(always)]
     #[must_use]
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn is_empty(self) -> bool {
         // `!(lo <= hi)` is also true for a NaN bound, which never occurs.
         !(self.lo <= self.hi)
@@ -252,14 +262,20 @@ impl Interval {
     #[inline]
     #[must_use]
     pub fn hull(self, other: Interval) -> Interval {
-        Interval { lo: self.lo.min(other.lo), hi: self.hi.max(other.hi) }
+        Interval {
+            lo: self.lo.min(other.lo),
+            hi: self.hi.max(other.hi),
+        }
     }
 
     /// Intersection of the two sets (possibly empty).
     #[inline]
     #[must_use]
     pub fn intersect(self, other: Interval) -> Interval {
-        let r = Interval { lo: self.lo.max(other.lo), hi: self.hi.min(other.hi) };
+        let r = Interval {
+            lo: self.lo.max(other.lo),
+            hi: self.hi.min(other.hi),
+        };
         if r.is_empty() {
             Interval::EMPTY
         } else {
@@ -272,21 +288,25 @@ impl Interval {
     #[must_use]
     pub fn bisect(self) -> (Interval, Interval) {
         let m = self.mid();
-        (Interval { lo: self.lo, hi: m }, Interval { lo: m, hi: self.hi })
+        (
+            Interval { lo: self.lo, hi: m },
+            Interval { lo: m, hi: self.hi },
+        )
     }
 
     /// Pointwise absolute value (exact).
     #[inline]
     #[must_use]
     pub fn abs(self) -> Interval {
-        if self.is_empty() {
-            self
-        } else if self.lo >= 0.0 {
+        if self.is_empty() || self.lo >= 0.0 {
             self
         } else if self.hi <= 0.0 {
             -self
         } else {
-            Interval { lo: 0.0, hi: (-self.lo).max(self.hi) }
+            Interval {
+                lo: 0.0,
+                hi: (-self.lo).max(self.hi),
+            }
         }
     }
 
@@ -297,7 +317,10 @@ impl Interval {
         if self.is_empty() || other.is_empty() {
             return Interval::EMPTY;
         }
-        Interval { lo: self.lo.min(other.lo), hi: self.hi.min(other.hi) }
+        Interval {
+            lo: self.lo.min(other.lo),
+            hi: self.hi.min(other.hi),
+        }
     }
 
     /// Pointwise maximum (exact).
@@ -307,7 +330,10 @@ impl Interval {
         if self.is_empty() || other.is_empty() {
             return Interval::EMPTY;
         }
-        Interval { lo: self.lo.max(other.lo), hi: self.hi.max(other.hi) }
+        Interval {
+            lo: self.lo.max(other.lo),
+            hi: self.hi.max(other.hi),
+        }
     }
 
     /// `{x² : x ∈ self}`, tight up to one ulp (not `self * self`, which
@@ -319,12 +345,21 @@ impl Interval {
             return self;
         }
         if self.lo >= 0.0 {
-            Interval { lo: down(self.lo * self.lo).max(0.0), hi: up(self.hi * self.hi) }
+            Interval {
+                lo: down(self.lo * self.lo).max(0.0),
+                hi: up(self.hi * self.hi),
+            }
         } else if self.hi <= 0.0 {
-            Interval { lo: down(self.hi * self.hi).max(0.0), hi: up(self.lo * self.lo) }
+            Interval {
+                lo: down(self.hi * self.hi).max(0.0),
+                hi: up(self.lo * self.lo),
+            }
         } else {
             let m = self.lo.abs().max(self.hi);
-            Interval { lo: 0.0, hi: up(m * m) }
+            Interval {
+                lo: 0.0,
+                hi: up(m * m),
+            }
         }
     }
 
@@ -332,11 +367,17 @@ impl Interval {
     #[inline]
     #[must_use]
     pub fn sqrt(self) -> Interval {
-        let x = self.intersect(Interval { lo: 0.0, hi: f64::INFINITY });
+        let x = self.intersect(Interval {
+            lo: 0.0,
+            hi: f64::INFINITY,
+        });
         if x.is_empty() {
             return Interval::EMPTY;
         }
-        Interval { lo: down(x.lo.sqrt()).max(0.0), hi: up(x.hi.sqrt()) }
+        Interval {
+            lo: down(x.lo.sqrt()).max(0.0),
+            hi: up(x.hi.sqrt()),
+        }
     }
 
     /// `{1/x : x ∈ self, x ≠ 0}`, as the hull (entire line if 0 is interior).
@@ -362,15 +403,15 @@ impl Interval {
     }
 }
 
-
-
-
 impl Neg for Interval {
     type Output = Interval;
     /// Exact: `[−hi, −lo]`.
     #[inline(always)]
     fn neg(self) -> Interval {
-        Interval { lo: -self.hi, hi: -self.lo }
+        Interval {
+            lo: -self.hi,
+            hi: -self.lo,
+        }
     }
 }
 
@@ -383,7 +424,10 @@ impl Add for Interval {
         if self.is_empty() || rhs.is_empty() {
             return Interval::EMPTY;
         }
-        Interval { lo: down(self.lo + rhs.lo), hi: up(self.hi + rhs.hi) }
+        Interval {
+            lo: down(self.lo + rhs.lo),
+            hi: up(self.hi + rhs.hi),
+        }
     }
 }
 
@@ -395,7 +439,10 @@ impl Sub for Interval {
         if self.is_empty() || rhs.is_empty() {
             return Interval::EMPTY;
         }
-        Interval { lo: down(self.lo - rhs.hi), hi: up(self.hi - rhs.lo) }
+        Interval {
+            lo: down(self.lo - rhs.hi),
+            hi: up(self.hi - rhs.lo),
+        }
     }
 }
 
@@ -434,7 +481,10 @@ impl Mul for Interval {
         } else if d <= 0.0 {
             (prod_down(b, c), prod_up(a, c))
         } else {
-            (prod_down(a, d).min(prod_down(b, c)), prod_up(a, c).max(prod_up(b, d)))
+            (
+                prod_down(a, d).min(prod_down(b, c)),
+                prod_up(a, c).max(prod_up(b, d)),
+            )
         };
         Interval { lo, hi }
     }
@@ -505,10 +555,22 @@ impl Div for Interval {
             let positive_divisor = c == 0.0;
             let nonneg_numerator = a >= 0.0;
             return match (positive_divisor, nonneg_numerator) {
-                (true, true) => Interval { lo: down(a / d).max(0.0), hi: f64::INFINITY },
-                (true, false) => Interval { lo: f64::NEG_INFINITY, hi: up(b / d).min(0.0) },
-                (false, true) => Interval { lo: f64::NEG_INFINITY, hi: up(a / c).min(0.0) },
-                (false, false) => Interval { lo: down(b / c).max(0.0), hi: f64::INFINITY },
+                (true, true) => Interval {
+                    lo: down(a / d).max(0.0),
+                    hi: f64::INFINITY,
+                },
+                (true, false) => Interval {
+                    lo: f64::NEG_INFINITY,
+                    hi: up(b / d).min(0.0),
+                },
+                (false, true) => Interval {
+                    lo: f64::NEG_INFINITY,
+                    hi: up(a / c).min(0.0),
+                },
+                (false, false) => Interval {
+                    lo: down(b / c).max(0.0),
+                    hi: f64::INFINITY,
+                },
             };
         }
         // 0 ∉ rhs: the four corner quotients bound the range; ∞/∞ corners are
@@ -517,7 +579,10 @@ impl Div for Interval {
         let q2 = a / d;
         let q3 = b / c;
         let q4 = b / d;
-        Interval { lo: down(q1.min(q2).min(q3.min(q4))), hi: up(q1.max(q2).max(q3.max(q4))) }
+        Interval {
+            lo: down(q1.min(q2).min(q3.min(q4))),
+            hi: up(q1.max(q2).max(q3.max(q4))),
+        }
     }
 }
 
@@ -591,8 +656,6 @@ mod tests {
         assert_eq!(Interval::PI.hi(), up(std::f64::consts::PI));
         assert_eq!(Interval::HALF_PI.hi(), up(std::f64::consts::FRAC_PI_2));
         assert_eq!(Interval::TWO_PI.hi(), up(std::f64::consts::TAU));
-        // The float nearest π is below π (π = 3.14159265358979323846…).
-        assert!(std::f64::consts::PI < 3.141_592_653_589_793_238_5_f64.next_up());
     }
 
     #[test]

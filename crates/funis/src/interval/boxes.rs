@@ -19,13 +19,21 @@ impl IntervalBox {
     /// The box of the given bounds (same lengths, `lo ≤ hi`).
     pub fn from_bounds(lo: &[f64], hi: &[f64]) -> Result<IntervalBox, crate::Error> {
         if lo.len() != hi.len() {
-            return Err(crate::Error::InvalidArgument(format!("{} lower bounds for {} upper bounds", lo.len(), hi.len())));
+            return Err(crate::Error::InvalidArgument(format!(
+                "{} lower bounds for {} upper bounds",
+                lo.len(),
+                hi.len()
+            )));
         }
         lo.iter()
             .zip(hi)
             .enumerate()
             .map(|(d, (&a, &b))| {
-                Interval::try_new(a, b).ok_or_else(|| crate::Error::InvalidArgument(format!("dimension {d}: invalid interval [{a}, {b}]")))
+                Interval::try_new(a, b).ok_or_else(|| {
+                    crate::Error::InvalidArgument(format!(
+                        "dimension {d}: invalid interval [{a}, {b}]"
+                    ))
+                })
             })
             .collect::<Result<Vec<_>, _>>()
             .map(IntervalBox)
@@ -59,21 +67,34 @@ impl IntervalBox {
         if self.is_empty() {
             return 0.0;
         }
-        self.0.iter().zip(active).filter(|(_, a)| **a).map(|(x, _)| x.width()).product()
+        self.0
+            .iter()
+            .zip(active)
+            .filter(|(_, a)| **a)
+            .map(|(x, _)| x.width())
+            .product()
     }
 
     /// Normal measure (thesis def. 2.1) with per-dimension scales: the largest
     /// `width_i / scale_i`.
     #[must_use]
     pub fn normal_measure(&self, scale: &[f64]) -> f64 {
-        self.0.iter().zip(scale).map(|(x, s)| x.width() / s).fold(0.0, f64::max)
+        self.0
+            .iter()
+            .zip(scale)
+            .map(|(x, s)| x.width() / s)
+            .fold(0.0, f64::max)
     }
 
     /// Minimal measure (thesis def. 2.2) with per-dimension scales: the
     /// smallest `width_i / scale_i`.
     #[must_use]
     pub fn minimal_measure(&self, scale: &[f64]) -> f64 {
-        self.0.iter().zip(scale).map(|(x, s)| x.width() / s).fold(f64::INFINITY, f64::min)
+        self.0
+            .iter()
+            .zip(scale)
+            .map(|(x, s)| x.width() / s)
+            .fold(f64::INFINITY, f64::min)
     }
 
     /// The two halves of the box cut at the midpoint of dimension `dim`.

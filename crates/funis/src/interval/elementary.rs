@@ -50,7 +50,10 @@ impl Interval {
         if self.is_empty() {
             return self;
         }
-        Interval::from_bounds_unchecked(lo_of(cm::exp(self.lo())).max(0.0), hi_of(cm::exp(self.hi())))
+        Interval::from_bounds_unchecked(
+            lo_of(cm::exp(self.lo())).max(0.0),
+            hi_of(cm::exp(self.hi())),
+        )
     }
 
     /// Natural logarithm over `self ∩ [0, ∞]` (`ln 0 = −∞`); empty if `self < 0`.
@@ -121,7 +124,10 @@ impl Interval {
             return self;
         }
         let h = Interval::HALF_PI.hi();
-        Interval::from_bounds_unchecked(lo_of(cm::atan(self.lo())).max(-h), hi_of(cm::atan(self.hi())).min(h))
+        Interval::from_bounds_unchecked(
+            lo_of(cm::atan(self.lo())).max(-h),
+            hi_of(cm::atan(self.hi())).min(h),
+        )
     }
 
     /// `asin x` over `self ∩ [−1, 1]`, increasing.
@@ -132,7 +138,10 @@ impl Interval {
             return x;
         }
         let h = Interval::HALF_PI.hi();
-        Interval::from_bounds_unchecked(lo_of(cm::asin(x.lo())).max(-h), hi_of(cm::asin(x.hi())).min(h))
+        Interval::from_bounds_unchecked(
+            lo_of(cm::asin(x.lo())).max(-h),
+            hi_of(cm::asin(x.hi())).min(h),
+        )
     }
 
     /// `acos x` over `self ∩ [−1, 1]`, decreasing, within `[0, π]`.
@@ -171,13 +180,22 @@ impl Interval {
             return self;
         }
         let full = Interval::from_bounds_unchecked(-1.0, 1.0);
-        let Some((has_max, has_min)) = extrema_inside(self / Interval::HALF_PI, max_residue, min_residue)
+        let Some((has_max, has_min)) =
+            extrema_inside(self / Interval::HALF_PI, max_residue, min_residue)
         else {
             return full;
         };
         let (a, b) = (f(self.lo()), f(self.hi()));
-        let lo = if has_min { -1.0 } else { lo_of(a.min(b)).max(-1.0) };
-        let hi = if has_max { 1.0 } else { hi_of(a.max(b)).min(1.0) };
+        let lo = if has_min {
+            -1.0
+        } else {
+            lo_of(a.min(b)).max(-1.0)
+        };
+        let hi = if has_max {
+            1.0
+        } else {
+            hi_of(a.max(b)).min(1.0)
+        };
         Interval::from_bounds_unchecked(lo, hi)
     }
 
@@ -190,9 +208,10 @@ impl Interval {
         }
         // Poles are at odd multiples of π/2: residues 1 and 3 modulo 4.
         match extrema_inside(self / Interval::HALF_PI, 1, 3) {
-            Some((false, false)) => {
-                Interval::from_bounds_unchecked(lo_of(cm::tan(self.lo())), hi_of(cm::tan(self.hi())))
-            }
+            Some((false, false)) => Interval::from_bounds_unchecked(
+                lo_of(cm::tan(self.lo())),
+                hi_of(cm::tan(self.hi())),
+            ),
             _ => Interval::ENTIRE,
         }
     }
@@ -217,7 +236,12 @@ impl Interval {
         }
         // `+ 0.0` turns a −0 bound into +0, so that atan2(0, x<0) = π, not −π.
         let (y0, y1, x0, x1) = (y.lo() + 0.0, y.hi() + 0.0, x.lo() + 0.0, x.hi() + 0.0);
-        let c = [cm::atan2(y0, x0), cm::atan2(y0, x1), cm::atan2(y1, x0), cm::atan2(y1, x1)];
+        let c = [
+            cm::atan2(y0, x0),
+            cm::atan2(y0, x1),
+            cm::atan2(y1, x0),
+            cm::atan2(y1, x1),
+        ];
         let lo = c.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = c.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         Interval::from_bounds_unchecked(lo_of(lo).max(-pi_hi), hi_of(hi).min(pi_hi))
@@ -276,7 +300,11 @@ impl Interval {
             return Interval::EMPTY;
         }
         if x.hi() == 0.0 {
-            return if y.hi() > 0.0 { Interval::ZERO } else { Interval::EMPTY };
+            return if y.hi() > 0.0 {
+                Interval::ZERO
+            } else {
+                Interval::EMPTY
+            };
         }
         let mut lo = f64::INFINITY;
         let mut hi = f64::NEG_INFINITY;
@@ -315,7 +343,9 @@ mod tests {
         assert!(x.sin().lo() <= 1f64.sin());
         let y = Interval::new(3.0, 3.5); // contains π
         assert_eq!(y.cos().lo(), -1.0);
-        assert!(Interval::new(0.1, 0.2).sin().subset(Interval::new(0.09, 0.2)));
+        assert!(Interval::new(0.1, 0.2)
+            .sin()
+            .subset(Interval::new(0.09, 0.2)));
         assert_eq!(Interval::new(-10.0, 10.0).sin(), Interval::new(-1.0, 1.0));
     }
 
@@ -329,7 +359,10 @@ mod tests {
     #[test]
     fn atan2_branch_cut() {
         let full = Interval::new(-Interval::PI.hi(), Interval::PI.hi());
-        assert_eq!(Interval::new(-1.0, 1.0).atan2(Interval::new(-2.0, -1.0)), full);
+        assert_eq!(
+            Interval::new(-1.0, 1.0).atan2(Interval::new(-2.0, -1.0)),
+            full
+        );
         let upper = Interval::new(0.0, 1.0).atan2(Interval::new(-2.0, -1.0));
         assert!(upper.hi() >= std::f64::consts::PI && upper.lo() > 1.5);
         let neg_zero = Interval::new(-0.0, 1.0).atan2(Interval::new(-2.0, -1.0));

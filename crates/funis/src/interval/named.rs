@@ -5,10 +5,32 @@ use super::Interval;
 
 /// The names accepted by [`apply_named`], with their arities.
 pub const OPERATIONS: [(&str, usize); 26] = [
-    ("neg", 1), ("add", 2), ("sub", 2), ("mul", 2), ("div", 2), ("sqr", 1), ("sqrt", 1),
-    ("recip", 1), ("abs", 1), ("exp", 1), ("log", 1), ("sin", 1), ("cos", 1), ("tan", 1),
-    ("asin", 1), ("acos", 1), ("atan", 1), ("atan2", 2), ("sinh", 1), ("cosh", 1),
-    ("tanh", 1), ("asinh", 1), ("acosh", 1), ("pow", 2), ("pown", 2), ("min", 2),
+    ("neg", 1),
+    ("add", 2),
+    ("sub", 2),
+    ("mul", 2),
+    ("div", 2),
+    ("sqr", 1),
+    ("sqrt", 1),
+    ("recip", 1),
+    ("abs", 1),
+    ("exp", 1),
+    ("log", 1),
+    ("sin", 1),
+    ("cos", 1),
+    ("tan", 1),
+    ("asin", 1),
+    ("acos", 1),
+    ("atan", 1),
+    ("atan2", 2),
+    ("sinh", 1),
+    ("cosh", 1),
+    ("tanh", 1),
+    ("asinh", 1),
+    ("acosh", 1),
+    ("pow", 2),
+    ("pown", 2),
+    ("min", 2),
 ];
 
 /// Applies the interval operation `op` (IEEE 1788 names: `log` is the natural

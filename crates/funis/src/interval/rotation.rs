@@ -40,13 +40,18 @@ struct AngleTrig {
 fn point_trig(a: f64) -> (Interval, Interval, bool) {
     let c = cm::cos(a);
     let s = cm::sin(a);
-    let clamp = |r: f64| Interval::from_bounds_unchecked(r.next_down().max(-1.0), r.next_up().min(1.0));
+    let clamp =
+        |r: f64| Interval::from_bounds_unchecked(r.next_down().max(-1.0), r.next_up().min(1.0));
     (clamp(c), clamp(s), true)
 }
 
 impl AngleTrig {
     fn new(a: Interval) -> AngleTrig {
-        AngleTrig { whole: (a.cos(), a.sin(), true), at_lo: point_trig(a.lo()), at_hi: point_trig(a.hi()) }
+        AngleTrig {
+            whole: (a.cos(), a.sin(), true),
+            at_lo: point_trig(a.lo()),
+            at_hi: point_trig(a.hi()),
+        }
     }
 }
 
@@ -61,8 +66,16 @@ fn rotation_row(t: &Trig, i: usize) -> [Interval; 3] {
     // respect to that angle.
     let keep = |present: bool, x: Interval| if present { x } else { Interval::ZERO };
     match i {
-        0 => [keep(f1, cp * ct), cp * st * sf - keep(t1, sp * cf), cp * st * cf + keep(t1, sp * sf)],
-        1 => [keep(f1, sp * ct), sp * st * sf + keep(t1, cp * cf), sp * st * cf - keep(t1, cp * sf)],
+        0 => [
+            keep(f1, cp * ct),
+            cp * st * sf - keep(t1, sp * cf),
+            cp * st * cf + keep(t1, sp * sf),
+        ],
+        1 => [
+            keep(f1, sp * ct),
+            sp * st * sf + keep(t1, cp * cf),
+            sp * st * cf - keep(t1, cp * sf),
+        ],
         _ => [keep(f1 && p1, -st), keep(p1, ct * sf), keep(p1, ct * cf)],
     }
 }
@@ -121,7 +134,12 @@ fn rotated_coordinate(rb: &RotationBox, v: &IVec3, i: usize, depth: u32) -> Inte
             .max_by(|&a, &b| rb.angles[a].width().total_cmp(&rb.angles[b].width()));
         if let Some(k) = split {
             let (left, right) = rb.halves(k);
-            let hull = rotated_coordinate(left, v, i, depth - 1).hull(rotated_coordinate(right, v, i, depth - 1));
+            let hull = rotated_coordinate(left, v, i, depth - 1).hull(rotated_coordinate(
+                right,
+                v,
+                i,
+                depth - 1,
+            ));
             return natural.intersect(hull);
         }
     }
@@ -131,19 +149,30 @@ fn rotated_coordinate(rb: &RotationBox, v: &IVec3, i: usize, depth: u32) -> Inte
         let mut t = whole;
         for k in 0..3 {
             if let Some(increasing) = angle_signs[k] {
-                t[k] = if increasing == minimise { rb.trig[k].at_lo } else { rb.trig[k].at_hi };
+                t[k] = if increasing == minimise {
+                    rb.trig[k].at_lo
+                } else {
+                    rb.trig[k].at_hi
+                };
             }
         }
         let mut w = *v;
         for j in 0..3 {
             if let Some(increasing) = coord_signs[j] {
-                let x = if increasing == minimise { v[j].lo() } else { v[j].hi() };
+                let x = if increasing == minimise {
+                    v[j].lo()
+                } else {
+                    v[j].hi()
+                };
                 w[j] = Interval::from_bounds_unchecked(x, x);
             }
         }
         dot(&rotation_row(&t, i), &w)
     };
-    natural.intersect(Interval::from_bounds_unchecked(bound(true).lo(), bound(false).hi()))
+    natural.intersect(Interval::from_bounds_unchecked(
+        bound(true).lo(),
+        bound(false).hi(),
+    ))
 }
 
 /// The rotations of a box of roll–pitch–yaw angles, with the sines, cosines,
@@ -174,7 +203,13 @@ impl RotationBox {
             let d = differentiate(whole, k);
             [0, 1, 2].map(|i| rotation_row(&d, i))
         });
-        RotationBox { angles, trig, rows, derivative_rows, halves: Default::default() }
+        RotationBox {
+            angles,
+            trig,
+            rows,
+            derivative_rows,
+            halves: Default::default(),
+        }
     }
 
     /// The two halves of the box bisected along angle `k`.
@@ -254,6 +289,7 @@ pub fn rotation_matrix_f64(angles: [f64; 3]) -> [[f64; 3]; 3] {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use proptest::prelude::*;
@@ -306,15 +342,26 @@ mod tests {
         let tight = rotation_matrix(&angles);
         let n = 16;
         let mut sampled = [[Interval::EMPTY; 3]; 3];
-        for a in 0..=n { for b in 0..=n { for c in 0..=n {
-            let p = [a, b, c].map(|k| k as f64 / n as f64);
-            let m = rotation_matrix_f64([lo[0] + w * p[0], lo[1] + w * p[1], lo[2] + w * p[2]]);
-            for i in 0..3 { for j in 0..3 { sampled[i][j] = sampled[i][j].hull(Interval::point(m[i][j])); } }
-        }}}
+        for a in 0..=n {
+            for b in 0..=n {
+                for c in 0..=n {
+                    let p = [a, b, c].map(|k| k as f64 / n as f64);
+                    let m =
+                        rotation_matrix_f64([lo[0] + w * p[0], lo[1] + w * p[1], lo[2] + w * p[2]]);
+                    for i in 0..3 {
+                        for j in 0..3 {
+                            sampled[i][j] = sampled[i][j].hull(Interval::point(m[i][j]));
+                        }
+                    }
+                }
+            }
+        }
         let mut worst = 0.0f64;
-        for i in 0..3 { for j in 0..3 {
-            worst = worst.max(tight.0[i][j].width() / (sampled[i][j].width() + 1e-12) - 1.0);
-        }}
+        for i in 0..3 {
+            for j in 0..3 {
+                worst = worst.max(tight.0[i][j].width() / (sampled[i][j].width() + 1e-12) - 1.0);
+            }
+        }
         worst
     }
 

@@ -63,14 +63,22 @@ impl IndexMut<usize> for IVec3 {
 impl Add for IVec3 {
     type Output = IVec3;
     fn add(self, rhs: IVec3) -> IVec3 {
-        IVec3([self.0[0] + rhs.0[0], self.0[1] + rhs.0[1], self.0[2] + rhs.0[2]])
+        IVec3([
+            self.0[0] + rhs.0[0],
+            self.0[1] + rhs.0[1],
+            self.0[2] + rhs.0[2],
+        ])
     }
 }
 
 impl Sub for IVec3 {
     type Output = IVec3;
     fn sub(self, rhs: IVec3) -> IVec3 {
-        IVec3([self.0[0] - rhs.0[0], self.0[1] - rhs.0[1], self.0[2] - rhs.0[2]])
+        IVec3([
+            self.0[0] - rhs.0[0],
+            self.0[1] - rhs.0[1],
+            self.0[2] - rhs.0[2],
+        ])
     }
 }
 
@@ -104,7 +112,11 @@ mod tests {
 
     #[test]
     fn norm_squared_is_tight_around_zero() {
-        let v = IVec3([Interval::new(-1.0, 1.0), Interval::new(2.0, 3.0), Interval::ZERO]);
+        let v = IVec3([
+            Interval::new(-1.0, 1.0),
+            Interval::new(2.0, 3.0),
+            Interval::ZERO,
+        ]);
         let n = v.norm_squared();
         assert!(n.lo() <= 4.0 && n.lo() > 3.99 && n.hi() >= 10.0 && n.hi() < 10.01);
     }

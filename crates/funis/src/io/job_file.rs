@@ -23,8 +23,16 @@ pub fn read_job(path: &Path) -> Result<Job, FileError> {
 /// job file's folder).
 pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
     doc.with_root(|root| {
-        root.deny_unknown(&["name", "robot", "workspace", "constraint", "solver", "output"])?;
-        let robot_value = root.required("robot", "the path of the robot file, relative to this file")?;
+        root.deny_unknown(&[
+            "name",
+            "robot",
+            "workspace",
+            "constraint",
+            "solver",
+            "output",
+        ])?;
+        let robot_value =
+            root.required("robot", "the path of the robot file, relative to this file")?;
         let base = doc.path().parent().unwrap_or(Path::new("."));
         let robot_file = base.join(robot_value.as_str()?);
         if !robot_file.is_file() {
@@ -33,9 +41,16 @@ pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
         let robot = read_robot(&robot_file)?;
         let name = match root.get("name") {
             Some(v) => v.as_str()?.to_string(),
-            None => doc.path().file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default(),
+            None => doc
+                .path()
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default(),
         };
-        let ws_value = root.required("workspace", "a [workspace] table with position and orientation boxes")?;
+        let ws_value = root.required(
+            "workspace",
+            "a [workspace] table with position and orientation boxes",
+        )?;
         let workspace = parse_workspace(&ws_value.as_table()?)?;
         let constraints_value = root.required("constraint", "one or more [[constraint]] tables")?;
         let mut constraints = Vec::new();
@@ -50,7 +65,15 @@ pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
         let output_value = root.get("output");
         let output = output_value.as_ref().map(|v| v.as_table()).transpose()?;
         let (settings, output_dir) = parse_settings(solver.as_ref(), output.as_ref(), &name)?;
-        Ok(Job { name, robot_file, robot, workspace, constraints, settings, output_dir })
+        Ok(Job {
+            name,
+            robot_file,
+            robot,
+            workspace,
+            constraints,
+            settings,
+            output_dir,
+        })
     })
 }
 
@@ -59,7 +82,9 @@ pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
 fn angle(table: &Table<'_>, key: &str) -> Result<Option<Interval>, FileError> {
     let deg_key = format!("{key}_deg");
     match (table.get(key), table.get(&deg_key)) {
-        (Some(_), Some(v)) => Err(v.error(format!("give either `{key}` (rad) or `{deg_key}` (degrees), not both"))),
+        (Some(_), Some(v)) => Err(v.error(format!(
+            "give either `{key}` (rad) or `{deg_key}` (degrees), not both"
+        ))),
         (Some(v), None) => Ok(Some(v.as_interval()?)),
         (None, Some(v)) => Ok(Some(v.as_interval()? * degree())),
         (None, None) => Ok(None),
@@ -69,16 +94,28 @@ fn angle(table: &Table<'_>, key: &str) -> Result<Option<Interval>, FileError> {
 fn three_intervals(v: &Value<'_>, what: &str) -> Result<[Interval; 3], FileError> {
     let items = v.as_array()?;
     if items.len() != 3 {
-        return Err(v.error(format!("expected three intervals for {what}, found {}", items.len())));
+        return Err(v.error(format!(
+            "expected three intervals for {what}, found {}",
+            items.len()
+        )));
     }
-    Ok([items[0].as_interval()?, items[1].as_interval()?, items[2].as_interval()?])
+    Ok([
+        items[0].as_interval()?,
+        items[1].as_interval()?,
+        items[2].as_interval()?,
+    ])
 }
 
 fn parse_workspace(t: &Table<'_>) -> Result<IntervalBox, FileError> {
     t.deny_unknown(&["position", "orientation", "orientation_deg"])?;
-    let p = three_intervals(&t.required("position", "[[x_lo, x_hi], [y_lo, y_hi], [z_lo, z_hi]] (m)")?, "x, y, z (m)")?;
+    let p = three_intervals(
+        &t.required("position", "[[x_lo, x_hi], [y_lo, y_hi], [z_lo, z_hi]] (m)")?,
+        "x, y, z (m)",
+    )?;
     let o = match (t.get("orientation"), t.get("orientation_deg")) {
-        (Some(_), Some(v)) => return Err(v.error("give either `orientation` (rad) or `orientation_deg`, not both")),
+        (Some(_), Some(v)) => {
+            return Err(v.error("give either `orientation` (rad) or `orientation_deg`, not both"))
+        }
         (Some(v), None) => three_intervals(&v, "roll, pitch, yaw (rad)")?,
         (None, Some(v)) => three_intervals(&v, "roll, pitch, yaw (degrees)")?.map(|a| a * degree()),
         (None, None) => [Interval::ZERO; 3],
@@ -87,7 +124,10 @@ fn parse_workspace(t: &Table<'_>) -> Result<IntervalBox, FileError> {
 }
 
 fn parse_constraint(t: &Table<'_>) -> Result<ConstraintSpec, FileError> {
-    let kind_value = t.required("kind", &format!("one of {}", ConstraintSpec::NAMES.join(", ")))?;
+    let kind_value = t.required(
+        "kind",
+        &format!("one of {}", ConstraintSpec::NAMES.join(", ")),
+    )?;
     match kind_value.as_str()? {
         "cable_length" => {
             t.deny_unknown(&["kind"])?;
@@ -98,30 +138,47 @@ fn parse_constraint(t: &Table<'_>) -> Result<ConstraintSpec, FileError> {
             let min = angle(t, "min")?.unwrap_or(Interval::ZERO);
             let max = angle(t, "max")?.ok_or_else(|| t.error("missing key `max_deg` (or `max`, rad): the largest inclination from the vertical"))?;
             if min.lo() < 0.0 || max.hi() > Interval::PI.hi() || min.lo() > max.hi() {
-                return Err(t.error(format!("inclination limits must satisfy 0 ≤ min ≤ max ≤ π rad, found {min} and {max}")));
+                return Err(t.error(format!(
+                    "inclination limits must satisfy 0 ≤ min ≤ max ≤ π rad, found {min} and {max}"
+                )));
             }
             Ok(ConstraintSpec::Inclination { min, max })
         }
-        other => Err(kind_value.error(format!("unknown constraint \"{other}\"; known: {}", ConstraintSpec::NAMES.join(", ")))),
+        other => Err(kind_value.error(format!(
+            "unknown constraint \"{other}\"; known: {}",
+            ConstraintSpec::NAMES.join(", ")
+        ))),
     }
 }
 
-fn parse_settings(solver: Option<&Table<'_>>, output: Option<&Table<'_>>, name: &str) -> Result<(PaveSettings, PathBuf), FileError> {
+fn parse_settings(
+    solver: Option<&Table<'_>>,
+    output: Option<&Table<'_>>,
+    name: &str,
+) -> Result<(PaveSettings, PathBuf), FileError> {
     let mut eps_position = 0.05;
     let mut eps_orientation = 2.0f64.to_radians();
     let mut s = PaveSettings::new(Vec::new());
     s.traversal = Traversal::Certify;
     if let Some(t) = solver {
         t.deny_unknown(&[
-            "eps_position", "eps_orientation", "eps_orientation_deg", "bisection", "measure", "traversal",
-            "shaving_slices", "max_boxes", "max_time_s", "batch_size",
+            "eps_position",
+            "eps_orientation",
+            "eps_orientation_deg",
+            "bisection",
+            "measure",
+            "traversal",
+            "shaving_slices",
+            "max_boxes",
+            "max_time_s",
+            "batch_size",
         ])?;
         if let Some(v) = t.get("eps_position") {
             eps_position = positive(&v)?;
         }
         if let Some(a) = angle(t, "eps_orientation")? {
             eps_orientation = a.mid();
-            if !(eps_orientation > 0.0) {
+            if !eps_orientation.is_finite() || eps_orientation <= 0.0 {
                 return Err(t.error("eps_orientation must be positive"));
             }
         }
@@ -144,10 +201,19 @@ fn parse_settings(solver: Option<&Table<'_>>, output: Option<&Table<'_>>, name: 
             s.max_time_s = Some(positive(&v)?);
         }
         if let Some(v) = t.get("batch_size") {
-            s.batch_size = usize::try_from(v.as_u64()?).map_err(|_| v.error("too large"))?.max(1);
+            s.batch_size = usize::try_from(v.as_u64()?)
+                .map_err(|_| v.error("too large"))?
+                .max(1);
         }
     }
-    s.eps = vec![eps_position, eps_position, eps_position, eps_orientation, eps_orientation, eps_orientation];
+    s.eps = vec![
+        eps_position,
+        eps_position,
+        eps_position,
+        eps_orientation,
+        eps_orientation,
+        eps_orientation,
+    ];
     let mut dir = PathBuf::from("funis-out").join(name);
     if let Some(t) = output {
         t.deny_unknown(&["dir", "checkpoint_every_s"])?;

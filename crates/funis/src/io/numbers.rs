@@ -20,12 +20,18 @@ fn decompose(text: &str) -> Option<(bool, u128, i64)> {
         None => (&t[..], 0),
     };
     let (int_part, frac_part) = mantissa.split_once('.').unwrap_or((mantissa, ""));
-    if !(int_part.chars().all(|c| c.is_ascii_digit()) && frac_part.chars().all(|c| c.is_ascii_digit())) {
+    if !(int_part.chars().all(|c| c.is_ascii_digit())
+        && frac_part.chars().all(|c| c.is_ascii_digit()))
+    {
         return None;
     }
     let digits = format!("{int_part}{frac_part}");
     let digits = digits.trim_start_matches('0');
-    let d = if digits.is_empty() { 0 } else { digits.parse::<u128>().ok()? };
+    let d = if digits.is_empty() {
+        0
+    } else {
+        digits.parse::<u128>().ok()?
+    };
     Some((neg, d, exp - frac_part.len() as i64))
 }
 
@@ -34,7 +40,11 @@ fn binary_decompose(v: f64) -> (u64, i64) {
     let bits = v.abs().to_bits();
     let exp_bits = ((bits >> 52) & 0x7ff) as i64;
     let frac = bits & ((1u64 << 52) - 1);
-    let (mut m, mut e) = if exp_bits == 0 { (frac, -1074) } else { (frac | (1u64 << 52), exp_bits - 1075) };
+    let (mut m, mut e) = if exp_bits == 0 {
+        (frac, -1074)
+    } else {
+        (frac | (1u64 << 52), exp_bits - 1075)
+    };
     while m != 0 && m % 2 == 0 {
         m /= 2;
         e += 1;
@@ -100,11 +110,28 @@ mod tests {
 
     #[test]
     fn exact_and_inexact_literals() {
-        for s in ["10", "-7.5", "0.25", "1e3", "2.5e-1", "0", "-0.0", "1_000.5", "9007199254740992"] {
+        for s in [
+            "10",
+            "-7.5",
+            "0.25",
+            "1e3",
+            "2.5e-1",
+            "0",
+            "-0.0",
+            "1_000.5",
+            "9007199254740992",
+        ] {
             let x = decimal_enclosure(s).unwrap();
             assert_eq!(x.lo(), x.hi(), "{s} should be exact");
         }
-        for s in ["0.1", "0.025", "-10.1", "1e-3", "3.14159", "123456789012345678"] {
+        for s in [
+            "0.1",
+            "0.025",
+            "-10.1",
+            "1e-3",
+            "3.14159",
+            "123456789012345678",
+        ] {
             let x = decimal_enclosure(s).unwrap();
             assert!(x.lo() < x.hi(), "{s} should be widened");
             let r: f64 = s.parse().unwrap();

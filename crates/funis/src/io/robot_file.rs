@@ -29,10 +29,21 @@ pub fn read_robot(path: &Path) -> Result<Robot, FileError> {
 /// Validates the robot described by `doc`.
 pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
     doc.with_root(|root| {
-        root.deny_unknown(&["name", "gravity", "cable_model", "platform", "cable_defaults", "cable"])?;
+        root.deny_unknown(&[
+            "name",
+            "gravity",
+            "cable_model",
+            "platform",
+            "cable_defaults",
+            "cable",
+        ])?;
         let name = match root.get("name") {
             Some(v) => v.as_str()?.to_string(),
-            None => doc.path().file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default(),
+            None => doc
+                .path()
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default(),
         };
         let gravity = match root.get("gravity") {
             None => IVec3([Interval::ZERO, Interval::ZERO, -Interval::around(9.81)]),
@@ -53,11 +64,16 @@ pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
                 }
             },
         };
-        let platform_value = root.required("platform", "a [platform] table with mass (kg) and centre_of_mass (m)")?;
+        let platform_value = root.required(
+            "platform",
+            "a [platform] table with mass (kg) and centre_of_mass (m)",
+        )?;
         let platform_table = platform_value.as_table()?;
         platform_table.deny_unknown(&["mass", "centre_of_mass"])?;
         let platform = Platform {
-            mass: platform_table.required("mass", "the platform mass (kg)")?.as_interval_within(0.0, 1e9, "mass (kg)")?,
+            mass: platform_table
+                .required("mass", "the platform mass (kg)")?
+                .as_interval_within(0.0, 1e9, "mass (kg)")?,
             centre_of_mass: match platform_table.get("centre_of_mass") {
                 Some(v) => v.as_ivec3(Interval::ZERO)?,
                 None => IVec3::point([0.0; 3]),
@@ -82,14 +98,22 @@ pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
         if cables.is_empty() {
             return Err(cables_value.error("a robot needs at least one [[cable]]"));
         }
-        Ok(Robot { name, cables, platform, gravity, cable_model })
+        Ok(Robot {
+            name,
+            cables,
+            platform,
+            gravity,
+            cable_model,
+        })
     })
 }
 
 fn parse_cable(table: &Table<'_>, defaults: Option<&Table<'_>>) -> Result<Cable, FileError> {
     let lookup = |key: &str| table.get(key).or_else(|| defaults.and_then(|d| d.get(key)));
     let optional = |key: &str, what: &str| -> Result<Option<Interval>, FileError> {
-        lookup(key).map(|v| v.as_interval_within(0.0, f64::MAX, what)).transpose()
+        lookup(key)
+            .map(|v| v.as_interval_within(0.0, f64::MAX, what))
+            .transpose()
     };
     let tolerance = |key: &str| -> Result<Interval, FileError> {
         Ok(optional(key, "a tolerance (m, ± on each coordinate)")?.unwrap_or(Interval::ZERO))
@@ -101,7 +125,11 @@ fn parse_cable(table: &Table<'_>, defaults: Option<&Table<'_>>) -> Result<Cable,
             None => Err(table.error(format!("missing key `{key}`: expected {what}"))),
         }
     };
-    let exit_point = point("exit_point", "exit_point_tolerance", "the exit point A_i [x, y, z] (m, world frame)")?;
+    let exit_point = point(
+        "exit_point",
+        "exit_point_tolerance",
+        "the exit point A_i [x, y, z] (m, world frame)",
+    )?;
     let platform_point = point(
         "platform_point",
         "platform_point_tolerance",
@@ -110,14 +138,14 @@ fn parse_cable(table: &Table<'_>, defaults: Option<&Table<'_>>) -> Result<Cable,
     let length_min = optional("length_min", "a length (m)")?.unwrap_or(Interval::ZERO);
     let length_max = match lookup("length_max") {
         Some(v) => v.as_interval_within(0.0, f64::MAX, "a length (m)")?,
-        None => {
-            return Err(table.error(
-                "missing key `length_max`: the maximal cable length (m), here or in [cable_defaults]",
-            ))
-        }
+        None => return Err(table.error(
+            "missing key `length_max`: the maximal cable length (m), here or in [cable_defaults]",
+        )),
     };
     if length_min.lo() > length_max.hi() {
-        return Err(table.error(format!("length_min {length_min} exceeds length_max {length_max}")));
+        return Err(table.error(format!(
+            "length_min {length_min} exceeds length_max {length_max}"
+        )));
     }
     let tension_min = optional("tension_min", "a tension (N)")?;
     let tension_max = optional("tension_max", "a tension (N)")?;

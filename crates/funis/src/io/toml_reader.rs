@@ -51,14 +51,23 @@ pub struct Document {
 impl Document {
     /// Reads `path`.
     pub fn read(path: &Path) -> Result<Document, FileError> {
-        let text = std::fs::read_to_string(path).map_err(|source| FileError::Io { file: path.into(), source })?;
-        Ok(Document { path: path.into(), text })
+        let text = std::fs::read_to_string(path).map_err(|source| FileError::Io {
+            file: path.into(),
+            source,
+        })?;
+        Ok(Document {
+            path: path.into(),
+            text,
+        })
     }
 
     /// A document from text (for tests and in-memory robots).
     #[must_use]
     pub fn from_text(path: &Path, text: &str) -> Document {
-        Document { path: path.into(), text: text.into() }
+        Document {
+            path: path.into(),
+            text: text.into(),
+        }
     }
 
     /// The file's path.
@@ -68,18 +77,30 @@ impl Document {
     }
 
     fn line_of(&self, offset: usize) -> usize {
-        self.text[..offset.min(self.text.len())].bytes().filter(|&b| b == b'\n').count() + 1
+        self.text[..offset.min(self.text.len())]
+            .bytes()
+            .filter(|&b| b == b'\n')
+            .count()
+            + 1
     }
 
     /// Parses the document and calls `f` with its root table.
-    pub fn with_root<T>(&self, f: impl FnOnce(Table<'_>) -> Result<T, FileError>) -> Result<T, FileError> {
+    pub fn with_root<T>(
+        &self,
+        f: impl FnOnce(Table<'_>) -> Result<T, FileError>,
+    ) -> Result<T, FileError> {
         let root = DeTable::parse(&self.text).map_err(|e| FileError::Syntax {
             file: self.path.clone(),
             line: e.span().map_or(1, |s| self.line_of(s.start)),
             message: e.message().trim().to_string(),
         })?;
         let span = root.span();
-        f(Table { doc: self, table: root.get_ref(), key: "", offset: span.start })
+        f(Table {
+            doc: self,
+            table: root.get_ref(),
+            key: "",
+            offset: span.start,
+        })
     }
 }
 
@@ -113,7 +134,11 @@ impl<'a> Table<'a> {
         FileError::Invalid {
             file: self.doc.path.clone(),
             line: self.doc.line_of(self.offset),
-            key: if self.key.is_empty() { "(top level)".into() } else { self.key.to_string() },
+            key: if self.key.is_empty() {
+                "(top level)".into()
+            } else {
+                self.key.to_string()
+            },
             message: message.into(),
         }
     }
@@ -121,12 +146,17 @@ impl<'a> Table<'a> {
     /// The value of `key`, if present.
     #[must_use]
     pub fn get(&self, key: &str) -> Option<Value<'a>> {
-        self.table.get(key).map(|v| Value { doc: self.doc, value: v, key: self.child_key(key) })
+        self.table.get(key).map(|v| Value {
+            doc: self.doc,
+            value: v,
+            key: self.child_key(key),
+        })
     }
 
     /// The value of `key`, or an error saying what it must be.
     pub fn required(&self, key: &str, expected: &str) -> Result<Value<'a>, FileError> {
-        self.get(key).ok_or_else(|| self.error(format!("missing key `{key}`: expected {expected}")))
+        self.get(key)
+            .ok_or_else(|| self.error(format!("missing key `{key}`: expected {expected}")))
     }
 
     /// Fails on any key not in `allowed` (catches misspellings).
@@ -165,7 +195,12 @@ impl<'a> Value<'a> {
     /// A sub-table.
     pub fn as_table(&'a self) -> Result<Table<'a>, FileError> {
         match self.value.get_ref() {
-            DeValue::Table(t) => Ok(Table { doc: self.doc, table: t, key: &self.key, offset: self.value.span().start }),
+            DeValue::Table(t) => Ok(Table {
+                doc: self.doc,
+                table: t,
+                key: &self.key,
+                offset: self.value.span().start,
+            }),
             other => Err(self.error(format!("expected a table, found {}", other.type_str()))),
         }
     }
@@ -176,7 +211,11 @@ impl<'a> Value<'a> {
             DeValue::Array(items) => Ok(items
                 .iter()
                 .enumerate()
-                .map(|(i, v)| Value { doc: self.doc, value: v, key: format!("{}[{i}]", self.key) })
+                .map(|(i, v)| Value {
+                    doc: self.doc,
+                    value: v,
+                    key: format!("{}[{i}]", self.key),
+                })
                 .collect()),
             other => Err(self.error(format!("expected an array, found {}", other.type_str()))),
         }
@@ -184,12 +223,20 @@ impl<'a> Value<'a> {
 
     /// A string.
     pub fn as_str(&self) -> Result<&'a str, FileError> {
-        self.value.get_ref().as_str().ok_or_else(|| self.error(format!("expected a string, found {}", self.value.get_ref().type_str())))
+        self.value.get_ref().as_str().ok_or_else(|| {
+            self.error(format!(
+                "expected a string, found {}",
+                self.value.get_ref().type_str()
+            ))
+        })
     }
 
     /// A boolean.
     pub fn as_bool(&self) -> Result<bool, FileError> {
-        self.value.get_ref().as_bool().ok_or_else(|| self.error("expected true or false"))
+        self.value
+            .get_ref()
+            .as_bool()
+            .ok_or_else(|| self.error("expected true or false"))
     }
 
     /// A non-negative integer.
@@ -197,7 +244,10 @@ impl<'a> Value<'a> {
         match self.value.get_ref() {
             DeValue::Integer(i) => u64::from_str_radix(&i.as_str().replace('_', ""), i.radix())
                 .map_err(|_| self.error("expected a non-negative integer")),
-            other => Err(self.error(format!("expected a non-negative integer, found {}", other.type_str()))),
+            other => Err(self.error(format!(
+                "expected a non-negative integer, found {}",
+                other.type_str()
+            ))),
         }
     }
 
@@ -212,8 +262,14 @@ impl<'a> Value<'a> {
 
     /// A number, enclosed soundly (see [`decimal_enclosure`]).
     pub fn as_number(&self) -> Result<Interval, FileError> {
-        let text = self.number_text().ok_or_else(|| self.error(format!("expected a number, found {}", self.value.get_ref().type_str())))?;
-        decimal_enclosure(&text).ok_or_else(|| self.error(format!("`{text}` is not a finite number")))
+        let text = self.number_text().ok_or_else(|| {
+            self.error(format!(
+                "expected a number, found {}",
+                self.value.get_ref().type_str()
+            ))
+        })?;
+        decimal_enclosure(&text)
+            .ok_or_else(|| self.error(format!("`{text}` is not a finite number")))
     }
 
     /// A number known exactly enough for a setting (its nearest float).
@@ -230,11 +286,18 @@ impl<'a> Value<'a> {
             DeValue::Array(_) => {
                 let items = self.as_array()?;
                 if items.len() != 2 {
-                    return Err(self.error(format!("expected {EXPECTED}; an interval array has two numbers [lo, hi], found {}", items.len())));
+                    return Err(self.error(format!(
+                        "expected {EXPECTED}; an interval array has two numbers [lo, hi], found {}",
+                        items.len()
+                    )));
                 }
                 let (lo, hi) = (items[0].as_number()?, items[1].as_number()?);
                 if lo.mid() > hi.mid() {
-                    return Err(self.error(format!("interval [{}, {}] has lo > hi", lo.mid(), hi.mid())));
+                    return Err(self.error(format!(
+                        "interval [{}, {}] has lo > hi",
+                        lo.mid(),
+                        hi.mid()
+                    )));
                 }
                 Ok(lo.hull(hi))
             }
@@ -272,12 +335,19 @@ impl<'a> Value<'a> {
     pub fn as_ivec3(&self, tolerance: Interval) -> Result<IVec3, FileError> {
         let items = self.as_array()?;
         if items.len() != 3 {
-            return Err(self.error(format!("expected three coordinates [x, y, z] (m), found {}", items.len())));
+            return Err(self.error(format!(
+                "expected three coordinates [x, y, z] (m), found {}",
+                items.len()
+            )));
         }
         let mut out = [Interval::ZERO; 3];
         for (o, item) in out.iter_mut().zip(&items) {
             let x = item.as_interval()?;
-            *o = if tolerance == Interval::ZERO { x } else { Interval::new((x - tolerance).lo(), (x + tolerance).hi()) };
+            *o = if tolerance == Interval::ZERO {
+                x
+            } else {
+                Interval::new((x - tolerance).lo(), (x + tolerance).hi())
+            };
         }
         Ok(IVec3(out))
     }

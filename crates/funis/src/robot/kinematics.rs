@@ -29,8 +29,15 @@ impl Geometry {
     pub fn pick(robot: &Robot, pick: &mut dyn FnMut(crate::interval::Interval) -> f64) -> Geometry {
         let mut point = |v: &IVec3| [pick(v[0]), pick(v[1]), pick(v[2])];
         let exit_points = robot.cables.iter().map(|c| point(&c.exit_point)).collect();
-        let platform_points = robot.cables.iter().map(|c| point(&c.platform_point)).collect();
-        Geometry { exit_points, platform_points }
+        let platform_points = robot
+            .cables
+            .iter()
+            .map(|c| point(&c.platform_point))
+            .collect();
+        Geometry {
+            exit_points,
+            platform_points,
+        }
     }
 }
 

@@ -54,7 +54,9 @@ impl Measure {
         match name {
             "normal" => Ok(Measure::Normal),
             "minimal" => Ok(Measure::Minimal),
-            other => Err(crate::Error::InvalidArgument(format!("unknown measure \"{other}\"; use normal or minimal"))),
+            other => Err(crate::Error::InvalidArgument(format!(
+                "unknown measure \"{other}\"; use normal or minimal"
+            ))),
         }
     }
 }
@@ -84,13 +86,15 @@ pub fn choose_dimension(
     let n = region.dim();
     let splittable = |d: usize| region.0[d].width() > eps[d];
     let widest = || {
-        (0..n)
-            .filter(|&d| splittable(d))
-            .max_by(|&a, &b| (region.0[a].width() / eps[a]).total_cmp(&(region.0[b].width() / eps[b])))
+        (0..n).filter(|&d| splittable(d)).max_by(|&a, &b| {
+            (region.0[a].width() / eps[a]).total_cmp(&(region.0[b].width() / eps[b]))
+        })
     };
     match rule {
         Bisection::LargestFirst => widest(),
-        Bisection::RoundRobin => (0..n).map(|k| (next_dim as usize + k) % n).find(|&d| splittable(d)),
+        Bisection::RoundRobin => (0..n)
+            .map(|k| (next_dim as usize + k) % n)
+            .find(|&d| splittable(d)),
         Bisection::Smear => smear(region, eps, constraints).or_else(widest),
     }
 }
@@ -108,7 +112,13 @@ fn smear(region: &IntervalBox, eps: &[f64], constraints: &[&dyn Constraint]) -> 
     let mut segment_values = Vec::with_capacity(whole.len());
     for d in (0..region.dim()).filter(|&d| region.0[d].width() > eps[d]) {
         let segment: Vec<Interval> = (0..region.dim())
-            .map(|k| if k == d { region.0[k] } else { Interval::point(mid[k]) })
+            .map(|k| {
+                if k == d {
+                    region.0[k]
+                } else {
+                    Interval::point(mid[k])
+                }
+            })
             .collect();
         segment_values.clear();
         for c in constraints {
@@ -117,7 +127,13 @@ fn smear(region: &IntervalBox, eps: &[f64], constraints: &[&dyn Constraint]) -> 
         let spread: f64 = segment_values
             .iter()
             .zip(&whole)
-            .map(|(s, w)| if w.width() > 0.0 && w.width().is_finite() { s.width() / w.width() } else { 0.0 })
+            .map(|(s, w)| {
+                if w.width() > 0.0 && w.width().is_finite() {
+                    s.width() / w.width()
+                } else {
+                    0.0
+                }
+            })
             .sum();
         let score = region.0[d].width() / eps[d] * spread;
         if best.is_none_or(|(_, s)| score > s) {

@@ -42,9 +42,15 @@ const FORMAT: &str = "funis-checkpoint-1";
 /// Writes `contents` to `path` atomically: a temporary file in the same
 /// folder, flushed to disk, then renamed over the target.
 pub fn write_atomically(path: &Path, contents: &[u8]) -> std::io::Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir)?;
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
     {
         let mut f = std::fs::File::create(&tmp)?;
@@ -55,18 +61,36 @@ pub fn write_atomically(path: &Path, contents: &[u8]) -> std::io::Result<()> {
 }
 
 /// Writes a checkpoint of `paving` (JSON; floats round-trip exactly).
-pub fn write_checkpoint(path: &Path, settings: &PaveSettings, paving: &Paving) -> Result<(), CheckpointError> {
-    let cp = Checkpoint { format: FORMAT.into(), settings: settings.clone(), paving: paving.clone() };
-    let json = serde_json::to_vec(&cp)
-        .map_err(|e| CheckpointError::Format { path: path.into(), message: e.to_string() })?;
-    write_atomically(path, &json).map_err(|source| CheckpointError::Io { path: path.into(), source })
+pub fn write_checkpoint(
+    path: &Path,
+    settings: &PaveSettings,
+    paving: &Paving,
+) -> Result<(), CheckpointError> {
+    let cp = Checkpoint {
+        format: FORMAT.into(),
+        settings: settings.clone(),
+        paving: paving.clone(),
+    };
+    let json = serde_json::to_vec(&cp).map_err(|e| CheckpointError::Format {
+        path: path.into(),
+        message: e.to_string(),
+    })?;
+    write_atomically(path, &json).map_err(|source| CheckpointError::Io {
+        path: path.into(),
+        source,
+    })
 }
 
 /// Reads a checkpoint written by [`write_checkpoint`].
 pub fn read_checkpoint(path: &Path) -> Result<Checkpoint, CheckpointError> {
-    let bytes = std::fs::read(path).map_err(|source| CheckpointError::Io { path: path.into(), source })?;
-    let cp: Checkpoint = serde_json::from_slice(&bytes)
-        .map_err(|e| CheckpointError::Format { path: path.into(), message: e.to_string() })?;
+    let bytes = std::fs::read(path).map_err(|source| CheckpointError::Io {
+        path: path.into(),
+        source,
+    })?;
+    let cp: Checkpoint = serde_json::from_slice(&bytes).map_err(|e| CheckpointError::Format {
+        path: path.into(),
+        message: e.to_string(),
+    })?;
     if cp.format != FORMAT {
         return Err(CheckpointError::Format {
             path: path.into(),

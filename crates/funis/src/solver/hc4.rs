@@ -83,7 +83,10 @@ macro_rules! unary_builder {
 
 impl ExprBuilder {
     fn push(&mut self, node: Node) -> NodeId {
-        assert!(self.nodes.len() < MAX_NODES, "expression larger than {MAX_NODES} nodes");
+        assert!(
+            self.nodes.len() < MAX_NODES,
+            "expression larger than {MAX_NODES} nodes"
+        );
         self.nodes.push(node);
         NodeId((self.nodes.len() - 1) as u16)
     }
@@ -108,7 +111,11 @@ impl ExprBuilder {
     /// If `root` is not the last node added.
     #[must_use]
     pub fn finish(self, root: NodeId) -> Expr {
-        assert_eq!(usize::from(root.0) + 1, self.nodes.len(), "the root must be the last node");
+        assert_eq!(
+            usize::from(root.0) + 1,
+            self.nodes.len(),
+            "the root must be the last node"
+        );
         Expr { nodes: self.nodes }
     }
 }
@@ -201,10 +208,18 @@ impl Expr {
                 Node::Mul(a, b) => {
                     // x·y ∈ r with 0 ∈ y and 0 ∈ r leaves x free.
                     let vb = values[usize::from(b)];
-                    let pa = if vb.contains(0.0) && r.contains(0.0) { Interval::ENTIRE } else { r / vb };
+                    let pa = if vb.contains(0.0) && r.contains(0.0) {
+                        Interval::ENTIRE
+                    } else {
+                        r / vb
+                    };
                     narrow(&mut values, a, pa) && {
                         let va = values[usize::from(a)];
-                        let pb = if va.contains(0.0) && r.contains(0.0) { Interval::ENTIRE } else { r / va };
+                        let pb = if va.contains(0.0) && r.contains(0.0) {
+                            Interval::ENTIRE
+                        } else {
+                            r / va
+                        };
                         narrow(&mut values, b, pb)
                     }
                 }
@@ -215,7 +230,11 @@ impl Expr {
                     let proj = va.intersect(s).hull(va.intersect(-s));
                     narrow(&mut values, a, proj)
                 }
-                Node::Sqrt(a) => narrow(&mut values, a, r.intersect(Interval::new(0.0, f64::INFINITY)).sqr()),
+                Node::Sqrt(a) => narrow(
+                    &mut values,
+                    a,
+                    r.intersect(Interval::new(0.0, f64::INFINITY)).sqr(),
+                ),
                 Node::Exp(a) => narrow(&mut values, a, r.ln()),
                 Node::Ln(a) => narrow(&mut values, a, r.exp()),
                 Node::Sin(_) | Node::Cos(_) => true,
@@ -287,7 +306,10 @@ mod tests {
     fn empty_when_unreachable() {
         let expr = squared_distance([Interval::ZERO; 3]);
         let mut inputs = [Interval::new(5.0, 6.0), Interval::ZERO, Interval::ZERO];
-        assert_eq!(expr.revise(&mut inputs, Interval::new(0.0, 1.0)), Revision::Empty);
+        assert_eq!(
+            expr.revise(&mut inputs, Interval::new(0.0, 1.0)),
+            Revision::Empty
+        );
     }
 
     #[test]

@@ -9,7 +9,9 @@ mod paving;
 mod shaving;
 
 pub use bisection::{choose_dimension, is_small, Bisection, Measure};
-pub use checkpoint::{read_checkpoint, write_atomically, write_checkpoint, Checkpoint, CheckpointError};
+pub use checkpoint::{
+    read_checkpoint, write_atomically, write_checkpoint, Checkpoint, CheckpointError,
+};
 pub use constraint::{Constraint, Verdict};
 pub use hc4::{Expr, ExprBuilder, NodeId, Revision, MAX_NODES};
 pub use pave::{pave, pave_resume, refine, PaveSettings, Problem, Progress, Traversal};

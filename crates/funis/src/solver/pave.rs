@@ -36,7 +36,9 @@ impl Traversal {
         match name {
             "certify" => Ok(Traversal::Certify),
             "exhaustive" => Ok(Traversal::Exhaustive),
-            other => Err(crate::Error::InvalidArgument(format!("unknown traversal \"{other}\"; use certify or exhaustive"))),
+            other => Err(crate::Error::InvalidArgument(format!(
+                "unknown traversal \"{other}\"; use certify or exhaustive"
+            ))),
         }
     }
 }
@@ -120,9 +122,13 @@ impl<'a> Problem<'a> {
     pub fn new(constraints: Vec<&'a dyn Constraint>) -> Problem<'a> {
         assert!(constraints.len() <= 64, "at most 64 constraints");
         let names = constraints.iter().map(|c| c.name().to_owned()).collect();
-        let mut ordered: Vec<(usize, &dyn Constraint)> = constraints.into_iter().enumerate().collect();
+        let mut ordered: Vec<(usize, &dyn Constraint)> =
+            constraints.into_iter().enumerate().collect();
         ordered.sort_by_key(|(i, c)| (c.cost(), *i));
-        Problem { constraints: ordered, names }
+        Problem {
+            constraints: ordered,
+            names,
+        }
     }
 
     /// Constraint names in index order.
@@ -159,37 +165,76 @@ fn process(problem: &Problem<'_>, settings: &PaveSettings, item: &PendingBox) ->
         let before = region.clone();
         match constraint.evaluate(&mut region.0) {
             Verdict::Outside => {
-                return Outcome::Outside(OutsideBox { region: before, constraint: index }, removed);
+                return Outcome::Outside(
+                    OutsideBox {
+                        region: before,
+                        constraint: index,
+                    },
+                    removed,
+                );
             }
             Verdict::Inside => proven |= 1 << index,
             Verdict::Undetermined if settings.shaving_slices > 0 => {
-                shave(constraint, &mut region, &settings.eps, settings.shaving_slices);
+                shave(
+                    constraint,
+                    &mut region,
+                    &settings.eps,
+                    settings.shaving_slices,
+                );
             }
             Verdict::Undetermined => {}
         }
         // What the constraint contracted or shaved away is proven outside it.
         if region != before {
-            removed.extend(before.difference(&region).into_iter().map(|r| OutsideBox { region: r, constraint: index }));
+            removed.extend(before.difference(&region).into_iter().map(|r| OutsideBox {
+                region: r,
+                constraint: index,
+            }));
         }
     }
     if proven == problem.all_proven() {
         return Outcome::Inside(region, removed);
     }
-    let open: Vec<&dyn Constraint> =
-        problem.constraints.iter().filter(|(i, _)| proven & (1 << i) == 0).map(|(_, c)| *c).collect();
+    let open: Vec<&dyn Constraint> = problem
+        .constraints
+        .iter()
+        .filter(|(i, _)| proven & (1 << i) == 0)
+        .map(|(_, c)| *c)
+        .collect();
     let dim = if is_small(&region, &settings.eps, settings.measure) {
         None
     } else {
-        choose_dimension(settings.bisection, &region, &settings.eps, item.next_dim, &open)
+        choose_dimension(
+            settings.bisection,
+            &region,
+            &settings.eps,
+            item.next_dim,
+            &open,
+        )
     };
     let Some(dim) = dim else {
-        return Outcome::Undetermined(PendingBox { region, proven, next_dim: item.next_dim }, removed);
+        return Outcome::Undetermined(
+            PendingBox {
+                region,
+                proven,
+                next_dim: item.next_dim,
+            },
+            removed,
+        );
     };
     let (a, b) = region.bisect(dim);
     let next_dim = ((dim + 1) % region.dim()) as u32;
     Outcome::Split(
-        PendingBox { region: a, proven, next_dim },
-        PendingBox { region: b, proven, next_dim },
+        PendingBox {
+            region: a,
+            proven,
+            next_dim,
+        },
+        PendingBox {
+            region: b,
+            proven,
+            next_dim,
+        },
         removed,
     )
 }
@@ -218,11 +263,17 @@ pub fn pave_resume(
     let evaluated_before = paving.evaluated;
     paving.status = Status::Complete;
     while !paving.pending.is_empty() {
-        if settings.max_boxes.is_some_and(|m| paving.evaluated - evaluated_before >= m) {
+        if settings
+            .max_boxes
+            .is_some_and(|m| paving.evaluated - evaluated_before >= m)
+        {
             paving.status = Status::BoxBudgetExhausted;
             break;
         }
-        if settings.max_time_s.is_some_and(|t| start.elapsed().as_secs_f64() >= t) {
+        if settings
+            .max_time_s
+            .is_some_and(|t| start.elapsed().as_secs_f64() >= t)
+        {
             paving.status = Status::TimedOut;
             break;
         }
@@ -230,7 +281,11 @@ pub fn pave_resume(
         // processes exactly the batches of an uninterrupted run.
         let take = batch_size.min(paving.pending.len());
         let batch: Vec<PendingBox> = paving.pending.split_off(paving.pending.len() - take);
-        let outcomes: Vec<Outcome> = batch.par_iter().rev().map(|item| process(problem, settings, item)).collect();
+        let outcomes: Vec<Outcome> = batch
+            .par_iter()
+            .rev()
+            .map(|item| process(problem, settings, item))
+            .collect();
         paving.evaluated += take as u64;
         let mut children = Vec::new();
         let mut witness = None;
@@ -277,7 +332,11 @@ pub fn pave_resume(
         }
         let report = Progress {
             evaluated: paving.evaluated,
-            fraction_done: if total > 0.0 { (settled_volume / total).min(1.0) } else { 0.0 },
+            fraction_done: if total > 0.0 {
+                (settled_volume / total).min(1.0)
+            } else {
+                0.0
+            },
             inside: paving.inside.len() as u64,
             outside: paving.outside.len() as u64,
             undetermined: paving.undetermined.len() as u64,

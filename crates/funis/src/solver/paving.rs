@@ -101,7 +101,11 @@ impl Paving {
     /// A paving with one pending box: the start of a run.
     #[must_use]
     pub fn start(initial: IntervalBox, constraint_names: Vec<String>) -> Paving {
-        let root = PendingBox { region: initial.clone(), proven: 0, next_dim: 0 };
+        let root = PendingBox {
+            region: initial.clone(),
+            proven: 0,
+            next_dim: 0,
+        };
         Paving {
             initial,
             constraint_names,
@@ -139,7 +143,9 @@ impl Paving {
     #[must_use]
     pub fn volumes(&self) -> Volumes {
         let active = self.active_dimensions();
-        let sum = |it: &mut dyn Iterator<Item = &IntervalBox>| it.map(|b| b.volume_in(&active)).fold(0.0, |a, b| a + b);
+        let sum = |it: &mut dyn Iterator<Item = &IntervalBox>| {
+            it.map(|b| b.volume_in(&active)).fold(0.0, |a, b| a + b)
+        };
         Volumes {
             inside: sum(&mut self.inside.iter()),
             outside: sum(&mut self.outside.iter().map(|b| &b.region)),
@@ -190,12 +196,19 @@ impl Paving {
     /// Every box with its status.
     #[must_use]
     pub fn box_table(&self) -> BoxTable {
-        let mut t = BoxTable { dim: self.initial.dim(), ..BoxTable::default() };
+        let mut t = BoxTable {
+            dim: self.initial.dim(),
+            ..BoxTable::default()
+        };
         for b in &self.inside {
             t.push(b, BoxTable::INSIDE, -1);
         }
         for b in &self.outside {
-            t.push(&b.region, BoxTable::OUTSIDE, i16::try_from(b.constraint).unwrap_or(i16::MAX));
+            t.push(
+                &b.region,
+                BoxTable::OUTSIDE,
+                i16::try_from(b.constraint).unwrap_or(i16::MAX),
+            );
         }
         for b in &self.undetermined {
             t.push(&b.region, BoxTable::UNDETERMINED, -1);

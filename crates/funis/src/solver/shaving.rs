@@ -8,12 +8,12 @@ use crate::interval::{Interval, IntervalBox};
 /// the constraint proves them outside. `region` shrinks in place; every point
 /// removed is proven outside the constraint.
 pub fn shave(constraint: &dyn Constraint, region: &mut IntervalBox, eps: &[f64], slices: u32) {
-    for d in 0..region.dim() {
+    for (d, &eps_d) in eps.iter().enumerate().take(region.dim()) {
         for upper in [false, true] {
             loop {
                 let side = region.0[d];
-                let nu = (side.width() / f64::from(slices)).max(eps[d]);
-                if !(nu < side.width()) || !side.is_bounded() {
+                let nu = (side.width() / f64::from(slices)).max(eps_d);
+                if nu >= side.width() || !side.is_bounded() {
                     break;
                 }
                 let slice = if upper {

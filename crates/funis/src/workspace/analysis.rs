@@ -6,7 +6,8 @@ use super::{CableLength, Inclination, POSE_DIM};
 use crate::interval::{Interval, IntervalBox};
 use crate::robot::Robot;
 use crate::solver::{
-    pave_resume, CheckpointError, Constraint, OutsideBox, PaveSettings, Paving, Problem, Progress, Status,
+    pave_resume, CheckpointError, Constraint, OutsideBox, PaveSettings, Paving, Problem, Progress,
+    Status,
 };
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
@@ -40,18 +41,28 @@ impl ConstraintSpec {
         let bad = |m: String| crate::Error::InvalidArgument(m);
         let get = |key: &str| -> Result<Option<Interval>, crate::Error> {
             let rad = params.iter().find(|(k, _)| k == key).map(|(_, v)| *v);
-            let deg = params.iter().find(|(k, _)| *k == format!("{key}_deg")).map(|(_, v)| *v);
+            let deg = params
+                .iter()
+                .find(|(k, _)| *k == format!("{key}_deg"))
+                .map(|(_, v)| *v);
             match (rad, deg) {
                 (Some(_), Some(_)) => Err(bad(format!("give {key} or {key}_deg, not both"))),
                 (Some(r), None) => Ok(Some(Interval::point(r))),
-                (None, Some(d)) => Ok(Some(Interval::point(d) * (Interval::PI / Interval::point(180.0)))),
+                (None, Some(d)) => Ok(Some(
+                    Interval::point(d) * (Interval::PI / Interval::point(180.0)),
+                )),
                 (None, None) => Ok(None),
             }
         };
         let known: &[&str] = match name {
             "cable_length" => &[],
             "inclination" => &["min", "min_deg", "max", "max_deg"],
-            other => return Err(bad(format!("unknown constraint \"{other}\"; known: {}", Self::NAMES.join(", ")))),
+            other => {
+                return Err(bad(format!(
+                    "unknown constraint \"{other}\"; known: {}",
+                    Self::NAMES.join(", ")
+                )))
+            }
         };
         if let Some((k, _)) = params.iter().find(|(k, _)| !known.contains(&k.as_str())) {
             return Err(bad(format!("constraint {name} has no parameter {k}")));
@@ -60,7 +71,8 @@ impl ConstraintSpec {
             "cable_length" => Ok(ConstraintSpec::CableLength),
             _ => {
                 let min = get("min")?.unwrap_or(Interval::ZERO);
-                let max = get("max")?.ok_or_else(|| bad("inclination needs max_deg (or max, rad)".into()))?;
+                let max = get("max")?
+                    .ok_or_else(|| bad("inclination needs max_deg (or max, rad)".into()))?;
                 if min.lo() < 0.0 || max.hi() > Interval::PI.hi() || min.lo() > max.hi() {
                     return Err(bad(format!("inclination limits must satisfy 0 ≤ min ≤ max ≤ π rad, found {min} and {max}")));
                 }
@@ -74,7 +86,9 @@ impl ConstraintSpec {
     pub fn build(&self, robot: &Robot) -> Box<dyn Constraint> {
         match self {
             ConstraintSpec::CableLength => Box::new(CableLength::new(robot)),
-            ConstraintSpec::Inclination { min, max } => Box::new(Inclination::new(robot, *min, *max)),
+            ConstraintSpec::Inclination { min, max } => {
+                Box::new(Inclination::new(robot, *min, *max))
+            }
         }
     }
 }
@@ -101,7 +115,12 @@ pub struct Job {
 impl Job {
     /// A job paving `region` for `robot` (no file, results in memory).
     #[must_use]
-    pub fn for_region(robot: Robot, constraints: Vec<ConstraintSpec>, region: IntervalBox, settings: PaveSettings) -> Job {
+    pub fn for_region(
+        robot: Robot,
+        constraints: Vec<ConstraintSpec>,
+        region: IntervalBox,
+        settings: PaveSettings,
+    ) -> Job {
         Job {
             name: robot.name.clone(),
             robot_file: PathBuf::new(),
@@ -218,7 +237,10 @@ impl Analysis {
 /// The verdict a paving supports.
 #[must_use]
 pub fn conclude(paving: Paving) -> Analysis {
-    let witness = paving.witness.clone().or_else(|| paving.outside.first().cloned());
+    let witness = paving
+        .witness
+        .clone()
+        .or_else(|| paving.outside.first().cloned());
     let verdict = if witness.is_some() {
         AnalysisVerdict::Invalid
     } else if paving.status == Status::Complete && paving.undetermined.is_empty() {
@@ -226,14 +248,20 @@ pub fn conclude(paving: Paving) -> Analysis {
     } else {
         AnalysisVerdict::Undetermined
     };
-    Analysis { verdict, witness, paving }
+    Analysis {
+        verdict,
+        witness,
+        paving,
+    }
 }
 
 /// Errors of the analysis process.
 #[derive(Debug, thiserror::Error)]
 pub enum AnalysisError {
     /// The workspace does not have the pose dimension.
-    #[error("the workspace has {found} dimensions, expected {POSE_DIM} (x, y, z, roll, pitch, yaw)")]
+    #[error(
+        "the workspace has {found} dimensions, expected {POSE_DIM} (x, y, z, roll, pitch, yaw)"
+    )]
     WorkspaceDimension {
         /// Dimensions found.
         found: usize,
@@ -263,18 +291,29 @@ pub fn analyze(
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Result<Analysis, AnalysisError> {
     if job.workspace.dim() != POSE_DIM {
-        return Err(AnalysisError::WorkspaceDimension { found: job.workspace.dim() });
+        return Err(AnalysisError::WorkspaceDimension {
+            found: job.workspace.dim(),
+        });
     }
-    if job.settings.eps.len() != POSE_DIM || job.settings.eps.iter().any(|e| !(*e > 0.0)) {
-        return Err(AnalysisError::Eps { found: job.settings.eps.clone() });
+    if job.settings.eps.len() != POSE_DIM
+        || job.settings.eps.iter().any(|e| !e.is_finite() || *e <= 0.0)
+    {
+        return Err(AnalysisError::Eps {
+            found: job.settings.eps.clone(),
+        });
     }
-    let built: Vec<Box<dyn Constraint>> = job.constraints.iter().map(|c| c.build(&job.robot)).collect();
+    let built: Vec<Box<dyn Constraint>> = job
+        .constraints
+        .iter()
+        .map(|c| c.build(&job.robot))
+        .collect();
     let problem = Problem::new(built.iter().map(|b| b.as_ref()).collect());
     let paving = match resume {
         Some(p) => {
             if p.initial != job.workspace || p.constraint_names != problem.names() {
                 return Err(AnalysisError::Mismatch(
-                    "different workspace or constraints (run without --resume to start over)".into(),
+                    "different workspace or constraints (run without --resume to start over)"
+                        .into(),
                 ));
             }
             if refine {

@@ -51,11 +51,16 @@ impl CableLength {
         }
         let s = b.add(squares[0], squares[1]);
         let root = b.add(s, squares[2]);
-        CableLength { cables, squared_length: b.finish(root) }
+        CableLength {
+            cables,
+            squared_length: b.finish(root),
+        }
     }
 
     fn inputs(region: &[Interval], offset: &IVec3) -> [Interval; 6] {
-        [region[0], region[1], region[2], offset[0], offset[1], offset[2]]
+        [
+            region[0], region[1], region[2], offset[0], offset[1], offset[2],
+        ]
     }
 }
 

@@ -24,12 +24,25 @@ impl Inclination {
     /// allowed for uncertain limits).
     #[must_use]
     pub fn new(robot: &Robot, min: Interval, max: Interval) -> Inclination {
-        let cables = robot.cables.iter().map(|c| (c.exit_point, c.platform_point)).collect();
-        Inclination { cables, cos_max: max.cos(), cos_min: min.cos() }
+        let cables = robot
+            .cables
+            .iter()
+            .map(|c| (c.exit_point, c.platform_point))
+            .collect();
+        Inclination {
+            cables,
+            cos_max: max.cos(),
+            cos_min: min.cos(),
+        }
     }
 
     /// Enclosure of `cos θ` over the box for one cable.
-    fn cosine(region: &[Interval], rotations: &RotationBox, exit_point: &IVec3, platform_point: &IVec3) -> Interval {
+    fn cosine(
+        region: &[Interval],
+        rotations: &RotationBox,
+        exit_point: &IVec3,
+        platform_point: &IVec3,
+    ) -> Interval {
         let c = position(region) + chord_offset(rotations, exit_point, platform_point);
         // u = (A − B)·z = −c_z, h² = c_x² + c_y²; f(u, h²) = u / √(u² + h²) is
         // increasing in u and has the sign of −u in h², so its extrema over
@@ -77,6 +90,10 @@ impl Constraint for Inclination {
 
     fn functions(&self, region: &[Interval], out: &mut Vec<Interval>) {
         let rotations = orientation(region);
-        out.extend(self.cables.iter().map(|(a, b)| Self::cosine(region, &rotations, a, b)));
+        out.extend(
+            self.cables
+                .iter()
+                .map(|(a, b)| Self::cosine(region, &rotations, a, b)),
+        );
     }
 }

@@ -5,7 +5,10 @@ mod cable_length;
 mod inclination;
 mod pose_box;
 
+pub use analysis::{
+    analyze, conclude, Analysis, AnalysisError, AnalysisVerdict, ConstraintSpec, Job, Summary,
+    WitnessSummary,
+};
 pub use cable_length::CableLength;
 pub use inclination::Inclination;
 pub use pose_box::{chord_offset, orientation, position, POSE_DIM, POSE_NAMES};
-pub use analysis::{analyze, conclude, Analysis, AnalysisError, AnalysisVerdict, ConstraintSpec, Job, Summary, WitnessSummary};

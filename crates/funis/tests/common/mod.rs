@@ -8,7 +8,9 @@ use std::path::PathBuf;
 
 /// Path of a file of the repository's `examples/` folder.
 pub fn example(path: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(path)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples")
+        .join(path)
 }
 
 /// xorshift64*: a small seeded generator (tests must be reproducible).
@@ -42,7 +44,13 @@ pub struct SampledRobot {
 }
 
 pub fn sample_robot(robot: &Robot, rng: &mut Rng) -> SampledRobot {
-    let mut p = |v: &funis::interval::IVec3| [rng.in_interval(v[0]), rng.in_interval(v[1]), rng.in_interval(v[2])];
+    let mut p = |v: &funis::interval::IVec3| {
+        [
+            rng.in_interval(v[0]),
+            rng.in_interval(v[1]),
+            rng.in_interval(v[2]),
+        ]
+    };
     let cables = robot
         .cables
         .iter()
@@ -55,7 +63,14 @@ pub fn sample_robot(robot: &Robot, rng: &mut Rng) -> SampledRobot {
     let cables = cables
         .into_iter()
         .zip(&robot.cables)
-        .map(|((a, b, _, _), c)| (a, b, rng.in_interval(c.length_min), rng.in_interval(c.length_max)))
+        .map(|((a, b, _, _), c)| {
+            (
+                a,
+                b,
+                rng.in_interval(c.length_min),
+                rng.in_interval(c.length_max),
+            )
+        })
         .collect();
     SampledRobot { cables }
 }
@@ -66,16 +81,21 @@ pub fn chords(robot: &SampledRobot, pose: &[f64]) -> Vec<[f64; 3]> {
     robot
         .cables
         .iter()
-        .map(|(a, b, _, _)| [0, 1, 2].map(|i| pose[i] + r[i][0] * b[0] + r[i][1] * b[1] + r[i][2] * b[2] - a[i]))
+        .map(|(a, b, _, _)| {
+            [0, 1, 2].map(|i| pose[i] + r[i][0] * b[0] + r[i][1] * b[1] + r[i][2] * b[2] - a[i])
+        })
         .collect()
 }
 
 /// The geometric workspace constraint in plain floats.
 pub fn cable_length_holds(robot: &SampledRobot, pose: &[f64]) -> bool {
-    chords(robot, pose).iter().zip(&robot.cables).all(|(c, (_, _, lo, hi))| {
-        let l = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
-        *lo <= l && l <= *hi
-    })
+    chords(robot, pose)
+        .iter()
+        .zip(&robot.cables)
+        .all(|(c, (_, _, lo, hi))| {
+            let l = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
+            *lo <= l && l <= *hi
+        })
 }
 
 /// The inclination constraint in plain floats (angle from +z of B→A).
