@@ -14,10 +14,10 @@ from .errors import (
     InvalidArgumentError,
     ResultFileError,
 )
-from .robot import InverseKinematics, Robot
+from .robot import InverseKinematics, Robot, TensionDistribution
 
 __all__ = [
     "Analysis", "AnalysisError", "Boxes", "CheckpointError", "FunisError", "InputFileError",
     "InvalidArgumentError", "InverseKinematics", "Job", "ResultFileError", "Robot", "__version__",
-    "analyze", "load_boxes", "pave",
+    "TensionDistribution", "analyze", "load_boxes", "pave",
 ]

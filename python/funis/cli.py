@@ -6,7 +6,7 @@ says so, e.g. ``--deg``), masses in kg, forces in N. Poses are
 roll–pitch–yaw about the fixed axes x, y, z; z points up.
 
 Exit codes: 0 success (for ``analyze``: the verdict is valid), 1 ``analyze``
-verdict invalid or undetermined, 2 bad usage or bad input.
+verdict invalid or undetermined (``tensions``: infeasible), 2 bad usage or bad input.
 """
 
 from __future__ import annotations
@@ -29,7 +29,8 @@ from .robot import Robot
 
 EPILOG = """units: m, rad (degrees where an option says so), kg, N; z up.
 poses: x,y,z,roll,pitch,yaw with roll-pitch-yaw about the fixed axes x, y, z.
-exit codes: 0 success (analyze: valid), 1 analyze invalid or undetermined, 2 bad usage or input."""
+exit codes: 0 success (analyze: valid), 1 analyze invalid or undetermined (tensions: infeasible),
+2 bad usage or input."""
 
 
 def _floats(text: str, n: int, what: str) -> list[float]:
@@ -130,6 +131,34 @@ def cmd_ik(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_tensions(args: argparse.Namespace) -> int:
+    robot = Robot.from_file(args.robot)
+    pose = _floats(args.pose, 6, "--pose")
+    if args.deg:
+        pose[3:] = [math.radians(a) for a in pose[3:]]
+    wrench = _floats(args.wrench, 6, "--wrench") if args.wrench else None
+    d = robot.tension_distribution(pose, method=args.method, wrench=wrench)
+    if args.json:
+        print(json.dumps({"pose": pose, "method": d.method, "feasible": d.feasible, "tensions": d.tensions.tolist(),
+                          "residual": None if math.isnan(d.residual) else d.residual, "wrench": d.wrench.tolist(),
+                          "message": d.message}))
+        return 0 if d.feasible else 1
+    console = Console()
+    verdict = "[bold green]FEASIBLE[/bold green]" if d.feasible else "[bold red]INFEASIBLE[/bold red]"
+    console.print(f"{robot.name}: {verdict} tension distribution ({d.method}); "
+                  f"wrench balanced: force ({', '.join(f'{x:.3f}' for x in d.wrench[:3])}) N, "
+                  f"moment ({', '.join(f'{x:.3f}' for x in d.wrench[3:])}) N·m")
+    if len(d.tensions):
+        table = Table("cable", "tension (N)")
+        for i, t in enumerate(d.tensions):
+            table.add_row(str(i + 1), f"{t:.4f}")
+        console.print(table)
+        console.print(f"equilibrium residual {d.residual:.3e}")
+    if d.message:
+        console.print(f"[red]{d.message}[/red]")
+    return 0 if d.feasible else 1
+
+
 def _report(name: str, result: Analysis, files: list[Path], console: Console) -> None:
     colour = {"valid": "green", "invalid": "red", "undetermined": "yellow"}[result.verdict]
     console.print(f"[bold]{name}[/bold]: [bold {colour}]{result.verdict.upper()}[/bold {colour}] "
@@ -224,6 +253,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--deg", action="store_true", help="the pose's angles are in degrees")
     p.add_argument("--json", action="store_true", help="print JSON (m, rad)")
     p.set_defaults(run=cmd_ik)
+
+    p = command("tensions", "point-wise tension distribution balancing the platform's weight and a wrench")
+    p.add_argument("robot", help="robot file (TOML)")
+    p.add_argument("--pose", required=True, help="x,y,z,roll,pitch,yaw: m and rad (degrees with --deg)")
+    p.add_argument("--deg", action="store_true", help="the pose's angles are in degrees")
+    p.add_argument("--method", default="closed-form", choices=["closed-form", "min-norm", "lp-sum", "lp-max"],
+                   help="Pott's improved closed form (default), minimum 2-norm, or an LP minimising the sum or the maximum")
+    p.add_argument("--wrench", metavar="FX,FY,FZ,MX,MY,MZ",
+                   help="applied wrench on the platform: N and N·m about its origin, world frame (default 0)")
+    p.add_argument("--json", action="store_true", help="print JSON; exit status 1 when infeasible")
+    p.set_defaults(run=cmd_tensions)
 
     def run_options(p: argparse.ArgumentParser) -> None:
         p.add_argument("--threads", type=int, default=0, help="worker threads (default: one per core); results do not depend on it")

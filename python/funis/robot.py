@@ -34,6 +34,36 @@ class InverseKinematics:
     unit_vectors: np.ndarray
 
 
+@dataclass(frozen=True)
+class TensionDistribution:
+    """Tensions at one pose that balance the platform's weight and an applied wrench.
+
+    A floating-point result for one pose (it decides no box): ``feasible`` says whether
+    the equilibrium residual is negligible and every tension is within its limits.
+
+    Attributes
+    ----------
+    method : str
+        ``"min-norm"``, ``"closed-form"``, ``"lp-sum"`` or ``"lp-max"``.
+    feasible : bool
+    tensions : numpy.ndarray
+        ``(m,)`` tensions (N); empty if the method found none.
+    residual : float
+        Largest entry of ``|W τ + w|`` (N or N·m).
+    wrench : numpy.ndarray
+        ``(6,)`` external wrench balanced: force (N) and moment about the platform origin (N·m), world frame.
+    message : str or None
+        Why the distribution is infeasible.
+    """
+
+    method: str
+    feasible: bool
+    tensions: np.ndarray
+    residual: float
+    wrench: np.ndarray
+    message: str | None
+
+
 class Robot:
     """A cable-driven parallel robot with its tolerances.
 
@@ -95,6 +125,42 @@ class Robot:
 
             raise InvalidArgumentError(f"a pose has 6 values (x, y, z, roll, pitch, yaw), got {len(pose)}")
         return InverseKinematics(**self._native.inverse_kinematics(pose))
+
+    def tension_distribution(
+        self, pose: Sequence[float], *, method: str = "closed-form", wrench: Sequence[float] | None = None
+    ) -> TensionDistribution:
+        """Tensions (N) at ``pose`` (m, rad) balancing the platform's weight plus ``wrench``.
+
+        Parameters
+        ----------
+        pose : sequence of 6 floats
+        method : {"closed-form", "min-norm", "lp-sum", "lp-max"}
+            Pott's improved closed form (nearest to the middle of the limits), the minimum
+            2-norm solution (limits only checked), or a linear program minimising the sum or
+            the largest tension within the limits.
+        wrench : sequence of 6 floats, optional
+            Applied force (N) and moment about the platform origin (N·m), world frame.
+
+        Examples
+        --------
+        >>> import funis
+        >>> robot = funis.Robot.from_file("examples/ipanema2/robot.toml")
+        >>> d = robot.tension_distribution([0, 0, 3, 0, 0, 0], method="lp-sum")
+        >>> d.feasible, d.residual < 1e-8
+        (True, True)
+        """
+        from .errors import InvalidArgumentError
+
+        pose = [float(p) for p in pose]
+        applied = [0.0] * 6 if wrench is None else [float(w) for w in wrench]
+        if len(pose) != 6 or len(applied) != 6:
+            raise InvalidArgumentError("pose and wrench have 6 values each")
+        d = json.loads(self._native.tension_distribution(pose, applied, method))
+        return TensionDistribution(
+            method=d["method"], feasible=d["feasible"], tensions=np.array(d["tensions"], dtype=float),
+            residual=float("nan") if d["residual"] is None else d["residual"], wrench=np.array(d["wrench"]),
+            message=d["message"],
+        )
 
     def __repr__(self) -> str:
         return f"Robot({self.name!r}, {self.n_cables} cables)"

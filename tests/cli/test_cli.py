@@ -18,7 +18,7 @@ def run(*args: str, check_code: int | None = None) -> subprocess.CompletedProces
 def test_help_states_units() -> None:
     p = run("--help", check_code=0)
     assert "units: m, rad" in p.stdout and "exit codes" in p.stdout
-    for command in ("check", "ik", "analyze", "pave", "plot"):
+    for command in ("check", "ik", "tensions", "analyze", "pave", "plot"):
         h = run(command, "--help", check_code=0).stdout
         assert "units" in h
 
@@ -35,6 +35,18 @@ def test_ik() -> None:
     assert abs(d["lengths"][0] - (4 + 2.25 + 4) ** 0.5) < 1e-12
     p = run("ik", "examples/thesis6/robot.toml", "--pose", "0,-1.25,-21,7.5,0,5", "--deg", check_code=0)
     assert "23.8" in p.stdout
+
+
+def test_tensions() -> None:
+    d = json.loads(run("tensions", "examples/ipanema2/robot.toml", "--pose", "0,0,3,0,0,0", "--method", "lp-max",
+                       "--json", check_code=0).stdout)
+    assert d["feasible"] and len(d["tensions"]) == 8 and max(d["tensions"]) <= 200
+    p = run("tensions", "examples/ipanema2/robot.toml", "--pose", "0,0,3,0,0,0", "--wrench", "5000,0,0,0,0,0", check_code=1)
+    assert "INFEASIBLE" in p.stdout
+    d = json.loads(run("tensions", "examples/ipanema2/robot.toml", "--pose", "0,0,3,0,0,0", "--wrench", "5000,0,0,0,0,0",
+                       "--json", check_code=1).stdout)
+    assert not d["feasible"] and d["message"]
+    run("tensions", "examples/ipanema2/robot.toml", "--pose", "0,0,3", check_code=2)
 
 
 def test_analyze_json_and_exit_codes(tmp_path) -> None:

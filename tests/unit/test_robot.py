@@ -66,3 +66,27 @@ def test_file_errors_are_input_file_errors(tmp_path) -> None:
     assert isinstance(e.value, ValueError) and "expected three coordinates" in str(e.value)
     with pytest.raises(funis.InputFileError, match="cannot read"):
         funis.Robot.from_file(tmp_path / "missing.toml")
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.floats(-0.8, 0.8), min_size=3, max_size=3), st.lists(st.floats(-0.2, 0.2), min_size=3, max_size=3))
+def test_tension_distributions_balance_the_weight(p, angles) -> None:
+    """Every feasible distribution balances the weight (checked here with NumPy) within the limits."""
+    robot = funis.Robot.from_file("examples/ipanema2/robot.toml")
+    pose = [p[0] * 3, p[1] * 2, 3 + p[2] * 1.5, *angles]
+    a, b = robot.nominal_points()
+    rot = rotation(*pose[3:])
+    qb = b @ rot.T
+    u = a - (pose[:3] + qb)
+    u /= np.linalg.norm(u, axis=1)[:, None]
+    w = np.vstack([u.T, np.cross(qb, u).T])
+    weight = np.array([0, 0, -10 * 9.81])
+    wrench = np.concatenate([weight, np.cross(rot @ np.array([0, 0, 0.5]), weight)])
+    results = {m: robot.tension_distribution(pose, method=m) for m in ("closed-form", "lp-sum", "lp-max", "min-norm")}
+    for m, d in results.items():
+        if d.feasible:
+            assert np.abs(w @ d.tensions + wrench).max() < 1e-6, m
+            assert d.tensions.min() >= -1e-6 and d.tensions.max() <= 200 + 1e-6, m
+    if results["closed-form"].feasible:
+        assert results["lp-sum"].feasible, "the LP decides feasibility exactly: it must find one too"
+        assert results["lp-sum"].tensions.sum() <= results["closed-form"].tensions.sum() + 1e-6

@@ -122,6 +122,13 @@ impl PyRobot {
         d.set_item("unit_vectors", array2(py, &ik.unit_vectors)?)?;
         Ok(d)
     }
+
+    /// Point-wise tension distribution at `pose` (m, rad) balancing the
+    /// platform's weight plus `applied` (N, N·m about Q), as JSON.
+    fn tension_distribution(&self, pose: [f64; 6], applied: [f64; 6], method: &str) -> PyResult<String> {
+        let method = core(funis::statics::TensionMethod::from_name(method))?;
+        to_json(&funis::statics::tension_distribution(&self.0, pose, applied, method))
+    }
 }
 
 fn array2<'py>(py: Python<'py>, rows: &[[f64; 3]]) -> PyResult<Bound<'py, PyArray2<f64>>> {

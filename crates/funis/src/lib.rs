@@ -16,3 +16,4 @@ pub mod robot;
 pub mod solver;
 pub mod workspace;
 pub use error::Error;
+pub mod statics;
