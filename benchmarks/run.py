@@ -105,6 +105,45 @@ def run_codac_with_timeout(args: tuple, timeout_s: float) -> dict | None:
                     "outside": math.nan, "undetermined": math.nan}
 
 
+def caspr_wcw_benchmark() -> list[str]:
+    """CASPR's published benchmark: WCW of IPAnema 2 at a fixed orientation on the planes z = 2, 3, 4 m,
+    x ∈ [−4, 4], y ∈ [−3, 3], 0.1 m grid (14 823 poses)."""
+    import numpy as np
+
+    robot = funis.Robot.from_file(ROOT / "examples/ipanema2/robot.toml")
+    xs, ys = np.linspace(-4, 4, 81), np.linspace(-3, 3, 61)
+    poses = np.array([[x, y, z, 0, 0, 0] for z in (2.0, 3.0, 4.0) for x in xs for y in ys])
+    t = time.perf_counter()
+    verdicts = funis.evaluate_poses(robot, "wcw", poses)
+    grid_s = time.perf_counter() - t
+    counts = np.bincount(verdicts, minlength=3)
+    t = time.perf_counter()
+    paving = funis.pave(robot, "wcw", [(-4, 4), (-3, 3), (2, 4), (0, 0), (0, 0), (0, 0)], eps=[0.1, 0.1])
+    pave_s = time.perf_counter() - t
+    v = paving.volumes
+    return [
+        "## Wrench-closure workspace of IPAnema 2 (CASPR's benchmark)",
+        "",
+        "IPAnema 2 (8 cables, CASPR's geometry), fixed orientation, planes z = 2, 3, 4 m over "
+        "x ∈ [−4, 4] m, y ∈ [−3, 3] m. CASPR's published figures (MATLAB, i7-4770, not run here: no "
+        "MATLAB on this machine) are 89–455 s for the 14 823 grid poses, about 6 ms per pose at best.",
+        "",
+        "| run | time | poses / boxes | inside | outside | undetermined |",
+        "|---|---|---|---|---|---|",
+        f"| funis grid mode (each pose a degenerate box, verified) | {grid_s:.3f} s "
+        f"({1e6 * grid_s / len(poses):.0f} µs per pose) | {len(poses):,} poses | {counts[1]:,} | {counts[0]:,} | {counts[2]:,} |",
+        f"| funis guaranteed paving of x × y × z ∈ [−4, 4] × [−3, 3] × [2, 4], ε = 0.1 m | {pave_s:.2f} s | "
+        f"{len(paving.boxes):,} boxes | {100 * v['inside'] / v['total']:.2f} % | {100 * v['outside'] / v['total']:.2f} % | "
+        f"{100 * (v['undetermined'] + v['pending']) / v['total']:.2f} % |",
+        "",
+        "The grid mode is guaranteed at each pose (no sampling between poses); the paving covers the "
+        "whole volume. The undetermined band of the paving comes from the enclosure of the 6 × 6 "
+        "interval systems over 0.1 m boxes near the border of the WCW (a point-wise evaluation decides "
+        "every grid pose).",
+        "",
+    ]
+
+
 def criterion_results() -> dict[str, float]:
     """Mean times (ns) of the criterion benches, if they were run."""
     out = {}
@@ -158,6 +197,8 @@ def main() -> None:
         codac = run_codac_with_timeout((lmin, lmax, ep, ed), args.budget)
         rows.append((title, nominal, tolerant, codac))
 
+    print("case: CASPR's IPAnema 2 WCW benchmark", file=sys.stderr)
+    caspr = caspr_wcw_benchmark()
     crit = criterion_results()
     lines = [
         "# Benchmarks",
@@ -188,6 +229,7 @@ def main() -> None:
                             if nominal["undetermined"] > 0 else "no undetermined volume in either")
             lines += [f"Ratio Codac / funis (nominal): time × {codac['time_s'] / max(nominal['time_s'], 1e-9):.1f}, "
                       f"boxes × {codac['boxes'] / max(nominal['boxes'], 1):.1f}, {undetermined}.", ""]
+    lines += caspr
     if crit:
         lines += ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",
                   "| bench | mean time | per item |", "|---|---|---|"]

@@ -5,7 +5,7 @@ them. Every answer is proven in interval arithmetic with outward rounding.
 """
 
 from ._core import __version__
-from .analysis import Analysis, Boxes, Job, analyze, load_boxes, pave
+from .analysis import Analysis, Boxes, Job, analyze, evaluate_poses, load_boxes, pave
 from .errors import (
     AnalysisError,
     CheckpointError,
@@ -19,5 +19,5 @@ from .robot import InverseKinematics, Robot, TensionDistribution
 __all__ = [
     "Analysis", "AnalysisError", "Boxes", "CheckpointError", "FunisError", "InputFileError",
     "InvalidArgumentError", "InverseKinematics", "Job", "ResultFileError", "Robot", "__version__",
-    "TensionDistribution", "analyze", "load_boxes", "pave",
+    "TensionDistribution", "analyze", "evaluate_poses", "load_boxes", "pave",
 ]

@@ -68,4 +68,10 @@ def pave(
     threads: int = 0,
     progress: ProgressCallback | None = None,
 ) -> Analysis: ...
+def evaluate_poses(
+    robot: Robot,
+    constraints: list[tuple[str, list[tuple[str, float]]]],
+    poses: npt.NDArray[np.float64],
+    threads: int = 0,
+) -> npt.NDArray[np.int8]: ...
 def interval_op(op: str, args: list[tuple[float, float]]) -> tuple[float, float] | None: ...

@@ -324,3 +324,39 @@ def pave(
         threads=threads, progress=progress,
     )
     return Analysis._from_native(native)
+
+
+def evaluate_poses(
+    robot: Robot | str | PathLike[str],
+    constraints: str | Sequence[str | tuple[str, dict[str, float]]],
+    poses: Sequence[Sequence[float]] | np.ndarray,
+    *,
+    threads: int = 0,
+) -> np.ndarray:
+    """Point-wise ("grid mode") verdicts, still guaranteed: each pose is a degenerate box.
+
+    Parameters
+    ----------
+    robot : Robot or path
+    constraints : str or list
+        As for :func:`pave`.
+    poses : array of shape (n, 6)
+        x, y, z (m), roll, pitch, yaw (rad).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(n,)`` int8: 1 inside (proven, for every robot within the tolerances), 0 outside, 2 undetermined.
+
+    Examples
+    --------
+    >>> import funis
+    >>> funis.evaluate_poses("examples/ipanema2/robot.toml", "wcw", [[0, 0, 3, 0, 0, 0], [3.9, 0, 3, 0, 0, 0]]).tolist()
+    [1, 0]
+    """
+    if not isinstance(robot, Robot):
+        robot = Robot.from_file(robot)
+    array = np.ascontiguousarray(np.asarray(poses, dtype=float))
+    if array.ndim != 2 or array.shape[1] != 6:
+        raise InvalidArgumentError(f"poses must have shape (n, 6), got {array.shape}")
+    return _core.evaluate_poses(robot._native, _constraint_list(constraints), array, threads)

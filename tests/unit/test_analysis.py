@@ -23,6 +23,15 @@ def test_verdicts_of_the_examples(tmp_path) -> None:
     assert len(point_mass.witness["region"]) == 6
 
 
+def test_statics_jobs(tmp_path) -> None:
+    sew = funis.analyze(job_in(tmp_path, "cogiro/sew.toml"))
+    assert sew.verdict == "valid" and sew.constraints == ["cable_length", "sew"]
+    grid = funis.evaluate_poses("examples/ipanema2/robot.toml", ["wcw"], [[0, 0, 3, 0, 0, 0], [0, 0, 3, 0.1, 0, 0]])
+    assert grid.tolist() == [1, 1]
+    above = funis.evaluate_poses("examples/cogiro/robot.toml", "sew", [[0, 0, 8, 0, 0, 0], [0, 0, 2, 0, 0, 0]])
+    assert above.tolist() == [0, 1]
+
+
 def test_volumes_partition_the_workspace(tmp_path) -> None:
     r = funis.analyze(job_in(tmp_path))
     v = r.volumes

@@ -368,6 +368,36 @@ fn pave(
     core(out).map(PyAnalysis)
 }
 
+/// The verdict at each pose of an `(n, 6)` array (m, rad) of the
+/// conjunction of `constraints`: 1 inside, 0 outside, 2 undetermined.
+#[pyfunction]
+#[pyo3(signature = (robot, constraints, poses, threads=0))]
+fn evaluate_poses<'py>(
+    py: Python<'py>,
+    robot: &PyRobot,
+    constraints: Vec<(String, Vec<(String, f64)>)>,
+    poses: numpy::PyReadonlyArray2<'py, f64>,
+    threads: usize,
+) -> PyResult<Bound<'py, PyArray1<i8>>> {
+    let specs = core(constraints.iter().map(|(n, p)| ConstraintSpec::from_name(n, p)).collect::<Result<Vec<_>, _>>())?;
+    let array = poses.as_array();
+    if array.ncols() != 6 {
+        return Err(to_py_err(funis::Error::InvalidArgument(format!("poses must be an (n, 6) array, got {} columns", array.ncols()))));
+    }
+    let rows: Vec<[f64; 6]> = array.rows().into_iter().map(|r| std::array::from_fn(|k| r[k])).collect();
+    let robot = &robot.0;
+    let verdicts = run_parallel(py, threads, None, |_| funis::workspace::evaluate_poses(robot, &specs, &rows))?;
+    let codes = verdicts
+        .into_iter()
+        .map(|v| match v {
+            funis::solver::Verdict::Inside => BoxTable::INSIDE,
+            funis::solver::Verdict::Outside => BoxTable::OUTSIDE,
+            funis::solver::Verdict::Undetermined => BoxTable::UNDETERMINED,
+        })
+        .collect();
+    Ok(PyArray1::from_vec(py, codes))
+}
+
 /// Applies an interval operation by name to `[lo, hi]` pairs (for
 /// cross-checks against other interval libraries); `None` if unknown.
 #[pyfunction]
@@ -400,6 +430,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run_analysis, m)?)?;
     m.add_function(wrap_pyfunction!(pave, m)?)?;
     m.add_function(wrap_pyfunction!(interval_op, m)?)?;
+    m.add_function(wrap_pyfunction!(evaluate_poses, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

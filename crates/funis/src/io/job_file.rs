@@ -133,6 +133,14 @@ fn parse_constraint(t: &Table<'_>) -> Result<ConstraintSpec, FileError> {
             t.deny_unknown(&["kind"])?;
             Ok(ConstraintSpec::CableLength)
         }
+        "sew" => {
+            t.deny_unknown(&["kind"])?;
+            Ok(ConstraintSpec::Sew)
+        }
+        "wcw" => {
+            t.deny_unknown(&["kind"])?;
+            Ok(ConstraintSpec::Wcw)
+        }
         "inclination" => {
             t.deny_unknown(&["kind", "min", "min_deg", "max", "max_deg"])?;
             let min = angle(t, "min")?.unwrap_or(Interval::ZERO);

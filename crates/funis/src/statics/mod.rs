@@ -1,8 +1,14 @@
 //! Statics of segment cables: wrench matrices and point-wise tension
 //! distributions.
 
+mod equilibrium;
+mod linear_systems;
 mod tension_distribution;
+mod wrench_closure;
 mod wrench_matrix;
 
+pub use equilibrium::{weight_wrench_enclosure, StaticEquilibrium};
+pub use linear_systems::{enclose_solutions, IMatrix};
 pub use tension_distribution::{tension_distribution, TensionDistribution, TensionMethod};
+pub use wrench_closure::{is_wrench_closure_f64, WrenchClosure};
 pub use wrench_matrix::{nominal_weight_wrench, star_wrench_matrix, weight_wrench, wrench_matrix};

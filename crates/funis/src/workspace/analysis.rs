@@ -27,11 +27,17 @@ pub enum ConstraintSpec {
         /// Largest allowed angle (rad).
         max: Interval,
     },
+    /// Static equilibrium workspace SEW (eq. 5.9–5.10): the platform's weight
+    /// held with non-negative tensions (segment cables).
+    Sew,
+    /// Wrench-closure workspace WCW (eq. 5.3–5.5): the cables can balance
+    /// any wrench (segment cables).
+    Wcw,
 }
 
 impl ConstraintSpec {
     /// The constraint names accepted in job files and on the command line.
-    pub const NAMES: [&'static str; 2] = ["cable_length", "inclination"];
+    pub const NAMES: [&'static str; 4] = ["cable_length", "inclination", "sew", "wcw"];
 
     /// A constraint from its name and numeric parameters (angles in
     /// degrees with the `_deg` suffix, or in radians without it), as given on
@@ -55,7 +61,7 @@ impl ConstraintSpec {
             }
         };
         let known: &[&str] = match name {
-            "cable_length" => &[],
+            "cable_length" | "sew" | "wcw" => &[],
             "inclination" => &["min", "min_deg", "max", "max_deg"],
             other => {
                 return Err(bad(format!(
@@ -69,6 +75,8 @@ impl ConstraintSpec {
         }
         match name {
             "cable_length" => Ok(ConstraintSpec::CableLength),
+            "sew" => Ok(ConstraintSpec::Sew),
+            "wcw" => Ok(ConstraintSpec::Wcw),
             _ => {
                 let min = get("min")?.unwrap_or(Interval::ZERO);
                 let max = get("max")?
@@ -89,6 +97,8 @@ impl ConstraintSpec {
             ConstraintSpec::Inclination { min, max } => {
                 Box::new(Inclination::new(robot, *min, *max))
             }
+            ConstraintSpec::Sew => Box::new(crate::statics::StaticEquilibrium::new(robot)),
+            ConstraintSpec::Wcw => Box::new(crate::statics::WrenchClosure::new(robot)),
         }
     }
 }
@@ -253,6 +263,37 @@ pub fn conclude(paving: Paving) -> Analysis {
         witness,
         paving,
     }
+}
+
+/// The verdict of the conjunction of `constraints` at each float pose
+/// (`[x, y, z, roll, pitch, yaw]`, m and rad), each evaluated on the
+/// degenerate box of the pose with every tolerance of the robot: the
+/// point-wise, still guaranteed, "grid mode". Poses are evaluated in parallel;
+/// the order of the result is the order of `poses`.
+#[must_use]
+pub fn evaluate_poses(robot: &Robot, constraints: &[ConstraintSpec], poses: &[[f64; 6]]) -> Vec<crate::solver::Verdict> {
+    use crate::solver::Verdict;
+    use rayon::prelude::*;
+    let built: Vec<Box<dyn Constraint>> = constraints.iter().map(|c| c.build(robot)).collect();
+    poses
+        .par_iter()
+        .map(|pose| {
+            let mut all_inside = true;
+            for c in &built {
+                let mut region: Vec<Interval> = pose.iter().map(|&x| Interval::point(x)).collect();
+                match c.evaluate(&mut region) {
+                    Verdict::Outside => return Verdict::Outside,
+                    Verdict::Inside => {}
+                    Verdict::Undetermined => all_inside = false,
+                }
+            }
+            if all_inside {
+                Verdict::Inside
+            } else {
+                Verdict::Undetermined
+            }
+        })
+        .collect()
 }
 
 /// Errors of the analysis process.

@@ -6,7 +6,7 @@ mod inclination;
 mod pose_box;
 
 pub use analysis::{
-    analyze, conclude, Analysis, AnalysisError, AnalysisVerdict, ConstraintSpec, Job, Summary,
+    analyze, evaluate_poses, conclude, Analysis, AnalysisError, AnalysisVerdict, ConstraintSpec, Job, Summary,
     WitnessSummary,
 };
 pub use cable_length::CableLength;

@@ -1,0 +1,95 @@
+//! SEW pavings checked by sampling (issue 3, item 7): poses and parameter
+//! values drawn from the tolerance boxes; in inside boxes a plain float LP
+//! finds non-negative tensions, in outside boxes it does not. Zero exceptions.
+
+mod common;
+
+use common::{example, Rng};
+use funis::interval::{IVec3, Interval, IntervalBox};
+use funis::io::read_robot;
+use funis::robot::Robot;
+use funis::solver::{pave, PaveSettings, Problem, Status};
+use funis::statics::{tension_distribution, StaticEquilibrium, TensionMethod};
+
+/// One robot drawn from the tolerance boxes, with tensions only bounded below
+/// by 0 (SEW).
+fn sample(robot: &Robot, rng: &mut Rng) -> Robot {
+    let mut r = robot.clone();
+    let mut point = |v: &IVec3| IVec3([0, 1, 2].map(|k| Interval::point(rng.in_interval(v[k]))));
+    for c in &mut r.cables {
+        c.exit_point = point(&c.exit_point);
+        c.platform_point = point(&c.platform_point);
+        c.tension_min = Some(Interval::ZERO);
+        c.tension_max = None;
+    }
+    r.platform.centre_of_mass = point(&r.platform.centre_of_mass);
+    r.gravity = point(&r.gravity);
+    r.platform.mass = Interval::point(rng.in_interval(r.platform.mass));
+    r
+}
+
+fn check(robot: &Robot, region: IntervalBox, eps: Vec<f64>, seed: u64) {
+    let sew = StaticEquilibrium::new(robot);
+    let paving = pave(&Problem::new(vec![&sew]), &PaveSettings::new(eps), region, &mut |_| true).unwrap();
+    assert_eq!(paving.status, Status::Complete);
+    assert!(!paving.inside.is_empty() && !paving.outside.is_empty(), "{:?}", paving.counts());
+    let mut rng = Rng(seed);
+    for k in 0..10_000 {
+        let r = sample(robot, &mut rng);
+        let (region, expected) = if k % 2 == 0 {
+            (&paving.inside[rng.index(paving.inside.len())], true)
+        } else {
+            (&paving.outside[rng.index(paving.outside.len())].region, false)
+        };
+        let p = rng.in_box(region);
+        let pose = [p[0], p[1], p[2], p[3], p[4], p[5]];
+        let d = tension_distribution(&r, pose, [0.0; 6], TensionMethod::LpSum);
+        assert_eq!(d.feasible, expected, "box {region:?} at pose {pose:?}: {d:?}");
+    }
+}
+
+#[test]
+fn sew_paving_of_cogiro_is_sound() {
+    let mut robot = read_robot(&example("cogiro/robot.toml")).unwrap();
+    // Tolerances on the measured geometry: ±5 mm on exit points, ±2 mm on
+    // platform points, ±1 kg on the mass.
+    for c in &mut robot.cables {
+        c.exit_point = IVec3(c.exit_point.0.map(|x| Interval::new(x.lo() - 0.005, x.hi() + 0.005)));
+        c.platform_point = IVec3(c.platform_point.0.map(|x| Interval::new(x.lo() - 0.002, x.hi() + 0.002)));
+    }
+    robot.platform.mass = Interval::new(90.0, 92.0);
+    let d = 0.5f64.to_radians();
+    let region = IntervalBox::new(vec![
+        Interval::new(-6.0, 6.0),
+        Interval::new(-4.0, 4.0),
+        Interval::new(1.0, 8.0),
+        Interval::new(-d, d),
+        Interval::new(-d, d),
+        Interval::new(-d, d),
+    ]);
+    check(&robot, region, vec![0.25, 0.25, 0.25, 0.02, 0.02, 0.02], 21);
+}
+
+#[test]
+fn wcw_paving_of_ipanema2_is_sound() {
+    use funis::robot::Geometry;
+    use funis::statics::{is_wrench_closure_f64, wrench_matrix, WrenchClosure};
+    let robot = read_robot(&example("ipanema2/robot.toml")).unwrap();
+    let region = common::position_box((-4.0, 4.0), (-3.0, 3.0), (2.0, 4.0));
+    let wcw = WrenchClosure::new(&robot);
+    let paving = pave(&Problem::new(vec![&wcw]), &PaveSettings::new(vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]), region, &mut |_| true).unwrap();
+    assert_eq!(paving.status, Status::Complete);
+    assert!(!paving.inside.is_empty() && !paving.outside.is_empty(), "{:?}", paving.counts());
+    let g = Geometry::nominal(&robot);
+    let mut rng = Rng(31);
+    for k in 0..10_000 {
+        let (b, expected) = if k % 2 == 0 {
+            (&paving.inside[rng.index(paving.inside.len())], true)
+        } else {
+            (&paving.outside[rng.index(paving.outside.len())].region, false)
+        };
+        let p = rng.in_box(b);
+        let w = wrench_matrix(&g, [p[0], p[1], p[2], p[3], p[4], p[5]]);
+        assert_eq!(is_wrench_closure_f64(&w), expected, "box {b:?} at {p:?}");
+    }
+}
