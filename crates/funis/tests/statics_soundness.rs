@@ -93,3 +93,34 @@ fn wcw_paving_of_ipanema2_is_sound() {
         assert_eq!(is_wrench_closure_f64(&w), expected, "box {b:?} at {p:?}");
     }
 }
+
+#[test]
+fn wfw_paving_of_ipanema2_is_sound() {
+    use funis::statics::WrenchFeasible;
+    let robot = read_robot(&example("ipanema2/robot.toml")).unwrap();
+    // Only f_z ∈ [−20, 20] N and m_x ∈ [−2, 2] N·m: four vertices.
+    let mut wrench = [Interval::ZERO; 6];
+    wrench[2] = Interval::new(-20.0, 20.0);
+    wrench[3] = Interval::new(-2.0, 2.0);
+    let wfw = WrenchFeasible::new(&robot, wrench);
+    let region = common::position_box((-4.0, 4.0), (-3.0, 3.0), (2.5, 3.5));
+    let paving = pave(&Problem::new(vec![&wfw]), &PaveSettings::new(vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]), region, &mut |_| true).unwrap();
+    assert_eq!(paving.status, Status::Complete);
+    assert!(!paving.inside.is_empty() && !paving.outside.is_empty(), "{:?}", paving.counts());
+    let vertices: Vec<[f64; 6]> = [(-20.0, -2.0), (-20.0, 2.0), (20.0, -2.0), (20.0, 2.0)]
+        .iter()
+        .map(|&(fz, mx)| [0.0, 0.0, fz, mx, 0.0, 0.0])
+        .collect();
+    let mut rng = Rng(41);
+    for k in 0..10_000 {
+        let b = if k % 2 == 0 {
+            &paving.inside[rng.index(paving.inside.len())]
+        } else {
+            &paving.outside[rng.index(paving.outside.len())].region
+        };
+        let p = rng.in_box(b);
+        let pose = [p[0], p[1], p[2], p[3], p[4], p[5]];
+        let feasible = vertices.iter().all(|v| tension_distribution(&robot, pose, *v, TensionMethod::LpSum).feasible);
+        assert_eq!(feasible, k % 2 == 0, "pose {pose:?}");
+    }
+}

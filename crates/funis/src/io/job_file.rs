@@ -141,6 +141,23 @@ fn parse_constraint(t: &Table<'_>) -> Result<ConstraintSpec, FileError> {
             t.deny_unknown(&["kind"])?;
             Ok(ConstraintSpec::Wcw)
         }
+        "wfw" => {
+            t.deny_unknown(&["kind", "wrench"])?;
+            let mut wrench = [Interval::ZERO; 6];
+            if let Some(v) = t.get("wrench") {
+                let items = v.as_array()?;
+                if items.len() != 6 {
+                    return Err(v.error(format!(
+                        "expected six components [fx, fy, fz, mx, my, mz] (N, N·m), each a number, [lo, hi] or \"v ± t\"; found {}",
+                        items.len()
+                    )));
+                }
+                for (w, item) in wrench.iter_mut().zip(&items) {
+                    *w = item.as_interval()?;
+                }
+            }
+            Ok(ConstraintSpec::Wfw { wrench })
+        }
         "inclination" => {
             t.deny_unknown(&["kind", "min", "min_deg", "max", "max_deg"])?;
             let min = angle(t, "min")?.unwrap_or(Interval::ZERO);

@@ -138,12 +138,28 @@ impl Constraint for StaticEquilibrium {
 /// every matrix and right-hand side of the enclosures, the solution with the
 /// non-basic entries fixed at `T̂_N` has positive basic entries.
 pub(super) fn verify_interior(columns: &[[Interval; 6]], rhs: &[Interval], mid: &DMatrix<f64>, t_hat: &[f64]) -> bool {
+    let positive = vec![(0.0, f64::INFINITY); columns.len()];
+    verify_interior_within(columns, rhs, mid, t_hat, &positive)
+}
+
+/// The same check with the basic entries required strictly within
+/// `limits[i] = (lo, hi)` (the non-basic `T̂_N` must already be within them).
+pub(super) fn verify_interior_within(
+    columns: &[[Interval; 6]],
+    rhs: &[Interval],
+    mid: &DMatrix<f64>,
+    t_hat: &[f64],
+    limits: &[(f64, f64)],
+) -> bool {
     let qr = mid.clone().col_piv_qr();
     // The pivoted QR's column order puts six well-conditioned columns first.
     let mut index_row = DMatrix::from_fn(1, mid.ncols(), |_, j| j as f64);
     qr.p().permute_columns(&mut index_row);
     let order: Vec<usize> = index_row.iter().map(|&j| j as usize).collect();
     let (basic, nonbasic) = order.split_at(6);
+    if nonbasic.iter().any(|&i| !(limits[i].0 <= t_hat[i] && t_hat[i] <= limits[i].1)) {
+        return false;
+    }
     let a_b: Vec<&[Interval]> = basic.iter().map(|&i| &columns[i][..]).collect();
     let a_b = IMatrix::from_columns(6, &a_b);
     let mut b = rhs.to_vec();
@@ -154,7 +170,7 @@ pub(super) fn verify_interior(columns: &[[Interval; 6]], rhs: &[Interval], mid: 
         }
     }
     match enclose_solutions(&a_b, &b) {
-        Some(x) => x.iter().all(|xi| xi.lo() > 0.0),
+        Some(x) => x.iter().zip(basic).all(|(xi, &i)| xi.lo() > limits[i].0 && xi.hi() < limits[i].1),
         None => false,
     }
 }

@@ -5,10 +5,12 @@ mod equilibrium;
 mod linear_systems;
 mod tension_distribution;
 mod wrench_closure;
+mod wrench_feasibility;
 mod wrench_matrix;
 
 pub use equilibrium::{weight_wrench_enclosure, StaticEquilibrium};
 pub use linear_systems::{enclose_solutions, IMatrix};
 pub use tension_distribution::{tension_distribution, TensionDistribution, TensionMethod};
 pub use wrench_closure::{is_wrench_closure_f64, WrenchClosure};
+pub use wrench_feasibility::WrenchFeasible;
 pub use wrench_matrix::{nominal_weight_wrench, star_wrench_matrix, weight_wrench, wrench_matrix};

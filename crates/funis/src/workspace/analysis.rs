@@ -33,11 +33,22 @@ pub enum ConstraintSpec {
     /// Wrench-closure workspace WCW (eq. 5.3–5.5): the cables can balance
     /// any wrench (segment cables).
     Wcw,
+    /// Wrench-feasible workspace WFW (eq. 5.6): every wrench of the box
+    /// (N, N·m about the platform origin, world frame), plus the platform's
+    /// weight, balanced with tensions within the cables' limits (segment
+    /// cables; τ ≥ μ0·g·ρ for heavy cables).
+    Wfw {
+        /// The applied wrench box `[f_x, f_y, f_z, m_x, m_y, m_z]`.
+        wrench: [Interval; 6],
+    },
 }
 
 impl ConstraintSpec {
     /// The constraint names accepted in job files and on the command line.
-    pub const NAMES: [&'static str; 4] = ["cable_length", "inclination", "sew", "wcw"];
+    pub const NAMES: [&'static str; 5] = ["cable_length", "inclination", "sew", "wcw", "wfw"];
+
+    /// Names of the wrench components of `wfw` (N, N·m).
+    pub const WRENCH_KEYS: [&'static str; 6] = ["fx", "fy", "fz", "mx", "my", "mz"];
 
     /// A constraint from its name and numeric parameters (angles in
     /// degrees with the `_deg` suffix, or in radians without it), as given on
@@ -62,6 +73,7 @@ impl ConstraintSpec {
         };
         let known: &[&str] = match name {
             "cable_length" | "sew" | "wcw" => &[],
+            "wfw" => &Self::WRENCH_KEYS,
             "inclination" => &["min", "min_deg", "max", "max_deg"],
             other => {
                 return Err(bad(format!(
@@ -77,6 +89,17 @@ impl ConstraintSpec {
             "cable_length" => Ok(ConstraintSpec::CableLength),
             "sew" => Ok(ConstraintSpec::Sew),
             "wcw" => Ok(ConstraintSpec::Wcw),
+            "wfw" => {
+                // On the command line each component is a half-width: fx=10 means fx ∈ [−10, 10] N.
+                let mut wrench = [Interval::ZERO; 6];
+                for (k, key) in Self::WRENCH_KEYS.iter().enumerate() {
+                    if let Some((_, v)) = params.iter().find(|(p, _)| p == key) {
+                        let h = v.abs();
+                        wrench[k] = Interval::new(-h, h);
+                    }
+                }
+                Ok(ConstraintSpec::Wfw { wrench })
+            }
             _ => {
                 let min = get("min")?.unwrap_or(Interval::ZERO);
                 let max = get("max")?
@@ -99,6 +122,7 @@ impl ConstraintSpec {
             }
             ConstraintSpec::Sew => Box::new(crate::statics::StaticEquilibrium::new(robot)),
             ConstraintSpec::Wcw => Box::new(crate::statics::WrenchClosure::new(robot)),
+            ConstraintSpec::Wfw { wrench } => Box::new(crate::statics::WrenchFeasible::new(robot, *wrench)),
         }
     }
 }
