@@ -109,11 +109,17 @@ def cmd_check(args: argparse.Namespace) -> int:
     return 0
 
 
-def cmd_ik(args: argparse.Namespace) -> int:
-    robot = Robot.from_file(args.robot)
+def _pose(args: argparse.Namespace) -> list[float]:
+    """The ``--pose`` option in m and rad (its angles converted from degrees with ``--deg``)."""
     pose = _floats(args.pose, 6, "--pose")
     if args.deg:
         pose[3:] = [math.radians(a) for a in pose[3:]]
+    return pose
+
+
+def cmd_ik(args: argparse.Namespace) -> int:
+    robot = Robot.from_file(args.robot)
+    pose = _pose(args)
     ik = robot.inverse_kinematics(pose)
     if args.json:
         print(json.dumps({"pose": pose, "lengths": ik.lengths.tolist(), "chords": ik.chords.tolist(),
@@ -133,9 +139,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
 
 def cmd_tensions(args: argparse.Namespace) -> int:
     robot = Robot.from_file(args.robot)
-    pose = _floats(args.pose, 6, "--pose")
-    if args.deg:
-        pose[3:] = [math.radians(a) for a in pose[3:]]
+    pose = _pose(args)
     wrench = _floats(args.wrench, 6, "--wrench") if args.wrench else None
     d = robot.tension_distribution(pose, method=args.method, wrench=wrench)
     if args.json:

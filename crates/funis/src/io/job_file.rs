@@ -39,14 +39,7 @@ pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
             return Err(robot_value.error(format!("robot file {} not found", robot_file.display())));
         }
         let robot = read_robot(&robot_file)?;
-        let name = match root.get("name") {
-            Some(v) => v.as_str()?.to_string(),
-            None => doc
-                .path()
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_default(),
-        };
+        let name = root.name_or_file_stem()?;
         let ws_value = root.required(
             "workspace",
             "a [workspace] table with position and orientation boxes",

@@ -37,14 +37,7 @@ pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
             "cable_defaults",
             "cable",
         ])?;
-        let name = match root.get("name") {
-            Some(v) => v.as_str()?.to_string(),
-            None => doc
-                .path()
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_default(),
-        };
+        let name = root.name_or_file_stem()?;
         let gravity = match root.get("gravity") {
             None => IVec3([Interval::ZERO, Interval::ZERO, -Interval::around(9.81)]),
             Some(v) if v.as_array().is_ok() => v.as_ivec3(Interval::ZERO)?,

@@ -159,6 +159,14 @@ impl<'a> Table<'a> {
             .ok_or_else(|| self.error(format!("missing key `{key}`: expected {expected}")))
     }
 
+    /// The string `name`, or the document's file name without its extension.
+    pub fn name_or_file_stem(&self) -> Result<String, FileError> {
+        match self.get("name") {
+            Some(v) => Ok(v.as_str()?.to_string()),
+            None => Ok(self.doc.path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()),
+        }
+    }
+
     /// Fails on any key not in `allowed` (catches misspellings).
     pub fn deny_unknown(&self, allowed: &[&str]) -> Result<(), FileError> {
         for (k, v) in self.table.iter() {

@@ -42,6 +42,24 @@ pub fn weight_wrench_enclosure(robot: &Robot, region: &[Interval]) -> [Interval;
     [f[0], f[1], f[2], m[0], m[1], m[2]]
 }
 
+/// What the statics constraints compute first on a pose box: the star wrench
+/// matrix enclosure (one column per cable), the weight's wrench enclosure and
+/// the float matrix of the columns' midpoints (for the guiding LPs).
+pub(super) struct BoxStatics {
+    pub columns: Vec<[Interval; 6]>,
+    pub weight: [Interval; 6],
+    pub mid: DMatrix<f64>,
+}
+
+impl BoxStatics {
+    pub(super) fn new(robot: &Robot, region: &[Interval]) -> BoxStatics {
+        let columns = star_wrench_matrix(robot, region);
+        let weight = weight_wrench_enclosure(robot, region);
+        let mid = DMatrix::from_fn(6, columns.len(), |k, i| columns[i][k].mid());
+        BoxStatics { columns, weight, mid }
+    }
+}
+
 /// SEW over pose boxes (see the module documentation).
 pub struct StaticEquilibrium {
     robot: Robot,
@@ -109,10 +127,8 @@ impl Constraint for StaticEquilibrium {
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
         let m = self.robot.n_cables();
-        let columns = star_wrench_matrix(&self.robot, region);
-        let weight = weight_wrench_enclosure(&self.robot, region);
+        let BoxStatics { columns, weight, mid } = BoxStatics::new(&self.robot, region);
         let rhs: Vec<Interval> = weight.iter().map(|w| -*w).collect();
-        let mid = DMatrix::from_fn(6, m, |k, i| columns[i][k].mid());
         let rhs_mid: Vec<f64> = rhs.iter().map(|x| x.mid()).collect();
         if m >= 6 {
             let scale = rhs_mid.iter().fold(1.0f64, |a, x| a.max(x.abs())) / mid.amax().max(1e-300);

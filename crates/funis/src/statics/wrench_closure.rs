@@ -20,8 +20,7 @@
 //! As for SEW, the entries of `[W*]` are enclosed as if independent: both
 //! tests are sufficient only.
 
-use super::equilibrium::{farkas_vector, interior_solution, verify_interior};
-use super::star_wrench_matrix;
+use super::equilibrium::{farkas_vector, interior_solution, verify_interior, BoxStatics};
 use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
@@ -54,8 +53,7 @@ impl Constraint for WrenchClosure {
         if m <= 6 {
             return Verdict::Outside;
         }
-        let columns = star_wrench_matrix(&self.robot, region);
-        let mid = DMatrix::from_fn(6, m, |k, i| columns[i][k].mid());
+        let BoxStatics { columns, mid, .. } = BoxStatics::new(&self.robot, region);
         let zero = [0.0; 6];
         if let Some(t_hat) = interior_solution(&mid, &zero, 1.0, 1.0) {
             if verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat) {

@@ -26,8 +26,7 @@
 //! vertex is infeasible everywhere. The entries of `[W*]` are enclosed as if
 //! independent: both tests are sufficient only.
 
-use super::equilibrium::verify_interior_within;
-use super::{star_wrench_matrix, weight_wrench_enclosure};
+use super::equilibrium::{verify_interior_within, BoxStatics};
 use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
@@ -146,10 +145,8 @@ impl Constraint for WrenchFeasible {
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
         let m = self.robot.n_cables();
-        let columns = star_wrench_matrix(&self.robot, region);
-        let weight = weight_wrench_enclosure(&self.robot, region);
+        let BoxStatics { columns, weight, mid } = BoxStatics::new(&self.robot, region);
         let (narrow, wide) = self.limits(&columns);
-        let mid = DMatrix::from_fn(6, m, |k, i| columns[i][k].mid());
         let mut all_inside = m >= 6 && narrow.iter().all(|l| l.0 < l.1);
         for vertex in self.vertices() {
             let rhs: Vec<Interval> = (0..6).map(|k| -(weight[k] + Interval::point(vertex[k]))).collect();
