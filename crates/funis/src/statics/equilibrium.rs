@@ -195,6 +195,30 @@ pub(super) fn verify_interior_within(
 mod tests {
     use super::*;
     use crate::io::read_robot;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The weight's wrench at sampled poses, masses and centres of mass
+        /// lies in the enclosure over the box.
+        #[test]
+        fn weight_wrench_encloses_sampled_points(c in prop::array::uniform6(-0.5f64..0.5), w in prop::array::uniform6(0.0f64..0.3),
+                                                 t in prop::array::uniform6(0.0f64..=1.0), s in prop::array::uniform4(0.0f64..=1.0)) {
+            let mut robot = example("cogiro");
+            robot.platform.mass = Interval::new(90.0, 92.0);
+            robot.platform.centre_of_mass = IVec3(robot.platform.centre_of_mass.0.map(|x| Interval::new(x.lo() - 0.01, x.hi() + 0.01)));
+            let region: Vec<Interval> = (0..6).map(|k| Interval::new(c[k] - w[k], c[k] + w[k])).collect();
+            let enclosure = weight_wrench_enclosure(&robot, &region);
+            let pick = |x: Interval, f: f64| (x.lo() + f * (x.hi() - x.lo())).clamp(x.lo(), x.hi());
+            let pose: [f64; 6] = std::array::from_fn(|k| pick(region[k], t[k]));
+            let com = [0, 1, 2].map(|k| pick(robot.platform.centre_of_mass[k], s[k]));
+            let mass = pick(robot.platform.mass, s[3]);
+            let exact = super::super::weight_wrench(mass, com, robot.gravity.mid(), pose);
+            for k in 0..6 {
+                let slack = 1e-9;
+                prop_assert!(enclosure[k].lo() - slack <= exact[k] && exact[k] <= enclosure[k].hi() + slack, "{k}: {} vs {}", enclosure[k], exact[k]);
+            }
+        }
+    }
 
     fn example(name: &str) -> Robot {
         let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/{name}/robot.toml"));
