@@ -125,9 +125,16 @@ impl PyRobot {
 
     /// Point-wise tension distribution at `pose` (m, rad) balancing the
     /// platform's weight plus `applied` (N, N·m about Q), as JSON.
-    fn tension_distribution(&self, pose: [f64; 6], applied: [f64; 6], method: &str) -> PyResult<String> {
+    fn tension_distribution(
+        &self,
+        pose: [f64; 6],
+        applied: [f64; 6],
+        method: &str,
+    ) -> PyResult<String> {
         let method = core(funis::statics::TensionMethod::from_name(method))?;
-        to_json(&funis::statics::tension_distribution(&self.0, pose, applied, method))
+        to_json(&funis::statics::tension_distribution(
+            &self.0, pose, applied, method,
+        ))
     }
 }
 
@@ -379,14 +386,28 @@ fn evaluate_poses<'py>(
     poses: numpy::PyReadonlyArray2<'py, f64>,
     threads: usize,
 ) -> PyResult<Bound<'py, PyArray1<i8>>> {
-    let specs = core(constraints.iter().map(|(n, p)| ConstraintSpec::from_name(n, p)).collect::<Result<Vec<_>, _>>())?;
+    let specs = core(
+        constraints
+            .iter()
+            .map(|(n, p)| ConstraintSpec::from_name(n, p))
+            .collect::<Result<Vec<_>, _>>(),
+    )?;
     let array = poses.as_array();
     if array.ncols() != 6 {
-        return Err(to_py_err(funis::Error::InvalidArgument(format!("poses must be an (n, 6) array, got {} columns", array.ncols()))));
+        return Err(to_py_err(funis::Error::InvalidArgument(format!(
+            "poses must be an (n, 6) array, got {} columns",
+            array.ncols()
+        ))));
     }
-    let rows: Vec<[f64; 6]> = array.rows().into_iter().map(|r| std::array::from_fn(|k| r[k])).collect();
+    let rows: Vec<[f64; 6]> = array
+        .rows()
+        .into_iter()
+        .map(|r| std::array::from_fn(|k| r[k]))
+        .collect();
     let robot = &robot.0;
-    let verdicts = run_parallel(py, threads, None, |_| funis::workspace::evaluate_poses(robot, &specs, &rows))?;
+    let verdicts = run_parallel(py, threads, None, |_| {
+        funis::workspace::evaluate_poses(robot, &specs, &rows)
+    })?;
     let codes = verdicts
         .into_iter()
         .map(|v| match v {

@@ -30,21 +30,37 @@ fn sample(robot: &Robot, rng: &mut Rng) -> Robot {
 
 fn check(robot: &Robot, region: IntervalBox, eps: Vec<f64>, seed: u64) {
     let sew = StaticEquilibrium::new(robot);
-    let paving = pave(&Problem::new(vec![&sew]), &PaveSettings::new(eps), region, &mut |_| true).unwrap();
+    let paving = pave(
+        &Problem::new(vec![&sew]),
+        &PaveSettings::new(eps),
+        region,
+        &mut |_| true,
+    )
+    .unwrap();
     assert_eq!(paving.status, Status::Complete);
-    assert!(!paving.inside.is_empty() && !paving.outside.is_empty(), "{:?}", paving.counts());
+    assert!(
+        !paving.inside.is_empty() && !paving.outside.is_empty(),
+        "{:?}",
+        paving.counts()
+    );
     let mut rng = Rng(seed);
     for k in 0..10_000 {
         let r = sample(robot, &mut rng);
         let (region, expected) = if k % 2 == 0 {
             (&paving.inside[rng.index(paving.inside.len())], true)
         } else {
-            (&paving.outside[rng.index(paving.outside.len())].region, false)
+            (
+                &paving.outside[rng.index(paving.outside.len())].region,
+                false,
+            )
         };
         let p = rng.in_box(region);
         let pose = [p[0], p[1], p[2], p[3], p[4], p[5]];
         let d = tension_distribution(&r, pose, [0.0; 6], TensionMethod::LpSum);
-        assert_eq!(d.feasible, expected, "box {region:?} at pose {pose:?}: {d:?}");
+        assert_eq!(
+            d.feasible, expected,
+            "box {region:?} at pose {pose:?}: {d:?}"
+        );
     }
 }
 
@@ -54,8 +70,16 @@ fn sew_paving_of_cogiro_is_sound() {
     // Tolerances on the measured geometry: ±5 mm on exit points, ±2 mm on
     // platform points, ±1 kg on the mass.
     for c in &mut robot.cables {
-        c.exit_point = IVec3(c.exit_point.0.map(|x| Interval::new(x.lo() - 0.005, x.hi() + 0.005)));
-        c.platform_point = IVec3(c.platform_point.0.map(|x| Interval::new(x.lo() - 0.002, x.hi() + 0.002)));
+        c.exit_point = IVec3(
+            c.exit_point
+                .0
+                .map(|x| Interval::new(x.lo() - 0.005, x.hi() + 0.005)),
+        );
+        c.platform_point = IVec3(
+            c.platform_point
+                .0
+                .map(|x| Interval::new(x.lo() - 0.002, x.hi() + 0.002)),
+        );
     }
     robot.platform.mass = Interval::new(90.0, 92.0);
     let d = 0.5f64.to_radians();
@@ -77,16 +101,29 @@ fn wcw_paving_of_ipanema2_is_sound() {
     let robot = read_robot(&example("ipanema2/robot.toml")).unwrap();
     let region = common::position_box((-4.0, 4.0), (-3.0, 3.0), (2.0, 4.0));
     let wcw = WrenchClosure::new(&robot);
-    let paving = pave(&Problem::new(vec![&wcw]), &PaveSettings::new(vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]), region, &mut |_| true).unwrap();
+    let paving = pave(
+        &Problem::new(vec![&wcw]),
+        &PaveSettings::new(vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]),
+        region,
+        &mut |_| true,
+    )
+    .unwrap();
     assert_eq!(paving.status, Status::Complete);
-    assert!(!paving.inside.is_empty() && !paving.outside.is_empty(), "{:?}", paving.counts());
+    assert!(
+        !paving.inside.is_empty() && !paving.outside.is_empty(),
+        "{:?}",
+        paving.counts()
+    );
     let g = Geometry::nominal(&robot);
     let mut rng = Rng(31);
     for k in 0..10_000 {
         let (b, expected) = if k % 2 == 0 {
             (&paving.inside[rng.index(paving.inside.len())], true)
         } else {
-            (&paving.outside[rng.index(paving.outside.len())].region, false)
+            (
+                &paving.outside[rng.index(paving.outside.len())].region,
+                false,
+            )
         };
         let p = rng.in_box(b);
         let w = wrench_matrix(&g, [p[0], p[1], p[2], p[3], p[4], p[5]]);
@@ -104,9 +141,19 @@ fn wfw_paving_of_ipanema2_is_sound() {
     wrench[3] = Interval::new(-2.0, 2.0);
     let wfw = WrenchFeasible::new(&robot, wrench);
     let region = common::position_box((-4.0, 4.0), (-3.0, 3.0), (2.5, 3.5));
-    let paving = pave(&Problem::new(vec![&wfw]), &PaveSettings::new(vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]), region, &mut |_| true).unwrap();
+    let paving = pave(
+        &Problem::new(vec![&wfw]),
+        &PaveSettings::new(vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]),
+        region,
+        &mut |_| true,
+    )
+    .unwrap();
     assert_eq!(paving.status, Status::Complete);
-    assert!(!paving.inside.is_empty() && !paving.outside.is_empty(), "{:?}", paving.counts());
+    assert!(
+        !paving.inside.is_empty() && !paving.outside.is_empty(),
+        "{:?}",
+        paving.counts()
+    );
     let vertices: Vec<[f64; 6]> = [(-20.0, -2.0), (-20.0, 2.0), (20.0, -2.0), (20.0, 2.0)]
         .iter()
         .map(|&(fz, mx)| [0.0, 0.0, fz, mx, 0.0, 0.0])
@@ -120,7 +167,9 @@ fn wfw_paving_of_ipanema2_is_sound() {
         };
         let p = rng.in_box(b);
         let pose = [p[0], p[1], p[2], p[3], p[4], p[5]];
-        let feasible = vertices.iter().all(|v| tension_distribution(&robot, pose, *v, TensionMethod::LpSum).feasible);
+        let feasible = vertices
+            .iter()
+            .all(|v| tension_distribution(&robot, pose, *v, TensionMethod::LpSum).feasible);
         assert_eq!(feasible, k % 2 == 0, "pose {pose:?}");
     }
 }

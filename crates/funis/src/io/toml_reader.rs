@@ -163,7 +163,12 @@ impl<'a> Table<'a> {
     pub fn name_or_file_stem(&self) -> Result<String, FileError> {
         match self.get("name") {
             Some(v) => Ok(v.as_str()?.to_string()),
-            None => Ok(self.doc.path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()),
+            None => Ok(self
+                .doc
+                .path
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default()),
         }
     }
 

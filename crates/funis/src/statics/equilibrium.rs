@@ -23,7 +23,7 @@
 //! (the platform is under-constrained; the geometrico-static problem is
 //! needed).
 
-use super::{enclose_solutions, star_wrench_matrix, IMatrix};
+use super::{enclose_solutions, has_full_column_rank, star_wrench_matrix, IMatrix};
 use crate::interval::{IVec3, Interval};
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
@@ -38,7 +38,11 @@ pub fn weight_wrench_enclosure(robot: &Robot, region: &[Interval]) -> [Interval;
     let p = &robot.platform;
     let f = IVec3([0, 1, 2].map(|k| p.mass * robot.gravity[k]));
     let qg = orientation(region).rotate(&p.centre_of_mass);
-    let m = IVec3([qg[1] * f[2] - qg[2] * f[1], qg[2] * f[0] - qg[0] * f[2], qg[0] * f[1] - qg[1] * f[0]]);
+    let m = IVec3([
+        qg[1] * f[2] - qg[2] * f[1],
+        qg[2] * f[0] - qg[0] * f[2],
+        qg[0] * f[1] - qg[1] * f[0],
+    ]);
     [f[0], f[1], f[2], m[0], m[1], m[2]]
 }
 
@@ -56,7 +60,11 @@ impl BoxStatics {
         let columns = star_wrench_matrix(robot, region);
         let weight = weight_wrench_enclosure(robot, region);
         let mid = DMatrix::from_fn(6, columns.len(), |k, i| columns[i][k].mid());
-        BoxStatics { columns, weight, mid }
+        BoxStatics {
+            columns,
+            weight,
+            mid,
+        }
     }
 }
 
@@ -69,23 +77,34 @@ impl StaticEquilibrium {
     /// The SEW constraint of `robot` (its platform's weight, no other wrench).
     #[must_use]
     pub fn new(robot: &Robot) -> StaticEquilibrium {
-        StaticEquilibrium { robot: robot.clone() }
+        StaticEquilibrium {
+            robot: robot.clone(),
+        }
     }
 }
 
 /// An interior solution `T̂` of `W·T = b, 0 ≤ T ≤ upper` (maximising its
 /// smallest entry, capped at `cap`), if one with all entries positive exists.
-pub(super) fn interior_solution(w: &DMatrix<f64>, b: &[f64], cap: f64, upper: f64) -> Option<Vec<f64>> {
+pub(super) fn interior_solution(
+    w: &DMatrix<f64>,
+    b: &[f64],
+    cap: f64,
+    upper: f64,
+) -> Option<Vec<f64>> {
     let m = w.ncols();
     let mut lp = Problem::new(OptimizationDirection::Maximize);
     let t = lp.add_var(1.0, (0.0, cap));
     let vars: Vec<_> = (0..m).map(|_| lp.add_var(0.0, (0.0, upper))).collect();
     for (r, &rhs) in b.iter().enumerate() {
-        let row: Vec<_> = vars.iter().enumerate().map(|(i, v)| (*v, w[(r, i)])).collect();
+        let row: Vec<_> = vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (*v, w[(r, i)]))
+            .collect();
         lp.add_constraint(row.as_slice(), ComparisonOp::Eq, rhs);
     }
     for v in &vars {
-        lp.add_constraint(&[(*v, 1.0), (t, -1.0)], ComparisonOp::Ge, 0.0);
+        lp.add_constraint([(*v, 1.0), (t, -1.0)], ComparisonOp::Ge, 0.0);
     }
     let s = lp.solve().ok()?;
     (s[t] > 0.0).then(|| vars.iter().map(|v| s[*v]).collect())
@@ -102,7 +121,11 @@ pub(super) fn farkas_vector(w: &DMatrix<f64>, b: &[f64], with_rhs: bool) -> Opti
     let ys: Vec<_> = b.iter().map(|_| lp.add_var(0.0, (-1.0, 1.0))).collect();
     for i in 0..w.ncols() {
         let norm = w.column(i).amax().max(f64::MIN_POSITIVE);
-        let mut row: Vec<_> = ys.iter().enumerate().map(|(k, y)| (*y, w[(k, i)] / norm)).collect();
+        let mut row: Vec<_> = ys
+            .iter()
+            .enumerate()
+            .map(|(k, y)| (*y, w[(k, i)] / norm))
+            .collect();
         row.push((mu, -1.0));
         lp.add_constraint(row.as_slice(), ComparisonOp::Ge, 0.0);
     }
@@ -127,7 +150,11 @@ impl Constraint for StaticEquilibrium {
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
         let m = self.robot.n_cables();
-        let BoxStatics { columns, weight, mid } = BoxStatics::new(&self.robot, region);
+        let BoxStatics {
+            columns,
+            weight,
+            mid,
+        } = BoxStatics::new(&self.robot, region);
         let rhs: Vec<Interval> = weight.iter().map(|w| -*w).collect();
         let rhs_mid: Vec<f64> = rhs.iter().map(|x| x.mid()).collect();
         if m >= 6 {
@@ -138,9 +165,21 @@ impl Constraint for StaticEquilibrium {
                 }
             }
         }
+        if m < 6 {
+            let mut augmented: Vec<&[Interval]> = columns.iter().map(|c| &c[..]).collect();
+            augmented.push(&rhs);
+            if has_full_column_rank(&IMatrix::from_columns(6, &augmented)) {
+                return Verdict::Outside;
+            }
+        }
         if let Some(y) = farkas_vector(&mid, &rhs_mid, true) {
             let yi: Vec<Interval> = y.iter().map(|&v| Interval::point(v)).collect();
-            let dual_ok = columns.iter().all(|c| (0..6).fold(Interval::ZERO, |acc, k| acc + yi[k] * c[k]).lo() >= 0.0);
+            let dual_ok = columns.iter().all(|c| {
+                (0..6)
+                    .fold(Interval::ZERO, |acc, k| acc + yi[k] * c[k])
+                    .lo()
+                    >= 0.0
+            });
             let gap = (0..6).fold(Interval::ZERO, |acc, k| acc + yi[k] * rhs[k]);
             if dual_ok && gap.hi() < 0.0 {
                 return Verdict::Outside;
@@ -153,7 +192,12 @@ impl Constraint for StaticEquilibrium {
 /// The Jansson-style check of an interior solution over the whole box: for
 /// every matrix and right-hand side of the enclosures, the solution with the
 /// non-basic entries fixed at `T̂_N` has positive basic entries.
-pub(super) fn verify_interior(columns: &[[Interval; 6]], rhs: &[Interval], mid: &DMatrix<f64>, t_hat: &[f64]) -> bool {
+pub(super) fn verify_interior(
+    columns: &[[Interval; 6]],
+    rhs: &[Interval],
+    mid: &DMatrix<f64>,
+    t_hat: &[f64],
+) -> bool {
     let positive = vec![(0.0, f64::INFINITY); columns.len()];
     verify_interior_within(columns, rhs, mid, t_hat, &positive)
 }
@@ -173,7 +217,10 @@ pub(super) fn verify_interior_within(
     qr.p().permute_columns(&mut index_row);
     let order: Vec<usize> = index_row.iter().map(|&j| j as usize).collect();
     let (basic, nonbasic) = order.split_at(6);
-    if nonbasic.iter().any(|&i| !(limits[i].0 <= t_hat[i] && t_hat[i] <= limits[i].1)) {
+    if nonbasic
+        .iter()
+        .any(|&i| !(limits[i].0 <= t_hat[i] && t_hat[i] <= limits[i].1))
+    {
         return false;
     }
     let a_b: Vec<&[Interval]> = basic.iter().map(|&i| &columns[i][..]).collect();
@@ -186,7 +233,10 @@ pub(super) fn verify_interior_within(
         }
     }
     match enclose_solutions(&a_b, &b) {
-        Some(x) => x.iter().zip(basic).all(|(xi, &i)| xi.lo() > limits[i].0 && xi.hi() < limits[i].1),
+        Some(x) => x
+            .iter()
+            .zip(basic)
+            .all(|(xi, &i)| xi.lo() > limits[i].0 && xi.hi() < limits[i].1),
         None => false,
     }
 }
@@ -221,16 +271,39 @@ mod tests {
     }
 
     fn example(name: &str) -> Robot {
-        let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/{name}/robot.toml"));
+        let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join(format!("../../examples/{name}/robot.toml"));
         read_robot(&path).unwrap()
+    }
+
+    #[test]
+    fn five_cables_cannot_hold_a_spatial_platform() {
+        let mut robot = example("cogiro");
+        robot.cables.truncate(5);
+        let c = StaticEquilibrium::new(&robot);
+        let mut region: Vec<Interval> = [0.3, -0.2, 2.0, 0.01, 0.0, 0.02]
+            .iter()
+            .map(|&x| Interval::new(x - 0.01, x + 0.01))
+            .collect();
+        assert_eq!(c.evaluate(&mut region), Verdict::Outside);
+        // And a plain float LP agrees at the centre.
+        let d = super::super::tension_distribution(
+            &robot,
+            [0.3, -0.2, 2.0, 0.01, 0.0, 0.02],
+            [0.0; 6],
+            super::super::TensionMethod::LpSum,
+        );
+        assert!(!d.feasible);
     }
 
     #[test]
     fn cogiro_home_box_is_inside() {
         let robot = example("cogiro");
         let c = StaticEquilibrium::new(&robot);
-        let mut region: Vec<Interval> =
-            [0.0, 0.0, 2.0, 0.0, 0.0, 0.0].iter().map(|&x| Interval::new(x - 0.01, x + 0.01)).collect();
+        let mut region: Vec<Interval> = [0.0, 0.0, 2.0, 0.0, 0.0, 0.0]
+            .iter()
+            .map(|&x| Interval::new(x - 0.01, x + 0.01))
+            .collect();
         assert_eq!(c.evaluate(&mut region), Verdict::Inside);
     }
 
@@ -240,8 +313,10 @@ mod tests {
         // cannot be held.
         let robot = example("cogiro");
         let c = StaticEquilibrium::new(&robot);
-        let mut region: Vec<Interval> =
-            [0.0, 0.0, 8.0, 0.0, 0.0, 0.0].iter().map(|&x| Interval::new(x - 0.05, x + 0.05)).collect();
+        let mut region: Vec<Interval> = [0.0, 0.0, 8.0, 0.0, 0.0, 0.0]
+            .iter()
+            .map(|&x| Interval::new(x - 0.05, x + 0.05))
+            .collect();
         assert_eq!(c.evaluate(&mut region), Verdict::Outside);
     }
 }

@@ -29,7 +29,11 @@ impl IMatrix {
     /// If `data` does not have `rows × cols` entries.
     #[must_use]
     pub fn new(rows: usize, cols: usize, data: Vec<Interval>) -> IMatrix {
-        assert_eq!(data.len(), rows * cols, "an IMatrix needs rows × cols entries");
+        assert_eq!(
+            data.len(),
+            rows * cols,
+            "an IMatrix needs rows × cols entries"
+        );
         IMatrix { rows, cols, data }
     }
 
@@ -73,7 +77,9 @@ impl IMatrix {
     /// `self · x` for an interval vector.
     #[must_use]
     pub fn mul_vec(&self, x: &[Interval]) -> Vec<Interval> {
-        (0..self.rows).map(|i| (0..self.cols).fold(Interval::ZERO, |acc, j| acc + self.get(i, j) * x[j])).collect()
+        (0..self.rows)
+            .map(|i| (0..self.cols).fold(Interval::ZERO, |acc, j| acc + self.get(i, j) * x[j]))
+            .collect()
     }
 }
 
@@ -82,14 +88,26 @@ fn float_times(c: &DMatrix<f64>, a: &IMatrix) -> IMatrix {
     let mut data = Vec::with_capacity(c.nrows() * a.cols);
     for i in 0..c.nrows() {
         for j in 0..a.cols {
-            data.push((0..a.rows).fold(Interval::ZERO, |acc, k| acc + Interval::point(c[(i, k)]) * a.get(k, j)));
+            data.push((0..a.rows).fold(Interval::ZERO, |acc, k| {
+                acc + Interval::point(c[(i, k)]) * a.get(k, j)
+            }));
         }
     }
-    IMatrix { rows: c.nrows(), cols: a.cols, data }
+    IMatrix {
+        rows: c.nrows(),
+        cols: a.cols,
+        data,
+    }
 }
 
 fn float_times_vec(c: &DMatrix<f64>, v: &[Interval]) -> Vec<Interval> {
-    (0..c.nrows()).map(|i| (0..v.len()).fold(Interval::ZERO, |acc, k| acc + Interval::point(c[(i, k)]) * v[k])).collect()
+    (0..c.nrows())
+        .map(|i| {
+            (0..v.len()).fold(Interval::ZERO, |acc, k| {
+                acc + Interval::point(c[(i, k)]) * v[k]
+            })
+        })
+        .collect()
 }
 
 /// How many preconditioned Gauss–Seidel sweeps tighten the first enclosure.
@@ -109,14 +127,20 @@ pub fn enclose_solutions(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
         return None;
     }
     let b_mid: Vec<f64> = b.iter().map(|x| x.mid()).collect();
-    let x_tilde: Vec<f64> = (0..n).map(|i| (0..n).map(|k| c[(i, k)] * b_mid[k]).sum()).collect();
+    let x_tilde: Vec<f64> = (0..n)
+        .map(|i| (0..n).map(|k| c[(i, k)] * b_mid[k]).sum())
+        .collect();
     let xt: Vec<Interval> = x_tilde.iter().map(|&v| Interval::point(v)).collect();
     let ca = float_times(&c, a);
     // ‖I − C·A‖∞, rounded up.
     let mut norm = Interval::ZERO;
     for i in 0..n {
         let row = (0..n).fold(Interval::ZERO, |acc, j| {
-            let r = if i == j { Interval::ONE - ca.get(i, j) } else { -ca.get(i, j) };
+            let r = if i == j {
+                Interval::ONE - ca.get(i, j)
+            } else {
+                -ca.get(i, j)
+            };
             acc + Interval::point(r.mag())
         });
         norm = norm.max(row);
@@ -127,9 +151,19 @@ pub fn enclose_solutions(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
     let ax = a.mul_vec(&xt);
     let residual: Vec<Interval> = b.iter().zip(&ax).map(|(bi, axi)| *bi - *axi).collect();
     let r = float_times_vec(&c, &residual);
-    let r_norm = r.iter().fold(Interval::ZERO, |acc, x| acc.max(Interval::point(x.mag())));
+    let r_norm = r
+        .iter()
+        .fold(Interval::ZERO, |acc, x| acc.max(Interval::point(x.mag())));
     let radius = (r_norm / (Interval::ONE - norm)).hi();
-    let mut x: Vec<Interval> = x_tilde.iter().map(|&v| Interval::new((Interval::point(v) - Interval::point(radius)).lo(), (Interval::point(v) + Interval::point(radius)).hi())).collect();
+    let mut x: Vec<Interval> = x_tilde
+        .iter()
+        .map(|&v| {
+            Interval::new(
+                (Interval::point(v) - Interval::point(radius)).lo(),
+                (Interval::point(v) + Interval::point(radius)).hi(),
+            )
+        })
+        .collect();
     let cb = float_times_vec(&c, b);
     for _ in 0..GAUSS_SEIDEL_SWEEPS {
         for i in 0..n {
@@ -137,7 +171,9 @@ pub fn enclose_solutions(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
             if diag.contains(0.0) {
                 continue;
             }
-            let others = (0..n).filter(|&j| j != i).fold(Interval::ZERO, |acc, j| acc + ca.get(i, j) * x[j]);
+            let others = (0..n)
+                .filter(|&j| j != i)
+                .fold(Interval::ZERO, |acc, j| acc + ca.get(i, j) * x[j]);
             x[i] = x[i].intersect((cb[i] - others) / diag);
             if x[i].is_empty() {
                 // Impossible for a sound enclosure of a non-empty solution set.
@@ -146,6 +182,40 @@ pub fn enclose_solutions(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
         }
     }
     Some(x)
+}
+
+/// Whether every matrix of `a` (m × n, m ≥ n) has full column rank n,
+/// proven by a sufficient condition in the spirit of Rohn's (thesis eq. 5.11):
+/// with the float pseudo-inverse `C ≈ mid(a)⁺`, `‖I − C·[A]‖∞ < 1` in
+/// outward-rounded arithmetic makes `C·A` regular, hence `A` of rank n, for
+/// every `A ∈ a` (the float `C` needs no error bound). `false` means "not
+/// proven".
+#[must_use]
+pub fn has_full_column_rank(a: &IMatrix) -> bool {
+    let n = a.cols;
+    if a.rows < n || a.data.iter().any(|x| !x.is_bounded()) {
+        return false;
+    }
+    let Ok(c) = a.mid().pseudo_inverse(1e-12) else {
+        return false;
+    };
+    if c.iter().any(|v| !v.is_finite()) {
+        return false;
+    }
+    let ca = float_times(&c, a);
+    let mut norm = Interval::ZERO;
+    for i in 0..n {
+        let row = (0..n).fold(Interval::ZERO, |acc, j| {
+            let r = if i == j {
+                Interval::ONE - ca.get(i, j)
+            } else {
+                -ca.get(i, j)
+            };
+            acc + Interval::point(r.mag())
+        });
+        norm = norm.max(row);
+    }
+    norm.hi() < 1.0
 }
 
 #[cfg(test)]
@@ -179,16 +249,69 @@ mod tests {
     }
 
     #[test]
+    fn full_column_rank() {
+        let tall = IMatrix::new(
+            3,
+            2,
+            vec![
+                Interval::new(0.9, 1.1),
+                Interval::ZERO,
+                Interval::ZERO,
+                Interval::new(0.9, 1.1),
+                Interval::new(-0.1, 0.1),
+                Interval::new(-0.1, 0.1),
+            ],
+        );
+        assert!(has_full_column_rank(&tall));
+        // Contains the rank-1 matrix [[1, 1], [1, 1], [0, 0]].
+        let deficient = IMatrix::new(
+            3,
+            2,
+            vec![
+                Interval::ONE,
+                Interval::new(0.9, 1.1),
+                Interval::ONE,
+                Interval::new(0.9, 1.1),
+                Interval::ZERO,
+                Interval::ZERO,
+            ],
+        );
+        assert!(!has_full_column_rank(&deficient));
+    }
+
+    #[test]
     fn singular_systems_are_refused() {
-        let a = IMatrix::new(2, 2, vec![Interval::ONE, Interval::ONE, Interval::ONE, Interval::ONE]);
+        let a = IMatrix::new(
+            2,
+            2,
+            vec![Interval::ONE, Interval::ONE, Interval::ONE, Interval::ONE],
+        );
         assert!(enclose_solutions(&a, &[Interval::ONE, Interval::ONE]).is_none());
-        let wide = IMatrix::new(2, 2, vec![Interval::new(-1.0, 1.0), Interval::ZERO, Interval::ZERO, Interval::ONE]);
+        let wide = IMatrix::new(
+            2,
+            2,
+            vec![
+                Interval::new(-1.0, 1.0),
+                Interval::ZERO,
+                Interval::ZERO,
+                Interval::ONE,
+            ],
+        );
         assert!(enclose_solutions(&wide, &[Interval::ONE, Interval::ONE]).is_none());
     }
 
     #[test]
     fn point_system_is_enclosed_tightly() {
-        let a = IMatrix::new(2, 2, vec![Interval::point(2.0), Interval::point(1.0), Interval::point(1.0), Interval::point(3.0)]);
+        let a = IMatrix::new(
+            2,
+            2,
+            vec![
+                Interval::point(2.0),
+                Interval::point(1.0),
+                Interval::point(1.0),
+                Interval::point(3.0),
+            ],
+        );
         let x = enclose_solutions(&a, &[Interval::point(3.0), Interval::point(5.0)]).unwrap();
         // x = (0.8, 1.4)
         assert!(x[0].contains(0.8) && x[1].contains(1.4));

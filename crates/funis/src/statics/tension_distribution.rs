@@ -62,8 +62,16 @@ pub struct TensionDistribution {
 /// Tension limits `[τ_min, τ_max]` (N) of each cable: the robot's, midpoints
 /// of their intervals; `[0, ∞)` where not given.
 fn limits(robot: &Robot) -> (Vec<f64>, Vec<f64>) {
-    let lo = robot.cables.iter().map(|c| c.tension_min.map_or(0.0, |t| t.mid())).collect();
-    let hi = robot.cables.iter().map(|c| c.tension_max.map_or(f64::INFINITY, |t| t.mid())).collect();
+    let lo = robot
+        .cables
+        .iter()
+        .map(|c| c.tension_min.map_or(0.0, |t| t.mid()))
+        .collect();
+    let hi = robot
+        .cables
+        .iter()
+        .map(|c| c.tension_max.map_or(f64::INFINITY, |t| t.mid()))
+        .collect();
     (lo, hi)
 }
 
@@ -71,16 +79,25 @@ fn limits(robot: &Robot) -> (Vec<f64>, Vec<f64>) {
 /// applied wrench `applied` (N, N·m about Q, world frame) on the nominal
 /// geometry, by `method`.
 #[must_use]
-pub fn tension_distribution(robot: &Robot, pose: Pose, applied: [f64; 6], method: TensionMethod) -> TensionDistribution {
+pub fn tension_distribution(
+    robot: &Robot,
+    pose: Pose,
+    applied: [f64; 6],
+    method: TensionMethod,
+) -> TensionDistribution {
     let g = Geometry::nominal(robot);
     let w = wrench_matrix(&g, pose);
     let wrench = nominal_weight_wrench(robot, pose) + Vector6::from_column_slice(&applied);
     let (lo, hi) = limits(robot);
     let target = -DVector::from_column_slice(wrench.as_slice());
     let found = match method {
-        TensionMethod::MinNorm => min_norm(&w, &target).ok_or("the wrench matrix has no pseudo-inverse".to_string()),
+        TensionMethod::MinNorm => {
+            min_norm(&w, &target).ok_or("the wrench matrix has no pseudo-inverse".to_string())
+        }
         TensionMethod::ClosedForm => closed_form(&w, &target, &lo, &hi),
-        TensionMethod::LpSum | TensionMethod::LpMax => linear_program(&w, &target, &lo, &hi, method == TensionMethod::LpMax),
+        TensionMethod::LpSum | TensionMethod::LpMax => {
+            linear_program(&w, &target, &lo, &hi, method == TensionMethod::LpMax)
+        }
     };
     let wrench_array: [f64; 6] = std::array::from_fn(|k| wrench[k]);
     match found {
@@ -88,11 +105,17 @@ pub fn tension_distribution(robot: &Robot, pose: Pose, applied: [f64; 6], method
             let r = &w * &tau - &target;
             let residual = r.amax();
             let scale = 1.0 + target.amax();
-            let within = tau.iter().zip(&lo).zip(&hi).all(|((t, l), h)| *l - 1e-9 * scale <= *t && *t <= *h + 1e-9 * scale);
+            let within = tau
+                .iter()
+                .zip(&lo)
+                .zip(&hi)
+                .all(|((t, l), h)| *l - 1e-9 * scale <= *t && *t <= *h + 1e-9 * scale);
             let balanced = residual <= 1e-6 * scale;
             let message = match (balanced, within) {
                 (true, true) => None,
-                (false, _) => Some(format!("no tensions balance the wrench (residual {residual:.3e})")),
+                (false, _) => Some(format!(
+                    "no tensions balance the wrench (residual {residual:.3e})"
+                )),
                 (true, false) => Some(describe_violations(&tau, &lo, &hi)),
             };
             TensionDistribution {
@@ -134,7 +157,12 @@ fn min_norm(w: &DMatrix<f64>, target: &DVector<f64>) -> Option<DVector<f64>> {
 /// middle of the limits; while some tension leaves its limits, the worst cable
 /// is fixed at the limit it crossed and the others are recomputed, as long as
 /// at least as many free cables as wrench rows remain.
-fn closed_form(w: &DMatrix<f64>, target: &DVector<f64>, lo: &[f64], hi: &[f64]) -> Result<DVector<f64>, String> {
+fn closed_form(
+    w: &DMatrix<f64>,
+    target: &DVector<f64>,
+    lo: &[f64],
+    hi: &[f64],
+) -> Result<DVector<f64>, String> {
     let m = w.ncols();
     let mut fixed: Vec<Option<f64>> = vec![None; m];
     loop {
@@ -152,15 +180,31 @@ fn closed_form(w: &DMatrix<f64>, target: &DVector<f64>, lo: &[f64], hi: &[f64]) 
             }
         }
         let wf = w.select_columns(free.iter());
-        let middle = DVector::from_iterator(free.len(), free.iter().map(|&i| {
-            if hi[i].is_finite() { 0.5 * (lo[i] + hi[i]) } else { lo[i] }
-        }));
-        let pinv = wf.clone().pseudo_inverse(1e-12).map_err(|e| e.to_string())?;
+        let middle = DVector::from_iterator(
+            free.len(),
+            free.iter().map(|&i| {
+                if hi[i].is_finite() {
+                    0.5 * (lo[i] + hi[i])
+                } else {
+                    lo[i]
+                }
+            }),
+        );
+        let pinv = wf
+            .clone()
+            .pseudo_inverse(1e-12)
+            .map_err(|e| e.to_string())?;
         let tau_free = &middle + pinv * (&rhs - &wf * &middle);
         let worst = free
             .iter()
             .enumerate()
-            .map(|(k, &i)| (i, (lo[i] - tau_free[k]).max(tau_free[k] - hi[i]), tau_free[k]))
+            .map(|(k, &i)| {
+                (
+                    i,
+                    (lo[i] - tau_free[k]).max(tau_free[k] - hi[i]),
+                    tau_free[k],
+                )
+            })
             .filter(|(_, v, _)| *v > 0.0)
             .max_by(|a, b| a.1.total_cmp(&b.1));
         match worst {
@@ -181,22 +225,36 @@ fn closed_form(w: &DMatrix<f64>, target: &DVector<f64>, lo: &[f64], hi: &[f64]) 
     }
 }
 
-fn linear_program(w: &DMatrix<f64>, target: &DVector<f64>, lo: &[f64], hi: &[f64], minimise_max: bool) -> Result<DVector<f64>, String> {
+fn linear_program(
+    w: &DMatrix<f64>,
+    target: &DVector<f64>,
+    lo: &[f64],
+    hi: &[f64],
+    minimise_max: bool,
+) -> Result<DVector<f64>, String> {
     use minilp::{ComparisonOp, OptimizationDirection, Problem};
     let m = w.ncols();
     let mut problem = Problem::new(OptimizationDirection::Minimize);
-    let vars: Vec<_> = (0..m).map(|i| problem.add_var(if minimise_max { 0.0 } else { 1.0 }, (lo[i], hi[i]))).collect();
+    let vars: Vec<_> = (0..m)
+        .map(|i| problem.add_var(if minimise_max { 0.0 } else { 1.0 }, (lo[i], hi[i])))
+        .collect();
     let top = minimise_max.then(|| problem.add_var(1.0, (f64::NEG_INFINITY, f64::INFINITY)));
     for r in 0..w.nrows() {
-        let row: Vec<_> = vars.iter().enumerate().map(|(i, v)| (*v, w[(r, i)])).collect();
+        let row: Vec<_> = vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (*v, w[(r, i)]))
+            .collect();
         problem.add_constraint(row.as_slice(), ComparisonOp::Eq, target[r]);
     }
     if let Some(t) = top {
         for v in &vars {
-            problem.add_constraint(&[(*v, 1.0), (t, -1.0)], ComparisonOp::Le, 0.0);
+            problem.add_constraint([(*v, 1.0), (t, -1.0)], ComparisonOp::Le, 0.0);
         }
     }
-    let solution = problem.solve().map_err(|e| format!("linear program: {e}"))?;
+    let solution = problem
+        .solve()
+        .map_err(|e| format!("linear program: {e}"))?;
     Ok(DVector::from_iterator(m, vars.iter().map(|v| solution[*v])))
 }
 
@@ -206,25 +264,51 @@ mod tests {
     use crate::io::read_robot;
 
     fn ipanema() -> Robot {
-        let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/ipanema2/robot.toml");
+        let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/ipanema2/robot.toml");
         read_robot(&path).unwrap()
     }
 
     #[test]
     fn every_method_balances_the_weight_at_the_home_pose() {
         let robot = ipanema();
-        for method in [TensionMethod::MinNorm, TensionMethod::ClosedForm, TensionMethod::LpSum, TensionMethod::LpMax] {
+        for method in [
+            TensionMethod::MinNorm,
+            TensionMethod::ClosedForm,
+            TensionMethod::LpSum,
+            TensionMethod::LpMax,
+        ] {
             let d = tension_distribution(&robot, [0.0, 0.0, 3.0, 0.0, 0.0, 0.0], [0.0; 6], method);
             assert!(d.residual < 1e-8, "{method:?}: {d:?}");
             if method != TensionMethod::MinNorm {
                 assert!(d.feasible, "{method:?}: {d:?}");
-                assert!(d.tensions.iter().all(|t| (-1e-9..=200.0 + 1e-9).contains(t)), "{d:?}");
+                assert!(
+                    d.tensions
+                        .iter()
+                        .all(|t| (-1e-9..=200.0 + 1e-9).contains(t)),
+                    "{d:?}"
+                );
             }
         }
-        let sum = tension_distribution(&robot, [0.0, 0.0, 3.0, 0.0, 0.0, 0.0], [0.0; 6], TensionMethod::LpSum);
-        let cf = tension_distribution(&robot, [0.0, 0.0, 3.0, 0.0, 0.0, 0.0], [0.0; 6], TensionMethod::ClosedForm);
+        let sum = tension_distribution(
+            &robot,
+            [0.0, 0.0, 3.0, 0.0, 0.0, 0.0],
+            [0.0; 6],
+            TensionMethod::LpSum,
+        );
+        let cf = tension_distribution(
+            &robot,
+            [0.0, 0.0, 3.0, 0.0, 0.0, 0.0],
+            [0.0; 6],
+            TensionMethod::ClosedForm,
+        );
         assert!(sum.tensions.iter().sum::<f64>() <= cf.tensions.iter().sum::<f64>() + 1e-6);
-        let max = tension_distribution(&robot, [0.0, 0.0, 3.0, 0.0, 0.0, 0.0], [0.0; 6], TensionMethod::LpMax);
+        let max = tension_distribution(
+            &robot,
+            [0.0, 0.0, 3.0, 0.0, 0.0, 0.0],
+            [0.0; 6],
+            TensionMethod::LpMax,
+        );
         let largest = |d: &TensionDistribution| d.tensions.iter().copied().fold(0.0, f64::max);
         assert!(largest(&max) <= largest(&sum) + 1e-6);
     }
@@ -233,8 +317,17 @@ mod tests {
     fn infeasibility_is_reported() {
         let robot = ipanema();
         // 5 kN sideways: far beyond 8 cables of at most 200 N.
-        for method in [TensionMethod::ClosedForm, TensionMethod::LpSum, TensionMethod::LpMax] {
-            let d = tension_distribution(&robot, [0.0, 0.0, 3.0, 0.0, 0.0, 0.0], [5000.0, 0.0, 0.0, 0.0, 0.0, 0.0], method);
+        for method in [
+            TensionMethod::ClosedForm,
+            TensionMethod::LpSum,
+            TensionMethod::LpMax,
+        ] {
+            let d = tension_distribution(
+                &robot,
+                [0.0, 0.0, 3.0, 0.0, 0.0, 0.0],
+                [5000.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                method,
+            );
             assert!(!d.feasible, "{method:?}: {d:?}");
             assert!(d.message.is_some());
         }

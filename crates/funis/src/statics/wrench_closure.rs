@@ -35,7 +35,9 @@ impl WrenchClosure {
     /// The WCW constraint of `robot`.
     #[must_use]
     pub fn new(robot: &Robot) -> WrenchClosure {
-        WrenchClosure { robot: robot.clone() }
+        WrenchClosure {
+            robot: robot.clone(),
+        }
     }
 }
 
@@ -62,7 +64,12 @@ impl Constraint for WrenchClosure {
         }
         if let Some(y) = farkas_vector(&mid, &zero, false) {
             let yi: Vec<Interval> = y.iter().map(|&v| Interval::point(v)).collect();
-            if columns.iter().all(|c| (0..6).fold(Interval::ZERO, |acc, k| acc + yi[k] * c[k]).lo() > 0.0) {
+            if columns.iter().all(|c| {
+                (0..6)
+                    .fold(Interval::ZERO, |acc, k| acc + yi[k] * c[k])
+                    .lo()
+                    > 0.0
+            }) {
                 return Verdict::Outside;
             }
         }
@@ -77,5 +84,7 @@ impl Constraint for WrenchClosure {
 pub fn is_wrench_closure_f64(w: &DMatrix<f64>) -> bool {
     let sv = w.clone().svd(false, false).singular_values;
     let rank_ok = sv.iter().fold(f64::INFINITY, |a, &x| a.min(x)) > 1e-9 * sv.max();
-    rank_ok && w.ncols() > 6 && interior_solution(w, &[0.0; 6], 1.0, 1.0).is_some_and(|t| t.iter().all(|&x| x > 1e-9))
+    rank_ok
+        && w.ncols() > 6
+        && interior_solution(w, &[0.0; 6], 1.0, 1.0).is_some_and(|t| t.iter().all(|&x| x > 1e-9))
 }

@@ -33,6 +33,9 @@ use crate::solver::{Constraint, Verdict};
 use minilp::{ComparisonOp, OptimizationDirection, Problem};
 use nalgebra::DMatrix;
 
+/// `(lo, hi)` limits of each `T_i`.
+type Limits = Vec<(f64, f64)>;
+
 /// WFW over pose boxes (see the module documentation).
 pub struct WrenchFeasible {
     robot: Robot,
@@ -47,18 +50,34 @@ impl WrenchFeasible {
     #[must_use]
     pub fn new(robot: &Robot, wrench: [Interval; 6]) -> WrenchFeasible {
         let g = robot.gravity.norm_squared().sqrt();
-        let cable_weight = robot.cables.iter().map(|c| c.linear_mass.map_or(Interval::ZERO, |mu| mu * g)).collect();
-        WrenchFeasible { robot: robot.clone(), wrench, cable_weight }
+        let cable_weight = robot
+            .cables
+            .iter()
+            .map(|c| c.linear_mass.map_or(Interval::ZERO, |mu| mu * g))
+            .collect();
+        WrenchFeasible {
+            robot: robot.clone(),
+            wrench,
+            cable_weight,
+        }
     }
 
     /// The limits of `T_i`: `(narrowest, widest)` over the box, each as
     /// `(lo, hi)` floats (∞ for no upper limit).
-    fn limits(&self, columns: &[[Interval; 6]]) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
+    fn limits(&self, columns: &[[Interval; 6]]) -> (Limits, Limits) {
         let mut narrow = Vec::new();
         let mut wide = Vec::new();
-        for ((c, cable), weight) in columns.iter().zip(&self.robot.cables).zip(&self.cable_weight) {
+        for ((c, cable), weight) in columns
+            .iter()
+            .zip(&self.robot.cables)
+            .zip(&self.cable_weight)
+        {
             let length = (c[0].sqr() + c[1].sqr() + c[2].sqr()).sqrt();
-            let tmin = cable.tension_min.unwrap_or(Interval::ZERO).max(Interval::ZERO) / length;
+            let tmin = cable
+                .tension_min
+                .unwrap_or(Interval::ZERO)
+                .max(Interval::ZERO)
+                / length;
             let (n_hi, w_hi) = match cable.tension_max {
                 Some(t) => {
                     let q = t / length;
@@ -97,17 +116,33 @@ impl WrenchFeasible {
 /// `T̂` with `W·T̂ = b` and the largest margin `s > 0` inside the limits.
 fn centred_solution(w: &DMatrix<f64>, b: &[f64], limits: &[(f64, f64)]) -> Option<Vec<f64>> {
     let mut lp = Problem::new(OptimizationDirection::Maximize);
-    let scale = limits.iter().map(|l| if l.1.is_finite() { l.1 - l.0 } else { 1.0 + l.0 }).fold(f64::INFINITY, f64::min);
+    let scale = limits
+        .iter()
+        .map(|l| {
+            if l.1.is_finite() {
+                l.1 - l.0
+            } else {
+                1.0 + l.0
+            }
+        })
+        .fold(f64::INFINITY, f64::min);
     let s = lp.add_var(1.0, (0.0, scale.max(0.0)));
-    let vars: Vec<_> = limits.iter().map(|&(lo, hi)| lp.add_var(0.0, (lo, hi))).collect();
+    let vars: Vec<_> = limits
+        .iter()
+        .map(|&(lo, hi)| lp.add_var(0.0, (lo, hi)))
+        .collect();
     for (r, &rhs) in b.iter().enumerate() {
-        let row: Vec<_> = vars.iter().enumerate().map(|(i, v)| (*v, w[(r, i)])).collect();
+        let row: Vec<_> = vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (*v, w[(r, i)]))
+            .collect();
         lp.add_constraint(row.as_slice(), ComparisonOp::Eq, rhs);
     }
     for (v, &(lo, hi)) in vars.iter().zip(limits) {
-        lp.add_constraint(&[(*v, 1.0), (s, -1.0)], ComparisonOp::Ge, lo);
+        lp.add_constraint([(*v, 1.0), (s, -1.0)], ComparisonOp::Ge, lo);
         if hi.is_finite() {
-            lp.add_constraint(&[(*v, 1.0), (s, 1.0)], ComparisonOp::Le, hi);
+            lp.add_constraint([(*v, 1.0), (s, 1.0)], ComparisonOp::Le, hi);
         }
     }
     let sol = lp.solve().ok()?;
@@ -125,7 +160,11 @@ fn bounded_farkas(w: &DMatrix<f64>, b: &[f64], limits: &[(f64, f64)]) -> Option<
     for (i, &(lo, hi)) in limits.iter().enumerate() {
         let u = lp.add_var(-1.0, (f64::NEG_INFINITY, f64::INFINITY));
         for bound in [lo, hi] {
-            let mut row: Vec<_> = ys.iter().enumerate().map(|(k, y)| (*y, -bound * w[(k, i)])).collect();
+            let mut row: Vec<_> = ys
+                .iter()
+                .enumerate()
+                .map(|(k, y)| (*y, -bound * w[(k, i)]))
+                .collect();
             row.push((u, 1.0));
             lp.add_constraint(row.as_slice(), ComparisonOp::Ge, 0.0);
         }
@@ -145,11 +184,17 @@ impl Constraint for WrenchFeasible {
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
         let m = self.robot.n_cables();
-        let BoxStatics { columns, weight, mid } = BoxStatics::new(&self.robot, region);
+        let BoxStatics {
+            columns,
+            weight,
+            mid,
+        } = BoxStatics::new(&self.robot, region);
         let (narrow, wide) = self.limits(&columns);
         let mut all_inside = m >= 6 && narrow.iter().all(|l| l.0 < l.1);
         for vertex in self.vertices() {
-            let rhs: Vec<Interval> = (0..6).map(|k| -(weight[k] + Interval::point(vertex[k]))).collect();
+            let rhs: Vec<Interval> = (0..6)
+                .map(|k| -(weight[k] + Interval::point(vertex[k])))
+                .collect();
             let rhs_mid: Vec<f64> = rhs.iter().map(|x| x.mid()).collect();
             let proven = all_inside
                 && centred_solution(&mid, &rhs_mid, &narrow)

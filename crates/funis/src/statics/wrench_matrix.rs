@@ -19,11 +19,19 @@ use crate::workspace::{orientation, position};
 use nalgebra::{DMatrix, Vector6};
 
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 fn icross(a: &IVec3, b: &IVec3) -> IVec3 {
-    IVec3([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+    IVec3([
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ])
 }
 
 /// The wrench matrix W (6 × m, N and N·m per N of tension) at a float pose:
@@ -59,9 +67,16 @@ pub fn wrench_matrix(g: &Geometry, pose: Pose) -> DMatrix<f64> {
 /// float pose, for a mass (kg), centre of mass (platform frame, m) and gravity
 /// (m/s², world frame).
 #[must_use]
-pub fn weight_wrench(mass: f64, centre_of_mass: [f64; 3], gravity: [f64; 3], pose: Pose) -> Vector6<f64> {
+pub fn weight_wrench(
+    mass: f64,
+    centre_of_mass: [f64; 3],
+    gravity: [f64; 3],
+    pose: Pose,
+) -> Vector6<f64> {
     let r = crate::interval::rotation_matrix_f64([pose[3], pose[4], pose[5]]);
-    let qg = [0, 1, 2].map(|i| r[i][0] * centre_of_mass[0] + r[i][1] * centre_of_mass[1] + r[i][2] * centre_of_mass[2]);
+    let qg = [0, 1, 2].map(|i| {
+        r[i][0] * centre_of_mass[0] + r[i][1] * centre_of_mass[1] + r[i][2] * centre_of_mass[2]
+    });
     let f = gravity.map(|g| mass * g);
     let m = cross(qg, f);
     Vector6::new(f[0], f[1], f[2], m[0], m[1], m[2])
@@ -72,7 +87,12 @@ pub fn weight_wrench(mass: f64, centre_of_mass: [f64; 3], gravity: [f64; 3], pos
 #[must_use]
 pub fn nominal_weight_wrench(robot: &Robot, pose: Pose) -> Vector6<f64> {
     let p = &robot.platform;
-    weight_wrench(p.mass.mid(), p.centre_of_mass.mid(), robot.gravity.mid(), pose)
+    weight_wrench(
+        p.mass.mid(),
+        p.centre_of_mass.mid(),
+        robot.gravity.mid(),
+        pose,
+    )
 }
 
 /// Enclosure of the star wrench matrix over a pose box and every tolerance:
@@ -92,7 +112,9 @@ pub fn star_wrench_matrix(robot: &Robot, region: &[Interval]) -> Vec<[Interval; 
             let aq = c.exit_point - q;
             let force = aq - qb;
             let moment = icross(&qb, &aq);
-            [force[0], force[1], force[2], moment[0], moment[1], moment[2]]
+            [
+                force[0], force[1], force[2], moment[0], moment[1], moment[2],
+            ]
         })
         .collect()
 }
@@ -104,7 +126,8 @@ mod tests {
     use proptest::prelude::*;
 
     fn robot(name: &str) -> Robot {
-        let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/{name}/robot.toml"));
+        let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join(format!("../../examples/{name}/robot.toml"));
         read_robot(&path).unwrap()
     }
 
@@ -151,7 +174,11 @@ mod tests {
         for i in 0..robot.n_cables() {
             for k in 0..6 {
                 let v = w[(k, i)] * ik.lengths[i];
-                assert!((star[i][k].mid() - v).abs() < 1e-9, "cable {i} row {k}: {} vs {v}", star[i][k]);
+                assert!(
+                    (star[i][k].mid() - v).abs() < 1e-9,
+                    "cable {i} row {k}: {} vs {v}",
+                    star[i][k]
+                );
             }
         }
     }

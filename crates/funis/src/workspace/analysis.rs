@@ -122,7 +122,9 @@ impl ConstraintSpec {
             }
             ConstraintSpec::Sew => Box::new(crate::statics::StaticEquilibrium::new(robot)),
             ConstraintSpec::Wcw => Box::new(crate::statics::WrenchClosure::new(robot)),
-            ConstraintSpec::Wfw { wrench } => Box::new(crate::statics::WrenchFeasible::new(robot, *wrench)),
+            ConstraintSpec::Wfw { wrench } => {
+                Box::new(crate::statics::WrenchFeasible::new(robot, *wrench))
+            }
         }
     }
 }
@@ -295,7 +297,11 @@ pub fn conclude(paving: Paving) -> Analysis {
 /// point-wise, still guaranteed, "grid mode". Poses are evaluated in parallel;
 /// the order of the result is the order of `poses`.
 #[must_use]
-pub fn evaluate_poses(robot: &Robot, constraints: &[ConstraintSpec], poses: &[[f64; 6]]) -> Vec<crate::solver::Verdict> {
+pub fn evaluate_poses(
+    robot: &Robot,
+    constraints: &[ConstraintSpec],
+    poses: &[[f64; 6]],
+) -> Vec<crate::solver::Verdict> {
     use crate::solver::Verdict;
     use rayon::prelude::*;
     let built: Vec<Box<dyn Constraint>> = constraints.iter().map(|c| c.build(robot)).collect();
