@@ -120,6 +120,7 @@ pub fn star_wrench_matrix(robot: &Robot, region: &[Interval]) -> Vec<[Interval; 
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use crate::io::read_robot;
