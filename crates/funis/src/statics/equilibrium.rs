@@ -23,7 +23,9 @@
 //! (the platform is under-constrained; the geometrico-static problem is
 //! needed).
 
-use super::{enclose_solutions, has_full_column_rank, star_wrench_matrix, IMatrix};
+use super::{
+    enclose_solutions, enclose_solutions_hbr, has_full_column_rank, star_wrench_matrix, IMatrix,
+};
 use crate::interval::{IVec3, Interval};
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};

@@ -7,8 +7,11 @@
 //! `C ≈ mid([A])⁻¹` and `x̃ = C·mid([b])`, the interval residuals
 //! `[R] = I − C·[A]` and `[r] = C·([b] − [A]·x̃)` give, when `‖[R]‖∞ < 1`,
 //! `|x − x̃|∞ ≤ ‖[r]‖∞ / (1 − ‖[R]‖∞)` for every solution `x`; the box is then
-//! tightened by sweeps of the preconditioned interval Gauss–Seidel iteration
-//! on `C·[A]·x = C·[b]`, each of which keeps every solution.
+//! intersected with the Hansen–Bliek–Rohn enclosure of the preconditioned
+//! system (in Neumaier's form, with `⟨M⟩⁻¹` itself enclosed rigorously and
+//! every parameter rounded outward) and tightened by sweeps of the
+//! preconditioned interval Gauss–Seidel iteration on `C·[A]·x = C·[b]`; each
+//! step keeps every solution.
 
 use crate::interval::Interval;
 use nalgebra::DMatrix;
@@ -110,6 +113,71 @@ fn float_times_vec(c: &DMatrix<f64>, v: &[Interval]) -> Vec<Interval> {
         .collect()
 }
 
+/// The Hansen–Bliek–Rohn enclosure of `M·x = r` (Neumaier 1999): with the
+/// comparison matrix `⟨M⟩` an M-matrix (checked: it is a Z-matrix and
+/// `⟨M⟩·1 > 0` in interval arithmetic), `Q = ⟨M⟩⁻¹ ≥ 0`, `u = Q·|r|`,
+/// `d_i = Q_ii`, `α_i = ⟨M⟩_ii − 1/d_i`, `β_i = u_i/d_i − |r_i|`, every solution
+/// has `x_i ∈ (r_i + [−β_i, β_i]) / (M_ii + [−α_i, α_i])`. `Q` is enclosed by
+/// solving `⟨M⟩·q_j = e_j` with the residual bound; `α` and `β` are taken at
+/// their upper bounds, which only widens the result.
+fn hansen_bliek_rohn(m: &IMatrix, r: &[Interval]) -> Option<Vec<Interval>> {
+    let n = m.rows;
+    let comparison = IMatrix::new(
+        n,
+        n,
+        (0..n * n)
+            .map(|k| {
+                let v = m.get(k / n, k % n);
+                Interval::point(if k / n == k % n { v.mig() } else { -v.mag() })
+            })
+            .collect(),
+    );
+    let row_sums = comparison.mul_vec(&vec![Interval::ONE; n]);
+    if row_sums.iter().any(|s| s.lo() <= 0.0) {
+        return None;
+    }
+    let mut q = vec![Interval::ZERO; n * n];
+    for j in 0..n {
+        let e: Vec<Interval> = (0..n)
+            .map(|i| {
+                if i == j {
+                    Interval::ONE
+                } else {
+                    Interval::ZERO
+                }
+            })
+            .collect();
+        let column = residual_bound_enclosure(&comparison, &e)?;
+        for i in 0..n {
+            // ⟨M⟩ is an M-matrix: its inverse is entrywise non-negative.
+            q[i * n + j] = column[i].max(Interval::ZERO);
+        }
+    }
+    let q = IMatrix::new(n, n, q);
+    let magnitudes: Vec<Interval> = r.iter().map(|x| Interval::point(x.mag())).collect();
+    let u = q.mul_vec(&magnitudes);
+    let mut x = Vec::with_capacity(n);
+    for i in 0..n {
+        let d = q.get(i, i);
+        if d.lo() <= 0.0 {
+            return None;
+        }
+        let alpha = (comparison.get(i, i) - Interval::ONE / d).hi().max(0.0);
+        let beta = (u[i] / d - magnitudes[i]).hi().max(0.0);
+        let denominator = m.get(i, i) + Interval::new(-alpha, alpha);
+        if denominator.contains(0.0) {
+            return None;
+        }
+        x.push((r[i] + Interval::new(-beta, beta)) / denominator);
+    }
+    Some(x)
+}
+
+/// The residual-bound enclosure alone (no tightening), for [`hansen_bliek_rohn`].
+fn residual_bound_enclosure(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
+    enclose(a, b, Tightening::None)
+}
+
 /// How many preconditioned Gauss–Seidel sweeps tighten the first enclosure.
 const GAUSS_SEIDEL_SWEEPS: usize = 3;
 
@@ -118,6 +186,26 @@ const GAUSS_SEIDEL_SWEEPS: usize = 3;
 /// documentation).
 #[must_use]
 pub fn enclose_solutions(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
+    enclose(a, b, Tightening::GaussSeidel)
+}
+
+/// [`enclose_solutions`] intersected with the Hansen–Bliek–Rohn enclosure of
+/// the preconditioned system before the Gauss–Seidel sweeps: tighter on wide
+/// systems, about seven times the work (it encloses `⟨M⟩⁻¹` column by column).
+#[must_use]
+pub fn enclose_solutions_hbr(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
+    enclose(a, b, Tightening::HansenBliekRohn)
+}
+
+/// What follows the residual bound.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Tightening {
+    None,
+    GaussSeidel,
+    HansenBliekRohn,
+}
+
+fn enclose(a: &IMatrix, b: &[Interval], tightening: Tightening) -> Option<Vec<Interval>> {
     let n = a.rows;
     if a.cols != n || b.len() != n || a.data.iter().chain(b).any(|x| !x.is_bounded()) {
         return None;
@@ -164,7 +252,20 @@ pub fn enclose_solutions(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
             )
         })
         .collect();
+    if tightening == Tightening::None {
+        return Some(x);
+    }
     let cb = float_times_vec(&c, b);
+    if tightening == Tightening::HansenBliekRohn {
+        if let Some(h) = hansen_bliek_rohn(&ca, &cb) {
+            for (xi, hi) in x.iter_mut().zip(h) {
+                *xi = xi.intersect(hi);
+                if xi.is_empty() {
+                    return None;
+                }
+            }
+        }
+    }
     for _ in 0..GAUSS_SEIDEL_SWEEPS {
         for i in 0..n {
             let diag = ca.get(i, i);
@@ -237,10 +338,36 @@ mod tests {
             let a = IMatrix::new(n, n, (0..n * n).map(|k| Interval::new(centre(k / n, k % n) - radius, centre(k / n, k % n) + radius)).collect());
             let b: Vec<Interval> = rhs.iter().map(|&v| Interval::new(v - radius, v + radius)).collect();
             let x = enclose_solutions(&a, &b).expect("regular");
+            let xh = enclose_solutions_hbr(&a, &b).expect("regular");
             let pick = |iv: Interval, s: f64| (iv.lo() + s * (iv.hi() - iv.lo())).clamp(iv.lo(), iv.hi());
             let am = DMatrix::from_fn(n, n, |i, j| pick(a.get(i, j), t[i * n + j]));
             let bm = nalgebra::DVector::from_fn(n, |i, _| pick(b[i], t[36 + i]));
             let sol = am.clone().lu().solve(&bm).unwrap();
+            for i in 0..n {
+                let slack = 1e-12 * (1.0 + sol[i].abs());
+                prop_assert!(x[i].lo() - slack <= sol[i] && sol[i] <= x[i].hi() + slack, "x[{i}] = {} vs {}", x[i], sol[i]);
+                prop_assert!(xh[i].lo() - slack <= sol[i] && sol[i] <= xh[i].hi() + slack, "hbr x[{i}] = {} vs {}", xh[i], sol[i]);
+            }
+        }
+    }
+
+    proptest! {
+        /// The Hansen–Bliek–Rohn enclosure alone contains the solutions of
+        /// sampled point systems of wide interval H-matrices.
+        #[test]
+        fn hansen_bliek_rohn_contains_sampled_solutions(
+            entries in prop::collection::vec(-1.0f64..1.0, 16), rhs in prop::collection::vec(-5.0f64..5.0, 4),
+            radius in 0.0f64..0.4, t in prop::collection::vec(0.0f64..=1.0, 20),
+        ) {
+            let n = 4;
+            let centre = |i: usize, j: usize| entries[i * n + j] + if i == j { 6.0 } else { 0.0 };
+            let a = IMatrix::new(n, n, (0..n * n).map(|k| Interval::new(centre(k / n, k % n) - radius, centre(k / n, k % n) + radius)).collect());
+            let b: Vec<Interval> = rhs.iter().map(|&v| Interval::new(v - radius, v + radius)).collect();
+            let x = hansen_bliek_rohn(&a, &b).expect("an H-matrix");
+            let pick = |iv: Interval, s: f64| (iv.lo() + s * (iv.hi() - iv.lo())).clamp(iv.lo(), iv.hi());
+            let am = DMatrix::from_fn(n, n, |i, j| pick(a.get(i, j), t[i * n + j]));
+            let bm = nalgebra::DVector::from_fn(n, |i, _| pick(b[i], t[16 + i]));
+            let sol = am.lu().solve(&bm).unwrap();
             for i in 0..n {
                 let slack = 1e-12 * (1.0 + sol[i].abs());
                 prop_assert!(x[i].lo() - slack <= sol[i] && sol[i] <= x[i].hi() + slack, "x[{i}] = {} vs {}", x[i], sol[i]);
