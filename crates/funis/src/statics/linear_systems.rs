@@ -285,6 +285,49 @@ fn enclose(a: &IMatrix, b: &[Interval], tightening: Tightening) -> Option<Vec<In
     Some(x)
 }
 
+/// Interval Gaussian elimination on the preconditioned system
+/// `C·[A]·x = C·[b]` (`C ≈ mid([A])⁻¹`), pivots chosen by largest mignitude:
+/// running the elimination in interval arithmetic encloses, for every
+/// `A ∈ [A]`, `b ∈ [b]`, the result of the same elimination on `(A, b)`, so
+/// the box returned contains every solution. `None` if a pivot contains 0.
+#[must_use]
+pub fn gauss_elimination(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
+    let n = a.rows;
+    if a.cols != n || b.len() != n {
+        return None;
+    }
+    let c = a.mid().try_inverse()?;
+    let m = float_times(&c, a);
+    let mut rows: Vec<Vec<Interval>> = (0..n)
+        .map(|i| (0..n).map(|j| m.get(i, j)).collect())
+        .collect();
+    let mut rhs = float_times_vec(&c, b);
+    for k in 0..n {
+        let pivot = (k..n).max_by(|&p, &q| rows[p][k].mig().total_cmp(&rows[q][k].mig()))?;
+        if rows[pivot][k].contains(0.0) {
+            return None;
+        }
+        rows.swap(k, pivot);
+        rhs.swap(k, pivot);
+        for i in k + 1..n {
+            let factor = rows[i][k] / rows[k][k];
+            for j in k + 1..n {
+                let update = factor * rows[k][j];
+                rows[i][j] -= update;
+            }
+            let update = factor * rhs[k];
+            rhs[i] -= update;
+            rows[i][k] = Interval::ZERO;
+        }
+    }
+    let mut x = vec![Interval::ZERO; n];
+    for i in (0..n).rev() {
+        let sum = (i + 1..n).fold(Interval::ZERO, |acc, j| acc + rows[i][j] * x[j]);
+        x[i] = (rhs[i] - sum) / rows[i][i];
+    }
+    Some(x)
+}
+
 /// Whether every matrix of `a` (m × n, m ≥ n) has full column rank n,
 /// proven by a sufficient condition in the spirit of Rohn's (thesis eq. 5.11):
 /// with the float pseudo-inverse `C ≈ mid(a)⁺`, `‖I − C·[A]‖∞ < 1` in
@@ -339,6 +382,7 @@ mod tests {
             let b: Vec<Interval> = rhs.iter().map(|&v| Interval::new(v - radius, v + radius)).collect();
             let x = enclose_solutions(&a, &b).expect("regular");
             let xh = enclose_solutions_hbr(&a, &b).expect("regular");
+            let xg = gauss_elimination(&a, &b).expect("regular");
             let pick = |iv: Interval, s: f64| (iv.lo() + s * (iv.hi() - iv.lo())).clamp(iv.lo(), iv.hi());
             let am = DMatrix::from_fn(n, n, |i, j| pick(a.get(i, j), t[i * n + j]));
             let bm = nalgebra::DVector::from_fn(n, |i, _| pick(b[i], t[36 + i]));
@@ -347,6 +391,7 @@ mod tests {
                 let slack = 1e-12 * (1.0 + sol[i].abs());
                 prop_assert!(x[i].lo() - slack <= sol[i] && sol[i] <= x[i].hi() + slack, "x[{i}] = {} vs {}", x[i], sol[i]);
                 prop_assert!(xh[i].lo() - slack <= sol[i] && sol[i] <= xh[i].hi() + slack, "hbr x[{i}] = {} vs {}", xh[i], sol[i]);
+                prop_assert!(xg[i].lo() - slack <= sol[i] && sol[i] <= xg[i].hi() + slack, "gauss x[{i}] = {} vs {}", xg[i], sol[i]);
             }
         }
     }

@@ -9,7 +9,9 @@ mod wrench_feasibility;
 mod wrench_matrix;
 
 pub use equilibrium::{weight_wrench_enclosure, StaticEquilibrium};
-pub use linear_systems::{enclose_solutions, enclose_solutions_hbr, has_full_column_rank, IMatrix};
+pub use linear_systems::{
+    enclose_solutions, enclose_solutions_hbr, gauss_elimination, has_full_column_rank, IMatrix,
+};
 pub use tension_distribution::{tension_distribution, TensionDistribution, TensionMethod};
 pub use wrench_closure::{is_wrench_closure_f64, WrenchClosure};
 pub use wrench_feasibility::WrenchFeasible;
