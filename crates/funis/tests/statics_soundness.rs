@@ -8,7 +8,7 @@ use common::{example, Rng};
 use funis::interval::{IVec3, Interval, IntervalBox};
 use funis::io::read_robot;
 use funis::robot::Robot;
-use funis::solver::{pave, PaveSettings, Problem, Status};
+use funis::solver::{pave, PaveSettings, Paving, Problem, Status};
 use funis::statics::{tension_distribution, StaticEquilibrium, TensionMethod};
 
 /// One robot drawn from the tolerance boxes, with tensions only bounded below
@@ -28,10 +28,15 @@ fn sample(robot: &Robot, rng: &mut Rng) -> Robot {
     r
 }
 
-fn check(robot: &Robot, region: IntervalBox, eps: Vec<f64>, seed: u64) {
-    let sew = StaticEquilibrium::new(robot);
+/// A complete exhaustive paving with both inside and outside boxes (so that
+/// the sampling checks both kinds).
+fn complete_paving(
+    constraint: &dyn funis::solver::Constraint,
+    region: IntervalBox,
+    eps: Vec<f64>,
+) -> Paving {
     let paving = pave(
-        &Problem::new(vec![&sew]),
+        &Problem::new(vec![constraint]),
         &PaveSettings::new(eps),
         region,
         &mut |_| true,
@@ -43,6 +48,11 @@ fn check(robot: &Robot, region: IntervalBox, eps: Vec<f64>, seed: u64) {
         "{:?}",
         paving.counts()
     );
+    paving
+}
+
+fn check(robot: &Robot, region: IntervalBox, eps: Vec<f64>, seed: u64) {
+    let paving = complete_paving(&StaticEquilibrium::new(robot), region, eps);
     let mut rng = Rng(seed);
     for k in 0..10_000 {
         let r = sample(robot, &mut rng);
@@ -101,19 +111,7 @@ fn wcw_paving_of_ipanema2_is_sound() {
     let robot = read_robot(&example("ipanema2/robot.toml")).unwrap();
     let region = common::position_box((-4.0, 4.0), (-3.0, 3.0), (2.0, 4.0));
     let wcw = WrenchClosure::new(&robot);
-    let paving = pave(
-        &Problem::new(vec![&wcw]),
-        &PaveSettings::new(vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]),
-        region,
-        &mut |_| true,
-    )
-    .unwrap();
-    assert_eq!(paving.status, Status::Complete);
-    assert!(
-        !paving.inside.is_empty() && !paving.outside.is_empty(),
-        "{:?}",
-        paving.counts()
-    );
+    let paving = complete_paving(&wcw, region, vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]);
     let g = Geometry::nominal(&robot);
     let mut rng = Rng(31);
     for k in 0..10_000 {
@@ -141,19 +139,7 @@ fn wfw_paving_of_ipanema2_is_sound() {
     wrench[3] = Interval::new(-2.0, 2.0);
     let wfw = WrenchFeasible::new(&robot, wrench);
     let region = common::position_box((-4.0, 4.0), (-3.0, 3.0), (2.5, 3.5));
-    let paving = pave(
-        &Problem::new(vec![&wfw]),
-        &PaveSettings::new(vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]),
-        region,
-        &mut |_| true,
-    )
-    .unwrap();
-    assert_eq!(paving.status, Status::Complete);
-    assert!(
-        !paving.inside.is_empty() && !paving.outside.is_empty(),
-        "{:?}",
-        paving.counts()
-    );
+    let paving = complete_paving(&wfw, region, vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]);
     let vertices: Vec<[f64; 6]> = [(-20.0, -2.0), (-20.0, 2.0), (20.0, -2.0), (20.0, 2.0)]
         .iter()
         .map(|&(fz, mx)| [0.0, 0.0, fz, mx, 0.0, 0.0])

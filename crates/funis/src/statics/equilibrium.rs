@@ -23,6 +23,7 @@
 //! (the platform is under-constrained; the geometrico-static problem is
 //! needed).
 
+use super::wrench_matrix::{certificate_dot, icross};
 use super::{
     enclose_solutions, enclose_solutions_hbr, has_full_column_rank, star_wrench_matrix, IMatrix,
 };
@@ -40,11 +41,7 @@ pub fn weight_wrench_enclosure(robot: &Robot, region: &[Interval]) -> [Interval;
     let p = &robot.platform;
     let f = IVec3([0, 1, 2].map(|k| p.mass * robot.gravity[k]));
     let qg = orientation(region).rotate(&p.centre_of_mass);
-    let m = IVec3([
-        qg[1] * f[2] - qg[2] * f[1],
-        qg[2] * f[0] - qg[0] * f[2],
-        qg[0] * f[1] - qg[1] * f[0],
-    ]);
+    let m = icross(&qg, &f);
     [f[0], f[1], f[2], m[0], m[1], m[2]]
 }
 
@@ -175,14 +172,8 @@ impl Constraint for StaticEquilibrium {
             }
         }
         if let Some(y) = farkas_vector(&mid, &rhs_mid, true) {
-            let yi: Vec<Interval> = y.iter().map(|&v| Interval::point(v)).collect();
-            let dual_ok = columns.iter().all(|c| {
-                (0..6)
-                    .fold(Interval::ZERO, |acc, k| acc + yi[k] * c[k])
-                    .lo()
-                    >= 0.0
-            });
-            let gap = (0..6).fold(Interval::ZERO, |acc, k| acc + yi[k] * rhs[k]);
+            let dual_ok = columns.iter().all(|c| certificate_dot(&y, c).lo() >= 0.0);
+            let gap = certificate_dot(&y, &rhs);
             if dual_ok && gap.hi() < 0.0 {
                 return Verdict::Outside;
             }
@@ -234,13 +225,16 @@ pub(super) fn verify_interior_within(
             b[k] -= columns[i][k] * t;
         }
     }
-    match enclose_solutions(&a_b, &b) {
-        Some(x) => x
-            .iter()
-            .zip(basic)
-            .all(|(xi, &i)| xi.lo() > limits[i].0 && xi.hi() < limits[i].1),
-        None => false,
-    }
+    let within = |x: Option<Vec<Interval>>| {
+        x.is_some_and(|x| {
+            x.iter()
+                .zip(basic)
+                .all(|(xi, &i)| xi.lo() > limits[i].0 && xi.hi() < limits[i].1)
+        })
+    };
+    // The cheap enclosure first; the tighter Hansen–Bliek–Rohn one only when
+    // it is not enough.
+    within(enclose_solutions(&a_b, &b)) || within(enclose_solutions_hbr(&a_b, &b))
 }
 
 #[cfg(test)]

@@ -178,6 +178,23 @@ fn residual_bound_enclosure(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>
     enclose(a, b, Tightening::None)
 }
 
+/// `‖I − M‖∞` for a square interval matrix `M` (an upper bound, as the upper
+/// end of the interval returned).
+fn identity_residual_norm(m: &IMatrix) -> Interval {
+    let n = m.rows;
+    (0..n).fold(Interval::ZERO, |norm, i| {
+        let row = (0..n).fold(Interval::ZERO, |acc, j| {
+            let r = if i == j {
+                Interval::ONE - m.get(i, j)
+            } else {
+                -m.get(i, j)
+            };
+            acc + Interval::point(r.mag())
+        });
+        norm.max(row)
+    })
+}
+
 /// How many preconditioned Gauss–Seidel sweeps tighten the first enclosure.
 const GAUSS_SEIDEL_SWEEPS: usize = 3;
 
@@ -220,19 +237,7 @@ fn enclose(a: &IMatrix, b: &[Interval], tightening: Tightening) -> Option<Vec<In
         .collect();
     let xt: Vec<Interval> = x_tilde.iter().map(|&v| Interval::point(v)).collect();
     let ca = float_times(&c, a);
-    // ‖I − C·A‖∞, rounded up.
-    let mut norm = Interval::ZERO;
-    for i in 0..n {
-        let row = (0..n).fold(Interval::ZERO, |acc, j| {
-            let r = if i == j {
-                Interval::ONE - ca.get(i, j)
-            } else {
-                -ca.get(i, j)
-            };
-            acc + Interval::point(r.mag())
-        });
-        norm = norm.max(row);
-    }
+    let norm = identity_residual_norm(&ca);
     if norm.hi() >= 1.0 {
         return None;
     }
@@ -309,11 +314,11 @@ pub fn gauss_elimination(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
         }
         rows.swap(k, pivot);
         rhs.swap(k, pivot);
+        let pivot_row = rows[k].clone();
         for i in k + 1..n {
-            let factor = rows[i][k] / rows[k][k];
-            for j in k + 1..n {
-                let update = factor * rows[k][j];
-                rows[i][j] -= update;
+            let factor = rows[i][k] / pivot_row[k];
+            for (x, p) in rows[i][k + 1..].iter_mut().zip(&pivot_row[k + 1..]) {
+                *x -= factor * *p;
             }
             let update = factor * rhs[k];
             rhs[i] -= update;
@@ -347,18 +352,7 @@ pub fn has_full_column_rank(a: &IMatrix) -> bool {
         return false;
     }
     let ca = float_times(&c, a);
-    let mut norm = Interval::ZERO;
-    for i in 0..n {
-        let row = (0..n).fold(Interval::ZERO, |acc, j| {
-            let r = if i == j {
-                Interval::ONE - ca.get(i, j)
-            } else {
-                -ca.get(i, j)
-            };
-            acc + Interval::point(r.mag())
-        });
-        norm = norm.max(row);
-    }
+    let norm = identity_residual_norm(&ca);
     norm.hi() < 1.0
 }
 
@@ -366,6 +360,43 @@ pub fn has_full_column_rank(a: &IMatrix) -> bool {
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    /// An n × n interval system of radius `radius` around diagonally dominant
+    /// centres (`entries` in [−1, 1] plus 6 on the diagonal), which keeps it
+    /// regular.
+    fn random_system(
+        n: usize,
+        entries: &[f64],
+        rhs: &[f64],
+        radius: f64,
+    ) -> (IMatrix, Vec<Interval>) {
+        let centre = |i: usize, j: usize| entries[i * n + j] + if i == j { 6.0 } else { 0.0 };
+        let a = IMatrix::new(
+            n,
+            n,
+            (0..n * n)
+                .map(|k| {
+                    Interval::new(centre(k / n, k % n) - radius, centre(k / n, k % n) + radius)
+                })
+                .collect(),
+        );
+        let b = rhs
+            .iter()
+            .map(|&v| Interval::new(v - radius, v + radius))
+            .collect();
+        (a, b)
+    }
+
+    /// The float solution of the point system picked in `(a, b)` by the
+    /// fractions `t` (n² for the matrix, then n for the right-hand side).
+    fn sampled_solution(a: &IMatrix, b: &[Interval], t: &[f64]) -> nalgebra::DVector<f64> {
+        let n = a.rows();
+        let pick =
+            |iv: Interval, s: f64| (iv.lo() + s * (iv.hi() - iv.lo())).clamp(iv.lo(), iv.hi());
+        let am = DMatrix::from_fn(n, n, |i, j| pick(a.get(i, j), t[i * n + j]));
+        let bm = nalgebra::DVector::from_fn(n, |i, _| pick(b[i], t[n * n + i]));
+        am.lu().solve(&bm).unwrap()
+    }
 
     proptest! {
         /// The enclosure contains the float solution of sampled point systems
@@ -376,17 +407,11 @@ mod tests {
             radius in 0.0f64..0.02, t in prop::collection::vec(0.0f64..=1.0, 42),
         ) {
             let n = 6;
-            // Diagonally dominant centres keep the systems regular.
-            let centre = |i: usize, j: usize| entries[i * n + j] + if i == j { 6.0 } else { 0.0 };
-            let a = IMatrix::new(n, n, (0..n * n).map(|k| Interval::new(centre(k / n, k % n) - radius, centre(k / n, k % n) + radius)).collect());
-            let b: Vec<Interval> = rhs.iter().map(|&v| Interval::new(v - radius, v + radius)).collect();
+            let (a, b) = random_system(n, &entries, &rhs, radius);
             let x = enclose_solutions(&a, &b).expect("regular");
             let xh = enclose_solutions_hbr(&a, &b).expect("regular");
             let xg = gauss_elimination(&a, &b).expect("regular");
-            let pick = |iv: Interval, s: f64| (iv.lo() + s * (iv.hi() - iv.lo())).clamp(iv.lo(), iv.hi());
-            let am = DMatrix::from_fn(n, n, |i, j| pick(a.get(i, j), t[i * n + j]));
-            let bm = nalgebra::DVector::from_fn(n, |i, _| pick(b[i], t[36 + i]));
-            let sol = am.clone().lu().solve(&bm).unwrap();
+            let sol = sampled_solution(&a, &b, &t);
             for i in 0..n {
                 let slack = 1e-12 * (1.0 + sol[i].abs());
                 prop_assert!(x[i].lo() - slack <= sol[i] && sol[i] <= x[i].hi() + slack, "x[{i}] = {} vs {}", x[i], sol[i]);
@@ -405,14 +430,9 @@ mod tests {
             radius in 0.0f64..0.4, t in prop::collection::vec(0.0f64..=1.0, 20),
         ) {
             let n = 4;
-            let centre = |i: usize, j: usize| entries[i * n + j] + if i == j { 6.0 } else { 0.0 };
-            let a = IMatrix::new(n, n, (0..n * n).map(|k| Interval::new(centre(k / n, k % n) - radius, centre(k / n, k % n) + radius)).collect());
-            let b: Vec<Interval> = rhs.iter().map(|&v| Interval::new(v - radius, v + radius)).collect();
+            let (a, b) = random_system(n, &entries, &rhs, radius);
             let x = hansen_bliek_rohn(&a, &b).expect("an H-matrix");
-            let pick = |iv: Interval, s: f64| (iv.lo() + s * (iv.hi() - iv.lo())).clamp(iv.lo(), iv.hi());
-            let am = DMatrix::from_fn(n, n, |i, j| pick(a.get(i, j), t[i * n + j]));
-            let bm = nalgebra::DVector::from_fn(n, |i, _| pick(b[i], t[16 + i]));
-            let sol = am.lu().solve(&bm).unwrap();
+            let sol = sampled_solution(&a, &b, &t);
             for i in 0..n {
                 let slack = 1e-12 * (1.0 + sol[i].abs());
                 prop_assert!(x[i].lo() - slack <= sol[i] && sol[i] <= x[i].hi() + slack, "x[{i}] = {} vs {}", x[i], sol[i]);

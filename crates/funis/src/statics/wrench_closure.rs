@@ -21,6 +21,7 @@
 //! tests are sufficient only.
 
 use super::equilibrium::{farkas_vector, interior_solution, verify_interior, BoxStatics};
+use super::wrench_matrix::certificate_dot;
 use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
@@ -63,13 +64,7 @@ impl Constraint for WrenchClosure {
             }
         }
         if let Some(y) = farkas_vector(&mid, &zero, false) {
-            let yi: Vec<Interval> = y.iter().map(|&v| Interval::point(v)).collect();
-            if columns.iter().all(|c| {
-                (0..6)
-                    .fold(Interval::ZERO, |acc, k| acc + yi[k] * c[k])
-                    .lo()
-                    > 0.0
-            }) {
+            if columns.iter().all(|c| certificate_dot(&y, c).lo() > 0.0) {
                 return Verdict::Outside;
             }
         }

@@ -27,6 +27,7 @@
 //! independent: both tests are sufficient only.
 
 use super::equilibrium::{verify_interior_within, BoxStatics};
+use super::wrench_matrix::certificate_dot;
 use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
@@ -204,10 +205,9 @@ impl Constraint for WrenchFeasible {
             }
             all_inside = false;
             if let Some(y) = bounded_farkas(&mid, &rhs_mid, &wide) {
-                let yi: Vec<Interval> = y.iter().map(|&v| Interval::point(v)).collect();
-                let mut gap = (0..6).fold(Interval::ZERO, |acc, k| acc + yi[k] * rhs[k]);
+                let mut gap = certificate_dot(&y, &rhs);
                 for (c, &(lo, hi)) in columns.iter().zip(&wide) {
-                    let z = (0..6).fold(Interval::ZERO, |acc, k| acc + yi[k] * c[k]);
+                    let z = certificate_dot(&y, c);
                     gap -= Interval::point((z * Interval::new(lo, hi)).hi());
                 }
                 if gap.lo() > 0.0 {

@@ -26,12 +26,21 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-fn icross(a: &IVec3, b: &IVec3) -> IVec3 {
+/// Cross product of interval 3-vectors (natural evaluation).
+pub(super) fn icross(a: &IVec3, b: &IVec3) -> IVec3 {
     IVec3([
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
         a[0] * b[1] - a[1] * b[0],
     ])
+}
+
+/// `y · v` for a float 6-vector `y` (a certificate) and an interval 6-vector
+/// `v` (a column or right-hand side enclosure), in interval arithmetic.
+pub(super) fn certificate_dot(y: &[f64], v: &[Interval]) -> Interval {
+    y.iter().zip(v).fold(Interval::ZERO, |acc, (&yk, vk)| {
+        acc + Interval::point(yk) * *vk
+    })
 }
 
 /// The wrench matrix W (6 × m, N and N·m per N of tension) at a float pose:
