@@ -357,12 +357,7 @@ fn pave(
     threads: usize,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<PyAnalysis> {
-    let specs = core(
-        constraints
-            .iter()
-            .map(|(n, p)| ConstraintSpec::from_name(n, p))
-            .collect::<Result<Vec<_>, _>>(),
-    )?;
+    let specs = constraint_specs(&constraints)?;
     let region = core(IntervalBox::from_bounds(&lo, &hi))?;
     let mut settings = PaveSettings::new(eps);
     settings.bisection = core(funis::solver::Bisection::from_name(bisection))?;
@@ -373,6 +368,16 @@ fn pave(
     let job = Job::for_region(robot.0.clone(), specs, region, settings);
     let out = run_parallel(py, threads, progress, |cb| analyze(&job, None, false, cb))?;
     core(out).map(PyAnalysis)
+}
+
+/// Constraints given from Python as `(name, [(parameter, value)])`.
+fn constraint_specs(constraints: &[(String, Vec<(String, f64)>)]) -> PyResult<Vec<ConstraintSpec>> {
+    core(
+        constraints
+            .iter()
+            .map(|(n, p)| ConstraintSpec::from_name(n, p))
+            .collect::<Result<Vec<_>, _>>(),
+    )
 }
 
 /// The verdict at each pose of an `(n, 6)` array (m, rad) of the
@@ -386,12 +391,7 @@ fn evaluate_poses<'py>(
     poses: numpy::PyReadonlyArray2<'py, f64>,
     threads: usize,
 ) -> PyResult<Bound<'py, PyArray1<i8>>> {
-    let specs = core(
-        constraints
-            .iter()
-            .map(|(n, p)| ConstraintSpec::from_name(n, p))
-            .collect::<Result<Vec<_>, _>>(),
-    )?;
+    let specs = constraint_specs(&constraints)?;
     let array = poses.as_array();
     if array.ncols() != 6 {
         return Err(to_py_err(funis::Error::InvalidArgument(format!(
