@@ -174,6 +174,31 @@ def fmt_case(label: str, f: dict | None) -> str:
             f"{100 * f['outside']:.2f} % | {100 * f['undetermined']:.2f} % |")
 
 
+def statics_jobs_benchmark() -> list[str]:
+    """Every statics job of the examples, analysed as `funis analyze` does."""
+    jobs = ["cogiro/sew", "cogiro/secw", "cogiro/wfw", "thesis6/sew", "thesis6/secw", "thesis6/wfw",
+            "ipanema2/wcw", "ipanema2/wfw"]
+    lines = [
+        "## Statics jobs of the examples (SEW, SECW, WCW, WFW)",
+        "",
+        "Each bundled job analysed as by `funis analyze` (both cores). Volumes are fractions of the job's "
+        "pose box. thesis6 uses its surveyed variant (`robot_surveyed.toml`, ±1 mm / ±0.5 mm): with the "
+        "thesis's ±25 mm / ±12.5 mm the same jobs leave every box undetermined.",
+        "",
+        "| job | verdict | time | boxes evaluated | inside | outside | undetermined |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for name in jobs:
+        print(f"  job {name}", file=sys.stderr)
+        a = funis.analyze(ROOT / "examples" / f"{name}.toml")
+        v = a.volumes
+        total = v["total"] or 1.0
+        lines.append(f"| `{name}.toml` | {a.verdict} | {a.time_s:.2f} s | {a.counts['evaluated']:,} | "
+                     f"{100 * v['inside'] / total:.2f} % | {100 * v['outside'] / total:.2f} % | "
+                     f"{100 * a.undetermined_fraction:.2f} % |")
+    return lines + [""]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="coarser cases only (a smoke run)")
@@ -199,6 +224,8 @@ def main() -> None:
 
     print("case: CASPR's IPAnema 2 WCW benchmark", file=sys.stderr)
     caspr = caspr_wcw_benchmark()
+    print("case: statics jobs", file=sys.stderr)
+    statics = statics_jobs_benchmark()
     crit = criterion_results()
     lines = [
         "# Benchmarks",
@@ -230,6 +257,7 @@ def main() -> None:
             lines += [f"Ratio Codac / funis (nominal): time × {codac['time_s'] / max(nominal['time_s'], 1e-9):.1f}, "
                       f"boxes × {codac['boxes'] / max(nominal['boxes'], 1):.1f}, {undetermined}.", ""]
     lines += caspr
+    lines += statics
     if crit:
         lines += ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",
                   "| bench | mean time | per item |", "|---|---|---|"]

@@ -290,7 +290,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = command("pave", "pave a pose box for some constraints")
     p.add_argument("robot", help="robot file (TOML)")
     p.add_argument("--constraint", action="append", required=True, metavar="NAME[:KEY=VALUE,...]",
-                   help="cable_length, sew, wcw, inclination:max_deg=45[,min_deg=0], or wfw:fx=10,...,mz=1 "
+                   help="cable_length, sew, wcw, secw, inclination:max_deg=45[,min_deg=0], or wfw:fx=10,...,mz=1 "
                         "(half-widths of the applied wrench box, N and N·m); repeat for several")
     p.add_argument("--region", required=True, metavar="X,Y,Z,ROLL,PITCH,YAW",
                    help="six lo:hi ranges (or single values): m, and rad (degrees with --deg); write --region=... when it starts with a minus sign")

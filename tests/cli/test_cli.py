@@ -126,3 +126,29 @@ def test_ctrl_c_stops_cleanly_and_the_run_resumes(tmp_path) -> None:
     assert (tmp_path / "out" / "checkpoint.json").is_file()
     d2 = json.loads(run("analyze", str(job), "--json", "--resume", "--max-boxes", "1000", check_code=1).stdout)
     assert d2["counts"]["evaluated"] >= d["counts"]["evaluated"] + 1000
+
+
+def test_every_bundled_job_and_robot_file_reads() -> None:
+    from pathlib import Path
+
+    import funis
+
+    jobs = sorted(p for p in Path("examples").glob("*/*.toml") if "robot" not in p.name)
+    robots = sorted(Path("examples").glob("*/robot*.toml"))
+    assert len(jobs) >= 12 and len(robots) >= 5
+    for path in jobs:
+        funis.Job.from_file(path)
+    for path in robots:
+        funis.Robot.from_file(path)
+
+
+def test_statics_jobs_of_the_suspended_examples(tmp_path) -> None:
+    # CoGiRo's SEW and SECW jobs are valid everywhere (both proven); thesis6's
+    # SECW job (surveyed robot) completes with inside boxes and no box outside.
+    for kind in ("sew", "secw"):
+        d = json.loads(run("analyze", f"examples/cogiro/{kind}.toml", "--json", "--out", str(tmp_path / kind),
+                           check_code=0).stdout)
+        assert d["verdict"] == "valid" and d["constraints"][-1] == kind
+    d = json.loads(run("analyze", "examples/thesis6/secw.toml", "--json", "--out", str(tmp_path / "t6"),
+                       check_code=1).stdout)
+    assert d["status"] == "complete" and d["counts"]["inside"] > 0 and d["counts"]["outside"] == 0

@@ -74,11 +74,10 @@ fn check(robot: &Robot, region: IntervalBox, eps: Vec<f64>, seed: u64) {
     }
 }
 
-#[test]
-fn sew_paving_of_cogiro_is_sound() {
+/// CoGiRo with tolerances on the measured geometry: ±5 mm on exit points,
+/// ±2 mm on platform points, ±1 kg on the mass.
+fn cogiro_with_tolerances() -> Robot {
     let mut robot = read_robot(&example("cogiro/robot.toml")).unwrap();
-    // Tolerances on the measured geometry: ±5 mm on exit points, ±2 mm on
-    // platform points, ±1 kg on the mass.
     for c in &mut robot.cables {
         c.exit_point = IVec3(
             c.exit_point
@@ -92,16 +91,69 @@ fn sew_paving_of_cogiro_is_sound() {
         );
     }
     robot.platform.mass = Interval::new(90.0, 92.0);
+    robot
+}
+
+/// CoGiRo's region: its frame and ±0.5° about each axis.
+fn cogiro_region() -> IntervalBox {
     let d = 0.5f64.to_radians();
-    let region = IntervalBox::new(vec![
+    IntervalBox::new(vec![
         Interval::new(-6.0, 6.0),
         Interval::new(-4.0, 4.0),
         Interval::new(1.0, 8.0),
         Interval::new(-d, d),
         Interval::new(-d, d),
         Interval::new(-d, d),
-    ]);
-    check(&robot, region, vec![0.25, 0.25, 0.25, 0.02, 0.02, 0.02], 21);
+    ])
+}
+
+#[test]
+fn sew_paving_of_cogiro_is_sound() {
+    let robot = cogiro_with_tolerances();
+    check(
+        &robot,
+        cogiro_region(),
+        vec![0.25, 0.25, 0.25, 0.02, 0.02, 0.02],
+        21,
+    );
+}
+
+#[test]
+fn secw_paving_of_cogiro_is_sound() {
+    use funis::robot::Geometry;
+    use funis::statics::{
+        is_wrench_closure_f64, nominal_weight_wrench, wrench_matrix, WrenchClosure,
+    };
+    let robot = cogiro_with_tolerances();
+    let secw = WrenchClosure::static_equilibrium_closed(&robot);
+    let paving = complete_paving(
+        &secw,
+        cogiro_region(),
+        vec![0.25, 0.25, 0.25, 0.02, 0.02, 0.02],
+    );
+    let mut rng = Rng(23);
+    for k in 0..10_000 {
+        let r = sample(&robot, &mut rng);
+        let (b, expected) = if k % 2 == 0 {
+            (&paving.inside[rng.index(paving.inside.len())], true)
+        } else {
+            (
+                &paving.outside[rng.index(paving.outside.len())].region,
+                false,
+            )
+        };
+        let p = rng.in_box(b);
+        let pose = [p[0], p[1], p[2], p[3], p[4], p[5]];
+        let w = wrench_matrix(&Geometry::nominal(&r), pose);
+        let m = w.ncols();
+        let mut augmented = w.insert_column(m, 0.0);
+        augmented.set_column(m, &nominal_weight_wrench(&r, pose));
+        assert_eq!(
+            is_wrench_closure_f64(&augmented),
+            expected,
+            "box {b:?} at {pose:?}"
+        );
+    }
 }
 
 #[test]
@@ -126,6 +178,50 @@ fn wcw_paving_of_ipanema2_is_sound() {
         let p = rng.in_box(b);
         let w = wrench_matrix(&g, [p[0], p[1], p[2], p[3], p[4], p[5]]);
         assert_eq!(is_wrench_closure_f64(&w), expected, "box {b:?} at {p:?}");
+    }
+}
+
+/// Whether tensions within the limits balance every vertex of the box
+/// `±half` (per component) at `pose`, by plain float LPs.
+fn balances_every_vertex(robot: &Robot, pose: [f64; 6], half: [f64; 6]) -> bool {
+    (0..64u32).all(|signs| {
+        let w = std::array::from_fn(|k| {
+            if signs & (1 << k) != 0 {
+                half[k]
+            } else {
+                -half[k]
+            }
+        });
+        tension_distribution(robot, pose, w, TensionMethod::LpSum).feasible
+    })
+}
+
+#[test]
+fn wfw_paving_of_ipanema2_with_a_full_wrench_box_is_sound() {
+    // Every component uncertain: 64 vertices, decided by Rohn's vertex
+    // systems. 2 000 samples (each 64 LPs).
+    use funis::statics::WrenchFeasible;
+    let robot = read_robot(&example("ipanema2/robot.toml")).unwrap();
+    let half = [10.0, 10.0, 10.0, 1.0, 1.0, 1.0];
+    let wrench = half.map(|h| Interval::new(-h, h));
+    let wfw = WrenchFeasible::new(&robot, wrench);
+    // A slab across the border of the WFW (x from the centre to the frame).
+    let region = common::position_box((0.0, 4.0), (-1.0, 1.0), (2.75, 3.25));
+    let paving = complete_paving(&wfw, region, vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]);
+    let mut rng = Rng(43);
+    for k in 0..2_000 {
+        let b = if k % 2 == 0 {
+            &paving.inside[rng.index(paving.inside.len())]
+        } else {
+            &paving.outside[rng.index(paving.outside.len())].region
+        };
+        let p = rng.in_box(b);
+        let pose = [p[0], p[1], p[2], p[3], p[4], p[5]];
+        assert_eq!(
+            balances_every_vertex(&robot, pose, half),
+            k % 2 == 0,
+            "pose {pose:?}"
+        );
     }
 }
 

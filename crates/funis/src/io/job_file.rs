@@ -134,6 +134,10 @@ fn parse_constraint(t: &Table<'_>) -> Result<ConstraintSpec, FileError> {
             t.deny_unknown(&["kind"])?;
             Ok(ConstraintSpec::Wcw)
         }
+        "secw" => {
+            t.deny_unknown(&["kind"])?;
+            Ok(ConstraintSpec::Secw)
+        }
         "wfw" => {
             t.deny_unknown(&["kind", "wrench"])?;
             let mut wrench = [Interval::ZERO; 6];

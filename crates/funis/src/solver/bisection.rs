@@ -61,17 +61,28 @@ impl Measure {
     }
 }
 
+/// Relative slack of the comparisons with ε: a width that exceeds ε only by
+/// rounding (a region of width 0.2 given as "0.5 ± 0.1" is enclosed outward,
+/// so its halves are a hair wider than 0.1) counts as within it; without it,
+/// one more bisection level would multiply the boxes by 2ⁿ.
+const EPS_SLACK: f64 = 1.0 + 1e-9;
+
+/// Whether `width` is within `eps` (up to rounding, [`EPS_SLACK`]).
+fn within(width: f64, eps: f64) -> bool {
+    width <= eps * EPS_SLACK
+}
+
 /// Whether `region` is small enough to stop (each width compared with its ε).
 #[must_use]
 pub fn is_small(region: &IntervalBox, eps: &[f64], measure: Measure) -> bool {
     match measure {
-        Measure::Normal => region.normal_measure(eps) <= 1.0,
+        Measure::Normal => region.normal_measure(eps) <= EPS_SLACK,
         Measure::Minimal => region
             .0
             .iter()
             .zip(eps)
             .filter(|(x, _)| x.width() > 0.0)
-            .any(|(x, e)| x.width() <= *e),
+            .any(|(x, e)| within(x.width(), *e)),
     }
 }
 
@@ -84,7 +95,7 @@ pub fn choose_dimension(
     constraints: &[&dyn Constraint],
 ) -> Option<usize> {
     let n = region.dim();
-    let splittable = |d: usize| region.0[d].width() > eps[d];
+    let splittable = |d: usize| !within(region.0[d].width(), eps[d]);
     let widest = || {
         (0..n).filter(|&d| splittable(d)).max_by(|&a, &b| {
             (region.0[a].width() / eps[a]).total_cmp(&(region.0[b].width() / eps[b]))
@@ -110,7 +121,7 @@ fn smear(region: &IntervalBox, eps: &[f64], constraints: &[&dyn Constraint]) -> 
     let mid = region.mid();
     let mut best: Option<(usize, f64)> = None;
     let mut segment_values = Vec::with_capacity(whole.len());
-    for d in (0..region.dim()).filter(|&d| region.0[d].width() > eps[d]) {
+    for d in (0..region.dim()).filter(|&d| !within(region.0[d].width(), eps[d])) {
         let segment: Vec<Interval> = (0..region.dim())
             .map(|k| {
                 if k == d {

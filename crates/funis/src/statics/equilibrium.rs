@@ -13,6 +13,8 @@
 //!   `[W*_B]·T_B = −[w] − [W*_N]·T̂_N` is enclosed
 //!   ([`enclose_solutions`]): if the enclosure is positive, every pose and
 //!   parameter value of the box has a solution `T ≥ 0` (the Jansson approach);
+//!   If that enclosure is too wide, Rohn's vertex systems
+//!   ([`strongly_feasible`]) are tried;
 //! * **outside** — a float LP finds a Farkas vector `y` with `W*ᵀy ≥ 0` and
 //!   `y·(−w) < 0`; both inequalities are then checked over the box in interval
 //!   arithmetic, which proves that no pose of the box has a solution.
@@ -23,15 +25,14 @@
 //! (the platform is under-constrained; the geometrico-static problem is
 //! needed).
 
+use super::strong_feasibility::strongly_feasible;
+use super::verified_lp::{farkas_vector, interior_solution, verify_interior};
 use super::wrench_matrix::{certificate_dot, icross};
-use super::{
-    enclose_solutions, enclose_solutions_hbr, has_full_column_rank, star_wrench_matrix, IMatrix,
-};
+use super::{has_full_column_rank, star_wrench_matrix, IMatrix};
 use crate::interval::{IVec3, Interval};
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
 use crate::workspace::orientation;
-use minilp::{ComparisonOp, OptimizationDirection, Problem};
 use nalgebra::DMatrix;
 
 /// Enclosure of the platform weight's wrench (N, N·m about Q, world frame)
@@ -82,62 +83,6 @@ impl StaticEquilibrium {
     }
 }
 
-/// An interior solution `T̂` of `W·T = b, 0 ≤ T ≤ upper` (maximising its
-/// smallest entry, capped at `cap`), if one with all entries positive exists.
-pub(super) fn interior_solution(
-    w: &DMatrix<f64>,
-    b: &[f64],
-    cap: f64,
-    upper: f64,
-) -> Option<Vec<f64>> {
-    let m = w.ncols();
-    let mut lp = Problem::new(OptimizationDirection::Maximize);
-    let t = lp.add_var(1.0, (0.0, cap));
-    let vars: Vec<_> = (0..m).map(|_| lp.add_var(0.0, (0.0, upper))).collect();
-    for (r, &rhs) in b.iter().enumerate() {
-        let row: Vec<_> = vars
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (*v, w[(r, i)]))
-            .collect();
-        lp.add_constraint(row.as_slice(), ComparisonOp::Eq, rhs);
-    }
-    for v in &vars {
-        lp.add_constraint([(*v, 1.0), (t, -1.0)], ComparisonOp::Ge, 0.0);
-    }
-    let s = lp.solve().ok()?;
-    (s[t] > 0.0).then(|| vars.iter().map(|v| s[*v]).collect())
-}
-
-/// A Farkas vector `y ∈ [−1, 1]⁶` with `Wᵀy > 0` and (if `with_rhs`)
-/// `b·y < 0`, with the largest margin μ in every inequality (columns and `b`
-/// scaled to unit ∞-norm, which changes no sign), so that the interval check
-/// over a box has room to succeed; `None` if the float LP finds no positive
-/// margin.
-pub(super) fn farkas_vector(w: &DMatrix<f64>, b: &[f64], with_rhs: bool) -> Option<Vec<f64>> {
-    let mut lp = Problem::new(OptimizationDirection::Maximize);
-    let mu = lp.add_var(1.0, (f64::NEG_INFINITY, 1.0));
-    let ys: Vec<_> = b.iter().map(|_| lp.add_var(0.0, (-1.0, 1.0))).collect();
-    for i in 0..w.ncols() {
-        let norm = w.column(i).amax().max(f64::MIN_POSITIVE);
-        let mut row: Vec<_> = ys
-            .iter()
-            .enumerate()
-            .map(|(k, y)| (*y, w[(k, i)] / norm))
-            .collect();
-        row.push((mu, -1.0));
-        lp.add_constraint(row.as_slice(), ComparisonOp::Ge, 0.0);
-    }
-    if with_rhs {
-        let b_norm = b.iter().fold(f64::MIN_POSITIVE, |a, x| a.max(x.abs()));
-        let mut row: Vec<_> = ys.iter().zip(b).map(|(y, bk)| (*y, bk / b_norm)).collect();
-        row.push((mu, 1.0));
-        lp.add_constraint(row.as_slice(), ComparisonOp::Le, 0.0);
-    }
-    let s = lp.solve().ok()?;
-    (s[mu] > 1e-9).then(|| ys.iter().map(|y| s[*y]).collect())
-}
-
 impl Constraint for StaticEquilibrium {
     fn name(&self) -> &str {
         "sew"
@@ -154,12 +99,17 @@ impl Constraint for StaticEquilibrium {
             weight,
             mid,
         } = BoxStatics::new(&self.robot, region);
-        let rhs: Vec<Interval> = weight.iter().map(|w| -*w).collect();
-        let rhs_mid: Vec<f64> = rhs.iter().map(|x| x.mid()).collect();
+        let rhs = weight.map(|w| -w);
+        let rhs_mid = rhs.map(Interval::mid);
         if m >= 6 {
             let scale = rhs_mid.iter().fold(1.0f64, |a, x| a.max(x.abs())) / mid.amax().max(1e-300);
             if let Some(t_hat) = interior_solution(&mid, &rhs_mid, scale, f64::INFINITY) {
-                if verify_interior(&columns, &rhs, &mid, &t_hat) {
+                // The Jansson check of the centre's solution first; Rohn's
+                // 2⁶ vertex systems (exact for the interval system) when its
+                // enclosure is too wide.
+                if verify_interior(&columns, &rhs, &mid, &t_hat)
+                    || strongly_feasible(&columns, &rhs, &vec![(0.0, f64::INFINITY); m])
+                {
                     return Verdict::Inside;
                 }
             }
@@ -180,61 +130,6 @@ impl Constraint for StaticEquilibrium {
         }
         Verdict::Undetermined
     }
-}
-
-/// The Jansson-style check of an interior solution over the whole box: for
-/// every matrix and right-hand side of the enclosures, the solution with the
-/// non-basic entries fixed at `T̂_N` has positive basic entries.
-pub(super) fn verify_interior(
-    columns: &[[Interval; 6]],
-    rhs: &[Interval],
-    mid: &DMatrix<f64>,
-    t_hat: &[f64],
-) -> bool {
-    let positive = vec![(0.0, f64::INFINITY); columns.len()];
-    verify_interior_within(columns, rhs, mid, t_hat, &positive)
-}
-
-/// The same check with the basic entries required strictly within
-/// `limits[i] = (lo, hi)` (the non-basic `T̂_N` must already be within them).
-pub(super) fn verify_interior_within(
-    columns: &[[Interval; 6]],
-    rhs: &[Interval],
-    mid: &DMatrix<f64>,
-    t_hat: &[f64],
-    limits: &[(f64, f64)],
-) -> bool {
-    let qr = mid.clone().col_piv_qr();
-    // The pivoted QR's column order puts six well-conditioned columns first.
-    let mut index_row = DMatrix::from_fn(1, mid.ncols(), |_, j| j as f64);
-    qr.p().permute_columns(&mut index_row);
-    let order: Vec<usize> = index_row.iter().map(|&j| j as usize).collect();
-    let (basic, nonbasic) = order.split_at(6);
-    if nonbasic
-        .iter()
-        .any(|&i| !(limits[i].0 <= t_hat[i] && t_hat[i] <= limits[i].1))
-    {
-        return false;
-    }
-    let a_b: Vec<&[Interval]> = basic.iter().map(|&i| &columns[i][..]).collect();
-    let a_b = IMatrix::from_columns(6, &a_b);
-    let mut b = rhs.to_vec();
-    for &i in nonbasic {
-        let t = Interval::point(t_hat[i]);
-        for k in 0..6 {
-            b[k] -= columns[i][k] * t;
-        }
-    }
-    let within = |x: Option<Vec<Interval>>| {
-        x.is_some_and(|x| {
-            x.iter()
-                .zip(basic)
-                .all(|(xi, &i)| xi.lo() > limits[i].0 && xi.hi() < limits[i].1)
-        })
-    };
-    // The cheap enclosure first; the tighter Hansen–Bliek–Rohn one only when
-    // it is not enough.
-    within(enclose_solutions(&a_b, &b)) || within(enclose_solutions_hbr(&a_b, &b))
 }
 
 #[cfg(test)]

@@ -3,7 +3,9 @@
 
 mod equilibrium;
 mod linear_systems;
+mod strong_feasibility;
 mod tension_distribution;
+mod verified_lp;
 mod wrench_closure;
 mod wrench_feasibility;
 mod wrench_matrix;
@@ -12,6 +14,7 @@ pub use equilibrium::{weight_wrench_enclosure, StaticEquilibrium};
 pub use linear_systems::{
     enclose_solutions, enclose_solutions_hbr, gauss_elimination, has_full_column_rank, IMatrix,
 };
+pub use strong_feasibility::strongly_feasible;
 pub use tension_distribution::{tension_distribution, TensionDistribution, TensionMethod};
 pub use wrench_closure::{is_wrench_closure_f64, WrenchClosure};
 pub use wrench_feasibility::WrenchFeasible;

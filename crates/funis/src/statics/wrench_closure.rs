@@ -1,8 +1,14 @@
-//! The wrench-closure workspace WCW (thesis 5.2.3, eq. 5.3–5.5): the poses at
+//! The wrench-closure workspace WCW (thesis 5.2.3, eq. 5.3–5.4): the poses at
 //! which the cables can balance any wrench, i.e. the wrench matrix has rank 6
 //! and a kernel vector with every entry positive (its columns span ℝ⁶
 //! positively). A positive scaling of the columns changes neither property,
 //! so the star wrench matrix is used ([`star_wrench_matrix`]).
+//!
+//! The static-equilibrium-closed workspace SECW (eq. 5.5) is the same test on
+//! the wrench matrix augmented by the platform weight's column (the weight
+//! acting as one more cable, eq. 5.9). Scaling that column by the positive
+//! `M` changes nothing either, so it is `[g; QG × g]` and the platform's mass
+//! and its uncertainty play no part; the centre of mass and gravity do.
 //!
 //! On a pose box:
 //!
@@ -10,26 +16,34 @@
 //!   `0 < t ≤ T̂ ≤ 1`; the interval system of six pivoted columns with the
 //!   others fixed at `T̂_N` is enclosed: a positive enclosure proves, for
 //!   every pose and parameter value, a regular 6 × 6 block (rank 6) and a
-//!   positive kernel vector;
+//!   positive kernel vector. If that enclosure is too wide, Rohn's vertex
+//!   systems of `W*·T = 0, T ≥ 1` ([`strongly_feasible`]) prove the kernel
+//!   vector, and the rank condition of eq. 5.11 ([`has_full_column_rank`] on
+//!   `W*ᵀ`) the rank;
 //! * **outside** — a float LP finds `y` with `W*ᵀy > 0` (largest margin);
 //!   checked over the box in interval arithmetic, it puts every column in an
 //!   open half-space, so no positive kernel vector exists (Gordan's
-//!   alternative). With six cables or fewer a positive kernel vector of a
+//!   alternative). With six columns or fewer a positive kernel vector of a
 //!   rank-6 matrix cannot exist: every box is outside.
 //!
 //! As for SEW, the entries of `[W*]` are enclosed as if independent: both
 //! tests are sufficient only.
 
-use super::equilibrium::{farkas_vector, interior_solution, verify_interior, BoxStatics};
-use super::wrench_matrix::certificate_dot;
-use crate::interval::Interval;
+use super::strong_feasibility::strongly_feasible;
+use super::verified_lp::{farkas_vector, interior_solution, verify_interior};
+use super::wrench_matrix::{certificate_dot, icross};
+use super::{has_full_column_rank, star_wrench_matrix, IMatrix};
+use crate::interval::{IVec3, Interval};
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
+use crate::workspace::orientation;
 use nalgebra::DMatrix;
 
-/// WCW over pose boxes (see the module documentation).
+/// WCW, or SECW with the weight's column, over pose boxes (see the module
+/// documentation).
 pub struct WrenchClosure {
     robot: Robot,
+    with_weight: bool,
 }
 
 impl WrenchClosure {
@@ -38,13 +52,40 @@ impl WrenchClosure {
     pub fn new(robot: &Robot) -> WrenchClosure {
         WrenchClosure {
             robot: robot.clone(),
+            with_weight: false,
         }
+    }
+
+    /// The SECW constraint of `robot`: WCW of the wrench matrix augmented by
+    /// the weight's column.
+    #[must_use]
+    pub fn static_equilibrium_closed(robot: &Robot) -> WrenchClosure {
+        WrenchClosure {
+            robot: robot.clone(),
+            with_weight: true,
+        }
+    }
+
+    /// The columns whose positive span is tested over `region`.
+    fn columns(&self, region: &[Interval]) -> Vec<[Interval; 6]> {
+        let mut columns = star_wrench_matrix(&self.robot, region);
+        if self.with_weight {
+            let g = self.robot.gravity;
+            let qg = orientation(region).rotate(&self.robot.platform.centre_of_mass);
+            let m: IVec3 = icross(&qg, &g);
+            columns.push([g[0], g[1], g[2], m[0], m[1], m[2]]);
+        }
+        columns
     }
 }
 
 impl Constraint for WrenchClosure {
     fn name(&self) -> &str {
-        "wcw"
+        if self.with_weight {
+            "secw"
+        } else {
+            "wcw"
+        }
     }
 
     fn cost(&self) -> u32 {
@@ -52,14 +93,24 @@ impl Constraint for WrenchClosure {
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
-        let m = self.robot.n_cables();
+        let columns = self.columns(region);
+        let m = columns.len();
         if m <= 6 {
             return Verdict::Outside;
         }
-        let BoxStatics { columns, mid, .. } = BoxStatics::new(&self.robot, region);
+        let mid = DMatrix::from_fn(6, m, |k, i| columns[i][k].mid());
         let zero = [0.0; 6];
         if let Some(t_hat) = interior_solution(&mid, &zero, 1.0, 1.0) {
             if verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat) {
+                return Verdict::Inside;
+            }
+            let transposed = IMatrix::new(m, 6, columns.iter().flatten().copied().collect());
+            if strongly_feasible(
+                &columns,
+                &[Interval::ZERO; 6],
+                &vec![(1.0, f64::INFINITY); m],
+            ) && has_full_column_rank(&transposed)
+            {
                 return Verdict::Inside;
             }
         }

@@ -11,11 +11,14 @@
 //! wrenches form a convex set, so it suffices to check the vertices of `W`.
 //! For each vertex:
 //!
-//! * **feasible everywhere** — a float LP at the centre finds `T̂` with the
-//!   largest margin inside the limits; six pivoted columns are solved for
-//!   with the others fixed at `T̂_N` ([`enclose_solutions`]); the enclosure
-//!   within the narrowest limits proves a solution for every pose and
-//!   parameter value of the box;
+//! * **feasible everywhere** — with fewer than 2⁶ vertices, a float LP at the
+//!   centre finds `T̂` with the largest margin inside the limits for each;
+//!   six pivoted columns are solved for with the others fixed at `T̂_N`
+//!   ([`enclose_solutions`]); enclosures within the narrowest limits prove a
+//!   solution for every pose and parameter value of the box. Otherwise, or
+//!   if that fails, Rohn's 2⁶ vertex systems of `[W*]·T = −[w_weight] − W`
+//!   ([`strongly_feasible`]) decide for the whole wrench box at once (exact
+//!   for the interval system);
 //! * **infeasible everywhere** — a float LP finds `y` maximising
 //!   `y·b − Σ_i max(T_min,i·(y·c_i), T_max,i·(y·c_i))`; a positive value of this
 //!   quantity, evaluated over the box in interval arithmetic with the widest
@@ -26,13 +29,13 @@
 //! vertex is infeasible everywhere. The entries of `[W*]` are enclosed as if
 //! independent: both tests are sufficient only.
 
-use super::equilibrium::{verify_interior_within, BoxStatics};
+use super::equilibrium::BoxStatics;
+use super::strong_feasibility::first_unproven_vertex;
+use super::verified_lp::{bounded_farkas, centred_solution, verify_interior_within};
 use super::wrench_matrix::certificate_dot;
 use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
-use minilp::{ComparisonOp, OptimizationDirection, Problem};
-use nalgebra::DMatrix;
 
 /// `(lo, hi)` limits of each `T_i`.
 type Limits = Vec<(f64, f64)>;
@@ -114,66 +117,6 @@ impl WrenchFeasible {
     }
 }
 
-/// `T̂` with `W·T̂ = b` and the largest margin `s > 0` inside the limits.
-fn centred_solution(w: &DMatrix<f64>, b: &[f64], limits: &[(f64, f64)]) -> Option<Vec<f64>> {
-    let mut lp = Problem::new(OptimizationDirection::Maximize);
-    let scale = limits
-        .iter()
-        .map(|l| {
-            if l.1.is_finite() {
-                l.1 - l.0
-            } else {
-                1.0 + l.0
-            }
-        })
-        .fold(f64::INFINITY, f64::min);
-    let s = lp.add_var(1.0, (0.0, scale.max(0.0)));
-    let vars: Vec<_> = limits
-        .iter()
-        .map(|&(lo, hi)| lp.add_var(0.0, (lo, hi)))
-        .collect();
-    for (r, &rhs) in b.iter().enumerate() {
-        let row: Vec<_> = vars
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (*v, w[(r, i)]))
-            .collect();
-        lp.add_constraint(row.as_slice(), ComparisonOp::Eq, rhs);
-    }
-    for (v, &(lo, hi)) in vars.iter().zip(limits) {
-        lp.add_constraint([(*v, 1.0), (s, -1.0)], ComparisonOp::Ge, lo);
-        if hi.is_finite() {
-            lp.add_constraint([(*v, 1.0), (s, 1.0)], ComparisonOp::Le, hi);
-        }
-    }
-    let sol = lp.solve().ok()?;
-    (sol[s] > 0.0).then(|| vars.iter().map(|v| sol[*v]).collect())
-}
-
-/// `y ∈ [−1, 1]⁶` maximising `y·b − Σ max(lo_i·z_i, hi_i·z_i)` with `z = Wᵀy`,
-/// if the maximum is positive (finite upper limits only).
-fn bounded_farkas(w: &DMatrix<f64>, b: &[f64], limits: &[(f64, f64)]) -> Option<Vec<f64>> {
-    if limits.iter().any(|l| !l.1.is_finite()) {
-        return None;
-    }
-    let mut lp = Problem::new(OptimizationDirection::Maximize);
-    let ys: Vec<_> = b.iter().map(|&bk| lp.add_var(bk, (-1.0, 1.0))).collect();
-    for (i, &(lo, hi)) in limits.iter().enumerate() {
-        let u = lp.add_var(-1.0, (f64::NEG_INFINITY, f64::INFINITY));
-        for bound in [lo, hi] {
-            let mut row: Vec<_> = ys
-                .iter()
-                .enumerate()
-                .map(|(k, y)| (*y, -bound * w[(k, i)]))
-                .collect();
-            row.push((u, 1.0));
-            lp.add_constraint(row.as_slice(), ComparisonOp::Ge, 0.0);
-        }
-    }
-    let sol = lp.solve().ok()?;
-    (sol.objective() > 1e-9).then(|| ys.iter().map(|y| sol[*y]).collect())
-}
-
 impl Constraint for WrenchFeasible {
     fn name(&self) -> &str {
         "wfw"
@@ -191,34 +134,91 @@ impl Constraint for WrenchFeasible {
             mid,
         } = BoxStatics::new(&self.robot, region);
         let (narrow, wide) = self.limits(&columns);
-        let mut all_inside = m >= 6 && narrow.iter().all(|l| l.0 < l.1);
-        for vertex in self.vertices() {
-            let rhs: Vec<Interval> = (0..6)
-                .map(|k| -(weight[k] + Interval::point(vertex[k])))
-                .collect();
-            let rhs_mid: Vec<f64> = rhs.iter().map(|x| x.mid()).collect();
-            let proven = all_inside
-                && centred_solution(&mid, &rhs_mid, &narrow)
-                    .is_some_and(|t| verify_interior_within(&columns, &rhs, &mid, &t, &narrow));
-            if proven {
-                continue;
+        let vertices = self.vertices();
+        let rhs_of = |vertex: &[f64; 6]| -> [Interval; 6] {
+            std::array::from_fn(|k| -(weight[k] + Interval::point(vertex[k])))
+        };
+        // The wrench vertex where an infeasibility certificate is looked for
+        // first: the one of the first vertex system Rohn's test could not
+        // prove (lower bounds of b = −w_weight − w ⇔ upper bounds of w), else
+        // the centre of the box.
+        let mut vertex: [f64; 6] = std::array::from_fn(|k| self.wrench[k].mid());
+        if m >= 6 && narrow.iter().all(|l| l.0 < l.1) {
+            // With few wrench vertices, the Jansson check of each at the
+            // centre's solution; with many (or if that fails), Rohn's vertex
+            // systems for the whole wrench box at once.
+            let per_vertex = vertices.len() < 1 << 6
+                && vertices.iter().all(|v| {
+                    let rhs = rhs_of(v);
+                    centred_solution(&mid, &rhs.map(Interval::mid), &narrow)
+                        .is_some_and(|t| verify_interior_within(&columns, &rhs, &mid, &t, &narrow))
+                });
+            if per_vertex {
+                return Verdict::Inside;
             }
-            all_inside = false;
-            if let Some(y) = bounded_farkas(&mid, &rhs_mid, &wide) {
-                let mut gap = certificate_dot(&y, &rhs);
-                for (c, &(lo, hi)) in columns.iter().zip(&wide) {
-                    let z = certificate_dot(&y, c);
-                    gap -= Interval::point((z * Interval::new(lo, hi)).hi());
+            let rhs_box: [Interval; 6] = std::array::from_fn(|k| -(weight[k] + self.wrench[k]));
+            match first_unproven_vertex(&columns, &rhs_box, &narrow) {
+                None => return Verdict::Inside,
+                Some(choice) => {
+                    vertex = std::array::from_fn(|k| {
+                        if choice[k] {
+                            self.wrench[k].lo()
+                        } else {
+                            self.wrench[k].hi()
+                        }
+                    });
                 }
-                if gap.lo() > 0.0 {
+            }
+        }
+        // Outside: a bounded Farkas vector y for one vertex, checked over the
+        // box. The infeasibility margin max_y(y·b − Σ max(lo·z, hi·z)) is
+        // convex in b, so its maximum over W is at a vertex: it is searched
+        // by alternating the LP for y at a vertex and the vertex maximising
+        // y·b for that y (a local search from two starts, the centre of W
+        // and the vertex above; a few LPs instead of one per vertex).
+        let centre: [f64; 6] = std::array::from_fn(|k| self.wrench[k].mid());
+        for start in [vertex, centre] {
+            let mut vertex = start;
+            for _ in 0..4 {
+                let rhs = rhs_of(&vertex);
+                let Some(y) = bounded_farkas(&mid, &rhs.map(Interval::mid), &wide) else {
+                    break;
+                };
+                // y·b − Σ max over T_i ∈ [lo, hi] of z_i·T_i, over the box.
+                let gap_at = |rhs: &[Interval; 6]| {
+                    let mut gap = certificate_dot(&y, rhs);
+                    for (c, &(lo, hi)) in columns.iter().zip(&wide) {
+                        let z = certificate_dot(&y, c);
+                        let term = if hi.is_finite() {
+                            z * Interval::new(lo, hi)
+                        } else if z.hi() <= 0.0 {
+                            z * Interval::point(lo)
+                        } else {
+                            return false;
+                        };
+                        gap -= Interval::point(term.hi());
+                    }
+                    gap.lo() > 0.0
+                };
+                let next: [f64; 6] = std::array::from_fn(|k| {
+                    if y[k] > 0.0 {
+                        self.wrench[k].lo()
+                    } else {
+                        self.wrench[k].hi()
+                    }
+                });
+                if gap_at(&rhs) || gap_at(&rhs_of(&next)) {
                     return Verdict::Outside;
                 }
+                if next == vertex {
+                    break;
+                }
+                vertex = next;
+            }
+            if start == centre {
+                break;
             }
         }
-        if all_inside {
-            Verdict::Inside
-        } else {
-            Verdict::Undetermined
-        }
+        Verdict::Undetermined
     }
 }

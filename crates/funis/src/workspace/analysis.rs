@@ -30,9 +30,13 @@ pub enum ConstraintSpec {
     /// Static equilibrium workspace SEW (eq. 5.9–5.10): the platform's weight
     /// held with non-negative tensions (segment cables).
     Sew,
-    /// Wrench-closure workspace WCW (eq. 5.3–5.5): the cables can balance
+    /// Wrench-closure workspace WCW (eq. 5.3–5.4): the cables can balance
     /// any wrench (segment cables).
     Wcw,
+    /// Static-equilibrium-closed workspace SECW (eq. 5.5): the cables and
+    /// the platform's weight, as one more cable, can balance any wrench
+    /// (segment cables).
+    Secw,
     /// Wrench-feasible workspace WFW (eq. 5.6): every wrench of the box
     /// (N, N·m about the platform origin, world frame), plus the platform's
     /// weight, balanced with tensions within the cables' limits (segment
@@ -45,7 +49,8 @@ pub enum ConstraintSpec {
 
 impl ConstraintSpec {
     /// The constraint names accepted in job files and on the command line.
-    pub const NAMES: [&'static str; 5] = ["cable_length", "inclination", "sew", "wcw", "wfw"];
+    pub const NAMES: [&'static str; 6] =
+        ["cable_length", "inclination", "sew", "wcw", "secw", "wfw"];
 
     /// Names of the wrench components of `wfw` (N, N·m).
     pub const WRENCH_KEYS: [&'static str; 6] = ["fx", "fy", "fz", "mx", "my", "mz"];
@@ -72,7 +77,7 @@ impl ConstraintSpec {
             }
         };
         let known: &[&str] = match name {
-            "cable_length" | "sew" | "wcw" => &[],
+            "cable_length" | "sew" | "wcw" | "secw" => &[],
             "wfw" => &Self::WRENCH_KEYS,
             "inclination" => &["min", "min_deg", "max", "max_deg"],
             other => {
@@ -89,6 +94,7 @@ impl ConstraintSpec {
             "cable_length" => Ok(ConstraintSpec::CableLength),
             "sew" => Ok(ConstraintSpec::Sew),
             "wcw" => Ok(ConstraintSpec::Wcw),
+            "secw" => Ok(ConstraintSpec::Secw),
             "wfw" => {
                 // On the command line each component is a half-width: fx=10 means fx ∈ [−10, 10] N.
                 let mut wrench = [Interval::ZERO; 6];
@@ -122,6 +128,9 @@ impl ConstraintSpec {
             }
             ConstraintSpec::Sew => Box::new(crate::statics::StaticEquilibrium::new(robot)),
             ConstraintSpec::Wcw => Box::new(crate::statics::WrenchClosure::new(robot)),
+            ConstraintSpec::Secw => Box::new(
+                crate::statics::WrenchClosure::static_equilibrium_closed(robot),
+            ),
             ConstraintSpec::Wfw { wrench } => {
                 Box::new(crate::statics::WrenchFeasible::new(robot, *wrench))
             }

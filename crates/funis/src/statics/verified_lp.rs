@@ -1,0 +1,230 @@
+//! The floating-point LPs that guide the statics tests (`minilp`), and the
+//! interval checks that verify their answers before anything is decided.
+//!
+//! An LP answer is only ever a candidate: an interior solution `T̂` becomes a
+//! proof through [`verify_interior_within`] (the Jansson approach: a square
+//! interval system on six pivoted columns, the others fixed at `T̂_N`,
+//! enclosed by [`enclose_solutions`] or [`enclose_solutions_hbr`] and checked
+//! against the limits); a Farkas vector becomes a proof when its inequalities
+//! hold in interval arithmetic over the box (checked by the callers, whose
+//! inequalities differ).
+
+use super::{enclose_solutions, enclose_solutions_hbr, IMatrix};
+use crate::interval::Interval;
+use minilp::{ComparisonOp, OptimizationDirection, Problem};
+use nalgebra::DMatrix;
+
+/// An interior solution `T̂` of `W·T = b, 0 ≤ T ≤ upper` (maximising its
+/// smallest entry, capped at `cap`), if one with all entries positive exists.
+pub(super) fn interior_solution(
+    w: &DMatrix<f64>,
+    b: &[f64],
+    cap: f64,
+    upper: f64,
+) -> Option<Vec<f64>> {
+    let m = w.ncols();
+    let mut lp = Problem::new(OptimizationDirection::Maximize);
+    let t = lp.add_var(1.0, (0.0, cap));
+    let vars: Vec<_> = (0..m).map(|_| lp.add_var(0.0, (0.0, upper))).collect();
+    for (r, &rhs) in b.iter().enumerate() {
+        let row: Vec<_> = vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (*v, w[(r, i)]))
+            .collect();
+        lp.add_constraint(row.as_slice(), ComparisonOp::Eq, rhs);
+    }
+    for v in &vars {
+        lp.add_constraint([(*v, 1.0), (t, -1.0)], ComparisonOp::Ge, 0.0);
+    }
+    let s = lp.solve().ok()?;
+    (s[t] > 0.0).then(|| vars.iter().map(|v| s[*v]).collect())
+}
+
+/// A Farkas vector `y ∈ [−1, 1]⁶` with `Wᵀy > 0` and (if `with_rhs`)
+/// `b·y < 0`, with the largest margin μ in every inequality (columns and `b`
+/// scaled to unit ∞-norm, which changes no sign), so that the interval check
+/// over a box has room to succeed; `None` if the float LP finds no positive
+/// margin.
+pub(super) fn farkas_vector(w: &DMatrix<f64>, b: &[f64], with_rhs: bool) -> Option<Vec<f64>> {
+    let mut lp = Problem::new(OptimizationDirection::Maximize);
+    let mu = lp.add_var(1.0, (f64::NEG_INFINITY, 1.0));
+    let ys: Vec<_> = b.iter().map(|_| lp.add_var(0.0, (-1.0, 1.0))).collect();
+    for i in 0..w.ncols() {
+        let norm = w.column(i).amax().max(f64::MIN_POSITIVE);
+        let mut row: Vec<_> = ys
+            .iter()
+            .enumerate()
+            .map(|(k, y)| (*y, w[(k, i)] / norm))
+            .collect();
+        row.push((mu, -1.0));
+        lp.add_constraint(row.as_slice(), ComparisonOp::Ge, 0.0);
+    }
+    if with_rhs {
+        let b_norm = b.iter().fold(f64::MIN_POSITIVE, |a, x| a.max(x.abs()));
+        let mut row: Vec<_> = ys.iter().zip(b).map(|(y, bk)| (*y, bk / b_norm)).collect();
+        row.push((mu, 1.0));
+        lp.add_constraint(row.as_slice(), ComparisonOp::Le, 0.0);
+    }
+    let s = lp.solve().ok()?;
+    (s[mu] > 1e-9).then(|| ys.iter().map(|y| s[*y]).collect())
+}
+
+/// `T̂` with `W·T̂ = b` and the largest margin `s > 0` inside the limits.
+pub(super) fn centred_solution(
+    w: &DMatrix<f64>,
+    b: &[f64],
+    limits: &[(f64, f64)],
+) -> Option<Vec<f64>> {
+    let mut lp = Problem::new(OptimizationDirection::Maximize);
+    let scale = limits
+        .iter()
+        .map(|l| {
+            if l.1.is_finite() {
+                l.1 - l.0
+            } else {
+                1.0 + l.0
+            }
+        })
+        .fold(f64::INFINITY, f64::min);
+    let s = lp.add_var(1.0, (0.0, scale.max(0.0)));
+    let vars: Vec<_> = limits
+        .iter()
+        .map(|&(lo, hi)| lp.add_var(0.0, (lo, hi)))
+        .collect();
+    for (r, &rhs) in b.iter().enumerate() {
+        let row: Vec<_> = vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (*v, w[(r, i)]))
+            .collect();
+        lp.add_constraint(row.as_slice(), ComparisonOp::Eq, rhs);
+    }
+    for (v, &(lo, hi)) in vars.iter().zip(limits) {
+        lp.add_constraint([(*v, 1.0), (s, -1.0)], ComparisonOp::Ge, lo);
+        if hi.is_finite() {
+            lp.add_constraint([(*v, 1.0), (s, 1.0)], ComparisonOp::Le, hi);
+        }
+    }
+    let sol = lp.solve().ok()?;
+    (sol[s] > 0.0).then(|| vars.iter().map(|v| sol[*v]).collect())
+}
+
+/// `y ∈ [−1, 1]⁶` maximising `y·b − Σ max(lo_i·z_i, hi_i·z_i)` with `z = Wᵀy`,
+/// if the maximum is positive: then no `lo ≤ T ≤ hi` has `W·T = b` (the
+/// bounded-variable Farkas lemma). An infinite `hi_i` makes the term finite
+/// only for `z_i ≤ 0`, which is then required; a second LP then keeps half
+/// the gap and maximises the margin μ of `z_i ≤ −μ·‖c_i‖∞`, so that the
+/// interval check of `z_i ≤ 0` over a box has room to succeed.
+pub(super) fn bounded_farkas(
+    w: &DMatrix<f64>,
+    b: &[f64],
+    limits: &[(f64, f64)],
+) -> Option<Vec<f64>> {
+    // (y, gap) of the LP maximising the gap (`min_gap` None) or the margin
+    // with the gap at least `min_gap`.
+    let solve = |min_gap: Option<f64>| -> Option<(Vec<f64>, f64)> {
+        let mut lp = Problem::new(OptimizationDirection::Maximize);
+        let gap_weight = if min_gap.is_some() { 0.0 } else { 1.0 };
+        let ys: Vec<_> = b
+            .iter()
+            .map(|&bk| lp.add_var(gap_weight * bk, (-1.0, 1.0)))
+            .collect();
+        let mu = lp.add_var(1.0 - gap_weight, (0.0, 1.0));
+        let mut us = Vec::new();
+        for (i, &(lo, hi)) in limits.iter().enumerate() {
+            let u = lp.add_var(-gap_weight, (f64::NEG_INFINITY, f64::INFINITY));
+            us.push(u);
+            if !hi.is_finite() {
+                let mut row: Vec<_> = ys
+                    .iter()
+                    .enumerate()
+                    .map(|(k, y)| (*y, w[(k, i)]))
+                    .collect();
+                row.push((mu, w.column(i).amax()));
+                lp.add_constraint(row.as_slice(), ComparisonOp::Le, 0.0);
+            }
+            for bound in [lo, hi].into_iter().filter(|x| x.is_finite()) {
+                let mut row: Vec<_> = ys
+                    .iter()
+                    .enumerate()
+                    .map(|(k, y)| (*y, -bound * w[(k, i)]))
+                    .collect();
+                row.push((u, 1.0));
+                lp.add_constraint(row.as_slice(), ComparisonOp::Ge, 0.0);
+            }
+        }
+        if let Some(g) = min_gap {
+            let mut row: Vec<_> = ys.iter().zip(b).map(|(y, &bk)| (*y, bk)).collect();
+            row.extend(us.iter().map(|u| (*u, -1.0)));
+            lp.add_constraint(row.as_slice(), ComparisonOp::Ge, g);
+        }
+        let sol = lp.solve().ok()?;
+        let gap = ys.iter().zip(b).map(|(y, bk)| sol[*y] * bk).sum::<f64>()
+            - us.iter().map(|u| sol[*u]).sum::<f64>();
+        Some((ys.iter().map(|y| sol[*y]).collect(), gap))
+    };
+    let (y, gap) = solve(None)?;
+    if gap <= 1e-9 {
+        return None;
+    }
+    if limits.iter().all(|l| l.1.is_finite()) {
+        return Some(y);
+    }
+    Some(solve(Some(0.5 * gap)).map_or(y, |(y, _)| y))
+}
+
+/// The Jansson-style check of an interior solution over the whole box: for
+/// every matrix and right-hand side of the enclosures, the solution with the
+/// non-basic entries fixed at `T̂_N` has positive basic entries.
+pub(super) fn verify_interior(
+    columns: &[[Interval; 6]],
+    rhs: &[Interval],
+    mid: &DMatrix<f64>,
+    t_hat: &[f64],
+) -> bool {
+    let positive = vec![(0.0, f64::INFINITY); columns.len()];
+    verify_interior_within(columns, rhs, mid, t_hat, &positive)
+}
+
+/// The same check with the basic entries required strictly within
+/// `limits[i] = (lo, hi)` (the non-basic `T̂_N` must already be within them).
+pub(super) fn verify_interior_within(
+    columns: &[[Interval; 6]],
+    rhs: &[Interval],
+    mid: &DMatrix<f64>,
+    t_hat: &[f64],
+    limits: &[(f64, f64)],
+) -> bool {
+    let qr = mid.clone().col_piv_qr();
+    // The pivoted QR's column order puts six well-conditioned columns first.
+    let mut index_row = DMatrix::from_fn(1, mid.ncols(), |_, j| j as f64);
+    qr.p().permute_columns(&mut index_row);
+    let order: Vec<usize> = index_row.iter().map(|&j| j as usize).collect();
+    let (basic, nonbasic) = order.split_at(6);
+    if nonbasic
+        .iter()
+        .any(|&i| !(limits[i].0 <= t_hat[i] && t_hat[i] <= limits[i].1))
+    {
+        return false;
+    }
+    let a_b: Vec<&[Interval]> = basic.iter().map(|&i| &columns[i][..]).collect();
+    let a_b = IMatrix::from_columns(6, &a_b);
+    let mut b = rhs.to_vec();
+    for &i in nonbasic {
+        let t = Interval::point(t_hat[i]);
+        for k in 0..6 {
+            b[k] -= columns[i][k] * t;
+        }
+    }
+    let within = |x: Option<Vec<Interval>>| {
+        x.is_some_and(|x| {
+            x.iter()
+                .zip(basic)
+                .all(|(xi, &i)| xi.lo() > limits[i].0 && xi.hi() < limits[i].1)
+        })
+    };
+    // The cheap enclosure first; the tighter Hansen–Bliek–Rohn one only when
+    // it is not enough.
+    within(enclose_solutions(&a_b, &b)) || within(enclose_solutions_hbr(&a_b, &b))
+}
