@@ -27,7 +27,7 @@ test-python: build
 	$(PY) -m pytest -q
 
 bench: build
-	cargo bench -p funis --bench geometric_workspace -- --noplot
+	cargo bench -p funis --bench geometric_workspace --bench catenary -- --noplot
 	$(PY) benchmarks/run.py
 
 lint:

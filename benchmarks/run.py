@@ -199,6 +199,67 @@ def statics_jobs_benchmark() -> list[str]:
     return lines + [""]
 
 
+def catenary_benchmark() -> list[str]:
+    """The inverse elastic catenary (chord and unstretched length → end force) by funis and by
+    scipy's `fsolve` on the same equations, same cables, same run."""
+    import numpy as np
+    from scipy.optimize import fsolve
+
+    from funis.cable import catenary_end_forces
+
+    rng = np.random.default_rng(7)
+    n = 2000
+    c = rng.uniform(2, 40, n)
+    angle = np.radians(rng.uniform(-60, 30, n))
+    dx, dz = c * np.cos(angle), c * np.sin(angle)
+    l0 = c * rng.uniform(0.999, 1.5, n)
+    ea = rng.uniform(1e5, 2.1e6, n)
+    w = np.full(n, 0.064 * 9.81)
+    t = time.perf_counter()
+    f = catenary_end_forces(dx, dz, l0, ea, w)
+    funis_s = time.perf_counter() - t
+
+    def end_point(force, k):  # the thesis's eq. 3.6 as written
+        h, v = force
+        h = abs(h) + 1e-12
+        v0 = v - w[k] * l0[k]
+        x = h * l0[k] / ea[k] + h / w[k] * (np.arcsinh(v / h) - np.arcsinh(v0 / h))
+        z = (v0 * l0[k] + w[k] * l0[k] ** 2 / 2) / ea[k] + (np.hypot(h, v) - np.hypot(h, v0)) / w[k]
+        return [x - dx[k], z - dz[k]]
+
+    ok = 0
+    agree = 0
+    t = time.perf_counter()
+    for k in range(n):
+        tension = max(ea[k] * (c[k] / l0[k] - 1), 0.5 * w[k] * l0[k])  # elastic segment + weight
+        guess = [tension * dx[k] / c[k], tension * dz[k] / c[k] + 0.5 * w[k] * l0[k]]
+        sol, info, ier, _ = fsolve(end_point, guess, args=(k,), full_output=True, xtol=1e-12)
+        if ier == 1 and np.hypot(*end_point(sol, k)) < 1e-8 * (c[k] + l0[k]):
+            ok += 1
+            agree += abs(abs(sol[0]) - f["horizontal_b"][k]) < 1e-6 * (f["tension_b"][k] + 1)
+    scipy_s = time.perf_counter() - t
+    return [
+        "## Elastic catenary, inverse problem (issue 4)",
+        "",
+        f"{n:,} steel-like cables (μ0 = 0.064 kg/m, EA 0.1–2.1 MN), chords of 2–40 m at −60° to +30°, "
+        "unstretched lengths 0.999–1.5 × the chord; given the chord and the length, find the force "
+        "at B. funis: the Rust solver through the vectorised Python call (one call for all). "
+        "Baseline: scipy's `fsolve` (MINPACK hybrd, finite-difference Jacobian) on the thesis's "
+        "eq. 3.6 as written, started from the elastic segment plus half the weight.",
+        "",
+        "| solver | time | per solve | converged (residual < 1e-8·(C + L0)) |",
+        "|---|---|---|---|",
+        f"| funis `catenary_end_forces` | {funis_s * 1e3:.2f} ms | {1e6 * funis_s / n:.2f} µs | "
+        f"{int(np.sum(f['converged'])):,} / {n:,} |",
+        f"| scipy `fsolve` | {scipy_s * 1e3:.0f} ms | {1e6 * scipy_s / n:.0f} µs | {ok:,} / {n:,} "
+        f"({agree:,} agree with funis on H to 1e-6) |",
+        "",
+        f"Ratio scipy / funis: × {scipy_s / max(funis_s, 1e-9):.0f} in time. The criterion figures "
+        "below (`catenary/*`) time the Rust functions alone.",
+        "",
+    ]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="coarser cases only (a smoke run)")
@@ -226,6 +287,8 @@ def main() -> None:
     caspr = caspr_wcw_benchmark()
     print("case: statics jobs", file=sys.stderr)
     statics = statics_jobs_benchmark()
+    print("case: catenary", file=sys.stderr)
+    catenary = catenary_benchmark()
     crit = criterion_results()
     lines = [
         "# Benchmarks",
@@ -258,13 +321,15 @@ def main() -> None:
                       f"boxes × {codac['boxes'] / max(nominal['boxes'], 1):.1f}, {undetermined}.", ""]
     lines += caspr
     lines += statics
+    lines += catenary
     if crit:
         lines += ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",
                   "| bench | mean time | per item |", "|---|---|---|"]
-        per_item = {"interval_op/add": 2046, "interval_op/mul": 1023, "interval_op/sqr": 1024, "interval_op/sin": 1024}
+        per_item = {"interval_op/add": 2046, "interval_op/mul": 1023, "interval_op/sqr": 1024, "interval_op/sin": 1024,
+                    "catenary/forward_1000": 1000, "catenary/inverse_1000": 1000}
         for name, ns in sorted(crit.items()):
             n = per_item.get(name)
-            item = f"{ns / n:.1f} ns per operation" if n else ""
+            item = f"{ns / n:.1f} ns each" if n else ""
             shown = f"{ns / 1e6:.2f} ms" if ns > 1e6 else f"{ns / 1e3:.2f} µs"
             lines.append(f"| `{name}` | {shown} | {item} |")
         lines += ["", "Interval operations are measured in loops that also take hulls or sums of the results "

@@ -4,11 +4,13 @@ The package's interface: read robots and jobs, run analyses and pavings, plot
 them. Every answer is proven in interval arithmetic with outward rounding.
 """
 
+from . import cable
 from ._core import __version__
 from .analysis import Analysis, Boxes, Job, analyze, evaluate_poses, load_boxes, pave
 from .errors import (
     AnalysisError,
     CheckpointError,
+    ConvergenceError,
     FunisError,
     InputFileError,
     InvalidArgumentError,
@@ -17,7 +19,7 @@ from .errors import (
 from .robot import InverseKinematics, Robot, TensionDistribution
 
 __all__ = [
-    "Analysis", "AnalysisError", "Boxes", "CheckpointError", "FunisError", "InputFileError",
-    "InvalidArgumentError", "InverseKinematics", "Job", "ResultFileError", "Robot", "__version__",
-    "TensionDistribution", "analyze", "evaluate_poses", "load_boxes", "pave",
+    "Analysis", "AnalysisError", "Boxes", "CheckpointError", "ConvergenceError", "FunisError",
+    "InputFileError", "InvalidArgumentError", "InverseKinematics", "Job", "ResultFileError", "Robot",
+    "__version__", "TensionDistribution", "analyze", "cable", "evaluate_poses", "load_boxes", "pave",
 ]

@@ -74,4 +74,28 @@ def evaluate_poses(
     poses: npt.NDArray[np.float64],
     threads: int = 0,
 ) -> npt.NDArray[np.int8]: ...
+def catenary_end_forces(
+    dx: npt.NDArray[np.float64],
+    dz: npt.NDArray[np.float64],
+    unstretched_length: npt.NDArray[np.float64],
+    axial_stiffness: npt.NDArray[np.float64],
+    weight_per_length: npt.NDArray[np.float64],
+    strict: bool,
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.bool_]]: ...
+def catenary_profile(
+    horizontal: float,
+    vertical: float,
+    unstretched_length: float,
+    axial_stiffness: float,
+    weight_per_length: float,
+    n: int,
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def catenary_length(
+    dx: float,
+    dz: float,
+    axial_stiffness: float,
+    weight_per_length: float,
+    horizontal_force: float | None = None,
+    tension: float | None = None,
+) -> tuple[float, float, float]: ...
 def interval_op(op: str, args: list[tuple[float, float]]) -> tuple[float, float] | None: ...

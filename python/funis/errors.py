@@ -37,6 +37,11 @@ class AnalysisError(FunisError, ValueError):
     """An analysis cannot run with these inputs (e.g. a workspace of the wrong dimension)."""
 
 
+class ConvergenceError(FunisError, ArithmeticError):
+    """A point-wise solver found no solution: none exists (e.g. an inextensible cable shorter than
+    its chord) or its iterations failed. The message says which problem and why."""
+
+
 class CheckpointError(FunisError, OSError):
     """A checkpoint could not be written or read."""
 

@@ -39,6 +39,7 @@ fn to_py_err(e: funis::Error) -> PyErr {
         funis::Error::Analysis(_) => ("AnalysisError", vec![]),
         funis::Error::Checkpoint(_) => ("CheckpointError", vec![]),
         funis::Error::InvalidArgument(_) => ("InvalidArgumentError", vec![]),
+        funis::Error::NoConvergence(_) => ("ConvergenceError", vec![]),
     };
     let message = e.to_string();
     Python::attach(|py| {
@@ -419,6 +420,140 @@ fn evaluate_poses<'py>(
     Ok(PyArray1::from_vec(py, codes))
 }
 
+type CatenaryArrays<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<bool>>,
+);
+
+/// Elastic catenaries, one per entry of the equal-length arrays (chord
+/// `dx ≥ 0`, `dz`, unstretched length, axial stiffness, weight per length):
+/// the force on each cable at B `(H, V)`, its maximum sag, and whether the
+/// solve succeeded. With `strict`, the first failure raises instead
+/// (NaN otherwise).
+#[pyfunction]
+#[pyo3(signature = (dx, dz, unstretched_length, axial_stiffness, weight_per_length, strict))]
+fn catenary_end_forces<'py>(
+    py: Python<'py>,
+    dx: numpy::PyReadonlyArray1<'py, f64>,
+    dz: numpy::PyReadonlyArray1<'py, f64>,
+    unstretched_length: numpy::PyReadonlyArray1<'py, f64>,
+    axial_stiffness: numpy::PyReadonlyArray1<'py, f64>,
+    weight_per_length: numpy::PyReadonlyArray1<'py, f64>,
+    strict: bool,
+) -> PyResult<CatenaryArrays<'py>> {
+    let (dx, dz) = (dx.as_array(), dz.as_array());
+    let (l0, ea, w) = (
+        unstretched_length.as_array(),
+        axial_stiffness.as_array(),
+        weight_per_length.as_array(),
+    );
+    let n = dx.len();
+    if [dz.len(), l0.len(), ea.len(), w.len()]
+        .iter()
+        .any(|&k| k != n)
+    {
+        return Err(to_py_err(funis::Error::InvalidArgument(
+            "catenary inputs must have the same length".into(),
+        )));
+    }
+    let (mut h, mut v, mut sag, mut ok) = (
+        vec![f64::NAN; n],
+        vec![f64::NAN; n],
+        vec![f64::NAN; n],
+        vec![false; n],
+    );
+    for k in 0..n {
+        let properties = funis::cable::CableProperties {
+            weight_per_length: w[k],
+            axial_stiffness: ea[k],
+        };
+        match funis::cable::solve_end_force(properties, [dx[k], dz[k]], l0[k]) {
+            Ok((c, _)) => {
+                h[k] = c.force.horizontal;
+                v[k] = c.force.vertical;
+                sag[k] = c.max_sag(0.0, 1.0);
+                ok[k] = true;
+            }
+            Err(e) if strict => return Err(to_py_err(e)),
+            Err(_) => {}
+        }
+    }
+    Ok((
+        PyArray1::from_vec(py, h),
+        PyArray1::from_vec(py, v),
+        PyArray1::from_vec(py, sag),
+        PyArray1::from_vec(py, ok),
+    ))
+}
+
+/// The profile `(x, z)` of one catenary at `n` equal steps of unstretched
+/// arc length, given the force at B.
+#[pyfunction]
+fn catenary_profile<'py>(
+    py: Python<'py>,
+    horizontal: f64,
+    vertical: f64,
+    unstretched_length: f64,
+    axial_stiffness: f64,
+    weight_per_length: f64,
+    n: usize,
+) -> (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>) {
+    let c = funis::cable::Catenary {
+        properties: funis::cable::CableProperties {
+            weight_per_length,
+            axial_stiffness,
+        },
+        unstretched_length,
+        force: funis::cable::EndForce {
+            horizontal,
+            vertical,
+        },
+    };
+    let points = c.profile(n);
+    (
+        PyArray1::from_vec(py, points.iter().map(|p| p[0]).collect()),
+        PyArray1::from_vec(py, points.iter().map(|p| p[1]).collect()),
+    )
+}
+
+/// The unstretched length giving a horizontal force or a tension at B (one
+/// of them), and the force `(L0, H, V)`.
+#[pyfunction]
+#[pyo3(signature = (dx, dz, axial_stiffness, weight_per_length, horizontal_force=None, tension=None))]
+fn catenary_length(
+    dx: f64,
+    dz: f64,
+    axial_stiffness: f64,
+    weight_per_length: f64,
+    horizontal_force: Option<f64>,
+    tension: Option<f64>,
+) -> PyResult<(f64, f64, f64)> {
+    let properties = funis::cable::CableProperties {
+        weight_per_length,
+        axial_stiffness,
+    };
+    let c = match (horizontal_force, tension) {
+        (Some(h), None) => core(funis::cable::solve_length_for_horizontal_force(
+            properties,
+            [dx, dz],
+            h,
+        ))?,
+        (None, Some(t)) => core(funis::cable::solve_length_for_tension(
+            properties,
+            [dx, dz],
+            t,
+        ))?,
+        _ => {
+            return Err(to_py_err(funis::Error::InvalidArgument(
+                "give exactly one of horizontal_force and tension (N)".into(),
+            )))
+        }
+    };
+    Ok((c.unstretched_length, c.force.horizontal, c.force.vertical))
+}
+
 /// Applies an interval operation by name to `[lo, hi]` pairs (for
 /// cross-checks against other interval libraries); `None` if unknown.
 #[pyfunction]
@@ -452,6 +587,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pave, m)?)?;
     m.add_function(wrap_pyfunction!(interval_op, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_poses, m)?)?;
+    m.add_function(wrap_pyfunction!(catenary_end_forces, m)?)?;
+    m.add_function(wrap_pyfunction!(catenary_profile, m)?)?;
+    m.add_function(wrap_pyfunction!(catenary_length, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

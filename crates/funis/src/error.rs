@@ -20,4 +20,8 @@ pub enum Error {
     /// An argument of an API call is invalid (the message says which and why).
     #[error("{0}")]
     InvalidArgument(String),
+    /// A point-wise solver found no solution (the message says which
+    /// problem and why: no equilibrium exists, or the iterations failed).
+    #[error("{0}")]
+    NoConvergence(String),
 }

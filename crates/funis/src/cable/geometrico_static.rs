@@ -1,0 +1,512 @@
+//! Exact point-wise geometrico-static problems of a robot with elastic
+//! catenary cables (thesis 3.3, SPEC 4.9; the model the interval methods
+//! must enclose).
+//!
+//! Each cable hangs in the vertical plane through A_i and B_i (gravity along
+//! −z): `e_i` is the horizontal unit vector from A_i toward B_i, and the
+//! cable with unstretched length `L0_i` over the chord `(x_i, z_i)` carries
+//! the force `(H_i, V_i)` at B ([`solve_end_force`]). It pulls the platform
+//! with `f_i = −(H_i·e_i + V_i·z)`, and the platform is in equilibrium when
+//!
+//! ```text
+//! r = Σ_i [f_i; QB_i × f_i] + w_weight + w_ext = 0      (6 equations)
+//! ```
+//!
+//! (2m + 6 equations in all with the m catenaries, which
+//! [`solve_end_force`] satisfies exactly for any `L0` and pose).
+//!
+//! * **inverse** ([`inverse_geometrico_static`]): the pose given, find the
+//!   `L0_i`. Newton on `r(L0)` with the analytic `∂f_i/∂L0_i` (implicit
+//!   function through the flexibility), started from the segment model's
+//!   tension distribution (Pott's closed form) turned into elastic-segment
+//!   lengths. With six cables the system is square; with more, each step is
+//!   the minimum-norm correction (pseudo-inverse), so the solution found is
+//!   the one reached from the segment distribution by successive smallest
+//!   length changes — a documented criterion, not an optimum;
+//! * **forward** ([`forward_geometrico_static`]): the `L0_i` given, find the
+//!   pose from a starting pose, by Newton on `r(pose)` with a central
+//!   finite-difference Jacobian.
+//!
+//! Both backtrack on `‖r‖`, stop when `‖r‖ ≤ 1e-9·(weight + ‖w_ext‖)` and
+//! report non-convergence as [`Error::NoConvergence`]. The nominal values
+//! (midpoints) of every parameter are used; a cable without an axial
+//! stiffness is inextensible, one without a linear mass massless (a
+//! segment). Each cable's status: *taut* when its tension at B exceeds its
+//! own weight (certainly taut, thesis 3.4.1), *sagging* otherwise (its role
+//! would be undetermined in the segment model).
+
+use super::{solve_end_force, CableProperties, Catenary};
+use crate::robot::{inverse_kinematics, Geometry, Pose, Robot};
+use crate::statics::{nominal_weight_wrench, tension_distribution, TensionMethod};
+use crate::Error;
+use nalgebra::{DMatrix, DVector};
+
+/// Whether a cable is certainly taut (thesis 3.4.1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CableStatus {
+    /// Tension at B above the cable's own weight.
+    Taut,
+    /// Tension at B at most the cable's own weight: a heavy, sagging cable.
+    Sagging,
+}
+
+/// One cable of an equilibrium.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CableState {
+    /// The cable in its vertical plane (force at B, unstretched length).
+    pub catenary: Catenary,
+    /// Horizontal unit vector from A toward B, world frame.
+    pub horizontal_direction: [f64; 3],
+    /// Taut or sagging.
+    pub status: CableStatus,
+}
+
+impl CableState {
+    /// The force (N) the cable exerts on the platform at B, world frame.
+    #[must_use]
+    pub fn force_on_platform(&self) -> [f64; 3] {
+        let (h, v) = (self.catenary.force.horizontal, self.catenary.force.vertical);
+        let e = self.horizontal_direction;
+        [-h * e[0], -h * e[1], -v]
+    }
+
+    /// The force (N) the cable exerts on the frame at A, world frame.
+    #[must_use]
+    pub fn force_on_frame(&self) -> [f64; 3] {
+        let a = self.catenary.force_at_a();
+        let e = self.horizontal_direction;
+        [-a.horizontal * e[0], -a.horizontal * e[1], -a.vertical]
+    }
+}
+
+/// An equilibrium of the platform with catenary cables.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StaticState {
+    /// The pose.
+    pub pose: Pose,
+    /// The cables, in order.
+    pub cables: Vec<CableState>,
+    /// `‖r‖` (N and N·m) at the solution.
+    pub residual: f64,
+    /// Newton iterations.
+    pub iterations: u32,
+}
+
+impl StaticState {
+    /// The unstretched lengths `L0_i` (m).
+    #[must_use]
+    pub fn unstretched_lengths(&self) -> Vec<f64> {
+        self.cables
+            .iter()
+            .map(|c| c.catenary.unstretched_length)
+            .collect()
+    }
+}
+
+/// The nominal cable properties of `robot` (gravity must be along −z).
+fn properties(robot: &Robot) -> Result<Vec<CableProperties>, Error> {
+    let g = robot.gravity.mid();
+    if g[0] != 0.0 || g[1] != 0.0 || g[2] >= 0.0 {
+        return Err(Error::InvalidArgument(format!(
+            "the catenary model needs gravity along −z, found {g:?}"
+        )));
+    }
+    Ok(robot
+        .cables
+        .iter()
+        .map(|c| CableProperties {
+            weight_per_length: c.linear_mass.map_or(0.0, |m| m.mid() * -g[2]),
+            axial_stiffness: c.axial_stiffness.map_or(f64::INFINITY, |k| k.mid()),
+        })
+        .collect())
+}
+
+/// The cables at `pose` with lengths `l0`, and the residual `r`.
+fn equilibrium(
+    robot: &Robot,
+    props: &[CableProperties],
+    geometry: &Geometry,
+    pose: Pose,
+    l0: &[f64],
+    applied: [f64; 6],
+) -> Result<(Vec<CableState>, [f64; 6]), Error> {
+    let ik = inverse_kinematics(geometry, pose);
+    let mut r: [f64; 6] =
+        std::array::from_fn(|k| nominal_weight_wrench(robot, pose)[k] + applied[k]);
+    let mut cables = Vec::with_capacity(l0.len());
+    for (i, p) in props.iter().enumerate() {
+        let d = ik.chords[i];
+        let horizontal = d[0].hypot(d[1]);
+        let e = if horizontal > 0.0 {
+            [d[0] / horizontal, d[1] / horizontal, 0.0]
+        } else {
+            [1.0, 0.0, 0.0]
+        };
+        let (catenary, _) = solve_end_force(*p, [horizontal, d[2]], l0[i])?;
+        let weight = p.weight_per_length * l0[i];
+        let status = if catenary.tension(l0[i]) > weight {
+            CableStatus::Taut
+        } else {
+            CableStatus::Sagging
+        };
+        let state = CableState {
+            catenary,
+            horizontal_direction: e,
+            status,
+        };
+        let f = state.force_on_platform();
+        let qb = [0, 1, 2].map(|k| ik.attachment_points[i][k] - pose[k]);
+        let m = cross(qb, f);
+        for k in 0..3 {
+            r[k] += f[k];
+            r[k + 3] += m[k];
+        }
+        cables.push(state);
+    }
+    Ok((cables, r))
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn norm(r: &[f64; 6]) -> f64 {
+    r.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// The convergence threshold on ‖r‖.
+fn threshold(robot: &Robot, applied: [f64; 6]) -> f64 {
+    let weight = (robot.platform.mass.mid() * robot.gravity.mid()[2]).abs();
+    1e-9 * (weight + norm(&applied) + 1.0)
+}
+
+/// `∂[f_i; QB_i × f_i]/∂L0_i` at the pose (implicit differentiation of the
+/// chord equations at fixed chord).
+fn length_derivative(state: &CableState, qb: [f64; 3]) -> [f64; 6] {
+    let c = &state.catenary;
+    let (h, v0) = (c.force.horizontal, c.vertical_tension(0.0));
+    let scale = 1.0 / c.properties.axial_stiffness + 1.0 / c.tension(0.0);
+    let (dx, dz) = (h * scale, v0 * scale);
+    let [[a, b], [cc, d]] = c.flexibility();
+    let det = a * d - b * cc;
+    let dh = -(d * dx - b * dz) / det;
+    let dv = -(-cc * dx + a * dz) / det;
+    let e = state.horizontal_direction;
+    let df = [-dh * e[0], -dh * e[1], -dv];
+    let dm = cross(qb, df);
+    [df[0], df[1], df[2], dm[0], dm[1], dm[2]]
+}
+
+/// The unstretched lengths that hold the platform at `pose` under its
+/// weight and the applied wrench `applied` (N, N·m about Q, world frame),
+/// with catenary cables (see the module documentation).
+///
+/// # Errors
+///
+/// [`Error::InvalidArgument`] for gravity not along −z, and
+/// [`Error::NoConvergence`] if Newton fails (e.g. a pose where the cables
+/// cannot hold the platform).
+pub fn inverse_geometrico_static(
+    robot: &Robot,
+    pose: Pose,
+    applied: [f64; 6],
+) -> Result<StaticState, Error> {
+    let props = properties(robot)?;
+    let geometry = Geometry::nominal(robot);
+    let m = props.len();
+    if m < 6 {
+        return Err(Error::InvalidArgument(format!(
+            "the inverse geometrico-static problem is solved for 6 cables or more; this robot has {m}"
+        )));
+    }
+    let ik = inverse_kinematics(&geometry, pose);
+    let mut seg = tension_distribution(robot, pose, applied, TensionMethod::ClosedForm);
+    if !seg.feasible {
+        seg = tension_distribution(robot, pose, applied, TensionMethod::MinNorm);
+    }
+    if seg.tensions.len() != m {
+        return Err(Error::NoConvergence(format!(
+            "no segment-model tension distribution at {pose:?} to start from"
+        )));
+    }
+    let weight_scale = threshold(robot, applied) * 1e9;
+    let mut l0: Vec<f64> = (0..m)
+        .map(|i| {
+            let t = seg.tensions[i].max(1e-3 * weight_scale / m as f64);
+            let stretch = t / props[i].axial_stiffness;
+            // Inextensible cables need some slack to carry a finite force.
+            ik.lengths[i] / (1.0 + stretch) * if stretch == 0.0 { 1.0 + 1e-6 } else { 1.0 }
+        })
+        .collect();
+    let tol = threshold(robot, applied);
+    let no = |why: String| Error::NoConvergence(why);
+    let (mut cables, mut r) = equilibrium(robot, &props, &geometry, pose, &l0, applied)?;
+    let (mut polish, mut previous) = (0, f64::INFINITY);
+    for iteration in 0..100 {
+        // Converged: a few more steps polish the residual toward rounding
+        // level while they still halve it.
+        if norm(&r) <= tol && (polish >= 3 || norm(&r) > 0.5 * previous) {
+            return Ok(StaticState {
+                pose,
+                cables,
+                residual: norm(&r),
+                iterations: iteration,
+            });
+        }
+        if norm(&r) <= tol {
+            polish += 1;
+        }
+        previous = norm(&r);
+        let mut j = DMatrix::zeros(6, m);
+        for (i, state) in cables.iter().enumerate() {
+            let qb = [0, 1, 2].map(|k| ik.attachment_points[i][k] - pose[k]);
+            let col = length_derivative(state, qb);
+            for k in 0..6 {
+                j[(k, i)] = col[k];
+            }
+        }
+        let rv = DVector::from_column_slice(&r);
+        let step = if m == 6 {
+            j.clone().lu().solve(&rv)
+        } else {
+            j.clone().pseudo_inverse(1e-14).ok().map(|p| p * &rv)
+        }
+        .ok_or_else(|| no(format!("singular equilibrium Jacobian at {pose:?}")))?;
+        let mut t = 1.0;
+        let mut improved = false;
+        for _ in 0..40 {
+            let trial: Vec<f64> = l0.iter().zip(step.iter()).map(|(l, s)| l - t * s).collect();
+            if trial.iter().all(|&l| l > 0.0) {
+                if let Ok((c2, r2)) = equilibrium(robot, &props, &geometry, pose, &trial, applied) {
+                    if norm(&r2) < norm(&r) {
+                        l0 = trial;
+                        cables = c2;
+                        r = r2;
+                        improved = true;
+                        break;
+                    }
+                }
+            }
+            t *= 0.5;
+        }
+        if !improved {
+            if norm(&r) <= tol {
+                return Ok(StaticState {
+                    pose,
+                    cables,
+                    residual: norm(&r),
+                    iterations: iteration + 1,
+                });
+            }
+            break;
+        }
+    }
+    Err(no(format!(
+        "the inverse geometrico-static problem at {pose:?} did not converge (‖r‖ = {:.3e} N)",
+        norm(&r)
+    )))
+}
+
+/// The equilibrium pose of the platform with the unstretched lengths `l0`
+/// (m), found by Newton from `start` (see the module documentation).
+///
+/// # Errors
+///
+/// [`Error::InvalidArgument`] for wrong inputs, [`Error::NoConvergence`] if
+/// Newton fails from `start`.
+pub fn forward_geometrico_static(
+    robot: &Robot,
+    l0: &[f64],
+    start: Pose,
+    applied: [f64; 6],
+) -> Result<StaticState, Error> {
+    let props = properties(robot)?;
+    if l0.len() != props.len() {
+        return Err(Error::InvalidArgument(format!(
+            "expected {} unstretched lengths, found {}",
+            props.len(),
+            l0.len()
+        )));
+    }
+    let geometry = Geometry::nominal(robot);
+    let tol = threshold(robot, applied);
+    let mut pose = start;
+    let (mut cables, mut r) = equilibrium(robot, &props, &geometry, pose, l0, applied)?;
+    let (mut polish, mut previous) = (0, f64::INFINITY);
+    for iteration in 0..100 {
+        // Converged: a few more steps polish the residual toward rounding
+        // level while they still halve it.
+        if norm(&r) <= tol && (polish >= 3 || norm(&r) > 0.5 * previous) {
+            return Ok(StaticState {
+                pose,
+                cables,
+                residual: norm(&r),
+                iterations: iteration,
+            });
+        }
+        if norm(&r) <= tol {
+            polish += 1;
+        }
+        previous = norm(&r);
+        let mut j = DMatrix::zeros(6, 6);
+        for d in 0..6 {
+            let h = if d < 3 { 1e-6 } else { 1e-7 };
+            let mut plus = pose;
+            let mut minus = pose;
+            plus[d] += h;
+            minus[d] -= h;
+            let (_, rp) = equilibrium(robot, &props, &geometry, plus, l0, applied)?;
+            let (_, rm) = equilibrium(robot, &props, &geometry, minus, l0, applied)?;
+            for k in 0..6 {
+                j[(k, d)] = (rp[k] - rm[k]) / (2.0 * h);
+            }
+        }
+        let step = j
+            .lu()
+            .solve(&DVector::from_column_slice(&r))
+            .ok_or_else(|| Error::NoConvergence(format!("singular stiffness at {pose:?}")))?;
+        let mut t = 1.0;
+        let mut improved = false;
+        for _ in 0..40 {
+            let trial: Pose = std::array::from_fn(|k| pose[k] - t * step[k]);
+            if let Ok((c2, r2)) = equilibrium(robot, &props, &geometry, trial, l0, applied) {
+                if norm(&r2) < norm(&r) {
+                    pose = trial;
+                    cables = c2;
+                    r = r2;
+                    improved = true;
+                    break;
+                }
+            }
+            t *= 0.5;
+        }
+        if !improved {
+            if norm(&r) <= tol {
+                return Ok(StaticState {
+                    pose,
+                    cables,
+                    residual: norm(&r),
+                    iterations: iteration + 1,
+                });
+            }
+            break;
+        }
+    }
+    Err(Error::NoConvergence(format!(
+        "the forward geometrico-static problem did not converge from {start:?} (‖r‖ = {:.3e} N)",
+        norm(&r)
+    )))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::interval::Interval;
+    use crate::io::read_robot;
+
+    fn cogiro(e_gpa: f64) -> Robot {
+        let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/cogiro/robot.toml");
+        let mut robot = read_robot(&path).unwrap();
+        for c in &mut robot.cables {
+            c.axial_stiffness = Some(Interval::point(e_gpa * 1e9 * 8.2051e-6));
+        }
+        robot
+    }
+
+    #[test]
+    fn length_derivative_matches_finite_differences() {
+        let robot = cogiro(100.0);
+        let props = properties(&robot).unwrap();
+        let geometry = Geometry::nominal(&robot);
+        let pose = [0.3, -0.2, 2.0, 0.0, 0.0, 0.05];
+        let state = inverse_geometrico_static(&robot, pose, [0.0; 6]).unwrap();
+        let l0 = state.unstretched_lengths();
+        let ik = inverse_kinematics(&geometry, pose);
+        for i in 0..l0.len() {
+            let qb = [0, 1, 2].map(|k| ik.attachment_points[i][k] - pose[k]);
+            let analytic = length_derivative(&state.cables[i], qb);
+            let h = 1e-7;
+            let at = |dl: f64| {
+                let mut l = l0.clone();
+                l[i] += dl;
+                equilibrium(&robot, &props, &geometry, pose, &l, [0.0; 6])
+                    .unwrap()
+                    .1
+            };
+            let (p, m) = (at(h), at(-h));
+            for k in 0..6 {
+                let fd = (p[k] - m[k]) / (2.0 * h);
+                assert!(
+                    (fd - analytic[k]).abs() <= 1e-4 * (analytic[k].abs() + 1.0),
+                    "cable {i} row {k}: {} vs {fd}",
+                    analytic[k]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn cogiro_inverse_then_forward_returns_the_pose() {
+        // E = 100 GPa, near the home pose z ≈ 2 m.
+        let robot = cogiro(100.0);
+        let pose = [0.2, -0.1, 2.0, 0.0, 0.0, 0.0];
+        let inverse = inverse_geometrico_static(&robot, pose, [0.0; 6]).unwrap();
+        let weight = 91.058 * 9.81;
+        assert!(inverse.residual <= 1e-9 * weight, "{}", inverse.residual);
+        let g = Geometry::nominal(&robot);
+        let ik = inverse_kinematics(&g, pose);
+        for (c, chord) in inverse.cables.iter().zip(&ik.lengths) {
+            // Heavy, elastic cables: slightly longer than the chord minus
+            // their stretch; within a few centimetres of it.
+            assert!((c.catenary.unstretched_length - chord).abs() < 0.05);
+            assert!(c.catenary.tension(c.catenary.unstretched_length) > 0.0);
+        }
+        let start = [0.25, -0.05, 2.05, 0.01, -0.01, 0.02];
+        let forward =
+            forward_geometrico_static(&robot, &inverse.unstretched_lengths(), start, [0.0; 6])
+                .unwrap();
+        // Machine precision: forces of ~400 N summed over eight cables.
+        assert!(forward.residual <= 1e-11 * weight, "{}", forward.residual);
+        assert!(inverse.residual <= 1e-11 * weight, "{}", inverse.residual);
+        for k in 0..6 {
+            assert!(
+                (forward.pose[k] - pose[k]).abs() < 1e-7,
+                "{:?} vs {pose:?}",
+                forward.pose
+            );
+        }
+    }
+
+    #[test]
+    fn six_cables_have_a_unique_inverse_solution() {
+        let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/thesis6/robot.toml");
+        let mut robot = read_robot(&path).unwrap();
+        for c in &mut robot.cables {
+            c.axial_stiffness = Some(Interval::point(1.2e6));
+        }
+        let pose = [
+            0.52,
+            0.46,
+            -19.38,
+            14.7f64.to_radians(),
+            -3.9f64.to_radians(),
+            0.5f64.to_radians(),
+        ];
+        let s = inverse_geometrico_static(&robot, pose, [0.0; 6]).unwrap();
+        // The segment model's tensions are close to the catenary ones for
+        // these taut cables.
+        let seg = tension_distribution(&robot, pose, [0.0; 6], TensionMethod::LpSum);
+        for (c, t) in s.cables.iter().zip(&seg.tensions) {
+            let tb = c.catenary.tension(c.catenary.unstretched_length);
+            assert!((tb - t).abs() < 0.05 * t + 5.0, "{tb} vs {t}");
+            assert_eq!(c.status, CableStatus::Taut);
+        }
+    }
+}

@@ -1,0 +1,92 @@
+"""The elastic catenary from Python, against formulas written here independently (the thesis's
+eq. 3.6 integrated numerically) and against scipy's fsolve."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.integrate import quad
+from scipy.optimize import fsolve
+
+import funis
+from funis.cable import catenary_end_forces, catenary_length, catenary_profile
+
+
+def end_point_by_quadrature(h: float, v: float, l0: float, ea: float, w: float) -> tuple[float, float]:
+    """B from the force at B by integrating the tangent (eq. 3.5) over the unstretched length."""
+    def t(p: float) -> float:
+        return float(np.hypot(h, v - w * (l0 - p)))
+    x = quad(lambda p: h / ea + h / t(p), 0, l0, epsabs=1e-13, epsrel=1e-13)[0]
+    z = quad(lambda p: (v - w * (l0 - p)) / ea + (v - w * (l0 - p)) / t(p), 0, l0, epsabs=1e-13, epsrel=1e-13)[0]
+    return x, z
+
+
+# quad warns of round-off at its 1e-13 request on some cables; its estimate is still far below
+# the tolerance checked.
+pytestmark = pytest.mark.filterwarnings("ignore::scipy.integrate.IntegrationWarning")
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.floats(0.5, 40), st.floats(-40, 20), st.floats(0.999, 2.0), st.floats(1e4, 1e8),
+       st.one_of(st.just(0.0), st.floats(1e-6, 5.0)))
+def test_end_forces_reproduce_the_chord(dx: float, dz: float, slack: float, ea: float, w: float) -> None:
+    l0 = slack * float(np.hypot(dx, dz))
+    try:
+        f = catenary_end_forces(dx, dz, l0, ea, w)
+    except funis.ConvergenceError as e:
+        # Only a slack massless cable has no equilibrium here.
+        assert w == 0.0 and slack >= 1.0, e
+        return
+    x, z = end_point_by_quadrature(f["horizontal_b"], f["vertical_b"], l0, ea, w)
+    assert abs(x - dx) + abs(z - dz) < 1e-7 * (l0 + 1)
+    # Global equilibrium of the cable: the end forces balance its weight.
+    assert abs(f["horizontal_a"] + f["horizontal_b"]) == 0.0
+    assert f["vertical_a"] + f["vertical_b"] == pytest.approx(w * l0, abs=1e-9 * (f["tension_b"] + w * l0))
+    assert f["max_sag"] >= 0.0
+
+
+def test_profile_ends_at_the_chord_and_sags_by_max_sag() -> None:
+    f = catenary_end_forces(12.0, -3.0, 13.0, 2.0e6, 0.63)
+    x, z = catenary_profile(f["horizontal_b"], f["vertical_b"], 13.0, 2.0e6, 0.63, n=20001)
+    assert (x[0], z[0]) == (0.0, 0.0)
+    assert x[-1] == pytest.approx(12.0, abs=1e-9) and z[-1] == pytest.approx(-3.0, abs=1e-9)
+    distance = (-3.0 * x - 12.0 * z) / np.hypot(12.0, 3.0)   # to the chord, positive below it
+    assert distance.max() == pytest.approx(f["max_sag"], abs=1e-6)
+
+
+def test_agrees_with_fsolve() -> None:
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        dx, dz, w, ea = rng.uniform(1, 30), rng.uniform(-30, 10), 0.63, rng.uniform(1e5, 2e6)
+        l0 = np.hypot(dx, dz) * rng.uniform(1.0, 1.3)
+        f = catenary_end_forces(dx, dz, l0, ea, w)
+
+        def residual(force: np.ndarray) -> list[float]:
+            x, z = end_point_by_quadrature(abs(force[0]) + 1e-12, force[1], l0, ea, w)
+            return [x - dx, z - dz]
+        sol = fsolve(residual, [f["horizontal_b"] * 1.05, f["vertical_b"] * 0.95], xtol=1e-13)
+        assert abs(sol[0]) == pytest.approx(f["horizontal_b"], rel=1e-6)
+        assert sol[1] == pytest.approx(f["vertical_b"], rel=1e-6, abs=1e-9)
+
+
+def test_arrays_report_failures_scalars_raise() -> None:
+    f = catenary_end_forces([10.0, 3.0], [0.0, -4.0], [10.5, 4.9], [1e6, np.inf], 1.0)
+    assert f["converged"].tolist() == [True, False]
+    assert np.isfinite(f["horizontal_b"][0]) and np.isnan(f["horizontal_b"][1])
+    with pytest.raises(funis.ConvergenceError, match="inextensible"):
+        catenary_end_forces(3.0, -4.0, 4.9, np.inf, 1.0)
+    with pytest.raises(funis.InvalidArgumentError, match="x_B ≥ 0"):
+        catenary_end_forces(-3.0, -4.0, 5.5, 1e6, 1.0)
+
+
+def test_lengths_for_a_force() -> None:
+    r = catenary_length(12.0, -9.0, 1.0e6, 0.63, horizontal_force=250.0)
+    f = catenary_end_forces(12.0, -9.0, r["unstretched_length"], 1.0e6, 0.63)
+    assert f["horizontal_b"] == pytest.approx(250.0, rel=1e-7)
+    r = catenary_length(12.0, -9.0, 1.0e6, 0.63, tension=400.0)
+    f = catenary_end_forces(12.0, -9.0, r["unstretched_length"], 1.0e6, 0.63)
+    assert f["tension_b"] == pytest.approx(400.0, rel=1e-7)
+    with pytest.raises(funis.InvalidArgumentError):
+        catenary_length(12.0, -9.0, 1.0e6, 0.63)
