@@ -16,10 +16,10 @@ from .errors import (
     InvalidArgumentError,
     ResultFileError,
 )
-from .robot import InverseKinematics, Robot, TensionDistribution
+from .robot import CatenaryEquilibrium, InverseKinematics, Robot, TensionDistribution
 
 __all__ = [
-    "Analysis", "AnalysisError", "Boxes", "CheckpointError", "ConvergenceError", "FunisError",
+    "Analysis", "AnalysisError", "Boxes", "CatenaryEquilibrium", "CheckpointError", "ConvergenceError", "FunisError",
     "InputFileError", "InvalidArgumentError", "InverseKinematics", "Job", "ResultFileError", "Robot",
     "__version__", "TensionDistribution", "analyze", "cable", "evaluate_poses", "load_boxes", "pave",
 ]

@@ -2,6 +2,8 @@
 
 from typing import Callable
 
+from typing import Any
+
 import numpy as np
 import numpy.typing as npt
 
@@ -18,6 +20,8 @@ class Robot:
     def nominal_points(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
     def inverse_kinematics(self, pose: list[float]) -> dict[str, npt.NDArray[np.float64]]: ...
     def tension_distribution(self, pose: list[float], applied: list[float], method: str) -> str: ...
+    def catenary_inverse(self, pose: list[float], applied: list[float]) -> dict[str, Any]: ...
+    def catenary_forward(self, lengths: list[float], start: list[float], applied: list[float]) -> dict[str, Any]: ...
 
 class Job:
     @property

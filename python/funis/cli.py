@@ -25,7 +25,7 @@ from . import __version__
 from .analysis import POSE_NAMES, Analysis, Job, analyze, pave
 from .errors import FunisError, InvalidArgumentError
 from .progress import progress_bar
-from .robot import Robot
+from .robot import CatenaryEquilibrium, Robot
 
 EPILOG = """units: m, rad (degrees where an option says so), kg, N; z up.
 poses: x,y,z,roll,pitch,yaw with roll-pitch-yaw about the fixed axes x, y, z.
@@ -109,17 +109,56 @@ def cmd_check(args: argparse.Namespace) -> int:
     return 0
 
 
-def _pose(args: argparse.Namespace) -> list[float]:
-    """The ``--pose`` option in m and rad (its angles converted from degrees with ``--deg``)."""
-    pose = _floats(args.pose, 6, "--pose")
+def _pose(args: argparse.Namespace, option: str = "pose") -> list[float]:
+    """The ``--pose`` (or ``--start``) option in m and rad (its angles converted from degrees with ``--deg``)."""
+    pose = _floats(getattr(args, option), 6, f"--{option}")
     if args.deg:
         pose[3:] = [math.radians(a) for a in pose[3:]]
     return pose
 
 
+def _print_catenaries(robot: Robot, eq: CatenaryEquilibrium, title: str, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps({"pose": eq.pose, "unstretched_lengths": eq.unstretched_lengths.tolist(),
+                          "tension_a": eq.tension_a.tolist(), "tension_b": eq.tension_b.tolist(),
+                          "force_on_platform": eq.force_on_platform.tolist(),
+                          "force_on_frame": eq.force_on_frame.tolist(), "max_sag": eq.max_sag.tolist(),
+                          "status": eq.status, "residual": eq.residual, "iterations": eq.iterations}, indent=2))
+        return
+    table = Table("cable", "L0 (m)", "tension at A (N)", "tension at B (N)", "force on platform (N)",
+                  "max sag (mm)", "status", title=title)
+    vec = lambda v: "(" + ", ".join(f"{x:.2f}" for x in v) + ")"
+    for i in range(robot.n_cables):
+        table.add_row(str(i + 1), f"{eq.unstretched_lengths[i]:.6f}", f"{eq.tension_a[i]:.2f}",
+                      f"{eq.tension_b[i]:.2f}", vec(eq.force_on_platform[i]), f"{1e3 * eq.max_sag[i]:.2f}",
+                      eq.status[i])
+    console = Console()
+    console.print(table)
+    console.print(f"equilibrium residual {eq.residual:.3e} N after {eq.iterations} Newton iterations "
+                  "(elastic catenary cables, nominal parameters)")
+
+
+def _pose_title(robot: Robot, pose: Sequence[float]) -> str:
+    return (f"{robot.name} at x,y,z = {pose[0]:g}, {pose[1]:g}, {pose[2]:g} m; "
+            f"roll,pitch,yaw = {', '.join(f'{math.degrees(a):g}' for a in pose[3:])}°")
+
+
 def cmd_ik(args: argparse.Namespace) -> int:
     robot = Robot.from_file(args.robot)
     pose = _pose(args)
+    wrench = _floats(args.wrench, 6, "--wrench") if args.wrench else None
+    if args.cable_model == "catenary":
+        eq = robot.catenary_inverse(pose, wrench=wrench)
+        _print_catenaries(robot, eq, _pose_title(robot, pose), args.json)
+        if args.plot:
+            from .plot import plot_cables
+
+            written = plot_cables(eq, args.plot, title=robot.name)
+            if not args.json:
+                Console().print(f"cable profiles written to {written}")
+        return 0
+    if args.plot:
+        raise InvalidArgumentError("--plot draws catenary cables: use it with --cable-model catenary")
     ik = robot.inverse_kinematics(pose)
     if args.json:
         print(json.dumps({"pose": pose, "lengths": ik.lengths.tolist(), "chords": ik.chords.tolist(),
@@ -127,13 +166,22 @@ def cmd_ik(args: argparse.Namespace) -> int:
                           "attachment_points": ik.attachment_points.tolist()}, indent=2))
         return 0
     table = Table("cable", "length (m)", "chord A_iB_i (m)", "unit vector B_i→A_i", "B_i world (m)",
-                  title=f"{robot.name} at x,y,z = {pose[0]:g}, {pose[1]:g}, {pose[2]:g} m; "
-                        f"roll,pitch,yaw = {', '.join(f'{math.degrees(a):g}' for a in pose[3:])}°")
+                  title=_pose_title(robot, pose))
     vec = lambda v: "(" + ", ".join(f"{x:.4f}" for x in v) + ")"
     for i in range(robot.n_cables):
         table.add_row(str(i + 1), f"{ik.lengths[i]:.6f}", vec(ik.chords[i]), vec(ik.unit_vectors[i]),
                       vec(ik.attachment_points[i]))
     Console().print(table)
+    return 0
+
+
+def cmd_fk(args: argparse.Namespace) -> int:
+    robot = Robot.from_file(args.robot)
+    lengths = _floats(args.lengths, robot.n_cables, "--lengths")
+    start = _pose(args, "start")
+    wrench = _floats(args.wrench, 6, "--wrench") if args.wrench else None
+    eq = robot.catenary_forward(lengths, start, wrench=wrench)
+    _print_catenaries(robot, eq, _pose_title(robot, eq.pose), args.json)
     return 0
 
 
@@ -251,12 +299,31 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the resolved robot: every parameter as [lo, hi] in SI units")
     p.set_defaults(run=cmd_check)
 
-    p = command("ik", "point-wise inverse kinematics (segment cables, nominal geometry)")
+    p = command("ik", "point-wise inverse kinematics (nominal parameters): segment chords, or with "
+                      "--cable-model catenary the unstretched lengths, end tensions, sag and status of "
+                      "elastic catenary cables holding the platform")
     p.add_argument("robot", help="robot file (TOML)")
     p.add_argument("--pose", required=True, help="x,y,z,roll,pitch,yaw: m and rad (degrees with --deg)")
     p.add_argument("--deg", action="store_true", help="the pose's angles are in degrees")
-    p.add_argument("--json", action="store_true", help="print JSON (m, rad)")
+    p.add_argument("--cable-model", choices=["segment", "catenary"], default="segment",
+                   help="segment: chords only (default); catenary: heavy elastic cables in equilibrium "
+                        "with the platform's weight (uses linear_mass and axial_stiffness)")
+    p.add_argument("--wrench", metavar="FX,FY,FZ,MX,MY,MZ",
+                   help="with --cable-model catenary: applied wrench, N and N·m about the platform origin")
+    p.add_argument("--plot", metavar="PNG", help="with --cable-model catenary: draw the cables' shapes and sag")
+    p.add_argument("--json", action="store_true", help="print JSON (m, rad, N)")
     p.set_defaults(run=cmd_ik)
+
+    p = command("fk", "forward geometrico-static model with elastic catenary cables: the equilibrium pose "
+                      "for given unstretched lengths, by Newton from a starting pose")
+    p.add_argument("robot", help="robot file (TOML)")
+    p.add_argument("--lengths", required=True, metavar="L1,...,Lm", help="unstretched cable lengths (m)")
+    p.add_argument("--start", required=True, help="starting pose x,y,z,roll,pitch,yaw: m and rad (degrees with --deg)")
+    p.add_argument("--deg", action="store_true", help="the angles of --start are in degrees")
+    p.add_argument("--wrench", metavar="FX,FY,FZ,MX,MY,MZ",
+                   help="applied wrench on the platform: N and N·m about its origin, world frame (default 0)")
+    p.add_argument("--json", action="store_true", help="print JSON (m, rad, N)")
+    p.set_defaults(run=cmd_fk)
 
     p = command("tensions", "point-wise tension distribution balancing the platform's weight and a wrench")
     p.add_argument("robot", help="robot file (TOML)")

@@ -5,11 +5,17 @@ from __future__ import annotations
 import math
 from os import PathLike
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .analysis import INSIDE, OUTSIDE, PENDING, POSE_NAMES, UNDETERMINED, load_boxes
 from .errors import InvalidArgumentError
+
+if TYPE_CHECKING:
+    import matplotlib.figure
+
+    from .robot import CatenaryEquilibrium
 
 COLOURS = {INSIDE: "#2e9e44", UNDETERMINED: "#f2c230", OUTSIDE: "#d9483b", PENDING: "#9aa0a6"}
 LABELS = {INSIDE: "inside", UNDETERMINED: "undetermined", OUTSIDE: "outside", PENDING: "not processed"}
@@ -122,6 +128,13 @@ def plot_paving(
     ax.set_title((title + "\n" if title else "") + (f"slice at {where}" if where else ""), fontsize=10)
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, framealpha=0.9)
     ax.grid(True, linewidth=0.3, alpha=0.5)
+    return _save(fig, out)
+
+
+def _save(fig: "matplotlib.figure.Figure", out: str | PathLike[str]) -> Path:
+    """Write the figure atomically (a temporary file renamed) and close it."""
+    import matplotlib.pyplot as plt
+
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
@@ -130,3 +143,50 @@ def plot_paving(
     plt.close(fig)
     tmp.replace(out)
     return out
+
+
+def plot_cables(equilibrium: "CatenaryEquilibrium", out: str | PathLike[str], title: str = "") -> Path:
+    """Draw catenary cables: their shapes in 3-D (left) and, since a few centimetres of sag are
+    invisible at the scale of the robot, each cable's distance to its chord along its length (right).
+
+    Examples
+    --------
+    >>> import funis, tempfile, pathlib
+    >>> from funis.plot import plot_cables
+    >>> eq = funis.Robot.from_file("examples/cogiro/robot.toml").catenary_inverse([0, 0, 2, 0, 0, 0])
+    >>> plot_cables(eq, pathlib.Path(tempfile.mkdtemp()) / "cables.png").is_file()
+    True
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    profiles = equilibrium.profiles(101)
+    fig = plt.figure(figsize=(12, 5.5), dpi=120)
+    ax3 = fig.add_subplot(1, 2, 1, projection="3d")
+    ax2 = fig.add_subplot(1, 2, 2)
+    s = np.linspace(0.0, 1.0, 101)
+    for i, p in enumerate(profiles):
+        line, = ax3.plot(p[:, 0], p[:, 1], p[:, 2], linewidth=1.2, label=f"cable {i + 1}")
+        ax3.scatter(*p[0], marker="^", color="black", s=20)
+        chord = p[-1] - p[0]
+        # Distance of each point to the chord line.
+        rel = p - p[0]
+        along = rel @ chord / (chord @ chord)
+        distance = np.linalg.norm(rel - np.outer(along, chord), axis=1)
+        ax2.plot(s, 1e3 * distance, color=line.get_color(),
+                 label=f"{i + 1}: max {1e3 * equilibrium.max_sag[i]:.1f} mm, {equilibrium.status[i]}")
+    platform = np.array([p[-1] for p in profiles])
+    ax3.scatter(platform[:, 0], platform[:, 1], platform[:, 2], marker="o", color="black", s=12)
+    ax3.set_xlabel("x (m)")
+    ax3.set_ylabel("y (m)")
+    ax3.set_zlabel("z (m)")
+    ax2.set_xlabel("unstretched arc length from A, fraction of L0")
+    ax2.set_ylabel("distance to the chord (mm)")
+    ax2.grid(True, linewidth=0.3, alpha=0.5)
+    ax2.legend(fontsize=7, loc="upper right")
+    pose = equilibrium.pose
+    fig.suptitle((title + "\n" if title else "") + f"pose x,y,z = {pose[0]:.4g}, {pose[1]:.4g}, {pose[2]:.4g} m; "
+                 f"roll,pitch,yaw = {', '.join(f'{math.degrees(a):.3g}' for a in pose[3:])}°", fontsize=10)
+    return _save(fig, out)

@@ -10,6 +10,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from . import _core
+from .errors import InvalidArgumentError
 
 
 @dataclass(frozen=True)
@@ -32,6 +33,68 @@ class InverseKinematics:
     chords: np.ndarray
     lengths: np.ndarray
     unit_vectors: np.ndarray
+
+
+@dataclass(frozen=True)
+class CatenaryEquilibrium:
+    """An exact equilibrium of the platform with elastic catenary cables (nominal parameters).
+
+    Forces in N, lengths in m, world frame; cable i hangs in the vertical plane through A_i and
+    B_i. A floating-point solution of one pose (it decides no box).
+
+    Attributes
+    ----------
+    pose : list of float
+        (x, y, z, roll, pitch, yaw), m and rad.
+    unstretched_lengths : numpy.ndarray
+        ``(m,)`` the lengths L0 to command (m).
+    tension_a, tension_b : numpy.ndarray
+        ``(m,)`` cable tensions at the exit point A and at the platform B (N).
+    force_on_platform, force_on_frame : numpy.ndarray
+        ``(m, 3)`` force of each cable on the platform at B and on the frame at A (N).
+    max_sag : numpy.ndarray
+        ``(m,)`` largest distance between each cable and its chord (m).
+    status : list of str
+        ``"taut"`` (tension at B above the cable's own weight) or ``"sagging"``.
+    residual : float
+        Norm of the platform's equilibrium residual (N and N·m).
+    iterations : int
+        Newton iterations.
+    """
+
+    pose: list[float]
+    unstretched_lengths: np.ndarray
+    tension_a: np.ndarray
+    tension_b: np.ndarray
+    force_on_platform: np.ndarray
+    force_on_frame: np.ndarray
+    max_sag: np.ndarray
+    status: list[str]
+    residual: float
+    iterations: int
+    _planes: dict[str, np.ndarray]
+
+    @classmethod
+    def _from_native(cls, d: dict) -> "CatenaryEquilibrium":
+        planes = {k: d[k] for k in ("horizontal_b", "vertical_b", "weight_per_length", "axial_stiffness",
+                                    "horizontal_directions", "exit_points")}
+        return cls(pose=list(d["pose"]), unstretched_lengths=d["unstretched_lengths"], tension_a=d["tension_a"],
+                   tension_b=d["tension_b"], force_on_platform=d["force_on_platform"],
+                   force_on_frame=d["force_on_frame"], max_sag=d["max_sag"], status=list(d["status"]),
+                   residual=float(d["residual"]), iterations=int(d["iterations"]), _planes=planes)
+
+    def profiles(self, n: int = 50) -> list[np.ndarray]:
+        """Each cable's shape as an ``(n, 3)`` array of world points (m), from A_i to B_i."""
+        from .cable import catenary_profile
+
+        p = self._planes
+        out = []
+        for i, l0 in enumerate(self.unstretched_lengths):
+            x, z = catenary_profile(p["horizontal_b"][i], p["vertical_b"][i], l0, p["axial_stiffness"][i],
+                                    p["weight_per_length"][i], n)
+            e = p["horizontal_directions"][i]
+            out.append(p["exit_points"][i] + np.outer(x, e) + np.outer(z, [0.0, 0.0, 1.0]))
+        return out
 
 
 @dataclass(frozen=True)
@@ -119,12 +182,45 @@ class Robot:
 
         Uses the nominal geometry (the midpoints of the tolerances).
         """
-        pose = [float(p) for p in pose]
-        if len(pose) != 6:
-            from .errors import InvalidArgumentError
+        return InverseKinematics(**self._native.inverse_kinematics(_pose(pose)))
 
-            raise InvalidArgumentError(f"a pose has 6 values (x, y, z, roll, pitch, yaw), got {len(pose)}")
-        return InverseKinematics(**self._native.inverse_kinematics(pose))
+    def catenary_inverse(self, pose: Sequence[float], *,
+                         wrench: Sequence[float] | None = None) -> CatenaryEquilibrium:
+        """The unstretched lengths, forces and shapes of elastic catenary cables holding the
+        platform at ``pose`` (m, rad) under its weight plus ``wrench`` (N, N·m about its origin).
+
+        Uses the nominal parameters; a cable without ``axial_stiffness`` is inextensible, one
+        without ``linear_mass`` massless. With more than six cables the solution is the one
+        reached from the segment model's closed-form tension distribution by minimum-norm Newton
+        steps. Raises :class:`funis.ConvergenceError` when Newton fails (e.g. outside the SEW).
+
+        Examples
+        --------
+        >>> import funis
+        >>> robot = funis.Robot.from_file("examples/cogiro/robot.toml")
+        >>> eq = robot.catenary_inverse([0.0, 0.0, 2.0, 0.0, 0.0, 0.0])
+        >>> eq.status.count("taut"), bool(eq.residual < 1e-6)
+        (8, True)
+        """
+        return CatenaryEquilibrium._from_native(
+            self._native.catenary_inverse(_pose(pose), _wrench(wrench)))
+
+    def catenary_forward(self, lengths: Sequence[float], start: Sequence[float], *,
+                         wrench: Sequence[float] | None = None) -> CatenaryEquilibrium:
+        """The equilibrium pose with unstretched lengths ``lengths`` (m), found by Newton from the
+        pose ``start`` (m, rad); see :meth:`catenary_inverse` for the model.
+
+        Examples
+        --------
+        >>> import funis
+        >>> robot = funis.Robot.from_file("examples/cogiro/robot.toml")
+        >>> lengths = robot.catenary_inverse([0.1, 0.0, 2.0, 0.0, 0.0, 0.0]).unstretched_lengths
+        >>> eq = robot.catenary_forward(lengths, [0.0, 0.0, 2.1, 0.0, 0.0, 0.0])
+        >>> [round(x, 6) + 0.0 for x in eq.pose]
+        [0.1, 0.0, 2.0, 0.0, 0.0, 0.0]
+        """
+        return CatenaryEquilibrium._from_native(
+            self._native.catenary_forward([float(x) for x in lengths], _pose(start), _wrench(wrench)))
 
     def tension_distribution(
         self, pose: Sequence[float], *, method: str = "closed-form", wrench: Sequence[float] | None = None
@@ -149,13 +245,8 @@ class Robot:
         >>> d.feasible, d.residual < 1e-8
         (True, True)
         """
-        from .errors import InvalidArgumentError
-
-        pose = [float(p) for p in pose]
-        applied = [0.0] * 6 if wrench is None else [float(w) for w in wrench]
-        if len(pose) != 6 or len(applied) != 6:
-            raise InvalidArgumentError("pose and wrench have 6 values each")
-        d = json.loads(self._native.tension_distribution(pose, applied, method))
+        pose = _pose(pose)
+        d = json.loads(self._native.tension_distribution(pose, _wrench(wrench), method))
         return TensionDistribution(
             method=d["method"], feasible=d["feasible"], tensions=np.array(d["tensions"], dtype=float),
             residual=float("nan") if d["residual"] is None else d["residual"], wrench=np.array(d["wrench"]),
@@ -164,3 +255,17 @@ class Robot:
 
     def __repr__(self) -> str:
         return f"Robot({self.name!r}, {self.n_cables} cables)"
+
+
+def _pose(pose: Sequence[float]) -> list[float]:
+    values = [float(p) for p in pose]
+    if len(values) != 6:
+        raise InvalidArgumentError(f"a pose has 6 values (x, y, z, roll, pitch, yaw), got {len(values)}")
+    return values
+
+
+def _wrench(wrench: Sequence[float] | None) -> list[float]:
+    values = [0.0] * 6 if wrench is None else [float(w) for w in wrench]
+    if len(values) != 6:
+        raise InvalidArgumentError(f"a wrench has 6 values (fx, fy, fz, mx, my, mz), got {len(values)}")
+    return values

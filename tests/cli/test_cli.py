@@ -152,3 +152,19 @@ def test_statics_jobs_of_the_suspended_examples(tmp_path) -> None:
     d = json.loads(run("analyze", "examples/thesis6/secw.toml", "--json", "--out", str(tmp_path / "t6"),
                        check_code=1).stdout)
     assert d["status"] == "complete" and d["counts"]["inside"] > 0 and d["counts"]["outside"] == 0
+
+
+def test_catenary_ik_fk_and_plot(tmp_path) -> None:
+    d = json.loads(run("ik", "examples/cogiro/robot.toml", "--pose", "0.2,-0.1,2,0,0,0", "--cable-model", "catenary",
+                       "--json", "--plot", str(tmp_path / "cables.png"), check_code=0).stdout)
+    assert len(d["unstretched_lengths"]) == 8 and d["status"] == ["taut"] * 8 and d["residual"] < 1e-6
+    assert all(0.0 < s < 0.05 for s in d["max_sag"]) and (tmp_path / "cables.png").stat().st_size > 10_000
+    lengths = ",".join(repr(x) for x in d["unstretched_lengths"])
+    f = json.loads(run("fk", "examples/cogiro/robot.toml", "--lengths", lengths, "--start", "0,0,2.1,0,0,0",
+                       "--json", check_code=0).stdout)
+    assert max(abs(a - b) for a, b in zip(f["pose"], [0.2, -0.1, 2, 0, 0, 0])) < 1e-7
+    p = run("fk", "examples/cogiro/robot.toml", "--lengths", "1,2", "--start", "0,0,2,0,0,0", check_code=2)
+    assert "8 finite" in p.stderr and "Traceback" not in p.stderr
+    p = run("ik", "examples/cogiro/robot.toml", "--pose", "0,0,8,0,0,0", "--cable-model", "catenary", check_code=2)
+    assert "did not converge" in p.stderr or "no " in p.stderr, p.stderr
+    assert "Traceback" not in p.stderr

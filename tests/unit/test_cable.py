@@ -90,3 +90,28 @@ def test_lengths_for_a_force() -> None:
     assert f["tension_b"] == pytest.approx(400.0, rel=1e-7)
     with pytest.raises(funis.InvalidArgumentError):
         catenary_length(12.0, -9.0, 1.0e6, 0.63)
+
+
+def test_robot_equilibrium_with_catenary_cables_balances_the_platform() -> None:
+    # Checked here in NumPy from the returned forces: Σ f_i + m g = 0 and Σ QB_i × f_i + QG × m g = 0.
+    robot = funis.Robot.from_file("examples/cogiro/robot.toml")
+    pose = [0.3, -0.2, 2.2, 0.0, 0.0, 0.02]
+    eq = robot.catenary_inverse(pose)
+    ik = robot.inverse_kinematics(pose)
+    data = robot.to_dict()
+    mass = float(np.mean(data["platform"]["mass"]))
+    weight = np.array([0.0, 0.0, -9.81 * mass])
+    com = np.mean(np.array(data["platform"]["centre_of_mass"]), axis=1)
+    c, s = np.cos(pose[5]), np.sin(pose[5])
+    qg = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ com
+    qb = ik.attachment_points - np.array(pose[:3])
+    force = eq.force_on_platform.sum(axis=0) + weight
+    moment = np.cross(qb, eq.force_on_platform).sum(axis=0) + np.cross(qg, weight)
+    assert np.abs(force).max() < 1e-8 and np.abs(moment).max() < 1e-8
+    # Each profile joins A_i to B_i, and the frame and platform forces differ by the cable's weight.
+    for i, p in enumerate(eq.profiles(11)):
+        assert np.allclose(p[-1], ik.attachment_points[i], atol=1e-9)
+    w = 0.064 * 9.81 * eq.unstretched_lengths
+    assert np.allclose((eq.force_on_frame + eq.force_on_platform)[:, 2], -w, atol=1e-9)
+    with pytest.raises(funis.ConvergenceError):
+        robot.catenary_inverse([0.0, 0.0, 8.0, 0.0, 0.0, 0.0])   # above the exit points: cannot hold it

@@ -124,6 +124,32 @@ impl PyRobot {
         Ok(d)
     }
 
+    /// The exact inverse geometrico-static problem with elastic catenary
+    /// cables at `pose` (m, rad) under the weight plus `applied`.
+    fn catenary_inverse<'py>(
+        &self,
+        py: Python<'py>,
+        pose: [f64; 6],
+        applied: [f64; 6],
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let state = py.detach(|| funis::cable::inverse_geometrico_static(&self.0, pose, applied));
+        static_state_dict(py, &self.0, &core(state)?)
+    }
+
+    /// The exact forward geometrico-static problem: the equilibrium pose
+    /// with unstretched lengths `lengths` (m), by Newton from `start`.
+    fn catenary_forward<'py>(
+        &self,
+        py: Python<'py>,
+        lengths: Vec<f64>,
+        start: [f64; 6],
+        applied: [f64; 6],
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let state = py
+            .detach(|| funis::cable::forward_geometrico_static(&self.0, &lengths, start, applied));
+        static_state_dict(py, &self.0, &core(state)?)
+    }
+
     /// Point-wise tension distribution at `pose` (m, rad) balancing the
     /// platform's weight plus `applied` (N, N·m about Q), as JSON.
     fn tension_distribution(
@@ -137,6 +163,70 @@ impl PyRobot {
             &self.0, pose, applied, method,
         ))
     }
+}
+
+/// The fields of an equilibrium with catenary cables, as arrays.
+fn static_state_dict<'py>(
+    py: Python<'py>,
+    robot: &Robot,
+    state: &funis::cable::StaticState,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let cables = &state.cables;
+    let column = |f: &dyn Fn(&funis::cable::CableState) -> f64| {
+        PyArray1::from_vec(py, cables.iter().map(f).collect())
+    };
+    d.set_item("pose", state.pose.to_vec())?;
+    d.set_item("residual", state.residual)?;
+    d.set_item("iterations", state.iterations)?;
+    d.set_item(
+        "unstretched_lengths",
+        column(&|c| c.catenary.unstretched_length),
+    )?;
+    d.set_item("horizontal_b", column(&|c| c.catenary.force.horizontal))?;
+    d.set_item("vertical_b", column(&|c| c.catenary.force.vertical))?;
+    d.set_item("tension_a", column(&|c| c.catenary.tension(0.0)))?;
+    d.set_item(
+        "tension_b",
+        column(&|c| c.catenary.tension(c.catenary.unstretched_length)),
+    )?;
+    d.set_item("max_sag", column(&|c| c.catenary.max_sag(0.0, 1.0)))?;
+    d.set_item(
+        "weight_per_length",
+        column(&|c| c.catenary.properties.weight_per_length),
+    )?;
+    d.set_item(
+        "axial_stiffness",
+        column(&|c| c.catenary.properties.axial_stiffness),
+    )?;
+    let rows = |f: &dyn Fn(&funis::cable::CableState) -> [f64; 3]| -> Vec<[f64; 3]> {
+        cables.iter().map(f).collect()
+    };
+    d.set_item(
+        "force_on_platform",
+        array2(py, &rows(&|c| c.force_on_platform()))?,
+    )?;
+    d.set_item(
+        "force_on_frame",
+        array2(py, &rows(&|c| c.force_on_frame()))?,
+    )?;
+    d.set_item(
+        "horizontal_directions",
+        array2(py, &rows(&|c| c.horizontal_direction))?,
+    )?;
+    d.set_item(
+        "exit_points",
+        array2(py, &Geometry::nominal(robot).exit_points)?,
+    )?;
+    let status: Vec<&str> = cables
+        .iter()
+        .map(|c| match c.status {
+            funis::cable::CableStatus::Taut => "taut",
+            funis::cable::CableStatus::Sagging => "sagging",
+        })
+        .collect();
+    d.set_item("status", status)?;
+    Ok(d)
 }
 
 fn array2<'py>(py: Python<'py>, rows: &[[f64; 3]]) -> PyResult<Bound<'py, PyArray2<f64>>> {
