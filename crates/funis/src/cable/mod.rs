@@ -1,9 +1,11 @@
 //! Cable mechanics beyond the segment (thesis chapter 3, SPEC 4): the
 //! elastic catenary point-wise, the sag of its sections, its attack angle,
-//! and the exact geometrico-static problems of a robot with such cables.
+//! interval enclosures over sets of cables, and the exact geometrico-static
+//! problems of a robot with such cables.
 
 mod attack_angle;
 mod catenary;
+mod enclosure;
 mod geometrico_static;
 mod sag;
 
@@ -12,6 +14,7 @@ pub use catenary::{
     solve_end_force, solve_length_for_horizontal_force, solve_length_for_tension, CableProperties,
     Catenary, EndForce, SolveReport,
 };
+pub use enclosure::CatenaryBox;
 pub use geometrico_static::{
     forward_geometrico_static, inverse_geometrico_static, CableState, CableStatus, StaticState,
 };
