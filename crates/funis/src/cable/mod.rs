@@ -8,6 +8,7 @@ mod catenary;
 mod enclosure;
 mod geometrico_static;
 mod sag;
+mod slenderness;
 
 pub use attack_angle::{attack_angle_bounds, cos_attack_angle};
 pub use catenary::{
@@ -18,3 +19,4 @@ pub use enclosure::CatenaryBox;
 pub use geometrico_static::{
     forward_geometrico_static, inverse_geometrico_static, CableState, CableStatus, StaticState,
 };
+pub use slenderness::{level_span_sag_ratio, max_sag_ratio, shortest_length_ratio};
