@@ -8,6 +8,7 @@ mod catenary;
 mod enclosure;
 mod geometrico_static;
 mod sag;
+mod slack;
 mod slenderness;
 
 pub use attack_angle::{attack_angle_bounds, cos_attack_angle};
@@ -19,4 +20,5 @@ pub use enclosure::CatenaryBox;
 pub use geometrico_static::{
     forward_geometrico_static, inverse_geometrico_static, CableState, CableStatus, StaticState,
 };
+pub use slack::{akb_delta, akb_end_force, extreme_height};
 pub use slenderness::{level_span_sag_ratio, max_sag_ratio, shortest_length_ratio};
