@@ -49,7 +49,7 @@ pub fn extreme_height(beta: f64, eta: f64, alpha: f64, l0: f64) -> Option<(f64, 
 #[must_use]
 pub fn akb_delta(r1: f64) -> Option<f64> {
     let l = r1.ln();
-    if !(1.0..=3.67).contains(&r1) && !(r1 > 3.67 && l <= 7.909) {
+    if !(r1 >= 1.0 && l <= 7.909) {
         return None;
     }
     Some(if r1 <= 3.67 {
