@@ -26,7 +26,14 @@
 //!   (bounded-variable Farkas lemma), so the box is outside.
 //!
 //! The box is inside if every vertex is feasible everywhere, outside if one
-//! vertex is infeasible everywhere. The entries of `[W*]` are enclosed as if
+//! vertex is infeasible everywhere. A cheap necessary test runs first: the
+//! wrench box must lie within the interval enclosure of the balanceable
+//! wrenches (thesis 5.5.4). The control-solution test (eq. 5.18) is not
+//! used: as written it asks for *some* matrix of the box to balance each
+//! wrench, which proves nothing for every pose. The tolerance-solution test
+//! (eq. 5.19–5.20) is not implemented: it decides only when the whole box of
+//! admissible tensions maps inside the wrench box for every matrix, i.e.
+//! when the task asks for more than the cables can ever produce. The entries of `[W*]` are enclosed as if
 //! independent: both tests are sufficient only.
 
 use super::equilibrium::BoxStatics;
@@ -95,6 +102,33 @@ impl WrenchFeasible {
         (narrow, wide)
     }
 
+    /// The cheap necessary test (thesis 5.5.4): every applied wrench lies in
+    /// the enclosure of the balanceable ones, `−[w_weight] − Σ_i [c_i]·[lo_i,
+    /// hi_i]` (widest limits), component by component. If a component of the
+    /// wrench box sticks out, the wrenches there are balanced at no pose of
+    /// the box.
+    fn within_reach(
+        &self,
+        columns: &[[Interval; 6]],
+        weight: &[Interval; 6],
+        wide: &[(f64, f64)],
+    ) -> bool {
+        (0..6).all(|k| {
+            let mut reach = -weight[k];
+            for (c, &(lo, hi)) in columns.iter().zip(wide) {
+                let range = if hi.is_finite() {
+                    Interval::new(lo, hi)
+                } else {
+                    Interval::new(lo, f64::INFINITY)
+                };
+                if c[k] != Interval::ZERO {
+                    reach -= c[k] * range;
+                }
+            }
+            self.wrench[k].subset(reach)
+        })
+    }
+
     /// The distinct vertices of the applied wrench box.
     fn vertices(&self) -> Vec<[f64; 6]> {
         let mut out: Vec<[f64; 6]> = vec![[0.0; 6]];
@@ -134,6 +168,9 @@ impl Constraint for WrenchFeasible {
             mid,
         } = BoxStatics::new(&self.robot, region);
         let (narrow, wide) = self.limits(&columns);
+        if !self.within_reach(&columns, &weight, &wide) {
+            return Verdict::Outside;
+        }
         let vertices = self.vertices();
         let rhs_of = |vertex: &[f64; 6]| -> [Interval; 6] {
             std::array::from_fn(|k| -(weight[k] + Interval::point(vertex[k])))
