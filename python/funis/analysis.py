@@ -92,6 +92,19 @@ class Job:
         """The resolved job (robot, workspace, constraints, settings)."""
         return json.loads(self._native.to_json())
 
+    def evaluate_poses(self, poses: Sequence[Sequence[float]] | np.ndarray, *, threads: int = 0) -> np.ndarray:
+        """Point-wise verdicts of the job's constraints (meshes included) at float poses, each a
+        degenerate box: ``(n,)`` int8, 1 inside (proven), 0 outside (proven), 2 undetermined.
+
+        Examples
+        --------
+        >>> import funis
+        >>> job = funis.Job.from_file("examples/obstacle/pillar.toml")
+        >>> job.evaluate_poses([[0, 0, 1.5, 0, 0, 0], [2.0, 0, 1.5, 0, 0, 0]]).tolist()
+        [1, 0]
+        """
+        return _core.evaluate_job_poses(self._native, _poses_array(poses), threads)
+
     def with_settings(
         self,
         *,
@@ -356,7 +369,11 @@ def evaluate_poses(
     """
     if not isinstance(robot, Robot):
         robot = Robot.from_file(robot)
+    return _core.evaluate_poses(robot._native, _constraint_list(constraints), _poses_array(poses), threads)
+
+
+def _poses_array(poses: Sequence[Sequence[float]] | np.ndarray) -> np.ndarray:
     array = np.ascontiguousarray(np.asarray(poses, dtype=float))
     if array.ndim != 2 or array.shape[1] != 6:
         raise InvalidArgumentError(f"poses must have shape (n, 6), got {array.shape}")
-    return _core.evaluate_poses(robot._native, _constraint_list(constraints), array, threads)
+    return array

@@ -185,6 +185,22 @@ def cmd_fk(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_collide(args: argparse.Namespace) -> int:
+    job = Job.from_file(args.job)
+    pose = _pose(args)
+    kinds = [c["kind"] if isinstance(c, dict) else str(c) for c in job.to_dict()["constraints"]]
+    verdict = int(job.evaluate_poses([pose])[0])
+    label = {1: "satisfied", 0: "violated", 2: "undetermined"}[verdict]
+    if args.json:
+        print(json.dumps({"pose": pose, "verdict": label, "constraints": kinds}))
+    else:
+        colour = {1: "green", 0: "red", 2: "yellow"}[verdict]
+        proven = " (proven, with every tolerance)" if verdict != 2 else ""
+        Console().print(f"{job.name} at {_pose_title(job.robot, pose).split(' at ', 1)[1]}: "
+                        f"{', '.join(kinds)} [bold {colour}]{label.upper()}[/bold {colour}]{proven}")
+    return 0 if verdict == 1 else 1
+
+
 def cmd_tensions(args: argparse.Namespace) -> int:
     robot = Robot.from_file(args.robot)
     pose = _pose(args)
@@ -324,6 +340,14 @@ def build_parser() -> argparse.ArgumentParser:
                    help="applied wrench on the platform: N and N·m about its origin, world frame (default 0)")
     p.add_argument("--json", action="store_true", help="print JSON (m, rad, N)")
     p.set_defaults(run=cmd_fk)
+
+    p = command("collide", "check a job's constraints (e.g. platform_obstacle interference) at one pose, "
+                           "guaranteed; exit status 0 when proven satisfied")
+    p.add_argument("job", help="job file (TOML)")
+    p.add_argument("--pose", required=True, help="x,y,z,roll,pitch,yaw: m and rad (degrees with --deg)")
+    p.add_argument("--deg", action="store_true", help="the pose's angles are in degrees")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=cmd_collide)
 
     p = command("tensions", "point-wise tension distribution balancing the platform's weight and a wrench")
     p.add_argument("robot", help="robot file (TOML)")

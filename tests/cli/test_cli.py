@@ -168,3 +168,33 @@ def test_catenary_ik_fk_and_plot(tmp_path) -> None:
     p = run("ik", "examples/cogiro/robot.toml", "--pose", "0,0,8,0,0,0", "--cable-model", "catenary", check_code=2)
     assert "did not converge" in p.stderr or "no " in p.stderr, p.stderr
     assert "Traceback" not in p.stderr
+
+
+def test_platform_obstacle_job_collide_and_mesh_errors(tmp_path) -> None:
+    from pathlib import Path
+
+    d = json.loads(run("analyze", "examples/obstacle/pillar.toml", "--json", "--out", str(tmp_path / "a"),
+                       check_code=0).stdout)
+    assert d["verdict"] == "valid"
+    job = Path("examples/obstacle/pillar.toml").read_text()
+    near = tmp_path / "near.toml"
+    near.write_text(job.replace("[[-3.0, 1.0]", "[[-3.0, 2.0]").replace('robot = "../cogiro/robot.toml"',
+                    f'robot = "{Path("examples/cogiro/robot.toml").resolve()}"')
+                    .replace('"platform.stl"', f'"{Path("examples/obstacle/platform.stl").resolve()}"')
+                    .replace('"pillar.stl"', f'"{Path("examples/obstacle/pillar.stl").resolve()}"'))
+    d = json.loads(run("analyze", str(near), "--json", "--out", str(tmp_path / "b"), check_code=1).stdout)
+    assert d["verdict"] == "invalid" and d["witness"]["constraint"] == "platform_obstacle"
+    assert d["witness"]["region"][0][1] > 1.75 - 1e-9   # the platform's face reaches the pillar's at x = 1.75 m
+    d = json.loads(run("collide", "examples/obstacle/pillar.toml", "--pose", "2,0,1.5,0,0,0", "--json",
+                       check_code=1).stdout)
+    assert d["verdict"] == "violated"
+    run("collide", "examples/obstacle/pillar.toml", "--pose", "0,0,1.5,0,0,0", check_code=0)
+    # A mesh that is not closed: the error names the file, the key and the problem.
+    open_mesh = tmp_path / "open.stl"
+    lines = Path("examples/obstacle/pillar.stl").read_text().splitlines()
+    open_mesh.write_text("\n".join(lines[:1] + lines[8:]) + "\n")   # drop the first facet
+    bad = tmp_path / "bad.toml"
+    bad.write_text(near.read_text().replace(str(Path("examples/obstacle/pillar.stl").resolve()), str(open_mesh)))
+    p = run("analyze", str(bad), check_code=2)
+    assert "open.stl" in p.stderr and "not closed" in p.stderr and "obstacle_mesh" in p.stderr, p.stderr
+    assert "Traceback" not in p.stderr

@@ -36,6 +36,10 @@ fn to_py_err(e: funis::Error) -> PyErr {
                 ],
             ),
         },
+        funis::Error::Analysis(funis::workspace::AnalysisError::Mesh(
+            funis::collision::MeshError::Read { file, .. }
+            | funis::collision::MeshError::Invalid { file, .. },
+        )) => ("InputFileError", vec![("file", file.clone())]),
         funis::Error::Analysis(_) => ("AnalysisError", vec![]),
         funis::Error::Checkpoint(_) => ("CheckpointError", vec![]),
         funis::Error::InvalidArgument(_) => ("InvalidArgumentError", vec![]),
@@ -483,6 +487,28 @@ fn evaluate_poses<'py>(
     threads: usize,
 ) -> PyResult<Bound<'py, PyArray1<i8>>> {
     let specs = constraint_specs(&constraints)?;
+    verdict_codes(py, &robot.0, &specs, &poses, threads)
+}
+
+/// The same with a job's robot and constraints (meshes included).
+#[pyfunction]
+#[pyo3(signature = (job, poses, threads=0))]
+fn evaluate_job_poses<'py>(
+    py: Python<'py>,
+    job: &PyJob,
+    poses: numpy::PyReadonlyArray2<'py, f64>,
+    threads: usize,
+) -> PyResult<Bound<'py, PyArray1<i8>>> {
+    verdict_codes(py, &job.0.robot, &job.0.constraints, &poses, threads)
+}
+
+fn verdict_codes<'py>(
+    py: Python<'py>,
+    robot: &Robot,
+    specs: &[ConstraintSpec],
+    poses: &numpy::PyReadonlyArray2<'py, f64>,
+    threads: usize,
+) -> PyResult<Bound<'py, PyArray1<i8>>> {
     let array = poses.as_array();
     if array.ncols() != 6 {
         return Err(to_py_err(funis::Error::InvalidArgument(format!(
@@ -495,10 +521,10 @@ fn evaluate_poses<'py>(
         .into_iter()
         .map(|r| std::array::from_fn(|k| r[k]))
         .collect();
-    let robot = &robot.0;
     let verdicts = run_parallel(py, threads, None, |_| {
-        funis::workspace::evaluate_poses(robot, &specs, &rows)
-    })?;
+        funis::workspace::evaluate_poses(robot, specs, &rows)
+    })?
+    .map_err(|e| to_py_err(funis::workspace::AnalysisError::from(e).into()))?;
     let codes = verdicts
         .into_iter()
         .map(|v| match v {
@@ -677,6 +703,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pave, m)?)?;
     m.add_function(wrap_pyfunction!(interval_op, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_poses, m)?)?;
+    m.add_function(wrap_pyfunction!(evaluate_job_poses, m)?)?;
     m.add_function(wrap_pyfunction!(catenary_end_forces, m)?)?;
     m.add_function(wrap_pyfunction!(catenary_profile, m)?)?;
     m.add_function(wrap_pyfunction!(catenary_length, m)?)?;

@@ -48,7 +48,7 @@ pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
         let constraints_value = root.required("constraint", "one or more [[constraint]] tables")?;
         let mut constraints = Vec::new();
         for item in constraints_value.as_array()? {
-            constraints.push(parse_constraint(&item.as_table()?)?);
+            constraints.push(parse_constraint(&item.as_table()?, base)?);
         }
         if constraints.is_empty() {
             return Err(constraints_value.error("at least one [[constraint]] is needed"));
@@ -99,6 +99,17 @@ fn three_intervals(v: &Value<'_>, what: &str) -> Result<[Interval; 3], FileError
     ])
 }
 
+fn three_floats(v: &Value<'_>, what: &str) -> Result<[f64; 3], FileError> {
+    let items = v.as_array()?;
+    if items.len() != 3 {
+        return Err(v.error(format!(
+            "expected three numbers for {what}, found {}",
+            items.len()
+        )));
+    }
+    Ok([items[0].as_f64()?, items[1].as_f64()?, items[2].as_f64()?])
+}
+
 fn parse_workspace(t: &Table<'_>) -> Result<IntervalBox, FileError> {
     t.deny_unknown(&["position", "orientation", "orientation_deg"])?;
     let p = three_intervals(
@@ -116,7 +127,7 @@ fn parse_workspace(t: &Table<'_>) -> Result<IntervalBox, FileError> {
     Ok(IntervalBox::new(vec![p[0], p[1], p[2], o[0], o[1], o[2]]))
 }
 
-fn parse_constraint(t: &Table<'_>) -> Result<ConstraintSpec, FileError> {
+fn parse_constraint(t: &Table<'_>, base: &Path) -> Result<ConstraintSpec, FileError> {
     let kind_value = t.required(
         "kind",
         &format!("one of {}", ConstraintSpec::NAMES.join(", ")),
@@ -154,6 +165,44 @@ fn parse_constraint(t: &Table<'_>) -> Result<ConstraintSpec, FileError> {
                 }
             }
             Ok(ConstraintSpec::Wfw { wrench })
+        }
+        "platform_obstacle" => {
+            let keys = ["kind", "profile_error"];
+            let placement_keys = ["mesh", "scale", "translation", "rotation_deg"];
+            let allowed: Vec<String> = ["platform", "obstacle"]
+                .iter()
+                .flat_map(|who| placement_keys.iter().map(move |k| format!("{who}_{k}")))
+                .chain(keys.iter().map(|k| (*k).to_string()))
+                .collect();
+            t.deny_unknown(&allowed.iter().map(String::as_str).collect::<Vec<_>>())?;
+            let profile_error = match t.get("profile_error") {
+                Some(v) => v.as_f64()?,
+                None => 0.0,
+            };
+            let source = |who: &str| -> Result<crate::collision::MeshSource, FileError> {
+                let file_value = t.required(
+                    &format!("{who}_mesh"),
+                    "the STL file of the mesh (relative to the job file)",
+                )?;
+                let file = base.join(file_value.as_str()?);
+                let mut placement = crate::collision::Placement::default();
+                if let Some(v) = t.get(&format!("{who}_scale")) {
+                    placement.scale = v.as_f64()?;
+                }
+                if let Some(v) = t.get(&format!("{who}_translation")) {
+                    placement.translation = three_floats(&v, "x, y, z (m)")?;
+                }
+                if let Some(v) = t.get(&format!("{who}_rotation_deg")) {
+                    placement.rotation =
+                        three_floats(&v, "roll, pitch, yaw (degrees)")?.map(f64::to_radians);
+                }
+                crate::collision::MeshSource::load(file, placement, profile_error)
+                    .map_err(|e| file_value.error(e.to_string()))
+            };
+            Ok(ConstraintSpec::PlatformObstacle {
+                platform: source("platform")?,
+                obstacle: source("obstacle")?,
+            })
         }
         "inclination" => {
             t.deny_unknown(&["kind", "min", "min_deg", "max", "max_deg"])?;

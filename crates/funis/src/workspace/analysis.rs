@@ -45,12 +45,27 @@ pub enum ConstraintSpec {
         /// The applied wrench box `[f_x, f_y, f_z, m_x, m_y, m_z]`.
         wrench: [Interval; 6],
     },
+    /// No interference between the platform and an obstacle (thesis 4.3),
+    /// both given as meshes.
+    PlatformObstacle {
+        /// The platform mesh, placed in the platform frame.
+        platform: crate::collision::MeshSource,
+        /// The obstacle mesh, placed in the world frame.
+        obstacle: crate::collision::MeshSource,
+    },
 }
 
 impl ConstraintSpec {
     /// The constraint names accepted in job files and on the command line.
-    pub const NAMES: [&'static str; 6] =
-        ["cable_length", "inclination", "sew", "wcw", "secw", "wfw"];
+    pub const NAMES: [&'static str; 7] = [
+        "cable_length",
+        "inclination",
+        "sew",
+        "wcw",
+        "secw",
+        "wfw",
+        "platform_obstacle",
+    ];
 
     /// Names of the wrench components of `wfw` (N, N·m).
     pub const WRENCH_KEYS: [&'static str; 6] = ["fx", "fy", "fz", "mx", "my", "mz"];
@@ -80,6 +95,11 @@ impl ConstraintSpec {
             "cable_length" | "sew" | "wcw" | "secw" => &[],
             "wfw" => &Self::WRENCH_KEYS,
             "inclination" => &["min", "min_deg", "max", "max_deg"],
+            "platform_obstacle" => {
+                return Err(bad(
+                    "platform_obstacle needs its meshes: give it in a job file ([[constraint]] with platform_mesh and obstacle_mesh)".into(),
+                ))
+            }
             other => {
                 return Err(bad(format!(
                     "unknown constraint \"{other}\"; known: {}",
@@ -119,9 +139,13 @@ impl ConstraintSpec {
     }
 
     /// The constraint for `robot`.
-    #[must_use]
-    pub fn build(&self, robot: &Robot) -> Box<dyn Constraint> {
-        match self {
+    ///
+    /// # Errors
+    ///
+    /// [`crate::collision::MeshError`] if a mesh of the constraint no longer
+    /// reads.
+    pub fn build(&self, robot: &Robot) -> Result<Box<dyn Constraint>, crate::collision::MeshError> {
+        Ok(match self {
             ConstraintSpec::CableLength => Box::new(CableLength::new(robot)),
             ConstraintSpec::Inclination { min, max } => {
                 Box::new(Inclination::new(robot, *min, *max))
@@ -134,7 +158,10 @@ impl ConstraintSpec {
             ConstraintSpec::Wfw { wrench } => {
                 Box::new(crate::statics::WrenchFeasible::new(robot, *wrench))
             }
-        }
+            ConstraintSpec::PlatformObstacle { platform, obstacle } => Box::new(
+                crate::collision::PlatformObstacle::new(platform.mesh()?, obstacle.mesh()?),
+            ),
+        })
     }
 }
 
@@ -305,16 +332,22 @@ pub fn conclude(paving: Paving) -> Analysis {
 /// degenerate box of the pose with every tolerance of the robot: the
 /// point-wise, still guaranteed, "grid mode". Poses are evaluated in parallel;
 /// the order of the result is the order of `poses`.
-#[must_use]
+///
+/// # Errors
+///
+/// [`crate::collision::MeshError`] if a constraint's mesh does not read.
 pub fn evaluate_poses(
     robot: &Robot,
     constraints: &[ConstraintSpec],
     poses: &[[f64; 6]],
-) -> Vec<crate::solver::Verdict> {
+) -> Result<Vec<crate::solver::Verdict>, crate::collision::MeshError> {
     use crate::solver::Verdict;
     use rayon::prelude::*;
-    let built: Vec<Box<dyn Constraint>> = constraints.iter().map(|c| c.build(robot)).collect();
-    poses
+    let built: Vec<Box<dyn Constraint>> = constraints
+        .iter()
+        .map(|c| c.build(robot))
+        .collect::<Result<_, _>>()?;
+    Ok(poses
         .par_iter()
         .map(|pose| {
             let mut all_inside = true;
@@ -332,12 +365,15 @@ pub fn evaluate_poses(
                 Verdict::Undetermined
             }
         })
-        .collect()
+        .collect())
 }
 
 /// Errors of the analysis process.
 #[derive(Debug, thiserror::Error)]
 pub enum AnalysisError {
+    /// A constraint's mesh does not read.
+    #[error(transparent)]
+    Mesh(#[from] crate::collision::MeshError),
     /// The workspace does not have the pose dimension.
     #[error(
         "the workspace has {found} dimensions, expected {POSE_DIM} (x, y, z, roll, pitch, yaw)"
@@ -386,7 +422,7 @@ pub fn analyze(
         .constraints
         .iter()
         .map(|c| c.build(&job.robot))
-        .collect();
+        .collect::<Result<_, _>>()?;
     let problem = Problem::new(built.iter().map(|b| b.as_ref()).collect());
     let paving = match resume {
         Some(p) => {

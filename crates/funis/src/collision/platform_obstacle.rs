@@ -1,0 +1,290 @@
+//! Platform/obstacle interference over pose boxes (thesis 4.3, SPEC 5.1),
+//! guaranteed.
+//!
+//! The platform mesh is given in the platform frame, the obstacle in the
+//! world frame, each with its margin (profile error + rounding). On a pose
+//! box, a platform-frame point set `S` lies in `[p] + R([angles])·S`,
+//! enclosed by [`crate::interval::RotationBox::rotate`]. The box is:
+//!
+//! * **inside** (collision-free for every pose and within the margins) when
+//!   (1) every pair of facets the two trees cannot prune is separated — the
+//!   world enclosures of the platform facet's vertices lie strictly beyond
+//!   the sum of the margins on one side of the obstacle facet's plane, or the
+//!   obstacle facet's vertices, taken into the platform frame, beyond the
+//!   platform facet's plane — so the two surfaces never meet; and (2) neither
+//!   volume contains the other: the enclosure of one platform vertex over the
+//!   box touches no obstacle facet and one of its points is outside the
+//!   obstacle (exact ray parity), and the same for one obstacle vertex
+//!   against the platform. Surfaces apart and no containment means disjoint
+//!   volumes (parry alone would miss a platform entirely inside an obstacle);
+//! * **outside** (colliding at every pose) when the enclosure of a platform
+//!   vertex lies entirely inside the obstacle, or that of an obstacle vertex
+//!   inside the platform (it touches no facet and one point is inside), or,
+//!   where the surfaces may cross, the same holds for the centroid of a facet
+//!   met there;
+//! * **undetermined** otherwise; the bisection of the box settles it down
+//!   to ε.
+//!
+//! Margins are two-sided: the real surface of each object lies within its
+//! margin (profile error + rounding of the placement) of its mesh. Freedom
+//! needs the meshes apart by more than the sum of the margins; a collision
+//! needs a point of one mesh deeper than that sum inside the other.
+//!
+//! Pruning uses parry's simultaneous traversal of both trees
+//! (`Bvh::leaf_pairs`) with the interval image of each platform node's box
+//! tested against the obstacle node's grown box; parry's own (round-to-
+//! nearest, surface-only) queries decide nothing.
+
+use super::Mesh;
+use crate::interval::{IMat3, IVec3, Interval, RotationBox};
+use crate::solver::{Constraint, Verdict};
+use crate::workspace::{orientation, position};
+use parry3d_f64::bounding_volume::Aabb;
+use std::sync::Arc;
+
+/// The platform/obstacle constraint (see the module documentation).
+pub struct PlatformObstacle {
+    platform: Arc<Mesh>,
+    obstacle: Arc<Mesh>,
+}
+
+impl PlatformObstacle {
+    /// The constraint for a platform mesh (platform frame) and an obstacle
+    /// mesh (world frame).
+    #[must_use]
+    pub fn new(platform: Arc<Mesh>, obstacle: Arc<Mesh>) -> PlatformObstacle {
+        PlatformObstacle { platform, obstacle }
+    }
+}
+
+fn ivec(b: &Aabb) -> IVec3 {
+    IVec3([0, 1, 2].map(|i| Interval::new(b.mins[i], b.maxs[i])))
+}
+
+fn grown(v: IVec3, m: f64) -> IVec3 {
+    IVec3([0, 1, 2].map(|i| v[i] + Interval::new(-m, m)))
+}
+
+/// Whether the interval box `v` and the float box `b` may overlap.
+fn overlaps(v: &IVec3, b: &Aabb) -> bool {
+    (0..3).all(|i| v[i].lo() <= b.maxs[i] && b.mins[i] <= v[i].hi())
+}
+
+fn cross(a: &IVec3, b: &IVec3) -> IVec3 {
+    IVec3([
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ])
+}
+
+/// Whether every point set in `points` is strictly beyond `margin` from the
+/// plane through `a` with normal `(b − a) × (c − a)`, all on the same side.
+fn beyond_plane(facet: [[f64; 3]; 3], points: &[IVec3], margin: f64) -> bool {
+    let [a, b, c] = facet.map(IVec3::point);
+    let n = cross(&(b - a), &(c - a));
+    let reach = n.norm_squared().sqrt() * Interval::point(margin);
+    let d: Vec<Interval> = points.iter().map(|p| n.dot(&(*p - a))).collect();
+    d.iter().all(|x| x.lo() > reach.hi()) || d.iter().all(|x| x.hi() < -reach.hi())
+}
+
+/// `Rᵀ·v` for an enclosure of the rotations.
+fn transposed_times(m: &IMat3, v: &IVec3) -> IVec3 {
+    IVec3([0, 1, 2].map(|i| m.0[0][i] * v[0] + m.0[1][i] * v[1] + m.0[2][i] * v[2]))
+}
+
+struct PoseBox {
+    rotations: RotationBox,
+    matrix: IMat3,
+    position: IVec3,
+}
+
+impl PoseBox {
+    fn to_world(&self, v: &IVec3) -> IVec3 {
+        self.rotations.rotate(v) + self.position
+    }
+
+    fn to_platform(&self, v: &IVec3) -> IVec3 {
+        transposed_times(&self.matrix, &(*v - self.position))
+    }
+}
+
+impl PlatformObstacle {
+    /// Whether platform facet `i` and obstacle facet `j` are separated for
+    /// every pose of the box.
+    fn separated(&self, pose: &PoseBox, i: usize, j: usize) -> bool {
+        let margin = self.platform.margin + self.obstacle.margin;
+        let platform_facet = self.platform.facet(i);
+        let obstacle_facet = self.obstacle.facet(j);
+        let world: Vec<IVec3> = platform_facet
+            .iter()
+            .map(|p| pose.to_world(&IVec3::point(*p)))
+            .collect();
+        let hull = world
+            .iter()
+            .skip(1)
+            .fold(world[0], |h, v| IVec3([0, 1, 2].map(|k| h[k].hull(v[k]))));
+        if !overlaps(
+            &grown(hull, self.platform.margin),
+            self.obstacle.facet_box(j),
+        ) {
+            return true;
+        }
+        if beyond_plane(obstacle_facet, &world, margin) {
+            return true;
+        }
+        let local: Vec<IVec3> = obstacle_facet
+            .iter()
+            .map(|u| pose.to_platform(&IVec3::point(*u)))
+            .collect();
+        beyond_plane(platform_facet, &local, margin)
+    }
+
+    /// Whether the point set `set` (in `mesh`'s frame, already grown by the
+    /// other mesh's margin) is certainly inside (`Some(true)`) or outside
+    /// (`Some(false)`) `mesh`'s volume: it touches no facet of `mesh` and
+    /// one of its points has that parity.
+    fn side(mesh: &Mesh, set: &IVec3) -> Option<bool> {
+        let probe = Aabb::new(
+            parry3d_f64::math::Vector::new(set[0].lo(), set[1].lo(), set[2].lo()),
+            parry3d_f64::math::Vector::new(set[0].hi(), set[1].hi(), set[2].hi()),
+        );
+        let corners: Vec<IVec3> = (0..8)
+            .map(|k| {
+                IVec3::point([0, 1, 2].map(|i| {
+                    if k & (1 << i) != 0 {
+                        set[i].hi()
+                    } else {
+                        set[i].lo()
+                    }
+                }))
+            })
+            .collect();
+        for k in mesh.tree().intersect_aabb(&probe) {
+            // The box is convex: beyond the facet's plane with all its
+            // corners means beyond it everywhere.
+            if !beyond_plane(mesh.facet(k as usize), &corners, mesh.margin) {
+                return None;
+            }
+        }
+        mesh.contains(set.mid())
+    }
+}
+
+impl Constraint for PlatformObstacle {
+    fn name(&self) -> &str {
+        "platform_obstacle"
+    }
+
+    fn cost(&self) -> u32 {
+        40
+    }
+
+    fn evaluate(&self, region: &mut [Interval]) -> Verdict {
+        let rotations = orientation(region);
+        let pose = PoseBox {
+            matrix: rotations.matrix(),
+            rotations,
+            position: position(region),
+        };
+        // Containment first: it can prove a collision.
+        let vertex = pose.to_world(&IVec3::point(self.platform.vertices[0]));
+        let platform_in_obstacle = Self::side(&self.obstacle, &grown(vertex, self.platform.margin));
+        let u = pose.to_platform(&IVec3::point(self.obstacle.vertices[0]));
+        let obstacle_in_platform = Self::side(&self.platform, &grown(u, self.obstacle.margin));
+        if platform_in_obstacle == Some(true) || obstacle_in_platform == Some(true) {
+            return Verdict::Outside;
+        }
+        if platform_in_obstacle.is_none() || obstacle_in_platform.is_none() {
+            return Verdict::Undetermined;
+        }
+        let margin = self.platform.margin;
+        let pairs = self
+            .platform
+            .tree()
+            .leaf_pairs(self.obstacle.tree(), |a, b| {
+                overlaps(&grown(pose.to_world(&ivec(&a.aabb())), margin), &b.aabb())
+            });
+        let mut crossing = Vec::new();
+        for (i, j) in pairs {
+            if !self.separated(&pose, i as usize, j as usize) {
+                crossing.push((i as usize, j as usize));
+                if crossing.len() >= 8 {
+                    break;
+                }
+            }
+        }
+        if crossing.is_empty() {
+            return Verdict::Inside;
+        }
+        // The surfaces may cross: a collision is proven if the centroid of a
+        // facet met there lies inside the other volume at every pose.
+        let centroid = |f: [[f64; 3]; 3]| -> [f64; 3] {
+            std::array::from_fn(|k| (f[0][k] + f[1][k] + f[2][k]) / 3.0)
+        };
+        for (i, j) in crossing {
+            let c = pose.to_world(&IVec3::point(centroid(self.platform.facet(i))));
+            if Self::side(&self.obstacle, &grown(c, self.platform.margin)) == Some(true) {
+                return Verdict::Outside;
+            }
+            let c = pose.to_platform(&IVec3::point(centroid(self.obstacle.facet(j))));
+            if Self::side(&self.platform, &grown(c, self.obstacle.margin)) == Some(true) {
+                return Verdict::Outside;
+            }
+        }
+        Verdict::Undetermined
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collision::{box_mesh, Placement};
+
+    fn cube(lo: [f64; 3], hi: [f64; 3], margin: f64) -> Arc<Mesh> {
+        let (v, t) = box_mesh(lo, hi);
+        Arc::new(Mesh::new("cube", v, t, Placement::default(), margin).unwrap())
+    }
+
+    fn region(c: [f64; 6], w: f64, a: f64) -> Vec<Interval> {
+        (0..6)
+            .map(|k| {
+                let h = if k < 3 { w } else { a };
+                Interval::new(c[k] - h, c[k] + h)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn far_near_inside_and_crossing_platforms() {
+        let platform = cube([-0.5; 3], [0.5; 3], 0.001);
+        let obstacle = cube([2.0, -1.0, -1.0], [4.0, 1.0, 1.0], 0.001);
+        let c = PlatformObstacle::new(platform, obstacle);
+        // Far away, with some rotation: free.
+        assert_eq!(c.evaluate(&mut region([0.0; 6], 0.1, 0.1)), Verdict::Inside);
+        // The platform entirely inside the obstacle: colliding (parry's
+        // surface test alone would call it free).
+        assert_eq!(
+            c.evaluate(&mut region([3.0, 0.0, 0.0, 0.0, 0.0, 0.0], 0.05, 0.05)),
+            Verdict::Outside
+        );
+        // Crossing the obstacle's face x = 2: not free.
+        assert_ne!(
+            c.evaluate(&mut region([1.8, 0.0, 0.0, 0.0, 0.0, 0.0], 0.05, 0.0)),
+            Verdict::Inside
+        );
+        // Touching within the margins: not free.
+        assert_ne!(
+            c.evaluate(&mut region([1.4995, 0.0, 0.0, 0.0, 0.0, 0.0], 0.0, 0.0)),
+            Verdict::Inside
+        );
+        // A small obstacle inside the platform: colliding.
+        let small = cube([-0.1; 3], [0.1; 3], 0.0);
+        let big = cube([-1.0; 3], [1.0; 3], 0.0);
+        let c = PlatformObstacle::new(big, small);
+        assert_eq!(
+            c.evaluate(&mut region([0.0; 6], 0.05, 0.05)),
+            Verdict::Outside
+        );
+    }
+}

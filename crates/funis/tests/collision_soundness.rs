@@ -1,0 +1,155 @@
+//! Platform/obstacle pavings checked by sampling (issue 5, item 5): in boxes
+//! declared collision-free, 10⁴ sampled poses are checked by an independent
+//! test (parry's mesh–mesh distance for the surfaces, parry's pseudo-normal
+//! point containment for the volumes): zero collisions. In boxes declared
+//! colliding, every sampled pose collides.
+
+mod common;
+
+use common::Rng;
+use funis::collision::{box_mesh, Mesh, Placement, PlatformObstacle};
+use funis::interval::{rotation_matrix_f64, Interval, IntervalBox};
+use funis::solver::{pave, PaveSettings, Problem, Status};
+use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::query::distance;
+use parry3d_f64::query::PointQuery;
+use parry3d_f64::shape::{TriMesh, TriMeshFlags};
+use std::sync::Arc;
+
+/// A closed, non-convex "bumpy sphere" (UV sphere of radius modulated by the
+/// angles), consistently oriented outward.
+fn bumpy_sphere(radius: f64, n: usize) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
+    let rings = n;
+    let segments = 2 * n;
+    let r = |theta: f64, phi: f64| radius * (1.0 + 0.25 * (3.0 * phi).sin() * theta.sin());
+    let mut v = vec![[0.0, 0.0, radius]];
+    for i in 1..rings {
+        let theta = std::f64::consts::PI * i as f64 / rings as f64;
+        for j in 0..segments {
+            let phi = 2.0 * std::f64::consts::PI * j as f64 / segments as f64;
+            let rr = r(theta, phi);
+            v.push([
+                rr * theta.sin() * phi.cos(),
+                rr * theta.sin() * phi.sin(),
+                rr * theta.cos(),
+            ]);
+        }
+    }
+    v.push([0.0, 0.0, -radius]);
+    let last = (v.len() - 1) as u32;
+    let at = |i: usize, j: usize| (1 + (i - 1) * segments + j % segments) as u32;
+    let mut t = Vec::new();
+    for j in 0..segments {
+        t.push([0, at(1, j), at(1, j + 1)]);
+        t.push([last, at(rings - 1, j + 1), at(rings - 1, j)]);
+    }
+    for i in 1..rings - 1 {
+        for j in 0..segments {
+            t.push([at(i, j), at(i + 1, j), at(i + 1, j + 1)]);
+            t.push([at(i, j), at(i + 1, j + 1), at(i, j + 1)]);
+        }
+    }
+    (v, t)
+}
+
+fn posed(vertices: &[[f64; 3]], pose: &[f64]) -> Vec<Vector> {
+    let r = rotation_matrix_f64([pose[3], pose[4], pose[5]]);
+    vertices
+        .iter()
+        .map(|p| {
+            Vector::new(
+                pose[0] + r[0][0] * p[0] + r[0][1] * p[1] + r[0][2] * p[2],
+                pose[1] + r[1][0] * p[0] + r[1][1] * p[1] + r[1][2] * p[2],
+                pose[2] + r[2][0] * p[0] + r[2][1] * p[1] + r[2][2] * p[2],
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn platform_obstacle_paving_is_sound() {
+    let (ov, ot) = bumpy_sphere(1.0, 12);
+    let obstacle = Arc::new(
+        Mesh::new(
+            "bumpy sphere",
+            ov.clone(),
+            ot.clone(),
+            Placement::default(),
+            0.002,
+        )
+        .unwrap(),
+    );
+    let (pv, pt) = box_mesh([-0.15, -0.1, -0.05], [0.15, 0.1, 0.05]);
+    let platform = Arc::new(
+        Mesh::new(
+            "platform",
+            pv.clone(),
+            pt.clone(),
+            Placement::default(),
+            0.002,
+        )
+        .unwrap(),
+    );
+    let c = PlatformObstacle::new(platform, obstacle);
+    let d = 20f64.to_radians();
+    let region = IntervalBox::new(vec![
+        Interval::new(-1.6, 1.6),
+        Interval::new(-0.2, 0.2),
+        Interval::new(-0.2, 0.2),
+        Interval::new(-d, d),
+        Interval::new(-d, d),
+        Interval::new(-d, d),
+    ]);
+    let paving = pave(
+        &Problem::new(vec![&c]),
+        &PaveSettings::new(vec![0.1, 0.1, 0.1, 0.2, 0.2, 0.2]),
+        region,
+        &mut |_| true,
+    )
+    .unwrap();
+    assert_eq!(paving.status, Status::Complete);
+    assert!(
+        !paving.inside.is_empty() && !paving.outside.is_empty(),
+        "{:?}",
+        paving.counts()
+    );
+    let obstacle_mesh = TriMesh::with_flags(
+        ov.iter().map(|p| Vector::new(p[0], p[1], p[2])).collect(),
+        ot.clone(),
+        TriMeshFlags::ORIENTED,
+    )
+    .unwrap();
+    let mut rng = Rng(51);
+    let mut colliding = 0;
+    for k in 0..10_000 {
+        let inside = k % 2 == 0;
+        let b = if inside {
+            &paving.inside[rng.index(paving.inside.len())]
+        } else {
+            &paving.outside[rng.index(paving.outside.len())].region
+        };
+        let p = rng.in_box(b);
+        let world = posed(&pv, &p);
+        let platform_mesh =
+            TriMesh::with_flags(world.clone(), pt.clone(), TriMeshFlags::ORIENTED).unwrap();
+        let id = Pose::identity();
+        let gap = distance(&id, &platform_mesh, &id, &obstacle_mesh)
+            .unwrap()
+            .distance;
+        let contained = obstacle_mesh.contains_point(&id, world[0])
+            || platform_mesh.contains_point(&id, Vector::new(ov[0][0], ov[0][1], ov[0][2]));
+        let collides = gap <= 0.0 || contained;
+        if inside {
+            assert!(
+                !collides && gap > 0.003,
+                "box {b:?} declared free collides at {p:?} (gap {gap})"
+            );
+        } else {
+            colliding += usize::from(collides);
+        }
+    }
+    assert_eq!(
+        colliding, 5_000,
+        "every sampled pose of a colliding box collides"
+    );
+}
