@@ -4,6 +4,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.deps-installed
 JOBS   ?= 2
 export CARGO_BUILD_JOBS := $(JOBS)
+MESH_WHEELS := dm-control==1.0.52 example-robot-data==6.0.0
 
 .PHONY: run test build test-rust test-python bench lint clean
 
@@ -15,13 +16,17 @@ test: build test-rust test-python
 build: $(STAMP)
 	VIRTUAL_ENV=$(abspath $(VENV)) $(VENV)/bin/maturin develop --release --quiet
 
-$(STAMP): requirements.lock pyproject.toml
+$(STAMP): requirements.lock pyproject.toml Makefile
 	test -x $(PY) || python3 -m venv $(VENV)
 	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.lock
+	# Test meshes, read in place from these wheels (issue 5): no dependencies.
+	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps $(MESH_WHEELS)
 	touch $(STAMP)
 
-test-rust:
+test-rust: $(STAMP)
 	cargo test -p funis
+	FUNIS_TEST_MESHES=$$($(PY) -c "import sysconfig; print(sysconfig.get_paths()['purelib'])") \
+		cargo test -p funis --test collision_real_meshes -- --include-ignored
 
 test-python: build
 	$(PY) -m pytest -q
