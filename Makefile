@@ -32,7 +32,8 @@ test-python: build
 	$(PY) -m pytest -q
 
 bench: build
-	cargo bench -p funis --bench geometric_workspace --bench catenary -- --noplot
+	FUNIS_TEST_MESHES=$$($(PY) -c "import sysconfig; print(sysconfig.get_paths()['purelib'])") \
+		cargo bench -p funis --bench geometric_workspace --bench catenary --bench collision -- --noplot
 	$(PY) benchmarks/run.py
 
 lint:

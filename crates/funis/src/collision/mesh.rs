@@ -296,6 +296,9 @@ impl Mesh {
     #[must_use]
     pub fn contains(&self, q: [f64; 3]) -> Option<bool> {
         let root = self.tree.root_aabb();
+        if (0..3).any(|i| q[i] < root.mins[i] || q[i] > root.maxs[i]) {
+            return Some(false);
+        }
         let reach = (root.maxs - root.mins).length()
             + (Vector::new(q[0], q[1], q[2]) - root.mins).length()
             + 1.0;

@@ -61,6 +61,13 @@ fn ivec(b: &Aabb) -> IVec3 {
     IVec3([0, 1, 2].map(|i| Interval::new(b.mins[i], b.maxs[i])))
 }
 
+fn aabb(v: &IVec3) -> Aabb {
+    Aabb::new(
+        parry3d_f64::math::Vector::new(v[0].lo(), v[1].lo(), v[2].lo()),
+        parry3d_f64::math::Vector::new(v[0].hi(), v[1].hi(), v[2].hi()),
+    )
+}
+
 fn grown(v: IVec3, m: f64) -> IVec3 {
     IVec3([0, 1, 2].map(|i| v[i] + Interval::new(-m, m)))
 }
@@ -95,7 +102,9 @@ fn transposed_times(m: &IMat3, v: &IVec3) -> IVec3 {
 
 struct PoseBox {
     rotations: RotationBox,
-    matrix: IMat3,
+    /// The rotation matrices' enclosure, computed when first needed (it
+    /// costs more than every other step on a far obstacle).
+    matrix: std::cell::OnceCell<IMat3>,
     position: IVec3,
 }
 
@@ -105,7 +114,8 @@ impl PoseBox {
     }
 
     fn to_platform(&self, v: &IVec3) -> IVec3 {
-        transposed_times(&self.matrix, &(*v - self.position))
+        let m = self.matrix.get_or_init(|| self.rotations.matrix());
+        transposed_times(m, &(*v - self.position))
     }
 }
 
@@ -145,10 +155,10 @@ impl PlatformObstacle {
     /// (`Some(false)`) `mesh`'s volume: it touches no facet of `mesh` and
     /// one of its points has that parity.
     fn side(mesh: &Mesh, set: &IVec3) -> Option<bool> {
-        let probe = Aabb::new(
-            parry3d_f64::math::Vector::new(set[0].lo(), set[1].lo(), set[2].lo()),
-            parry3d_f64::math::Vector::new(set[0].hi(), set[1].hi(), set[2].hi()),
-        );
+        if !overlaps(set, &mesh.tree().root_aabb()) {
+            return Some(false);
+        }
+        let probe = aabb(set);
         let corners: Vec<IVec3> = (0..8)
             .map(|k| {
                 IVec3::point([0, 1, 2].map(|i| {
@@ -181,17 +191,29 @@ impl Constraint for PlatformObstacle {
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
-        let rotations = orientation(region);
         let pose = PoseBox {
-            matrix: rotations.matrix(),
-            rotations,
+            rotations: orientation(region),
+            matrix: std::cell::OnceCell::new(),
             position: position(region),
         };
         // Containment first: it can prove a collision.
         let vertex = pose.to_world(&IVec3::point(self.platform.vertices[0]));
         let platform_in_obstacle = Self::side(&self.obstacle, &grown(vertex, self.platform.margin));
-        let u = pose.to_platform(&IVec3::point(self.obstacle.vertices[0]));
-        let obstacle_in_platform = Self::side(&self.platform, &grown(u, self.obstacle.margin));
+        // An obstacle vertex outside the platform's world enclosure is not
+        // inside it (no rotation matrix needed).
+        let u = IVec3::point(self.obstacle.vertices[0]);
+        let platform_box = pose.to_world(&ivec(&self.platform.tree().root_aabb()));
+        let obstacle_in_platform = if overlaps(
+            &grown(u, self.obstacle.margin),
+            &aabb(&grown(platform_box, self.platform.margin)),
+        ) {
+            Self::side(
+                &self.platform,
+                &grown(pose.to_platform(&u), self.obstacle.margin),
+            )
+        } else {
+            Some(false)
+        };
         if platform_in_obstacle == Some(true) || obstacle_in_platform == Some(true) {
             return Verdict::Outside;
         }

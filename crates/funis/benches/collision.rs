@@ -1,0 +1,146 @@
+//! Criterion benches of the platform/obstacle interference test with the
+//! real meshes (the dog skin of dm-control as obstacle, 33 900 facets; the
+//! solo12 base as platform, 5 472 facets), after the thesis's evaluation
+//! (SPEC 5.5): 3 375 pose boxes per case — centre offsets of −1, −0.5, 0,
+//! 0.5, 1 m on each axis and −10°, 0°, 10° on each angle — for a small
+//! (10 mm, 2°) and a large (0.5 m, 10°) box, the obstacle far (+10 m in x)
+//! or near (0.5 m from the platform at the central pose). Needs
+//! `FUNIS_TEST_MESHES` (the site-packages holding the wheels; `make bench`
+//! sets it). Besides the timings it writes the share of decisive boxes to
+//! `target/criterion/collision_decisive.json`.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use funis::collision::{Mesh, Placement, PlatformObstacle};
+use funis::interval::Interval;
+use funis::solver::{Constraint, Verdict};
+use std::hint::black_box;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+fn boxes(half: [f64; 6]) -> Vec<Vec<Interval>> {
+    let offsets = [-1.0, -0.5, 0.0, 0.5, 1.0];
+    let angles = [-10f64.to_radians(), 0.0, 10f64.to_radians()];
+    let mut out = Vec::with_capacity(3375);
+    for x in offsets {
+        for y in offsets {
+            for z in offsets {
+                for a in angles {
+                    for b in angles {
+                        for c in angles {
+                            let centre = [x, y, z, a, b, c];
+                            out.push(
+                                (0..6)
+                                    .map(|k| {
+                                        Interval::new(centre[k] - half[k], centre[k] + half[k])
+                                    })
+                                    .collect(),
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+fn collision(c: &mut Criterion) {
+    let Ok(base) = std::env::var("FUNIS_TEST_MESHES") else {
+        eprintln!("FUNIS_TEST_MESHES is not set: collision benches skipped (make bench sets it)");
+        return;
+    };
+    let base = PathBuf::from(base);
+    let solo = Arc::new(
+        Mesh::from_stl(
+            &base.join("cmeel.prefix/share/example-robot-data/robots/solo_description/meshes/stl/solo12/solo_12_base.stl"),
+            Placement::default(),
+            0.001,
+        )
+        .unwrap(),
+    );
+    let dog_file = base.join("dm_control/suite/dog_assets/SKINbody.stl");
+    let probe = Mesh::from_stl(&dog_file, Placement::default(), 0.001).unwrap();
+    let root = probe.tree().root_aabb();
+    let solo_root = solo.tree().root_aabb();
+    // Near: the dog's nearest face 0.5 m beyond the platform's box along x.
+    let near_shift = solo_root.maxs[0] + 0.5 - root.mins[0];
+    let centre = |axis: usize| -0.5 * (root.mins[axis] + root.maxs[axis]);
+    let mut decisive = serde_json::Map::new();
+    for (obstacle_name, shift) in [("far", 10.0 - root.mins[0]), ("near", near_shift)] {
+        let dog = Arc::new(
+            Mesh::from_stl(
+                &dog_file,
+                Placement {
+                    scale: 1.0,
+                    rotation: [0.0; 3],
+                    translation: [shift, centre(1), centre(2)],
+                },
+                0.001,
+            )
+            .unwrap(),
+        );
+        let constraint = PlatformObstacle::new(Arc::clone(&solo), dog);
+        for (domain, half) in [
+            (
+                "small",
+                [
+                    0.005,
+                    0.005,
+                    0.005,
+                    1f64.to_radians(),
+                    1f64.to_radians(),
+                    1f64.to_radians(),
+                ],
+            ),
+            (
+                "large",
+                [
+                    0.25,
+                    0.25,
+                    0.25,
+                    5f64.to_radians(),
+                    5f64.to_radians(),
+                    5f64.to_radians(),
+                ],
+            ),
+        ] {
+            let cases = boxes(half);
+            let decided = cases
+                .iter()
+                .filter(|b| constraint.evaluate(&mut (*b).clone()) != Verdict::Undetermined)
+                .count();
+            decisive.insert(
+                format!("{domain}_{obstacle_name}"),
+                (decided as f64 / cases.len() as f64).into(),
+            );
+            c.bench_function(
+                &format!("collision/platform_obstacle_{domain}_{obstacle_name}_3375"),
+                |bench| {
+                    bench.iter(|| {
+                        let mut n = 0;
+                        for b in &cases {
+                            n += usize::from(
+                                constraint.evaluate(&mut black_box(b.clone())) == Verdict::Inside,
+                            );
+                        }
+                        n
+                    });
+                },
+            );
+        }
+    }
+    let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/criterion");
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(
+        out.join("collision_decisive.json"),
+        serde_json::Value::Object(decisive).to_string(),
+    )
+    .unwrap();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(10);
+    targets = collision
+}
+criterion_main!(benches);
