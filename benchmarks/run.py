@@ -154,6 +154,38 @@ def criterion_results() -> dict[str, float]:
     return out
 
 
+def collision_section(crit: dict[str, float]) -> list[str]:
+    """Platform/obstacle interference after the thesis's evaluation, from the `collision` criterion
+    bench and the decisive shares it writes."""
+    decisive_file = ROOT / "target" / "criterion" / "collision_decisive.json"
+    if not decisive_file.is_file():
+        return []
+    decisive = json.loads(decisive_file.read_text())
+    lines = [
+        "## Platform/obstacle interference (issue 5, thesis evaluation of SPEC 5.5)",
+        "",
+        "Obstacle: the dog skin of dm-control 1.0.52 (33 900 facets); platform: the solo12 base of "
+        "example-robot-data 6.0.0 (5 472 facets); 1 mm profile error on each. 3 375 pose boxes per case "
+        "(centre offsets −1, −0.5, 0, 0.5, 1 m per axis × −10°, 0°, 10° per angle); small boxes 10 mm × 2°, "
+        "large 0.5 m × 10°; obstacle far (+10 m in x) or near (0.5 m from the platform at the central pose). "
+        "Decisive: proven free or proven colliding. The thesis measured 13–14 ms per pose box for its "
+        "obstacle/sheath test and set a goal of 1 ms per collision-free box for all tests together "
+        "(one 2009 Xeon core; not rerun here). The comparison with coal (non-guaranteed, same queries) "
+        "is not measured yet.",
+        "",
+        "| case | per pose box | decisive |",
+        "|---|---|---|",
+    ]
+    for domain in ("small", "large"):
+        for where in ("far", "near"):
+            ns = crit.get(f"collision/platform_obstacle_{domain}_{where}_3375")
+            if ns is None:
+                continue
+            lines.append(f"| {domain} boxes, obstacle {where} | {ns / 3375 / 1e3:.1f} µs | "
+                         f"{100 * decisive[f'{domain}_{where}']:.1f} % |")
+    return lines + [""]
+
+
 def cpu_name() -> str:
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -322,11 +354,13 @@ def main() -> None:
     lines += caspr
     lines += statics
     lines += catenary
+    lines += collision_section(crit)
     if crit:
         lines += ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",
                   "| bench | mean time | per item |", "|---|---|---|"]
         per_item = {"interval_op/add": 2046, "interval_op/mul": 1023, "interval_op/sqr": 1024, "interval_op/sin": 1024,
-                    "catenary/forward_1000": 1000, "catenary/inverse_1000": 1000}
+                    "catenary/forward_1000": 1000, "catenary/inverse_1000": 1000,
+                    **{f"collision/platform_obstacle_{d}_{w}_3375": 3375 for d in ("small", "large") for w in ("far", "near")}}
         for name, ns in sorted(crit.items()):
             n = per_item.get(name)
             item = f"{ns / n:.1f} ns each" if n else ""
