@@ -178,7 +178,7 @@ def collision_section(crit: dict[str, float]) -> list[str]:
     ]
     for domain in ("small", "large"):
         for where in ("far", "near"):
-            ns = crit.get(f"collision/platform_obstacle_{domain}_{where}_3375")
+            ns = crit.get(f"collision_platform_obstacle_{domain}_{where}_3375")
             if ns is None:
                 continue
             lines.append(f"| {domain} boxes, obstacle {where} | {ns / 3375 / 1e3:.1f} µs | "
@@ -287,7 +287,7 @@ def catenary_benchmark() -> list[str]:
         f"({agree:,} agree with funis on H to 1e-6) |",
         "",
         f"Ratio scipy / funis: × {scipy_s / max(funis_s, 1e-9):.0f} in time. The criterion figures "
-        "below (`catenary/*`) time the Rust functions alone.",
+        "below (`catenary_*`) time the Rust functions alone.",
         "",
     ]
 
@@ -359,8 +359,8 @@ def main() -> None:
         lines += ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",
                   "| bench | mean time | per item |", "|---|---|---|"]
         per_item = {"interval_op/add": 2046, "interval_op/mul": 1023, "interval_op/sqr": 1024, "interval_op/sin": 1024,
-                    "catenary/forward_1000": 1000, "catenary/inverse_1000": 1000,
-                    **{f"collision/platform_obstacle_{d}_{w}_3375": 3375 for d in ("small", "large") for w in ("far", "near")}}
+                    "catenary_forward_1000": 1000, "catenary_inverse_1000": 1000,
+                    **{f"collision_platform_obstacle_{d}_{w}_3375": 3375 for d in ("small", "large") for w in ("far", "near")}}
         for name, ns in sorted(crit.items()):
             n = per_item.get(name)
             item = f"{ns / n:.1f} ns each" if n else ""

@@ -199,7 +199,7 @@ fn balances_every_vertex(robot: &Robot, pose: [f64; 6], half: [f64; 6]) -> bool 
 #[test]
 fn wfw_paving_of_ipanema2_with_a_full_wrench_box_is_sound() {
     // Every component uncertain: 64 vertices, decided by Rohn's vertex
-    // systems. 2 000 samples (each 64 LPs).
+    // systems. Each sample needs 64 LPs.
     use funis::statics::WrenchFeasible;
     let robot = read_robot(&example("ipanema2/robot.toml")).unwrap();
     let half = [10.0, 10.0, 10.0, 1.0, 1.0, 1.0];
@@ -209,7 +209,7 @@ fn wfw_paving_of_ipanema2_with_a_full_wrench_box_is_sound() {
     let region = common::position_box((0.0, 4.0), (-1.0, 1.0), (2.75, 3.25));
     let paving = complete_paving(&wfw, region, vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]);
     let mut rng = Rng(43);
-    for k in 0..2_000 {
+    for k in 0..10_000 {
         let b = if k % 2 == 0 {
             &paving.inside[rng.index(paving.inside.len())]
         } else {
