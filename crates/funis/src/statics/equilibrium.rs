@@ -12,7 +12,7 @@
 //!   the others are fixed at `T̂_N`, and the square interval system
 //!   `[W*_B]·T_B = −[w] − [W*_N]·T̂_N` is enclosed
 //!   ([`enclose_solutions`]): if the enclosure is positive, every pose and
-//!   parameter value of the box has a solution `T ≥ 0` (the Jansson approach);
+//!   parameter value of the box has a solution `T ≥ 0` (the Jansson approach).
 //!   If that enclosure is too wide, Rohn's vertex systems
 //!   ([`strongly_feasible`]) are tried;
 //! * **outside** — a float LP finds a Farkas vector `y` with `W*ᵀy ≥ 0` and
