@@ -192,6 +192,15 @@ impl Mesh {
                 "profile error must be ≥ 0 m, found {profile_error}"
             )));
         }
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if !(placement.scale > 0.0 && placement.scale.is_finite())
+            || !finite(&placement.rotation)
+            || !finite(&placement.translation)
+        {
+            return Err(invalid(format!(
+                "placement must have a finite scale > 0 and finite rotation and translation, found {placement:?}"
+            )));
+        }
         let n = vertices.len() as u32;
         let r = rotation_matrix_f64(placement.rotation);
         let placed: Vec<[f64; 3]> = vertices
@@ -416,6 +425,13 @@ mod tests {
         t2.push([0, 0, 1]);
         let e = Mesh::new("degenerate", v2, t2, Placement::default(), 0.0).unwrap_err();
         assert!(e.to_string().contains("degenerate"), "{e}");
+        let flat = Placement {
+            scale: 0.0,
+            ..Placement::default()
+        };
+        let e =
+            Mesh::new("flat", v.clone(), box_mesh([0.0; 3], [1.0; 3]).1, flat, 0.0).unwrap_err();
+        assert!(e.to_string().contains("scale > 0"), "{e}");
         let _ = v;
     }
 
