@@ -193,10 +193,11 @@ impl Mesh {
             )));
         }
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        if !(placement.scale > 0.0 && placement.scale.is_finite())
-            || !finite(&placement.rotation)
-            || !finite(&placement.translation)
-        {
+        let placed_ok = placement.scale > 0.0
+            && placement.scale.is_finite()
+            && finite(&placement.rotation)
+            && finite(&placement.translation);
+        if !placed_ok {
             return Err(invalid(format!(
                 "placement must have a finite scale > 0 and finite rotation and translation, found {placement:?}"
             )));
