@@ -170,8 +170,7 @@ def collision_section(crit: dict[str, float]) -> list[str]:
         "large 0.5 m × 10°; obstacle far (+10 m in x) or near (0.5 m from the platform at the central pose). "
         "Decisive: proven free or proven colliding. The thesis measured 13–14 ms per pose box for its "
         "obstacle/sheath test and set a goal of 1 ms per collision-free box for all tests together "
-        "(one 2009 Xeon core; not rerun here). The comparison with coal (non-guaranteed, same queries) "
-        "is not measured yet.",
+        "(one 2009 Xeon core; not rerun here).",
         "",
         "| case | per pose box | decisive |",
         "|---|---|---|",
@@ -183,6 +182,25 @@ def collision_section(crit: dict[str, float]) -> list[str]:
                 continue
             lines.append(f"| {domain} boxes, obstacle {where} | {ns / 3375 / 1e3:.1f} µs | "
                          f"{100 * decisive[f'{domain}_{where}']:.1f} % |")
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from coal_comparison import compare
+
+    r = compare()
+    lines += [
+        "",
+        "Against coal 3.0.3 (FCL's successor, not guaranteed) on the same queries: the near case's 3 375 "
+        "poses as points, one thread each; funis evaluates them in one vectorised call (each a degenerate "
+        "box, every tolerance), coal is called once per pose from Python, so its figure includes Python's "
+        "call overhead (`benchmarks/coal_comparison.py`).",
+        "",
+        "| run | per pose | free | colliding | undetermined |",
+        "|---|---|---|---|---|",
+        f"| funis (guaranteed) | {r['funis_us']:.1f} µs | {r['free']:,} | {r['colliding']:,} | {r['undetermined']:,} |",
+        f"| coal (not guaranteed) | {r['coal_us']:.1f} µs | {r['poses'] - r['coal_hits']:,} | {r['coal_hits']:,} | — |",
+        "",
+        f"Ratio funis / coal: × {r['funis_us'] / r['coal_us']:.2f}. Disagreements: {r['wrong_free']} poses proven "
+        f"free that coal finds colliding, {r['wrong_colliding']} proven colliding that coal finds free.",
+    ]
     return lines + [""]
 
 
