@@ -235,7 +235,7 @@ pub fn inverse_geometrico_static(
         )));
     }
     let weight_scale = threshold(robot, applied) * 1e9;
-    let mut l0: Vec<f64> = (0..m)
+    let l0: Vec<f64> = (0..m)
         .map(|i| {
             let t = seg.tensions[i].max(1e-3 * weight_scale / m as f64);
             let stretch = t / props[i].axial_stiffness;
@@ -243,25 +243,8 @@ pub fn inverse_geometrico_static(
             ik.lengths[i] / (1.0 + stretch) * if stretch == 0.0 { 1.0 + 1e-6 } else { 1.0 }
         })
         .collect();
-    let tol = threshold(robot, applied);
-    let no = |why: String| Error::NoConvergence(why);
-    let (mut cables, mut r) = equilibrium(robot, &props, &geometry, pose, &l0, applied)?;
-    let (mut polish, mut previous) = (0, f64::INFINITY);
-    for iteration in 0..100 {
-        // Converged: a few more steps polish the residual toward rounding
-        // level while they still halve it.
-        if norm(&r) <= tol && (polish >= 3 || norm(&r) > 0.5 * previous) {
-            return Ok(StaticState {
-                pose,
-                cables,
-                residual: norm(&r),
-                iterations: iteration,
-            });
-        }
-        if norm(&r) <= tol {
-            polish += 1;
-        }
-        previous = norm(&r);
+    let lengths = |x: &[f64]| equilibrium(robot, &props, &geometry, pose, x, applied);
+    let step = |_: &[f64], cables: &[CableState], r: &[f64; 6]| -> Result<Vec<f64>, Error> {
         let mut j = DMatrix::zeros(6, m);
         for (i, state) in cables.iter().enumerate() {
             let qb = [0, 1, 2].map(|k| ik.attachment_points[i][k] - pose[k]);
@@ -270,21 +253,93 @@ pub fn inverse_geometrico_static(
                 j[(k, i)] = col[k];
             }
         }
-        let rv = DVector::from_column_slice(&r);
+        let rv = DVector::from_column_slice(r);
         let step = if m == 6 {
-            j.clone().lu().solve(&rv)
+            j.lu().solve(&rv)
         } else {
-            j.clone().pseudo_inverse(1e-14).ok().map(|p| p * &rv)
+            j.pseudo_inverse(1e-14).ok().map(|p| p * &rv)
+        };
+        step.map(|s| s.iter().copied().collect()).ok_or_else(|| {
+            Error::NoConvergence(format!("singular equilibrium Jacobian at {pose:?}"))
+        })
+    };
+    let solved = damped_newton(
+        l0,
+        threshold(robot, applied),
+        &lengths,
+        &step,
+        &|x| x.iter().all(|&l| l > 0.0),
+        &|residual| {
+            Error::NoConvergence(format!(
+                "the inverse geometrico-static problem at {pose:?} did not converge (‖r‖ = {residual:.3e} N)"
+            ))
+        },
+    )?;
+    Ok(StaticState {
+        pose,
+        cables: solved.cables,
+        residual: solved.residual,
+        iterations: solved.iterations,
+    })
+}
+
+/// The equilibrium residual `r` (N, N·m).
+type Residual = [f64; 6];
+
+/// The cables and the residual at a point.
+type Evaluated = (Vec<CableState>, Residual);
+
+/// The Newton step at a point, from the cables and the residual there.
+type NewtonStep<'a> = dyn Fn(&[f64], &[CableState], &Residual) -> Result<Vec<f64>, Error> + 'a;
+
+/// A solution of [`damped_newton`].
+struct Solved {
+    unknowns: Vec<f64>,
+    cables: Vec<CableState>,
+    residual: f64,
+    iterations: u32,
+}
+
+/// Damped Newton on the platform's equilibrium residual `r(x)`, shared by
+/// both problems: `evaluate` gives the cables and `r` at `x`, `step` the
+/// Newton step (subtracted), `admissible` which trial points may be tried.
+/// Each step is halved until ‖r‖ decreases; once ‖r‖ ≤ `tol`, up to three
+/// more steps polish it toward rounding level while they still halve it.
+/// `failure(‖r‖)` is the error when no step decreases ‖r‖ above `tol`.
+fn damped_newton(
+    x0: Vec<f64>,
+    tol: f64,
+    evaluate: &dyn Fn(&[f64]) -> Result<Evaluated, Error>,
+    step: &NewtonStep<'_>,
+    admissible: &dyn Fn(&[f64]) -> bool,
+    failure: &dyn Fn(f64) -> Error,
+) -> Result<Solved, Error> {
+    let mut x = x0;
+    let (mut cables, mut r) = evaluate(&x)?;
+    let (mut polish, mut previous) = (0, f64::INFINITY);
+    let done = |x: Vec<f64>, cables: Vec<CableState>, r: &[f64; 6], iterations: u32| Solved {
+        unknowns: x,
+        cables,
+        residual: norm(r),
+        iterations,
+    };
+    for iteration in 0..100 {
+        if norm(&r) <= tol && (polish >= 3 || norm(&r) > 0.5 * previous) {
+            return Ok(done(x, cables, &r, iteration));
         }
-        .ok_or_else(|| no(format!("singular equilibrium Jacobian at {pose:?}")))?;
+        if norm(&r) <= tol {
+            polish += 1;
+        }
+        previous = norm(&r);
+        let dx = step(&x, &cables, &r)?;
         let mut t = 1.0;
         let mut improved = false;
         for _ in 0..40 {
-            let trial: Vec<f64> = l0.iter().zip(step.iter()).map(|(l, s)| l - t * s).collect();
-            if trial.iter().all(|&l| l > 0.0) {
-                if let Ok((c2, r2)) = equilibrium(robot, &props, &geometry, pose, &trial, applied) {
+            let trial: Vec<f64> = x.iter().zip(&dx).map(|(xi, si)| xi - t * si).collect();
+            if admissible(&trial) {
+                if let Ok((c2, r2)) = evaluate(&trial) {
                     if norm(&r2) < norm(&r) {
-                        l0 = trial;
+                        x = trial;
                         cables = c2;
                         r = r2;
                         improved = true;
@@ -296,20 +351,12 @@ pub fn inverse_geometrico_static(
         }
         if !improved {
             if norm(&r) <= tol {
-                return Ok(StaticState {
-                    pose,
-                    cables,
-                    residual: norm(&r),
-                    iterations: iteration + 1,
-                });
+                return Ok(done(x, cables, &r, iteration + 1));
             }
             break;
         }
     }
-    Err(no(format!(
-        "the inverse geometrico-static problem at {pose:?} did not converge (‖r‖ = {:.3e} N)",
-        norm(&r)
-    )))
+    Err(failure(norm(&r)))
 }
 
 /// The equilibrium pose of the platform with the unstretched lengths `l0`
@@ -334,73 +381,45 @@ pub fn forward_geometrico_static(
         )));
     }
     let geometry = Geometry::nominal(robot);
-    let tol = threshold(robot, applied);
-    let mut pose = start;
-    let (mut cables, mut r) = equilibrium(robot, &props, &geometry, pose, l0, applied)?;
-    let (mut polish, mut previous) = (0, f64::INFINITY);
-    for iteration in 0..100 {
-        // Converged: a few more steps polish the residual toward rounding
-        // level while they still halve it.
-        if norm(&r) <= tol && (polish >= 3 || norm(&r) > 0.5 * previous) {
-            return Ok(StaticState {
-                pose,
-                cables,
-                residual: norm(&r),
-                iterations: iteration,
-            });
-        }
-        if norm(&r) <= tol {
-            polish += 1;
-        }
-        previous = norm(&r);
+    let as_pose = |x: &[f64]| -> Pose { std::array::from_fn(|k| x[k]) };
+    let at = |x: &[f64]| equilibrium(robot, &props, &geometry, as_pose(x), l0, applied);
+    let step = |x: &[f64], _: &[CableState], r: &[f64; 6]| -> Result<Vec<f64>, Error> {
         let mut j = DMatrix::zeros(6, 6);
         for d in 0..6 {
             let h = if d < 3 { 1e-6 } else { 1e-7 };
-            let mut plus = pose;
-            let mut minus = pose;
+            let mut plus = x.to_vec();
+            let mut minus = x.to_vec();
             plus[d] += h;
             minus[d] -= h;
-            let (_, rp) = equilibrium(robot, &props, &geometry, plus, l0, applied)?;
-            let (_, rm) = equilibrium(robot, &props, &geometry, minus, l0, applied)?;
+            let (_, rp) = at(&plus)?;
+            let (_, rm) = at(&minus)?;
             for k in 0..6 {
                 j[(k, d)] = (rp[k] - rm[k]) / (2.0 * h);
             }
         }
-        let step = j
-            .lu()
-            .solve(&DVector::from_column_slice(&r))
-            .ok_or_else(|| Error::NoConvergence(format!("singular stiffness at {pose:?}")))?;
-        let mut t = 1.0;
-        let mut improved = false;
-        for _ in 0..40 {
-            let trial: Pose = std::array::from_fn(|k| pose[k] - t * step[k]);
-            if let Ok((c2, r2)) = equilibrium(robot, &props, &geometry, trial, l0, applied) {
-                if norm(&r2) < norm(&r) {
-                    pose = trial;
-                    cables = c2;
-                    r = r2;
-                    improved = true;
-                    break;
-                }
-            }
-            t *= 0.5;
-        }
-        if !improved {
-            if norm(&r) <= tol {
-                return Ok(StaticState {
-                    pose,
-                    cables,
-                    residual: norm(&r),
-                    iterations: iteration + 1,
-                });
-            }
-            break;
-        }
-    }
-    Err(Error::NoConvergence(format!(
-        "the forward geometrico-static problem did not converge from {start:?} (‖r‖ = {:.3e} N)",
-        norm(&r)
-    )))
+        j.lu()
+            .solve(&DVector::from_column_slice(r))
+            .map(|s| s.iter().copied().collect())
+            .ok_or_else(|| Error::NoConvergence(format!("singular stiffness at {:?}", as_pose(x))))
+    };
+    let solved = damped_newton(
+        start.to_vec(),
+        threshold(robot, applied),
+        &at,
+        &step,
+        &|_| true,
+        &|residual| {
+            Error::NoConvergence(format!(
+                "the forward geometrico-static problem did not converge from {start:?} (‖r‖ = {residual:.3e} N)"
+            ))
+        },
+    )?;
+    Ok(StaticState {
+        pose: as_pose(&solved.unknowns),
+        cables: solved.cables,
+        residual: solved.residual,
+        iterations: solved.iterations,
+    })
 }
 
 #[cfg(test)]
