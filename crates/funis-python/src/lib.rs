@@ -616,17 +616,12 @@ fn catenary_profile<'py>(
     weight_per_length: f64,
     n: usize,
 ) -> (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>) {
-    let c = funis::cable::Catenary {
-        properties: funis::cable::CableProperties {
-            weight_per_length,
-            axial_stiffness,
-        },
-        unstretched_length,
-        force: funis::cable::EndForce {
-            horizontal,
-            vertical,
-        },
+    let properties = funis::cable::CableProperties {
+        weight_per_length,
+        axial_stiffness,
     };
+    let c =
+        funis::cable::Catenary::with_force(properties, unstretched_length, horizontal, vertical);
     let points = c.profile(n);
     (
         PyArray1::from_vec(py, points.iter().map(|p| p[0]).collect()),

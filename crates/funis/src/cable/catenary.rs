@@ -107,6 +107,25 @@ const GAUSS4: [(f64, f64); 4] = [
 ];
 
 impl Catenary {
+    /// The cable of unstretched length `l0` (m) with the force `(H, V)` (N)
+    /// at B.
+    #[must_use]
+    pub fn with_force(
+        properties: CableProperties,
+        l0: f64,
+        horizontal: f64,
+        vertical: f64,
+    ) -> Catenary {
+        Catenary {
+            properties,
+            unstretched_length: l0,
+            force: EndForce {
+                horizontal,
+                vertical,
+            },
+        }
+    }
+
     fn h(&self) -> f64 {
         self.force.horizontal
     }
@@ -279,14 +298,7 @@ pub fn solve_end_force(
             ));
         }
         let t = ea * (c / l0 - 1.0);
-        let cat = Catenary {
-            properties,
-            unstretched_length: l0,
-            force: EndForce {
-                horizontal: t * xb / c,
-                vertical: t * zb / c,
-            },
-        };
+        let cat = Catenary::with_force(properties, l0, t * xb / c, t * zb / c);
         let residual = distance(cat.end_point(), chord);
         return Ok((
             cat,
@@ -300,14 +312,7 @@ pub fn solve_end_force(
     if xb == 0.0 {
         return solve_vertical(properties, zb, l0);
     }
-    let make = |h: f64, v: f64| Catenary {
-        properties,
-        unstretched_length: l0,
-        force: EndForce {
-            horizontal: h,
-            vertical: v,
-        },
-    };
+    let make = |h: f64, v: f64| Catenary::with_force(properties, l0, h, v);
     let tol = tolerance(chord, l0);
     let (h0, v0) = initial_guess(properties, chord, l0);
     let (mut h, mut v) = (h0, v0);
@@ -448,14 +453,7 @@ fn nested_bisection(
 ) -> Result<(Catenary, SolveReport), Error> {
     let w = properties.weight_per_length;
     let scale = w * l0 + 1.0;
-    let make = |h: f64, v: f64| Catenary {
-        properties,
-        unstretched_length: l0,
-        force: EndForce {
-            horizontal: h,
-            vertical: v,
-        },
-    };
+    let make = |h: f64, v: f64| Catenary::with_force(properties, l0, h, v);
     let v_of = |h: f64| -> Option<f64> {
         let f = |v: f64| make(h, v).end_point()[1] - chord[1];
         let (lo, hi) = bracket(&f, 0.5 * w * l0, scale)?;
@@ -498,14 +496,7 @@ fn solve_vertical(
     l0: f64,
 ) -> Result<(Catenary, SolveReport), Error> {
     let w = properties.weight_per_length;
-    let make = |v: f64| Catenary {
-        properties,
-        unstretched_length: l0,
-        force: EndForce {
-            horizontal: 0.0,
-            vertical: v,
-        },
-    };
+    let make = |v: f64| Catenary::with_force(properties, l0, 0.0, v);
     let no = || {
         Error::NoConvergence(format!(
             "a vertical cable of length {l0} m over a vertical chord of {zb} m is slack (it would fold on itself)"
