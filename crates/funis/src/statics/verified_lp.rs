@@ -14,6 +14,18 @@ use crate::interval::Interval;
 use minilp::{ComparisonOp, OptimizationDirection, Problem};
 use nalgebra::DMatrix;
 
+/// The rows `W·T = b` over the variables `vars`.
+fn add_equalities(lp: &mut Problem, vars: &[minilp::Variable], w: &DMatrix<f64>, b: &[f64]) {
+    for (r, &rhs) in b.iter().enumerate() {
+        let row: Vec<_> = vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (*v, w[(r, i)]))
+            .collect();
+        lp.add_constraint(row.as_slice(), ComparisonOp::Eq, rhs);
+    }
+}
+
 /// An interior solution `T̂` of `W·T = b, 0 ≤ T ≤ upper` (maximising its
 /// smallest entry, capped at `cap`), if one with all entries positive exists.
 pub(super) fn interior_solution(
@@ -26,14 +38,7 @@ pub(super) fn interior_solution(
     let mut lp = Problem::new(OptimizationDirection::Maximize);
     let t = lp.add_var(1.0, (0.0, cap));
     let vars: Vec<_> = (0..m).map(|_| lp.add_var(0.0, (0.0, upper))).collect();
-    for (r, &rhs) in b.iter().enumerate() {
-        let row: Vec<_> = vars
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (*v, w[(r, i)]))
-            .collect();
-        lp.add_constraint(row.as_slice(), ComparisonOp::Eq, rhs);
-    }
+    add_equalities(&mut lp, &vars, w, b);
     for v in &vars {
         lp.add_constraint([(*v, 1.0), (t, -1.0)], ComparisonOp::Ge, 0.0);
     }
@@ -92,14 +97,7 @@ pub(super) fn centred_solution(
         .iter()
         .map(|&(lo, hi)| lp.add_var(0.0, (lo, hi)))
         .collect();
-    for (r, &rhs) in b.iter().enumerate() {
-        let row: Vec<_> = vars
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (*v, w[(r, i)]))
-            .collect();
-        lp.add_constraint(row.as_slice(), ComparisonOp::Eq, rhs);
-    }
+    add_equalities(&mut lp, &vars, w, b);
     for (v, &(lo, hi)) in vars.iter().zip(limits) {
         lp.add_constraint([(*v, 1.0), (s, -1.0)], ComparisonOp::Ge, lo);
         if hi.is_finite() {
