@@ -9,10 +9,9 @@
 
 mod common;
 
-use common::Rng;
+use common::{complete_paving, paving_sample, Rng};
 use funis::collision::{Mesh, Placement, PlatformObstacle};
-use funis::interval::{rotation_matrix_f64, Interval, IntervalBox};
-use funis::solver::{pave, PaveSettings, Problem, Status};
+use funis::interval::{Interval, IntervalBox};
 use parry3d_f64::math::{Pose, Rotation, Vector};
 use parry3d_f64::query::{intersection_test, PointQuery};
 use parry3d_f64::shape::{TriMesh, TriMeshFlags};
@@ -25,18 +24,11 @@ fn site_packages() -> PathBuf {
     ))
 }
 
-fn trimesh(m: &Mesh, pose: &[f64]) -> TriMesh {
-    let r = rotation_matrix_f64([pose[3], pose[4], pose[5]]);
+fn trimesh(m: &Mesh) -> TriMesh {
     let v = m
         .vertices
         .iter()
-        .map(|p| {
-            Vector::new(
-                pose[0] + r[0][0] * p[0] + r[0][1] * p[1] + r[0][2] * p[2],
-                pose[1] + r[1][0] * p[0] + r[1][1] * p[1] + r[1][2] * p[2],
-                pose[2] + r[2][0] * p[0] + r[2][1] * p[1] + r[2][2] * p[2],
-            )
-        })
+        .map(|p| Vector::new(p[0], p[1], p[2]))
         .collect();
     TriMesh::with_flags(v, m.triangles.clone(), TriMeshFlags::ORIENTED).unwrap()
 }
@@ -76,33 +68,15 @@ fn dog_and_solo12_paving_is_sound() {
     ]);
     let (dog, solo) = (Arc::new(dog), Arc::new(solo));
     let c = PlatformObstacle::new(Arc::clone(&solo), Arc::clone(&dog));
-    let paving = pave(
-        &Problem::new(vec![&c]),
-        &PaveSettings::new(vec![0.02, 0.05, 0.05, 0.2, 0.2, 0.2]),
-        region,
-        &mut |_| true,
-    )
-    .unwrap();
-    assert_eq!(paving.status, Status::Complete);
-    assert!(
-        !paving.inside.is_empty() && !paving.outside.is_empty(),
-        "{:?}",
-        paving.counts()
-    );
-    let obstacle = trimesh(&dog, &[0.0; 6]);
-    let platform = trimesh(&solo, &[0.0; 6]);
+    let paving = complete_paving(&c, region, vec![0.02, 0.05, 0.05, 0.2, 0.2, 0.2]);
+    let obstacle = trimesh(&dog);
+    let platform = trimesh(&solo);
     let id = Pose::identity();
     let mut rng = Rng(61);
     let mut colliding = 0;
     let n = 10_000;
     for k in 0..n {
-        let inside = k % 2 == 0;
-        let b = if inside {
-            &paving.inside[rng.index(paving.inside.len())]
-        } else {
-            &paving.outside[rng.index(paving.outside.len())].region
-        };
-        let p = rng.in_box(b);
+        let (b, p, inside) = paving_sample(&paving, k, &mut rng);
         // R = Rz(yaw)·Ry(pitch)·Rx(roll), the fixed-axis convention.
         let rotation = Rotation::from_rotation_z(p[5])
             * Rotation::from_rotation_y(p[4])

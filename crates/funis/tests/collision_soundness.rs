@@ -6,10 +6,9 @@
 
 mod common;
 
-use common::Rng;
+use common::{complete_paving, paving_sample, to_world, Rng};
 use funis::collision::{box_mesh, Mesh, Placement, PlatformObstacle};
-use funis::interval::{rotation_matrix_f64, Interval, IntervalBox};
-use funis::solver::{pave, PaveSettings, Problem, Status};
+use funis::interval::{Interval, IntervalBox};
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::query::distance;
 use parry3d_f64::query::PointQuery;
@@ -52,20 +51,6 @@ fn bumpy_sphere(radius: f64, n: usize) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
     (v, t)
 }
 
-fn posed(vertices: &[[f64; 3]], pose: &[f64]) -> Vec<Vector> {
-    let r = rotation_matrix_f64([pose[3], pose[4], pose[5]]);
-    vertices
-        .iter()
-        .map(|p| {
-            Vector::new(
-                pose[0] + r[0][0] * p[0] + r[0][1] * p[1] + r[0][2] * p[2],
-                pose[1] + r[1][0] * p[0] + r[1][1] * p[1] + r[1][2] * p[2],
-                pose[2] + r[2][0] * p[0] + r[2][1] * p[1] + r[2][2] * p[2],
-            )
-        })
-        .collect()
-}
-
 #[test]
 fn platform_obstacle_paving_is_sound() {
     let (ov, ot) = bumpy_sphere(1.0, 12);
@@ -100,19 +85,7 @@ fn platform_obstacle_paving_is_sound() {
         Interval::new(-d, d),
         Interval::new(-d, d),
     ]);
-    let paving = pave(
-        &Problem::new(vec![&c]),
-        &PaveSettings::new(vec![0.1, 0.1, 0.1, 0.2, 0.2, 0.2]),
-        region,
-        &mut |_| true,
-    )
-    .unwrap();
-    assert_eq!(paving.status, Status::Complete);
-    assert!(
-        !paving.inside.is_empty() && !paving.outside.is_empty(),
-        "{:?}",
-        paving.counts()
-    );
+    let paving = complete_paving(&c, region, vec![0.1, 0.1, 0.1, 0.2, 0.2, 0.2]);
     let obstacle_mesh = TriMesh::with_flags(
         ov.iter().map(|p| Vector::new(p[0], p[1], p[2])).collect(),
         ot.clone(),
@@ -122,14 +95,11 @@ fn platform_obstacle_paving_is_sound() {
     let mut rng = Rng(51);
     let mut colliding = 0;
     for k in 0..10_000 {
-        let inside = k % 2 == 0;
-        let b = if inside {
-            &paving.inside[rng.index(paving.inside.len())]
-        } else {
-            &paving.outside[rng.index(paving.outside.len())].region
-        };
-        let p = rng.in_box(b);
-        let world = posed(&pv, &p);
+        let (b, p, inside) = paving_sample(&paving, k, &mut rng);
+        let world: Vec<Vector> = to_world(&p, &pv)
+            .iter()
+            .map(|w| Vector::new(w[0], w[1], w[2]))
+            .collect();
         let platform_mesh =
             TriMesh::with_flags(world.clone(), pt.clone(), TriMeshFlags::ORIENTED).unwrap();
         let id = Pose::identity();

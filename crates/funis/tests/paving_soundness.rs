@@ -4,7 +4,9 @@
 
 mod common;
 
-use common::{cable_length_holds, example, inclination_holds, position_box, sample_robot, Rng};
+use common::{
+    cable_length_holds, example, inclination_holds, paving_sample, position_box, sample_robot, Rng,
+};
 use funis::interval::{Interval, IntervalBox};
 use funis::io::read_robot;
 use funis::robot::Robot;
@@ -31,21 +33,16 @@ fn check(
     );
     for k in 0..SAMPLES {
         let robot_sample = sample_robot(robot, &mut rng);
-        if k % 2 == 0 {
-            let b = &paving.inside[rng.index(paving.inside.len())];
-            let pose = rng.in_box(b);
-            assert!(
-                holds(&robot_sample, &pose),
-                "inside box {b:?} fails at pose {pose:?}"
-            );
+        let (b, pose, inside) = paving_sample(paving, k, &mut rng);
+        let kind = if inside { "inside" } else { "outside" };
+        assert_eq!(
+            holds(&robot_sample, &pose),
+            inside,
+            "{kind} box {b:?} at pose {pose:?}"
+        );
+        if inside {
             inside_checked += 1;
         } else {
-            let b = &paving.outside[rng.index(paving.outside.len())].region;
-            let pose = rng.in_box(b);
-            assert!(
-                !holds(&robot_sample, &pose),
-                "outside box {b:?} holds at pose {pose:?}"
-            );
             outside_checked += 1;
         }
     }

@@ -4,11 +4,10 @@
 
 mod common;
 
-use common::{example, Rng};
+use common::{complete_paving, example, paving_sample, Rng};
 use funis::interval::{IVec3, Interval, IntervalBox};
 use funis::io::read_robot;
 use funis::robot::Robot;
-use funis::solver::{pave, PaveSettings, Paving, Problem, Status};
 use funis::statics::{tension_distribution, StaticEquilibrium, TensionMethod};
 
 /// One robot drawn from the tolerance boxes, with tensions only bounded below
@@ -28,44 +27,12 @@ fn sample(robot: &Robot, rng: &mut Rng) -> Robot {
     r
 }
 
-/// A complete exhaustive paving with both inside and outside boxes (so that
-/// the sampling checks both kinds).
-fn complete_paving(
-    constraint: &dyn funis::solver::Constraint,
-    region: IntervalBox,
-    eps: Vec<f64>,
-) -> Paving {
-    let paving = pave(
-        &Problem::new(vec![constraint]),
-        &PaveSettings::new(eps),
-        region,
-        &mut |_| true,
-    )
-    .unwrap();
-    assert_eq!(paving.status, Status::Complete);
-    assert!(
-        !paving.inside.is_empty() && !paving.outside.is_empty(),
-        "{:?}",
-        paving.counts()
-    );
-    paving
-}
-
 fn check(robot: &Robot, region: IntervalBox, eps: Vec<f64>, seed: u64) {
     let paving = complete_paving(&StaticEquilibrium::new(robot), region, eps);
     let mut rng = Rng(seed);
     for k in 0..10_000 {
         let r = sample(robot, &mut rng);
-        let (region, expected) = if k % 2 == 0 {
-            (&paving.inside[rng.index(paving.inside.len())], true)
-        } else {
-            (
-                &paving.outside[rng.index(paving.outside.len())].region,
-                false,
-            )
-        };
-        let p = rng.in_box(region);
-        let pose = [p[0], p[1], p[2], p[3], p[4], p[5]];
+        let (region, pose, expected) = paving_sample(&paving, k, &mut rng);
         let d = tension_distribution(&r, pose, [0.0; 6], TensionMethod::LpSum);
         assert_eq!(
             d.feasible, expected,
@@ -134,16 +101,7 @@ fn secw_paving_of_cogiro_is_sound() {
     let mut rng = Rng(23);
     for k in 0..10_000 {
         let r = sample(&robot, &mut rng);
-        let (b, expected) = if k % 2 == 0 {
-            (&paving.inside[rng.index(paving.inside.len())], true)
-        } else {
-            (
-                &paving.outside[rng.index(paving.outside.len())].region,
-                false,
-            )
-        };
-        let p = rng.in_box(b);
-        let pose = [p[0], p[1], p[2], p[3], p[4], p[5]];
+        let (b, pose, expected) = paving_sample(&paving, k, &mut rng);
         let w = wrench_matrix(&Geometry::nominal(&r), pose);
         let m = w.ncols();
         let mut augmented = w.insert_column(m, 0.0);
@@ -167,16 +125,8 @@ fn wcw_paving_of_ipanema2_is_sound() {
     let g = Geometry::nominal(&robot);
     let mut rng = Rng(31);
     for k in 0..10_000 {
-        let (b, expected) = if k % 2 == 0 {
-            (&paving.inside[rng.index(paving.inside.len())], true)
-        } else {
-            (
-                &paving.outside[rng.index(paving.outside.len())].region,
-                false,
-            )
-        };
-        let p = rng.in_box(b);
-        let w = wrench_matrix(&g, [p[0], p[1], p[2], p[3], p[4], p[5]]);
+        let (b, p, expected) = paving_sample(&paving, k, &mut rng);
+        let w = wrench_matrix(&g, p);
         assert_eq!(is_wrench_closure_f64(&w), expected, "box {b:?} at {p:?}");
     }
 }
@@ -210,17 +160,11 @@ fn wfw_paving_of_ipanema2_with_a_full_wrench_box_is_sound() {
     let paving = complete_paving(&wfw, region, vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]);
     let mut rng = Rng(43);
     for k in 0..10_000 {
-        let b = if k % 2 == 0 {
-            &paving.inside[rng.index(paving.inside.len())]
-        } else {
-            &paving.outside[rng.index(paving.outside.len())].region
-        };
-        let p = rng.in_box(b);
-        let pose = [p[0], p[1], p[2], p[3], p[4], p[5]];
+        let (b, pose, expected) = paving_sample(&paving, k, &mut rng);
         assert_eq!(
             balances_every_vertex(&robot, pose, half),
-            k % 2 == 0,
-            "pose {pose:?}"
+            expected,
+            "box {b:?} at pose {pose:?}"
         );
     }
 }
@@ -242,16 +186,10 @@ fn wfw_paving_of_ipanema2_is_sound() {
         .collect();
     let mut rng = Rng(41);
     for k in 0..10_000 {
-        let b = if k % 2 == 0 {
-            &paving.inside[rng.index(paving.inside.len())]
-        } else {
-            &paving.outside[rng.index(paving.outside.len())].region
-        };
-        let p = rng.in_box(b);
-        let pose = [p[0], p[1], p[2], p[3], p[4], p[5]];
+        let (b, pose, expected) = paving_sample(&paving, k, &mut rng);
         let feasible = vertices
             .iter()
             .all(|v| tension_distribution(&robot, pose, *v, TensionMethod::LpSum).feasible);
-        assert_eq!(feasible, k % 2 == 0, "pose {pose:?}");
+        assert_eq!(feasible, expected, "box {b:?} at pose {pose:?}");
     }
 }

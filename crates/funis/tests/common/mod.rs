@@ -4,6 +4,7 @@
 
 use funis::interval::{rotation_matrix_f64, Interval, IntervalBox};
 use funis::robot::Robot;
+use funis::solver::{pave, Constraint, PaveSettings, Paving, Problem, Status};
 use std::path::PathBuf;
 
 /// Path of a file of the repository's `examples/` folder.
@@ -75,16 +76,60 @@ pub fn sample_robot(robot: &Robot, rng: &mut Rng) -> SampledRobot {
     SampledRobot { cables }
 }
 
+/// The world positions of platform-frame points at a float pose.
+pub fn to_world(pose: &[f64], points: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    let r = rotation_matrix_f64([pose[3], pose[4], pose[5]]);
+    points
+        .iter()
+        .map(|b| [0, 1, 2].map(|i| pose[i] + r[i][0] * b[0] + r[i][1] * b[1] + r[i][2] * b[2]))
+        .collect()
+}
+
 /// Chord vectors B_i − A_i at a float pose.
 pub fn chords(robot: &SampledRobot, pose: &[f64]) -> Vec<[f64; 3]> {
-    let r = rotation_matrix_f64([pose[3], pose[4], pose[5]]);
-    robot
-        .cables
+    let b: Vec<[f64; 3]> = robot.cables.iter().map(|c| c.1).collect();
+    to_world(pose, &b)
         .iter()
-        .map(|(a, b, _, _)| {
-            [0, 1, 2].map(|i| pose[i] + r[i][0] * b[0] + r[i][1] * b[1] + r[i][2] * b[2] - a[i])
-        })
+        .zip(&robot.cables)
+        .map(|(w, (a, _, _, _))| [0, 1, 2].map(|i| w[i] - a[i]))
         .collect()
+}
+
+/// A complete exhaustive paving of one constraint, with boxes of both kinds
+/// (so that the sampling checks both).
+pub fn complete_paving(constraint: &dyn Constraint, region: IntervalBox, eps: Vec<f64>) -> Paving {
+    let paving = pave(
+        &Problem::new(vec![constraint]),
+        &PaveSettings::new(eps),
+        region,
+        &mut |_| true,
+    )
+    .unwrap();
+    assert_eq!(paving.status, Status::Complete);
+    assert!(
+        !paving.inside.is_empty() && !paving.outside.is_empty(),
+        "{:?}",
+        paving.counts()
+    );
+    paving
+}
+
+/// The `k`-th sample of a paving's check: a pose drawn in a random inside box
+/// for even `k`, in a random outside box for odd `k`; returns the box, the
+/// pose and whether the box is inside.
+pub fn paving_sample<'a>(
+    paving: &'a Paving,
+    k: usize,
+    rng: &mut Rng,
+) -> (&'a IntervalBox, [f64; 6], bool) {
+    let inside = k % 2 == 0;
+    let b = if inside {
+        &paving.inside[rng.index(paving.inside.len())]
+    } else {
+        &paving.outside[rng.index(paving.outside.len())].region
+    };
+    let p = rng.in_box(b);
+    (b, std::array::from_fn(|i| p[i]), inside)
 }
 
 /// The geometric workspace constraint in plain floats.
