@@ -55,7 +55,8 @@ class CatenaryEquilibrium:
     max_sag : numpy.ndarray
         ``(m,)`` largest distance between each cable and its chord (m).
     status : list of str
-        ``"taut"`` (tension at B above the cable's own weight) or ``"sagging"``.
+        ``"taut"`` (horizontal force per unit horizontal span above the weight per
+        unit length, thesis eq. 3.42) or ``"slack"``.
     residual : float
         Norm of the platform's equilibrium residual (N and N·m).
     iterations : int

@@ -225,8 +225,8 @@ fn static_state_dict<'py>(
     let status: Vec<&str> = cables
         .iter()
         .map(|c| match c.status {
-            funis::cable::CableStatus::Taut => "taut",
-            funis::cable::CableStatus::Sagging => "sagging",
+            funis::cable::CableRole::Taut => "taut",
+            _ => "slack",
         })
         .collect();
     d.set_item("status", status)?;

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{complete_paving, example, paving_sample, Rng};
+use common::{complete_paving, example, paving_sample, point_robot, Rng};
 use funis::interval::{IVec3, Interval, IntervalBox};
 use funis::io::read_robot;
 use funis::robot::Robot;
@@ -13,17 +13,11 @@ use funis::statics::{tension_distribution, StaticEquilibrium, TensionMethod};
 /// One robot drawn from the tolerance boxes, with tensions only bounded below
 /// by 0 (SEW).
 fn sample(robot: &Robot, rng: &mut Rng) -> Robot {
-    let mut r = robot.clone();
-    let mut point = |v: &IVec3| IVec3([0, 1, 2].map(|k| Interval::point(rng.in_interval(v[k]))));
+    let mut r = point_robot(robot, rng);
     for c in &mut r.cables {
-        c.exit_point = point(&c.exit_point);
-        c.platform_point = point(&c.platform_point);
         c.tension_min = Some(Interval::ZERO);
         c.tension_max = None;
     }
-    r.platform.centre_of_mass = point(&r.platform.centre_of_mass);
-    r.gravity = point(&r.gravity);
-    r.platform.mass = Interval::point(rng.in_interval(r.platform.mass));
     r
 }
 

@@ -31,25 +31,16 @@
 //! report non-convergence as [`Error::NoConvergence`]. The nominal values
 //! (midpoints) of every parameter are used; a cable without an axial
 //! stiffness is inextensible, one without a linear mass massless (a
-//! segment). Each cable's status: *taut* when its tension at B exceeds its
-//! own weight (certainly taut, thesis 3.4.1), *sagging* otherwise (its role
-//! would be undetermined in the segment model).
+//! segment). Each cable's role: *taut* when its horizontal force per unit
+//! horizontal span `H/D` exceeds its weight per unit length, *slack*
+//! otherwise (thesis eq. 3.42, the definition of the weak cable
+//! configurations, [`super::inverse_model_over_box`]).
 
-use super::{solve_end_force, CableProperties, Catenary};
+use super::{solve_end_force, CableProperties, CableRole, Catenary};
 use crate::robot::{inverse_kinematics, Geometry, Pose, Robot};
 use crate::statics::{nominal_weight_wrench, tension_distribution, TensionMethod};
 use crate::Error;
 use nalgebra::{DMatrix, DVector};
-
-/// Whether a cable is certainly taut (thesis 3.4.1).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum CableStatus {
-    /// Tension at B above the cable's own weight.
-    Taut,
-    /// Tension at B at most the cable's own weight: a heavy, sagging cable.
-    Sagging,
-}
 
 /// One cable of an equilibrium.
 #[derive(Clone, Debug, PartialEq)]
@@ -58,8 +49,8 @@ pub struct CableState {
     pub catenary: Catenary,
     /// Horizontal unit vector from A toward B, world frame.
     pub horizontal_direction: [f64; 3],
-    /// Taut or sagging.
-    pub status: CableStatus,
+    /// Taut or slack.
+    pub status: CableRole,
 }
 
 impl CableState {
@@ -144,11 +135,10 @@ fn equilibrium(
             [1.0, 0.0, 0.0]
         };
         let (catenary, _) = solve_end_force(*p, [horizontal, d[2]], l0[i])?;
-        let weight = p.weight_per_length * l0[i];
-        let status = if catenary.tension(l0[i]) > weight {
-            CableStatus::Taut
+        let status = if catenary.force.horizontal > p.weight_per_length * horizontal {
+            CableRole::Taut
         } else {
-            CableStatus::Sagging
+            CableRole::Slack
         };
         let state = CableState {
             catenary,
@@ -525,7 +515,7 @@ mod tests {
         for (c, t) in s.cables.iter().zip(&seg.tensions) {
             let tb = c.catenary.tension(c.catenary.unstretched_length);
             assert!((tb - t).abs() < 0.05 * t + 5.0, "{tb} vs {t}");
-            assert_eq!(c.status, CableStatus::Taut);
+            assert_eq!(c.status, CableRole::Taut);
         }
     }
 }

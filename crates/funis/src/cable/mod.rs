@@ -1,7 +1,8 @@
 //! Cable mechanics beyond the segment (thesis chapter 3, SPEC 4): the
 //! elastic catenary point-wise, the sag of its sections, its attack angle,
-//! interval enclosures over sets of cables, and the exact geometrico-static
-//! problems of a robot with such cables.
+//! interval enclosures over sets of cables, the exact geometrico-static
+//! problems of a robot with such cables, and its inverse model over pose
+//! boxes with the weak cable configurations.
 
 mod attack_angle;
 mod catenary;
@@ -10,6 +11,7 @@ mod geometrico_static;
 mod sag;
 mod slack;
 mod slenderness;
+mod weak_configurations;
 
 pub use attack_angle::{attack_angle_bounds, cos_attack_angle};
 pub use catenary::{
@@ -18,7 +20,10 @@ pub use catenary::{
 };
 pub use enclosure::CatenaryBox;
 pub use geometrico_static::{
-    forward_geometrico_static, inverse_geometrico_static, CableState, CableStatus, StaticState,
+    forward_geometrico_static, inverse_geometrico_static, CableState, StaticState,
 };
 pub use slack::{akb_delta, akb_end_force, extreme_height};
 pub use slenderness::{level_span_sag_ratio, max_sag_ratio, shortest_length_ratio};
+pub use weak_configurations::{
+    inverse_model_over_box, BoxInverseModel, CableEnclosure, CableRole, WeakConfiguration,
+};

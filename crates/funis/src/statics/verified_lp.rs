@@ -226,3 +226,78 @@ pub(super) fn verify_interior_within(
     // it is not enough.
     within(enclose_solutions(&a_b, &b)) || within(enclose_solutions_hbr(&a_b, &b))
 }
+
+/// A rigorous lower bound of `min c·x` over `{G·x ≤ h, lo ≤ x ≤ hi}`
+/// (Neumaier & Shcherbina 2004): for any `y ≥ 0`, every feasible `x` has
+/// `c·x ≥ Σ_j inf(r_j·[lo_j, hi_j]) − y·h` with `r = c + Gᵀy`. The float LP
+/// only proposes `y` (the dual solution, capped at `1e6` on rows scaled to
+/// unit ∞-norm, so that an empty set gives a large finite bound); the bound is
+/// evaluated in interval arithmetic, so it holds whatever `y` is. A bound
+/// above `max c·x` over the box proves the set empty. `−∞` when no `y` is
+/// found (an infinite `hi_j` needs `r_j ≥ 0`). `lo` must be finite.
+pub(crate) fn verified_lower_bound(
+    g: &DMatrix<f64>,
+    h: &[f64],
+    limits: &[(f64, f64)],
+    c: &[f64],
+) -> f64 {
+    const CAP: f64 = 1e6;
+    let scale: Vec<f64> = (0..g.nrows())
+        .map(|k| 1.0 / g.row(k).amax().max(h[k].abs()).max(f64::MIN_POSITIVE))
+        .collect();
+    let mut lp = Problem::new(OptimizationDirection::Maximize);
+    let ys: Vec<_> = (0..g.nrows())
+        .map(|k| lp.add_var(-h[k] * scale[k], (0.0, CAP)))
+        .collect();
+    for (j, &(lo, hi)) in limits.iter().enumerate() {
+        let v = lp.add_var(1.0, (f64::NEG_INFINITY, f64::INFINITY));
+        // v ≤ r_j·bound, i.e. v − bound·Σ_k G_kj·y_k ≤ bound·c_j.
+        for bound in [lo, hi].into_iter().filter(|b| b.is_finite()) {
+            let mut row: Vec<_> = ys
+                .iter()
+                .enumerate()
+                .map(|(k, y)| (*y, -bound * g[(k, j)] * scale[k]))
+                .collect();
+            row.push((v, 1.0));
+            lp.add_constraint(row.as_slice(), ComparisonOp::Le, bound * c[j]);
+        }
+        if !hi.is_finite() {
+            let row: Vec<_> = ys
+                .iter()
+                .enumerate()
+                .map(|(k, y)| (*y, g[(k, j)] * scale[k]))
+                .collect();
+            lp.add_constraint(row.as_slice(), ComparisonOp::Ge, -c[j]);
+        }
+    }
+    let Ok(sol) = lp.solve() else {
+        return f64::NEG_INFINITY;
+    };
+    // Any y ≥ 0 gives a valid bound: the rounded products need no care.
+    let y: Vec<Interval> = ys
+        .iter()
+        .zip(&scale)
+        .map(|(v, s)| Interval::point((sol[*v] * s).max(0.0)))
+        .collect();
+    let mut bound = Interval::ZERO;
+    for (k, yk) in y.iter().enumerate() {
+        bound -= *yk * Interval::point(h[k]);
+    }
+    for (j, &(lo, hi)) in limits.iter().enumerate() {
+        let r = y
+            .iter()
+            .enumerate()
+            .fold(Interval::point(c[j]), |acc, (k, yk)| {
+                acc + *yk * Interval::point(g[(k, j)])
+            });
+        let term = if hi.is_finite() {
+            r * Interval::new(lo, hi)
+        } else if r.lo() >= 0.0 {
+            r * Interval::point(lo)
+        } else {
+            return f64::NEG_INFINITY;
+        };
+        bound += Interval::new(term.lo(), term.lo());
+    }
+    bound.lo()
+}

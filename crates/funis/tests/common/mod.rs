@@ -76,6 +76,23 @@ pub fn sample_robot(robot: &Robot, rng: &mut Rng) -> SampledRobot {
     SampledRobot { cables }
 }
 
+/// The robot with every uncertain parameter replaced by a value drawn in its
+/// interval (the limits excepted).
+pub fn point_robot(robot: &Robot, rng: &mut Rng) -> Robot {
+    let mut r = robot.clone();
+    let mut point = |x: Interval| Interval::point(rng.in_interval(x));
+    for c in &mut r.cables {
+        c.exit_point = funis::interval::IVec3(c.exit_point.0.map(&mut point));
+        c.platform_point = funis::interval::IVec3(c.platform_point.0.map(&mut point));
+        c.linear_mass = c.linear_mass.map(&mut point);
+        c.axial_stiffness = c.axial_stiffness.map(&mut point);
+    }
+    r.platform.centre_of_mass = funis::interval::IVec3(r.platform.centre_of_mass.0.map(&mut point));
+    r.platform.mass = point(r.platform.mass);
+    r.gravity = funis::interval::IVec3(r.gravity.0.map(&mut point));
+    r
+}
+
 /// The world positions of platform-frame points at a float pose.
 pub fn to_world(pose: &[f64], points: &[[f64; 3]]) -> Vec<[f64; 3]> {
     let r = rotation_matrix_f64([pose[3], pose[4], pose[5]]);

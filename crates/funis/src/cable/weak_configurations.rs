@@ -1,0 +1,519 @@
+//! The inverse geometrico-static model over a pose box (MEGSI, thesis 3.3.4,
+//! Algo. 3.1–3.3, SPEC 4.5 and 4.8–4.9): the weak cable configurations (which
+//! cables may be taut, the others slack) and, for each, enclosures of the
+//! forces, tensions, unstretched lengths to command and sags that contain
+//! every equilibrium of the elastic-catenary robot at every pose of the box
+//! and every parameter value.
+//!
+//! # The interval static model with unknown attack angles
+//!
+//! Cable i hangs in the vertical plane of its chord from A to B (horizontal
+//! span `D ≥ 0`, rise `Δz = z_B − z_A`, length `C`). The force the platform
+//! applies on the cable at B is `(H, F_z)`, with `H > 0`. Along an elastic
+//! catenary `dz/dx = V(p)/H` with `V` increasing from `V(0) = F_z − w·L0` to
+//! `V(L0) = F_z`, and the chord's slope `Δz/D` is an average of `dz/dx`:
+//! `V(0) ≤ H·Δz/D ≤ F_z`. Hence the exact decomposition of the end force along
+//! the chord `u` and the vertical `z` (thesis eq. 3.24, `λ_u`, `λ_v`):
+//!
+//! ```text
+//! F = T*·(B − A) + s·z,   T* = H/D (N/m),   s = F_z − T*·Δz ∈ [0, w·L0]
+//! ```
+//!
+//! where `w·L0` is the cable's weight: the attack angle is unknown, but the
+//! force leaves the chord direction by a vertical force at most the cable's
+//! weight. This bounds `λ_v` directly, which is tighter than the product of
+//! the enclosures `g_v·g_⊥·τ` of eq. 3.27 and does not depend on the tension.
+//! The platform's equilibrium is then linear in `x = (T*, s) ≥ 0`:
+//!
+//! ```text
+//! Σ_i T*_i·[A_i − B_i; QB_i × (A_i − Q)] + s_i·[−z; −QB_i × z] = −(w_weight + w_applied)
+//! ```
+//!
+//! with interval columns over the box. Since `x ≥ 0`, the Oettli–Prager
+//! theorem turns the set of its solutions for all matrices and right-hand
+//! sides of the enclosures into the polytope `A_lo·x ≤ b_hi, A_hi·x ≥ b_lo`;
+//! each `T*_i` is bounded over it by float LPs whose bounds are made rigorous
+//! by the dual bound of Neumaier & Shcherbina
+//! ([`crate::statics::verified_lower_bound`]). A configuration whose polytope
+//! is proven empty cannot occur in the box.
+//!
+//! # Weak cable configurations (Algo. 3.2)
+//!
+//! A cable is *taut* when `T* = H/D` exceeds its weight per unit length `w`
+//! (thesis eq. 3.42: the tension per unit chord length of the segment
+//! statics, `T_i > μ0·g`), *slack* otherwise. One LP pass with every role
+//! open classifies the cables as certainly taut, certainly slack or
+//! undetermined over the box; every combination of the undetermined roles is
+//! then a candidate configuration, kept unless its polytope is proven empty
+//! (the thesis's bisection of the pose box is left to the caller: a smaller
+//! box decides more roles).
+//!
+//! # Enclosures per configuration
+//!
+//! From `T*` and `s ∈ [0, w·L0]`: `H = T*·D`, `F_z = T*·Δz + s`, the tension
+//! at B `√(H² + F_z²)`, and, with the tangent's total turn
+//! `Δφ ≤ (tan φ_B − tan φ_A)·max atan' = (w·L0/H)/(1 + mig(V/H)²)`, and the
+//! tensions along the cable `T(p) = √(H² + V(p)²)`, `V(p)` from `F_z − w·L0`
+//! to `F_z`:
+//!
+//! * the stretched length `S` of the cable, a convex arc inside the triangle
+//!   of its chord and end tangents: `C ≤ S ≤ C/cos(Δφ/2)`, and (any curve of
+//!   length S) the cable lies in the ellipse of foci A, B: sag ≤ `√(S² − C²)/2`;
+//! * the unstretched length: `S = ∫(1 + T(p)/ES) dp`, so
+//!   `C/(1 + T_max/ES) ≤ L0 ≤ S/(1 + T_min/ES)`;
+//! * the sag (distance to the chord, eq. 3.7): at most the triangle's height,
+//!   `(C/2)·tan(Δφ/2)`.
+//!
+//! The vertical force is then re-bounded, `s = w·(L0 − p̄)` with `p̄` a
+//! weighted mean of the abscissa (see [`enclose_cable`]): `s ∈ [κ, 1 − κ]·w·L0`
+//! with `κ → 1/2` for a taut cable, whose tension varies little along it; the
+//! LPs are solved again with these bounds, four passes in all.
+//!
+//! # Assumptions (stated, and checked by the tests on the exact solutions)
+//!
+//! Gravity along −z; every cable's unstretched length at most its
+//! `length_max` (which bounds its weight) and its tension at B at most its
+//! `tension_max` (or `breaking_load`; unbounded if neither is given).
+//! Equilibria beyond these limits are not commandable and not enclosed.
+
+use crate::interval::Interval;
+use crate::robot::Robot;
+use crate::statics::{star_wrench_matrix, verified_lower_bound, weight_wrench_enclosure};
+use crate::workspace::{orientation, position};
+use crate::Error;
+use nalgebra::DMatrix;
+
+/// A cable's role over a pose box or in a configuration.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CableRole {
+    /// `T* = H/D` above the weight per unit length: the cable holds the
+    /// platform.
+    Taut,
+    /// `T*` at most the weight per unit length: the cable mainly hangs.
+    Slack,
+    /// Either (only over a box, never in a configuration).
+    Undetermined,
+}
+
+/// Enclosures for one cable of a configuration, over the box.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct CableEnclosure {
+    /// Taut or slack.
+    pub role: CableRole,
+    /// Chord length `‖A_iB_i‖` (m).
+    pub chord_length: Interval,
+    /// Horizontal force per horizontal span, `T* = H/D` (N/m).
+    pub tension_per_span: Interval,
+    /// Horizontal force `H` at B (N).
+    pub horizontal_force: Interval,
+    /// Vertical force `F_z` the platform applies on the cable at B (N, up).
+    pub vertical_force: Interval,
+    /// Tension at B (N).
+    pub end_tension: Interval,
+    /// Unstretched length to command `L0` (m).
+    pub unstretched_length: Interval,
+    /// Largest distance from the cable to its chord (m).
+    pub max_sag: Interval,
+}
+
+/// A weak cable configuration (CFC) that the box may hold.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct WeakConfiguration {
+    /// The cables, in order.
+    pub cables: Vec<CableEnclosure>,
+}
+
+impl WeakConfiguration {
+    /// Whether cable `i` is taut in this configuration.
+    #[must_use]
+    pub fn is_taut(&self, i: usize) -> bool {
+        self.cables[i].role == CableRole::Taut
+    }
+}
+
+/// The inverse geometrico-static model over a pose box.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct BoxInverseModel {
+    /// Each cable's role over all equilibria of the box.
+    pub roles: Vec<CableRole>,
+    /// The configurations not proven impossible.
+    pub configurations: Vec<WeakConfiguration>,
+    /// How many candidate configurations were proven impossible.
+    pub excluded: usize,
+}
+
+/// One cable's data over the box.
+struct BoxCable {
+    span: Interval,
+    rise: Interval,
+    chord: Interval,
+    weight_per_length: Interval,
+    stiffness: Option<Interval>,
+    max_length: f64,
+    max_tension: f64,
+}
+
+/// The linear system of the module documentation, as `G·x ≤ h`.
+struct Polytope {
+    g: DMatrix<f64>,
+    h: Vec<f64>,
+    m: usize,
+}
+
+impl Polytope {
+    /// Rigorous bounds of every `T*_i` within `limits` (`T*` then `s`), or
+    /// `None` when the polytope is proven empty.
+    fn enclose(&self, limits: &[(f64, f64)]) -> Option<Vec<Interval>> {
+        let n = limits.len();
+        let mut out = Vec::with_capacity(self.m);
+        for i in 0..self.m {
+            let mut c = vec![0.0; n];
+            c[i] = 1.0;
+            let lo = verified_lower_bound(&self.g, &self.h, limits, &c).max(limits[i].0);
+            c[i] = -1.0;
+            let hi = (-verified_lower_bound(&self.g, &self.h, limits, &c)).min(limits[i].1);
+            if lo > hi {
+                return None;
+            }
+            out.push(Interval::new(lo, hi));
+        }
+        Some(out)
+    }
+}
+
+fn box_cables(robot: &Robot, region: &[Interval]) -> Result<Vec<BoxCable>, Error> {
+    let gv = robot.gravity;
+    let along_z = gv[0].lo() == 0.0 && gv[0].hi() == 0.0 && gv[1].lo() == 0.0 && gv[1].hi() == 0.0;
+    if !along_z || gv[2].hi() >= 0.0 {
+        return Err(Error::InvalidArgument(format!(
+            "the catenary model needs gravity along −z, found {gv:?}"
+        )));
+    }
+    let g = -gv[2];
+    let rotations = orientation(region);
+    let q = position(region);
+    Ok(robot
+        .cables
+        .iter()
+        .map(|c| {
+            let d = q + rotations.rotate(&c.platform_point) - c.exit_point;
+            let span = (d[0].sqr() + d[1].sqr()).sqrt();
+            let max_tension = c
+                .tension_max
+                .or(c.breaking_load)
+                .map_or(f64::INFINITY, Interval::hi);
+            BoxCable {
+                span,
+                rise: d[2],
+                chord: d.norm_squared().sqrt(),
+                weight_per_length: c.linear_mass.map_or(Interval::ZERO, |mu| mu * g),
+                stiffness: c.axial_stiffness,
+                max_length: c.length_max.hi(),
+                max_tension,
+            }
+        })
+        .collect())
+}
+
+/// The weak cable configurations possible over the pose box `region` under
+/// the platform's weight and the applied wrench `applied` (N, N·m about Q,
+/// world frame; an interval each), with enclosures for each (see the module
+/// documentation).
+///
+/// # Errors
+///
+/// [`Error::InvalidArgument`] for gravity not along −z or a region that is
+/// not a 6-dimensional pose box.
+pub fn inverse_model_over_box(
+    robot: &Robot,
+    region: &[Interval],
+    applied: &[Interval; 6],
+) -> Result<BoxInverseModel, Error> {
+    if region.len() != 6 {
+        return Err(Error::InvalidArgument(format!(
+            "a pose box has 6 sides, found {}",
+            region.len()
+        )));
+    }
+    let cables = box_cables(robot, region)?;
+    let m = cables.len();
+    let columns = star_wrench_matrix(robot, region);
+    let rotations = orientation(region);
+    let weight = weight_wrench_enclosure(robot, region);
+    // x = (T*_1..m, s_1..m); A·x = b.
+    let mut a = vec![[Interval::ZERO; 6]; 2 * m];
+    for (i, c) in robot.cables.iter().enumerate() {
+        a[i] = columns[i];
+        let qb = rotations.rotate(&c.platform_point);
+        a[m + i] = [
+            Interval::ZERO,
+            Interval::ZERO,
+            -Interval::ONE,
+            -qb[1],
+            qb[0],
+            Interval::ZERO,
+        ];
+    }
+    let b: Vec<Interval> = (0..6).map(|k| -(weight[k] + applied[k])).collect();
+    let polytope = Polytope {
+        g: DMatrix::from_fn(12, 2 * m, |r, j| {
+            if r < 6 {
+                a[j][r].lo()
+            } else {
+                -a[j][r - 6].hi()
+            }
+        }),
+        h: (0..12)
+            .map(|r| if r < 6 { b[r].hi() } else { -b[r - 6].lo() })
+            .collect(),
+        m,
+    };
+    let roles_open: Vec<CableRole> = vec![CableRole::Undetermined; m];
+    let Some(open) = refine(&polytope, &cables, &roles_open) else {
+        return Ok(BoxInverseModel {
+            roles: roles_open,
+            configurations: Vec::new(),
+            excluded: 1,
+        });
+    };
+    let roles: Vec<CableRole> = cables
+        .iter()
+        .zip(&open)
+        .map(|(c, e)| {
+            if e.tension_per_span.lo() > c.weight_per_length.hi() {
+                CableRole::Taut
+            } else if e.tension_per_span.hi() <= c.weight_per_length.lo() {
+                CableRole::Slack
+            } else {
+                CableRole::Undetermined
+            }
+        })
+        .collect();
+    let open_roles: Vec<usize> = (0..m)
+        .filter(|&i| roles[i] == CableRole::Undetermined)
+        .collect();
+    let mut configurations = Vec::new();
+    let mut excluded = 0;
+    for combination in 0..(1u64 << open_roles.len()) {
+        let mut chosen = roles.clone();
+        for (bit, &i) in open_roles.iter().enumerate() {
+            chosen[i] = if combination >> bit & 1 == 1 {
+                CableRole::Taut
+            } else {
+                CableRole::Slack
+            };
+        }
+        match refine(&polytope, &cables, &chosen) {
+            Some(cables) => configurations.push(WeakConfiguration { cables }),
+            None => excluded += 1,
+        }
+    }
+    Ok(BoxInverseModel {
+        roles,
+        configurations,
+        excluded,
+    })
+}
+
+/// Passes of [`refine`]: each bounds `s` with the previous pass's lengths
+/// and tensions.
+const PASSES: usize = 4;
+
+/// The enclosures of every cable for the given roles (`Undetermined`: either),
+/// or `None` when the LP polytope is proven empty. Each pass re-bounds the
+/// vertical forces `s_i` with the previous one's enclosures.
+fn refine(
+    polytope: &Polytope,
+    cables: &[BoxCable],
+    roles: &[CableRole],
+) -> Option<Vec<CableEnclosure>> {
+    let mut weights: Vec<Interval> = cables
+        .iter()
+        .map(|c| {
+            Interval::new(
+                0.0,
+                (c.weight_per_length * Interval::point(c.max_length)).hi(),
+            )
+        })
+        .collect();
+    let mut s = weights.clone();
+    let mut out = Vec::new();
+    for _ in 0..PASSES {
+        let t = polytope.enclose(&limits(cables, roles, &s))?;
+        out.clear();
+        for i in 0..cables.len() {
+            let (e, s_i, weight) = enclose_cable(&cables[i], roles[i], t[i], s[i], weights[i]);
+            s[i] = s[i].intersect(s_i);
+            weights[i] = weights[i].intersect(weight);
+            if s[i].is_empty() || weights[i].is_empty() {
+                return None;
+            }
+            out.push(e);
+        }
+    }
+    Some(out)
+}
+
+/// The LP limits of `x = (T*, s)` for the given roles and ranges of `s`.
+fn limits(cables: &[BoxCable], roles: &[CableRole], s: &[Interval]) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = cables
+        .iter()
+        .zip(roles.iter().zip(s))
+        .map(|(c, (role, s))| {
+            // t ≤ T_B + s, so T* = t/C ≤ (τ_max + s)/C.
+            let hi = if c.max_tension.is_finite() && c.chord.lo() > 0.0 {
+                ((Interval::point(c.max_tension) + *s) / Interval::point(c.chord.lo())).hi()
+            } else {
+                f64::INFINITY
+            };
+            match role {
+                CableRole::Taut => (c.weight_per_length.lo(), hi),
+                CableRole::Slack => (0.0, c.weight_per_length.hi().min(hi)),
+                CableRole::Undetermined => (0.0, hi),
+            }
+        })
+        .collect();
+    out.extend(s.iter().map(|s| (s.lo(), s.hi())));
+    out
+}
+
+/// One cable's enclosures from its `T*` and `s` enclosures and the range of
+/// its weight `w·L0`; with the new ranges of `s` and of the weight.
+///
+/// `s = w·(L0 − p̄)` where `p̄` is the mean of the unstretched abscissa `p`
+/// weighted by `dx/dp = H·(1/ES + 1/T(p))` (so `H·Δz/D = V(0) + w·p̄`). With
+/// weights in `[a, b]` the mean lies within `κ·L0` of either end, `κ =
+/// √ρ/(1 + √ρ)`, `ρ = a/b ≥ T_min/T_max` along the cable (the extreme weight
+/// functions are two-valued; the bound holds for any ES).
+fn enclose_cable(
+    c: &BoxCable,
+    role: CableRole,
+    t: Interval,
+    s: Interval,
+    weight: Interval,
+) -> (CableEnclosure, Interval, Interval) {
+    let h = t * c.span;
+    let fz = t * c.rise + s;
+    let end_tension = (h.sqr() + fz.sqr()).sqrt();
+    let chord = c.chord;
+    // 1 + T/ES for the tensions T of `range` (1 for an inextensible cable).
+    let stretch = |range: Interval| {
+        c.stiffness
+            .map_or(Interval::ONE, |k| Interval::ONE + range / k)
+    };
+    // V(p) runs from F_z − w·L0 to F_z: the tensions along the cable.
+    let vertical = Interval::new((fz - weight).lo(), fz.hi());
+    let along = (h.sqr() + vertical.sqr()).sqrt();
+    // Total turn of the tangent: tan φ runs over V/H, a range of width
+    // w·L0/H, and atan' = 1/(1 + x²) there, so Δφ ≤ (w·L0/H)/(1 + mig(V/H)²)
+    // (rad); cos and tan are monotonic on [0, Δφ/2], so their values at Δφ/2
+    // bound them.
+    let turn = if h.lo() > 0.0 {
+        let slope = (vertical / h).mig();
+        (Interval::point(weight.hi())
+            / (Interval::point(h.lo()) * (Interval::ONE + Interval::point(slope).sqr())))
+        .hi()
+    } else {
+        f64::INFINITY
+    };
+    let half_turn = Interval::point(turn.min(std::f64::consts::PI) / 2.0);
+    let triangle = turn < std::f64::consts::PI * 0.99;
+    let l0_lo = (chord / stretch(along)).lo();
+    let l0_hi = if triangle {
+        let longest_stretched = chord / half_turn.cos();
+        (longest_stretched / stretch(Interval::point(along.lo())))
+            .hi()
+            .min(c.max_length)
+    } else {
+        c.max_length
+    };
+    let l0 = Interval::new(l0_lo.min(l0_hi), l0_hi);
+    let stretched = Interval::new(0.0, l0_hi) * stretch(along);
+    let ellipse = (stretched.sqr() - chord.sqr())
+        .max(Interval::ZERO)
+        .sqrt()
+        .scale(0.5)
+        .hi();
+    let sag_hi = if triangle {
+        (chord.scale(0.5) * half_turn.tan()).hi().min(ellipse)
+    } else {
+        ellipse
+    };
+    let new_weight = (c.weight_per_length * l0).intersect(weight);
+    let rho = if along.hi().is_finite() && along.lo() > 0.0 {
+        (Interval::point(along.lo()) / Interval::point(along.hi())).lo()
+    } else {
+        0.0
+    };
+    let root = Interval::point(rho).sqrt();
+    let kappa = Interval::point((root / (Interval::ONE + root)).lo());
+    let new_s = if new_weight.is_empty() {
+        Interval::EMPTY
+    } else {
+        Interval::new(
+            (new_weight * kappa).lo(),
+            (new_weight * (Interval::ONE - kappa)).hi(),
+        )
+    };
+    let enclosure = CableEnclosure {
+        role,
+        chord_length: chord,
+        tension_per_span: t,
+        horizontal_force: h,
+        vertical_force: fz,
+        end_tension,
+        unstretched_length: l0,
+        max_sag: Interval::new(0.0, sag_hi),
+    };
+    (enclosure, new_s, new_weight)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cable::{solve_end_force, CableProperties};
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(4000))]
+
+        /// The bounds of `enclose_cable` hold for exact catenaries (from very
+        /// slack to stretched, stay and suspended): the end force's
+        /// decomposition, the re-bounded `s` and weight, the unstretched
+        /// length and the sag (eq. 3.11, itself tested against the profile).
+        #[test]
+        fn cable_bounds_hold_for_exact_catenaries(span in 0.5f64..30.0, rise in -30.0f64..30.0, slack in 0.995f64..1.5,
+                                                  w in 0.01f64..5.0, log_ea in 4.0f64..9.0, inextensible in any::<bool>()) {
+            let ea = if inextensible { f64::INFINITY } else { 10f64.powf(log_ea) };
+            let props = CableProperties { weight_per_length: w, axial_stiffness: ea };
+            let chord = span.hypot(rise);
+            let l0 = slack * chord;
+            let Ok((cat, _)) = solve_end_force(props, [span, rise], l0) else { return Ok(()); };
+            let (h, fz) = (cat.force.horizontal, cat.force.vertical);
+            let t_star = h / span;
+            let s = fz - t_star * rise;
+            let weight = w * l0;
+            prop_assert!((-1e-9 * weight..=weight * (1.0 + 1e-9)).contains(&s), "s = {s} for w·L0 = {weight}");
+            let cable = BoxCable {
+                span: Interval::point(span),
+                rise: Interval::point(rise),
+                chord: Interval::point(span).sqr().mul_add(Interval::ONE, Interval::point(rise).sqr()).sqrt(),
+                weight_per_length: Interval::point(w),
+                stiffness: ea.is_finite().then(|| Interval::point(ea)),
+                max_length: 2.0 * chord,
+                max_tension: f64::INFINITY,
+            };
+            // Enclosures as tight as the exact values, widened by 1e-12.
+            let around = |x: f64| Interval::new(x - 1e-12 * (1.0 + x.abs()), x + 1e-12 * (1.0 + x.abs()));
+            let (e, new_s, new_weight) = enclose_cable(&cable, CableRole::Taut, around(t_star),
+                                                      around(s).intersect(Interval::new(0.0, weight)), around(weight));
+            prop_assert!(new_s.contains(s), "s = {s} outside {new_s:?}");
+            prop_assert!(new_weight.contains(weight));
+            prop_assert!(e.unstretched_length.contains(l0), "L0 = {l0} outside {:?}", e.unstretched_length);
+            prop_assert!(e.end_tension.contains(cat.tension(l0)));
+            let sag = cat.max_sag(0.0, 1.0);
+            prop_assert!(e.max_sag.contains(sag), "sag {sag} outside {:?}", e.max_sag);
+        }
+    }
+}

@@ -1,0 +1,217 @@
+//! The inverse geometrico-static model over pose boxes (issue 4, item 5)
+//! checked against the exact point-wise solver: at ≥ 1000 poses and parameter
+//! values drawn in each box, the exact elastic-catenary equilibrium's weak
+//! cable configuration must be one of the box's, and its forces, tensions,
+//! unstretched lengths and sags must lie in that configuration's enclosures.
+
+mod common;
+
+use common::{example, point_robot, Rng};
+use funis::cable::{inverse_geometrico_static, inverse_model_over_box, BoxInverseModel, CableRole};
+use funis::interval::{IVec3, Interval};
+use funis::io::read_robot;
+use funis::robot::{inverse_kinematics, Geometry, Robot};
+
+const SAMPLES: usize = 1000;
+
+/// Per cable, the sampled hulls (min, max) of T_B and L0.
+type Hulls = Vec<[(f64, f64); 2]>;
+
+/// What the check of one box saw.
+#[derive(Debug, Default)]
+struct Seen {
+    configurations: usize,
+    solved: usize,
+    beyond_limits: usize,
+    no_convergence: usize,
+    /// Per configuration: samples, and per cable the sampled hulls of T_B
+    /// and L0.
+    hits: Vec<(usize, Hulls)>,
+}
+
+impl Seen {
+    /// The over-estimation in the most visited configuration: per cable, the
+    /// enclosure's width over the sampled range, for T_B and L0.
+    fn report(&self, model: &BoxInverseModel) -> String {
+        let Some((k, (n, hulls))) = self.hits.iter().enumerate().max_by_key(|(_, h)| h.0) else {
+            return String::new();
+        };
+        let ratios: Vec<String> = hulls
+            .iter()
+            .zip(&model.configurations[k].cables)
+            .map(|(h, e)| {
+                format!(
+                    "T_B ×{:.1} L0 ×{:.1}",
+                    e.end_tension.width() / (h[0].1 - h[0].0),
+                    e.unstretched_length.width() / (h[1].1 - h[1].0)
+                )
+            })
+            .collect();
+        format!(
+            "{} configurations; the most visited ({n} samples): {}",
+            self.configurations,
+            ratios.join(", ")
+        )
+    }
+}
+
+fn check_box(robot: &Robot, region: [Interval; 6], seed: u64) -> (BoxInverseModel, Seen) {
+    let model = inverse_model_over_box(robot, &region, &[Interval::ZERO; 6]).unwrap();
+    let empty = vec![[(f64::INFINITY, f64::NEG_INFINITY); 2]; robot.n_cables()];
+    let mut seen = Seen {
+        configurations: model.configurations.len(),
+        hits: vec![(0, empty); model.configurations.len()],
+        ..Seen::default()
+    };
+    let mut rng = Rng(seed);
+    let g = -robot.gravity[2].mid();
+    while seen.solved < SAMPLES {
+        assert!(
+            seen.no_convergence + seen.beyond_limits < 2 * SAMPLES,
+            "too few exact solutions: {seen:?}"
+        );
+        let r = point_robot(robot, &mut rng);
+        let pose: [f64; 6] = std::array::from_fn(|k| rng.in_interval(region[k]));
+        let Ok(state) = inverse_geometrico_static(&r, pose, [0.0; 6]) else {
+            seen.no_convergence += 1;
+            continue;
+        };
+        let within = state.cables.iter().zip(&r.cables).all(|(s, c)| {
+            let l0 = s.catenary.unstretched_length;
+            let tb = s.catenary.tension(l0);
+            l0 <= c.length_max.hi() && c.tension_max.is_none_or(|t| tb <= t.hi())
+        });
+        if !within {
+            seen.beyond_limits += 1;
+            continue;
+        }
+        seen.solved += 1;
+        let ik = inverse_kinematics(&Geometry::nominal(&r), pose);
+        let roles: Vec<CableRole> = state.cables.iter().map(|c| c.status).collect();
+        let Some(index) = model
+            .configurations
+            .iter()
+            .position(|c| (0..roles.len()).all(|i| c.is_taut(i) == (roles[i] == CableRole::Taut)))
+        else {
+            panic!("configuration {roles:?} at {pose:?} not among the box's");
+        };
+        seen.hits[index].0 += 1;
+        for (i, (s, e)) in state
+            .cables
+            .iter()
+            .zip(&model.configurations[index].cables)
+            .enumerate()
+        {
+            let cat = &s.catenary;
+            let l0 = cat.unstretched_length;
+            let hull = &mut seen.hits[index].1[i];
+            for (bounds, v) in hull.iter_mut().zip([cat.tension(l0), l0]) {
+                *bounds = (bounds.0.min(v), bounds.1.max(v));
+            }
+            let d = ik.chords[i];
+            let span = d[0].hypot(d[1]);
+            let chord = (span * span + d[2] * d[2]).sqrt();
+            let t_star = cat.force.horizontal / span;
+            let w = r.cables[i].linear_mass.unwrap().mid() * g;
+            // The decomposition the model rests on.
+            let vertical = cat.force.vertical - t_star * d[2];
+            assert!(
+                (-1e-9..=w * l0 * (1.0 + 1e-9)).contains(&vertical),
+                "cable {i}: s = {vertical} outside [0, {}]",
+                w * l0
+            );
+            let checks = [
+                ("chord", e.chord_length, chord),
+                ("T*", e.tension_per_span, t_star),
+                ("H", e.horizontal_force, cat.force.horizontal),
+                ("Fz", e.vertical_force, cat.force.vertical),
+                ("T_B", e.end_tension, cat.tension(l0)),
+                ("L0", e.unstretched_length, l0),
+                ("sag", e.max_sag, cat.max_sag(0.0, 1.0)),
+            ];
+            for (name, enclosure, value) in checks {
+                assert!(
+                    enclosure.contains(value),
+                    "cable {i} {name} = {value} outside {enclosure:?} at {pose:?} ({roles:?})"
+                );
+            }
+        }
+    }
+    (model, seen)
+}
+
+fn pose_box(centre: [f64; 6], half: [f64; 6]) -> [Interval; 6] {
+    std::array::from_fn(|k| Interval::new(centre[k] - half[k], centre[k] + half[k]))
+}
+
+#[test]
+fn thesis6_boxes_enclose_the_exact_solutions() {
+    let robot = read_robot(&example("thesis6/robot.toml")).unwrap();
+    // Two boxes where the segment model's tensions are all above 150 N, one
+    // near the home pose where cables 1, 2, 5, 6 carry almost nothing.
+    let d = 0.2f64.to_radians();
+    for (k, centre) in [
+        [-1.128, 0.046, -21.998, 0.011, 0.126, -0.003],
+        [0.785, -0.144, -19.556, -0.019, -0.085, 0.004],
+        [0.0, 0.0, -21.0, 0.02, 0.0, 0.0],
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let (model, seen) = check_box(
+            &robot,
+            pose_box(centre, [0.02, 0.02, 0.02, d, d, d]),
+            k as u64 + 1,
+        );
+        println!("thesis6 {centre:?}: {}", seen.report(&model));
+        assert!(seen.configurations >= 1);
+    }
+}
+
+/// thesis6 as designed (no tolerances, tensions up to 2 kN): what the model
+/// gives when only the pose is uncertain.
+#[test]
+fn thesis6_design_boxes_decide_every_role() {
+    let mut robot = read_robot(&example("thesis6/robot.toml")).unwrap();
+    for c in &mut robot.cables {
+        c.exit_point = IVec3(c.exit_point.0.map(|x| Interval::point(x.mid())));
+        c.platform_point = IVec3(c.platform_point.0.map(|x| Interval::point(x.mid())));
+        c.tension_max = Some(Interval::point(2000.0));
+    }
+    let d = 0.02f64.to_radians();
+    let centre = [-1.128, 0.046, -21.998, 0.011, 0.126, -0.003];
+    let (model, seen) = check_box(&robot, pose_box(centre, [0.002, 0.002, 0.002, d, d, d]), 7);
+    println!("thesis6 design {centre:?}: {}", seen.report(&model));
+    assert_eq!(model.roles, vec![CableRole::Taut; 6]);
+    assert_eq!(model.configurations.len(), 1);
+}
+
+#[test]
+fn cogiro_boxes_with_uncertain_stiffness_enclose_the_exact_solutions() {
+    let robot = read_robot(&example("cogiro/robot.toml")).unwrap();
+    assert!(robot.cables[0].axial_stiffness.unwrap().width() > 8e5);
+    let mut robot = robot;
+    for c in &mut robot.cables {
+        c.exit_point = IVec3(
+            c.exit_point
+                .0
+                .map(|x| Interval::new(x.lo() - 0.005, x.hi() + 0.005)),
+        );
+    }
+    let d = 0.5f64.to_radians();
+    for (k, centre) in [
+        [0.0, 0.0, 2.0, 0.0, 0.0, 0.0],
+        [1.5, -1.0, 3.0, 0.0, 0.0, 0.0],
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let (model, seen) = check_box(
+            &robot,
+            pose_box(centre, [0.05, 0.05, 0.05, d, d, d]),
+            k as u64 + 11,
+        );
+        println!("cogiro {centre:?}: {}", seen.report(&model));
+        assert!(seen.configurations >= 1);
+    }
+}
