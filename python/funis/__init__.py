@@ -16,10 +16,17 @@ from .errors import (
     InvalidArgumentError,
     ResultFileError,
 )
-from .robot import CatenaryEquilibrium, InverseKinematics, Robot, TensionDistribution
+from .robot import (
+    BoxInverseModel,
+    CatenaryEquilibrium,
+    InverseKinematics,
+    Robot,
+    TensionDistribution,
+    WeakConfiguration,
+)
 
 __all__ = [
-    "Analysis", "AnalysisError", "Boxes", "CatenaryEquilibrium", "CheckpointError", "ConvergenceError", "FunisError",
+    "Analysis", "AnalysisError", "BoxInverseModel", "Boxes", "CatenaryEquilibrium", "CheckpointError", "ConvergenceError", "FunisError",
     "InputFileError", "InvalidArgumentError", "InverseKinematics", "Job", "ResultFileError", "Robot",
-    "__version__", "TensionDistribution", "analyze", "cable", "evaluate_poses", "load_boxes", "pave",
+    "__version__", "TensionDistribution", "WeakConfiguration", "analyze", "cable", "evaluate_poses", "load_boxes", "pave",
 ]

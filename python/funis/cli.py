@@ -25,7 +25,7 @@ from . import __version__
 from .analysis import POSE_NAMES, Analysis, Job, analyze, pave
 from .errors import FunisError, InvalidArgumentError
 from .progress import progress_bar
-from .robot import CatenaryEquilibrium, Robot
+from .robot import BoxInverseModel, CatenaryEquilibrium, Robot
 
 EPILOG = """units: m, rad (degrees where an option says so), kg, N; z up.
 poses: x,y,z,roll,pitch,yaw with roll-pitch-yaw about the fixed axes x, y, z.
@@ -143,10 +143,52 @@ def _pose_title(robot: Robot, pose: Sequence[float]) -> str:
             f"roll,pitch,yaw = {', '.join(f'{math.degrees(a):g}' for a in pose[3:])}°")
 
 
+def _print_box_model(robot: Robot, model: BoxInverseModel, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps({
+            "region": model.region.tolist(), "roles": model.roles, "excluded": model.excluded,
+            "configurations": [{"roles": c.roles, **{k: getattr(c, k).tolist() for k in
+                                                     ("chord_length", "tension_per_span", "horizontal_force",
+                                                      "vertical_force", "end_tension", "unstretched_length",
+                                                      "max_sag")}} for c in model.configurations],
+        }, indent=2))
+        return
+    console = Console()
+    box = ", ".join(f"{name} {_interval_text(b)}" for name, b in zip(POSE_NAMES, model.region.tolist()))
+    console.print(f"{robot.name} over the pose box {box} (m, rad)")
+    console.print("roles over the box: " + ", ".join(f"{i + 1} {r}" for i, r in enumerate(model.roles)))
+    if not model.configurations:
+        console.print("no equilibrium is possible in this box (within the cables' length and tension limits)")
+        return
+    console.print(f"{len(model.configurations)} possible weak cable configurations "
+                  f"({model.excluded} proven impossible)")
+    span = lambda x, k=1.0, f=".4f": f"[{k * x[0]:{f}}, {k * x[1]:{f}}]"
+    for n, c in enumerate(model.configurations, start=1):
+        taut = ", ".join(str(i + 1) for i in c.taut) or "none"
+        table = Table("cable", "role", "L0 to command (m)", "tension at B (N)", "H (N)", "F_z at B (N)",
+                      "max sag (mm)", title=f"configuration {n}: taut cables {taut}")
+        for i, role in enumerate(c.roles):
+            table.add_row(str(i + 1), role, span(c.unstretched_length[i]), span(c.end_tension[i], f=".1f"),
+                          span(c.horizontal_force[i], f=".1f"), span(c.vertical_force[i], f=".1f"),
+                          span(c.max_sag[i], 1e3, ".1f"))
+        console.print(table)
+    console.print("enclosures hold for every pose of the box and every parameter value within its tolerance, "
+                  "for lengths up to length_max and tensions up to tension_max")
+
+
 def cmd_ik(args: argparse.Namespace) -> int:
     robot = Robot.from_file(args.robot)
-    pose = _pose(args)
     wrench = _floats(args.wrench, 6, "--wrench") if args.wrench else None
+    if args.region is not None:
+        if args.cable_model != "catenary":
+            raise InvalidArgumentError("--region computes the inverse model of catenary cables over a pose box: "
+                                       "use it with --cable-model catenary")
+        if args.plot:
+            raise InvalidArgumentError("--plot draws the cables at one pose: use it with --pose")
+        model = robot.catenary_box_model(_parse_region(args.region, args.deg), wrench=wrench)
+        _print_box_model(robot, model, args.json)
+        return 0
+    pose = _pose(args)
     if args.cable_model == "catenary":
         eq = robot.catenary_inverse(pose, wrench=wrench)
         _print_catenaries(robot, eq, _pose_title(robot, pose), args.json)
@@ -317,10 +359,16 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = command("ik", "point-wise inverse kinematics (nominal parameters): segment chords, or with "
                       "--cable-model catenary the unstretched lengths, end tensions, sag and status of "
-                      "elastic catenary cables holding the platform")
+                      "elastic catenary cables holding the platform; with --region instead of --pose, "
+                      "the guaranteed inverse model over a pose box (every parameter within its tolerance)")
     p.add_argument("robot", help="robot file (TOML)")
-    p.add_argument("--pose", required=True, help="x,y,z,roll,pitch,yaw: m and rad (degrees with --deg)")
-    p.add_argument("--deg", action="store_true", help="the pose's angles are in degrees")
+    where = p.add_mutually_exclusive_group(required=True)
+    where.add_argument("--pose", help="x,y,z,roll,pitch,yaw: m and rad (degrees with --deg)")
+    where.add_argument("--region", metavar="X,Y,Z,ROLL,PITCH,YAW",
+                       help="with --cable-model catenary: a pose box, lo:hi per coordinate (m, rad or degrees "
+                            "with --deg): the weak cable configurations it may hold and enclosures of lengths "
+                            "to command, tensions and sags, proven for every pose and parameter value")
+    p.add_argument("--deg", action="store_true", help="the angles of --pose or --region are in degrees")
     p.add_argument("--cable-model", choices=["segment", "catenary"], default="segment",
                    help="segment: chords only (default); catenary: heavy elastic cables in equilibrium "
                         "with the platform's weight (uses linear_mass and axial_stiffness)")

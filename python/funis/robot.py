@@ -223,6 +223,40 @@ class Robot:
         return CatenaryEquilibrium._from_native(
             self._native.catenary_forward([float(x) for x in lengths], _pose(start), _wrench(wrench)))
 
+    def catenary_box_model(self, region: Sequence[Sequence[float]], *,
+                           wrench: Sequence[Sequence[float]] | Sequence[float] | None = None) -> BoxInverseModel:
+        """The weak cable configurations of elastic catenary cables over the pose box ``region``
+        (6 ``(lo, hi)`` pairs: m and rad), with enclosures of forces, tensions, lengths to
+        command and sags valid for every pose and every parameter value within the tolerances.
+
+        ``wrench`` is the applied wrench beyond the platform's weight (N, N·m about its
+        origin, world frame): 6 values, or 6 ``(lo, hi)`` pairs for an uncertain one.
+
+        Examples
+        --------
+        >>> import funis
+        >>> robot = funis.Robot.from_file("examples/cogiro/robot.toml")
+        >>> model = robot.catenary_box_model([(-0.05, 0.05), (-0.05, 0.05), (1.95, 2.05), (0, 0), (0, 0), (0, 0)])
+        >>> len(model.configurations) >= 1, model.excluded >= 0
+        (True, True)
+        """
+        box = np.asarray(region, dtype=float)
+        if box.shape != (6, 2):
+            raise InvalidArgumentError(f"a pose box is 6 (lo, hi) pairs, got an array of shape {box.shape}")
+        w = np.zeros((6, 2)) if wrench is None else np.asarray(wrench, dtype=float)
+        if w.shape == (6,):
+            w = np.stack([w, w], axis=1)
+        if w.shape != (6, 2):
+            raise InvalidArgumentError(f"a wrench is 6 values or 6 (lo, hi) pairs, got shape {w.shape}")
+        d = json.loads(self._native.catenary_box_model(box[:, 0].tolist(), box[:, 1].tolist(),
+                                                       w[:, 0].tolist(), w[:, 1].tolist()))
+        configurations = [
+            WeakConfiguration(roles=[c["role"] for c in cfg["cables"]],
+                              **{k: np.array([c[k] for c in cfg["cables"]], dtype=float) for k in _ENCLOSURES})
+            for cfg in d["configurations"]
+        ]
+        return BoxInverseModel(region=box, roles=d["roles"], configurations=configurations, excluded=d["excluded"])
+
     def tension_distribution(
         self, pose: Sequence[float], *, method: str = "closed-form", wrench: Sequence[float] | None = None
     ) -> TensionDistribution:
@@ -256,6 +290,76 @@ class Robot:
 
     def __repr__(self) -> str:
         return f"Robot({self.name!r}, {self.n_cables} cables)"
+
+
+_ENCLOSURES = ("chord_length", "tension_per_span", "horizontal_force", "vertical_force", "end_tension",
+               "unstretched_length", "max_sag")
+
+
+@dataclass(frozen=True)
+class WeakConfiguration:
+    """One weak cable configuration (which cables are taut) that a pose box may hold, with
+    enclosures valid at every pose and parameter value of the box.
+
+    Every enclosure is an ``(m, 2)`` array of ``[lo, hi]`` rows, proven in interval arithmetic.
+
+    Attributes
+    ----------
+    roles : list of str
+        ``"taut"`` or ``"slack"`` per cable (taut: horizontal force per unit horizontal span
+        above the weight per unit length).
+    chord_length : numpy.ndarray
+        Chord ‖A_iB_i‖ (m).
+    tension_per_span : numpy.ndarray
+        Horizontal force per horizontal span H/D (N/m).
+    horizontal_force, vertical_force : numpy.ndarray
+        H and F_z (up) that the platform applies on each cable at B (N).
+    end_tension : numpy.ndarray
+        Tension at B (N).
+    unstretched_length : numpy.ndarray
+        Unstretched length to command L0 (m).
+    max_sag : numpy.ndarray
+        Largest distance from the cable to its chord (m).
+    """
+
+    roles: list[str]
+    chord_length: np.ndarray
+    tension_per_span: np.ndarray
+    horizontal_force: np.ndarray
+    vertical_force: np.ndarray
+    end_tension: np.ndarray
+    unstretched_length: np.ndarray
+    max_sag: np.ndarray
+
+    @property
+    def taut(self) -> list[int]:
+        """Indices (from 0) of the taut cables."""
+        return [i for i, r in enumerate(self.roles) if r == "taut"]
+
+
+@dataclass(frozen=True)
+class BoxInverseModel:
+    """The inverse geometrico-static model of a robot with elastic catenary cables over a pose
+    box (thesis Algo. 3.1–3.3): every equilibrium at every pose and parameter value of the box,
+    with lengths within ``length_max`` and tensions within ``tension_max``, is one of
+    ``configurations`` and lies in its enclosures.
+
+    Attributes
+    ----------
+    region : numpy.ndarray
+        ``(6, 2)`` the pose box (m, rad).
+    roles : list of str
+        Per cable over the whole box: ``"taut"``, ``"slack"`` or ``"undetermined"``.
+    configurations : list of WeakConfiguration
+        The configurations not proven impossible (empty: no equilibrium in the box).
+    excluded : int
+        How many candidate configurations were proven impossible.
+    """
+
+    region: np.ndarray
+    roles: list[str]
+    configurations: list[WeakConfiguration]
+    excluded: int
 
 
 def _pose(pose: Sequence[float]) -> list[float]:

@@ -170,6 +170,22 @@ def test_catenary_ik_fk_and_plot(tmp_path) -> None:
     assert "Traceback" not in p.stderr
 
 
+def test_catenary_ik_over_a_pose_box() -> None:
+    region = "-0.05:0.05,-0.05:0.05,1.95:2.05,-0.5:0.5,-0.5:0.5,-0.5:0.5"
+    d = json.loads(run("ik", "examples/cogiro/robot.toml", f"--region={region}", "--deg", "--cable-model",
+                       "catenary", "--json", check_code=0).stdout)
+    assert len(d["roles"]) == 8 and d["configurations"] and d["excluded"] > 0
+    for c in d["configurations"]:
+        assert all(lo <= hi for lo, hi in c["unstretched_length"])
+    text = run("ik", "examples/cogiro/robot.toml", f"--region={region}", "--deg", "--cable-model", "catenary",
+               check_code=0).stdout
+    assert "configurations" in text and "impossible" in text and "L0 to" in text
+    p = run("ik", "examples/cogiro/robot.toml", f"--region={region}", check_code=2)
+    assert "--cable-model catenary" in p.stderr and "Traceback" not in p.stderr
+    p = run("ik", "examples/cogiro/robot.toml", "--region", "0:1,0:1", "--cable-model", "catenary", check_code=2)
+    assert "--region" in p.stderr and "Traceback" not in p.stderr
+
+
 def test_platform_obstacle_job_collide_and_mesh_errors(tmp_path) -> None:
     from pathlib import Path
 

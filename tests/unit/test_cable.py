@@ -115,3 +115,27 @@ def test_robot_equilibrium_with_catenary_cables_balances_the_platform() -> None:
     assert np.allclose((eq.force_on_frame + eq.force_on_platform)[:, 2], -w, atol=1e-9)
     with pytest.raises(funis.ConvergenceError):
         robot.catenary_inverse([0.0, 0.0, 8.0, 0.0, 0.0, 0.0])   # above the exit points: cannot hold it
+
+
+def test_box_model_encloses_the_point_solutions_from_python() -> None:
+    # The nominal CoGiRo (its E uncertain): the Rust test samples 1000 poses and parameter values
+    # per box; here a few poses through the Python API, with an uncertain applied force.
+    robot = funis.Robot.from_file("examples/cogiro/robot.toml")
+    region = [(0.25, 0.35), (-0.25, -0.15), (2.15, 2.25), (0.0, 0.0), (0.0, 0.0), (0.0, 0.03)]
+    wrench = [(0, 0), (0, 0), (-20.0, 0.0), (0, 0), (0, 0), (0, 0)]
+    model = robot.catenary_box_model(region, wrench=wrench)
+    assert model.configurations and len(model.roles) == 8
+    rng = np.random.default_rng(3)
+    lo, hi = np.array(region).T
+    for _ in range(20):
+        pose = rng.uniform(lo, hi)
+        eq = robot.catenary_inverse(pose, wrench=[0, 0, rng.uniform(-20.0, 0.0), 0, 0, 0])
+        match = [c for c in model.configurations if c.roles == eq.status]
+        assert len(match) == 1, eq.status
+        c = match[0]
+        for name, value in (("unstretched_length", eq.unstretched_lengths), ("end_tension", eq.tension_b),
+                            ("max_sag", eq.max_sag)):
+            box = getattr(c, name)
+            assert np.all((box[:, 0] <= value) & (value <= box[:, 1])), (name, value, box)
+    with pytest.raises(funis.InvalidArgumentError):
+        robot.catenary_box_model(region[:5])

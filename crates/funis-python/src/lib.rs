@@ -154,6 +154,37 @@ impl PyRobot {
         static_state_dict(py, &self.0, &core(state)?)
     }
 
+    /// The inverse geometrico-static model over the pose box `[lo, hi]` (m,
+    /// rad) with elastic catenary cables under the weight plus an applied
+    /// wrench in `[applied_lo, applied_hi]`: the weak cable configurations
+    /// and their enclosures, as JSON (intervals as `[lo, hi]`).
+    fn catenary_box_model(
+        &self,
+        py: Python<'_>,
+        lo: [f64; 6],
+        hi: [f64; 6],
+        applied_lo: [f64; 6],
+        applied_hi: [f64; 6],
+    ) -> PyResult<String> {
+        let region = core(IntervalBox::from_bounds(&lo, &hi))?;
+        let applied = core(
+            (0..6)
+                .map(|k| {
+                    Interval::try_new(applied_lo[k], applied_hi[k]).ok_or_else(|| {
+                        funis::Error::InvalidArgument(format!(
+                            "applied wrench component {k}: [{}, {}] is not an interval",
+                            applied_lo[k], applied_hi[k]
+                        ))
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>(),
+        )?;
+        let applied: [Interval; 6] = std::array::from_fn(|k| applied[k]);
+        let model =
+            py.detach(|| funis::cable::inverse_model_over_box(&self.0, &region.0, &applied));
+        to_json(&core(model)?)
+    }
+
     /// Point-wise tension distribution at `pose` (m, rad) balancing the
     /// platform's weight plus `applied` (N, N·m about Q), as JSON.
     fn tension_distribution(
