@@ -310,6 +310,72 @@ def catenary_benchmark() -> list[str]:
     ]
 
 
+def inverse_model_benchmark() -> list[str]:
+    """The inverse model over pose boxes (guaranteed, one call per box) against what a sampling
+    check costs (1000 exact point-wise solves, no guarantee), same boxes, same run; and the SEW
+    job with catenary cables against the segment one."""
+    import numpy as np
+
+    d = np.radians(0.5)
+    cases = [
+        ("cogiro (E uncertain), 0.1 m × 0.1 m × 0.1 m × 1°³ at (0, 0, 2)", "cogiro/robot.toml", None,
+         [(-0.05, 0.05), (-0.05, 0.05), (1.95, 2.05), (-d, d), (-d, d), (-d, d)]),
+        ("cogiro, 0.1 m³ × 1°³ at (1.5, −1, 3)", "cogiro/robot.toml", None,
+         [(1.45, 1.55), (-1.05, -0.95), (2.95, 3.05), (-d, d), (-d, d), (-d, d)]),
+    ]
+    lines = [
+        "## Inverse model over pose boxes with catenary cables (issue 4, item 5)",
+        "",
+        "`Robot.catenary_box_model`: every weak cable configuration of the box with enclosures of forces, "
+        "tensions, lengths to command and sags, valid at every pose and parameter value. Baseline: 1,000 "
+        "exact inverse geometrico-static solves (`Robot.catenary_inverse`) at poses drawn in the box, "
+        "nominal parameters: what a sampling check costs, with no guarantee. Over-estimation: enclosure "
+        "width over the sampled range of the 1,000 solutions, in the configuration they fall in (median "
+        "over the cables); CoGiRo is redundant (8 cables), so its enclosures cover every tension "
+        "distribution and the solver samples one.",
+        "",
+        "| box | model | configurations | 1,000 exact solves | ratio | L0 width / sampled | T_B width / sampled |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    rng = np.random.default_rng(5)
+    for title, path, _, region in cases:
+        robot = funis.Robot.from_file(ROOT / "examples" / path)
+        t = time.perf_counter()
+        model = robot.catenary_box_model(region)
+        model_s = time.perf_counter() - t
+        lo, hi = np.array(region).T
+        poses = rng.uniform(lo, hi, (1000, 6))
+        t = time.perf_counter()
+        eqs = [robot.catenary_inverse(p) for p in poses]
+        solve_s = time.perf_counter() - t
+        by_roles = {}
+        for eq in eqs:
+            by_roles.setdefault(tuple(eq.status), []).append(eq)
+        roles, members = max(by_roles.items(), key=lambda kv: len(kv[1]))
+        cfg = next(c for c in model.configurations if tuple(c.roles) == roles)
+        l0 = np.array([e.unstretched_lengths for e in members])
+        tb = np.array([e.tension_b for e in members])
+        ratio = lambda box, samples: float(np.median((box[:, 1] - box[:, 0]) / np.ptp(samples, axis=0)))
+        lines.append(f"| {title} | {model_s * 1e3:.1f} ms | {len(model.configurations)} "
+                     f"({model.excluded} excluded) | {solve_s * 1e3:.0f} ms | × {solve_s / model_s:.1f} | "
+                     f"× {ratio(cfg.unstretched_length, l0):.1f} | × {ratio(cfg.end_tension, tb):.1f} |")
+    lines += ["", "### SEW of CoGiRo, segment and catenary cables", "",
+              "`examples/cogiro/sew.toml` and `examples/cogiro/sew_catenary.toml` (same region and ε; the catenary "
+              "SEW needs an existence proof per box: lengths ≤ length_max and tensions ≤ tension_max hold the "
+              "platform at every pose and parameter value).", "",
+              "| job | verdict | time | boxes evaluated | inside volume |", "|---|---|---|---|---|"]
+    times = {}
+    for name in ("cogiro/sew", "cogiro/sew_catenary"):
+        a = funis.analyze(ROOT / "examples" / f"{name}.toml")
+        v = a.volumes
+        times[name] = a.time_s
+        lines.append(f"| `{name}.toml` | {a.verdict} | {a.time_s:.2f} s | {a.counts['evaluated']:,} | "
+                     f"{100 * v['inside'] / (v['total'] or 1.0):.2f} % |")
+    lines += ["", f"Ratio catenary / segment: × {times['cogiro/sew_catenary'] / max(times['cogiro/sew'], 1e-9):.0f} "
+              "in time.", ""]
+    return lines
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="coarser cases only (a smoke run)")
@@ -339,6 +405,8 @@ def main() -> None:
     statics = statics_jobs_benchmark()
     print("case: catenary", file=sys.stderr)
     catenary = catenary_benchmark()
+    print("case: inverse model over pose boxes", file=sys.stderr)
+    inverse_model = inverse_model_benchmark()
     crit = criterion_results()
     lines = [
         "# Benchmarks",
@@ -372,6 +440,7 @@ def main() -> None:
     lines += caspr
     lines += statics
     lines += catenary
+    lines += inverse_model
     lines += collision_section(crit)
     if crit:
         lines += ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",

@@ -135,7 +135,8 @@ def _print_catenaries(robot: Robot, eq: CatenaryEquilibrium, title: str, as_json
     console = Console()
     console.print(table)
     console.print(f"equilibrium residual {eq.residual:.3e} N after {eq.iterations} Newton iterations "
-                  "(elastic catenary cables, nominal parameters)")
+                  f"({'massless elastic' if robot.cable_model == 'elastic' else 'elastic catenary'} cables, "
+                  "nominal parameters)")
 
 
 def _pose_title(robot: Robot, pose: Sequence[float]) -> str:
@@ -178,9 +179,11 @@ def _print_box_model(robot: Robot, model: BoxInverseModel, as_json: bool) -> Non
 
 def cmd_ik(args: argparse.Namespace) -> int:
     robot = Robot.from_file(args.robot)
+    model = args.cable_model or robot.cable_model
+    robot = robot.with_cable_model(model)
     wrench = _floats(args.wrench, 6, "--wrench") if args.wrench else None
     if args.region is not None:
-        if args.cable_model != "catenary":
+        if model != "catenary":
             raise InvalidArgumentError("--region computes the inverse model of catenary cables over a pose box: "
                                        "use it with --cable-model catenary")
         if args.plot:
@@ -189,7 +192,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
         _print_box_model(robot, model, args.json)
         return 0
     pose = _pose(args)
-    if args.cable_model == "catenary":
+    if model != "segment":
         eq = robot.catenary_inverse(pose, wrench=wrench)
         _print_catenaries(robot, eq, _pose_title(robot, pose), args.json)
         if args.plot:
@@ -200,7 +203,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
                 Console().print(f"cable profiles written to {written}")
         return 0
     if args.plot:
-        raise InvalidArgumentError("--plot draws catenary cables: use it with --cable-model catenary")
+        raise InvalidArgumentError("--plot draws catenary cables: use it with --cable-model catenary or elastic")
     ik = robot.inverse_kinematics(pose)
     if args.json:
         print(json.dumps({"pose": pose, "lengths": ik.lengths.tolist(), "chords": ik.chords.tolist(),
@@ -369,9 +372,11 @@ def build_parser() -> argparse.ArgumentParser:
                             "with --deg): the weak cable configurations it may hold and enclosures of lengths "
                             "to command, tensions and sags, proven for every pose and parameter value")
     p.add_argument("--deg", action="store_true", help="the angles of --pose or --region are in degrees")
-    p.add_argument("--cable-model", choices=["segment", "catenary"], default="segment",
-                   help="segment: chords only (default); catenary: heavy elastic cables in equilibrium "
-                        "with the platform's weight (uses linear_mass and axial_stiffness)")
+    p.add_argument("--cable-model", choices=["segment", "elastic", "catenary"],
+                   help="default: the robot file's cable_model. segment: chords only; elastic: massless cables "
+                        "stretched by the tensions holding the platform (uses axial_stiffness); catenary: heavy "
+                        "elastic cables in equilibrium with the platform's weight (uses linear_mass and "
+                        "axial_stiffness)")
     p.add_argument("--wrench", metavar="FX,FY,FZ,MX,MY,MZ",
                    help="with --cable-model catenary: applied wrench, N and N·m about the platform origin")
     p.add_argument("--plot", metavar="PNG", help="with --cable-model catenary: draw the cables' shapes and sag")

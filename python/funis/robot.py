@@ -170,6 +170,23 @@ class Robot:
         """Number of cables."""
         return self._native.n_cables
 
+    @property
+    def cable_model(self) -> str:
+        """The robot file's cable model: ``"segment"``, ``"elastic"`` or ``"catenary"``."""
+        return self._native.cable_model
+
+    def with_cable_model(self, name: str) -> "Robot":
+        """The same robot with the cable model ``name`` (``"segment"``, ``"elastic"``: massless
+        and stretched by its tension, or ``"catenary"``: heavy and elastic).
+
+        Examples
+        --------
+        >>> import funis
+        >>> funis.Robot.from_file("examples/cogiro/robot.toml").with_cable_model("catenary").cable_model
+        'catenary'
+        """
+        return Robot(self._native.with_cable_model(name))
+
     def to_dict(self) -> dict[str, Any]:
         """The resolved robot: every parameter as ``[lo, hi]`` in SI units."""
         return json.loads(self._native.to_json())

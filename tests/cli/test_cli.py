@@ -170,6 +170,20 @@ def test_catenary_ik_fk_and_plot(tmp_path) -> None:
     assert "Traceback" not in p.stderr
 
 
+def test_catenary_sew_job(tmp_path) -> None:
+    d = json.loads(run("analyze", "examples/cogiro/sew_catenary.toml", "--json", "--out", str(tmp_path / "c"),
+                       check_code=0).stdout)
+    assert d["verdict"] == "valid" and d["counts"]["inside"] > 0
+    from pathlib import Path
+
+    job = Path("examples/cogiro/sew_catenary.toml").read_text().replace(
+        'robot = "robot.toml"', f'robot = "{Path("examples/thesis6/robot_surveyed.toml").resolve()}"')
+    bad = tmp_path / "bad.toml"
+    bad.write_text(job.replace('cable_model = "catenary"', 'cable_model = "chain"'))
+    p = run("analyze", str(bad), check_code=2)
+    assert "cable_model" in p.stderr and "chain" in p.stderr and "Traceback" not in p.stderr
+
+
 def test_catenary_ik_over_a_pose_box() -> None:
     region = "-0.05:0.05,-0.05:0.05,1.95:2.05,-0.5:0.5,-0.5:0.5,-0.5:0.5"
     d = json.loads(run("ik", "examples/cogiro/robot.toml", f"--region={region}", "--deg", "--cable-model",

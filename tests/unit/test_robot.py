@@ -68,6 +68,33 @@ def test_file_errors_are_input_file_errors(tmp_path) -> None:
         funis.Robot.from_file(tmp_path / "missing.toml")
 
 
+def test_cable_models(tmp_path) -> None:
+    text = ("cable_model = \"{}\"\n[platform]\nmass = 1\n[[cable]]\nexit_point = [0, 0, 1]\n"
+            "platform_point = [0, 0, 0]\nlength_max = 2\n{}")
+    for model, extra in (("segment", ""), ("elastic", "axial_stiffness = 1e5\n"),
+                         ("catenary", "linear_mass = 0.1\n")):
+        path = tmp_path / f"{model}.toml"
+        path.write_text(text.format(model, extra))
+        assert funis.Robot.from_file(path).cable_model == model
+    path = tmp_path / "bad.toml"
+    path.write_text(text.format("catenary", ""))
+    with pytest.raises(funis.InputFileError, match="linear_mass") as e:
+        funis.Robot.from_file(path)
+    assert e.value.key == "cable_model"
+    path.write_text(text.format("rope", ""))
+    with pytest.raises(funis.InputFileError, match="expected \"segment\", \"elastic\" or \"catenary\""):
+        funis.Robot.from_file(path)
+    robot = funis.Robot.from_file("examples/cogiro/robot.toml")
+    assert robot.cable_model == "segment" and robot.with_cable_model("elastic").cable_model == "elastic"
+    with pytest.raises(funis.InvalidArgumentError):
+        robot.with_cable_model("rope")
+    # Massless elastic cables: shorter than their chords by the stretch τ/ES.
+    pose = [0.0, 0.0, 2.0, 0.0, 0.0, 0.0]
+    eq = robot.with_cable_model("elastic").catenary_inverse(pose)
+    chords = robot.inverse_kinematics(pose).lengths
+    assert np.all(eq.unstretched_lengths < chords) and np.allclose(eq.max_sag, 0.0, atol=1e-12)
+
+
 @settings(max_examples=100, deadline=None)
 @given(st.lists(st.floats(-0.8, 0.8), min_size=3, max_size=3), st.lists(st.floats(-0.2, 0.2), min_size=3, max_size=3))
 def test_tension_distributions_balance_the_weight(p, angles) -> None:

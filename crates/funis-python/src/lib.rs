@@ -100,6 +100,33 @@ impl PyRobot {
         self.0.n_cables()
     }
 
+    /// The cable model: `"segment"`, `"elastic"` or `"catenary"`.
+    #[getter]
+    fn cable_model(&self) -> &'static str {
+        match self.0.cable_model {
+            funis::robot::CableModel::Segment => "segment",
+            funis::robot::CableModel::Elastic => "elastic",
+            funis::robot::CableModel::Catenary => "catenary",
+        }
+    }
+
+    /// The same robot with another cable model.
+    fn with_cable_model(&self, name: &str) -> PyResult<PyRobot> {
+        let model = match name {
+            "segment" => funis::robot::CableModel::Segment,
+            "elastic" => funis::robot::CableModel::Elastic,
+            "catenary" => funis::robot::CableModel::Catenary,
+            other => {
+                return core(Err(funis::Error::InvalidArgument(format!(
+                "unknown cable model {other:?}: expected \"segment\", \"elastic\" or \"catenary\""
+            ))))
+            }
+        };
+        let mut robot = self.0.clone();
+        robot.cable_model = model;
+        Ok(PyRobot(robot))
+    }
+
     /// The resolved robot as JSON (every parameter `[lo, hi]`, SI units).
     fn to_json(&self) -> PyResult<String> {
         to_json(&self.0)

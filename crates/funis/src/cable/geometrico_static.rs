@@ -30,14 +30,14 @@
 //! Both backtrack on `‖r‖`, stop when `‖r‖ ≤ 1e-9·(weight + ‖w_ext‖)` and
 //! report non-convergence as [`Error::NoConvergence`]. The nominal values
 //! (midpoints) of every parameter are used; a cable without an axial
-//! stiffness is inextensible, one without a linear mass massless (a
-//! segment). Each cable's role: *taut* when its horizontal force per unit
+//! stiffness is inextensible, one without a linear mass (or of a robot
+//! whose `cable_model` is `elastic`) massless (a segment). Each cable's role: *taut* when its horizontal force per unit
 //! horizontal span `H/D` exceeds its weight per unit length, *slack*
 //! otherwise (thesis eq. 3.42, the definition of the weak cable
 //! configurations, [`super::inverse_model_over_box`]).
 
 use super::{solve_end_force, CableProperties, CableRole, Catenary};
-use crate::robot::{inverse_kinematics, Geometry, Pose, Robot};
+use crate::robot::{inverse_kinematics, CableModel, Geometry, Pose, Robot};
 use crate::statics::{nominal_weight_wrench, tension_distribution, TensionMethod};
 use crate::Error;
 use nalgebra::{DMatrix, DVector};
@@ -107,7 +107,10 @@ fn properties(robot: &Robot) -> Result<Vec<CableProperties>, Error> {
         .cables
         .iter()
         .map(|c| CableProperties {
-            weight_per_length: c.linear_mass.map_or(0.0, |m| m.mid() * -g[2]),
+            weight_per_length: match robot.cable_model {
+                CableModel::Elastic => 0.0,
+                _ => c.linear_mass.map_or(0.0, |m| m.mid() * -g[2]),
+            },
             axial_stiffness: c.axial_stiffness.map_or(f64::INFINITY, |k| k.mid()),
         })
         .collect())

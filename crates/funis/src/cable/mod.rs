@@ -6,6 +6,7 @@
 
 mod attack_angle;
 mod catenary;
+mod catenary_workspaces;
 mod enclosure;
 mod geometrico_static;
 mod sag;
@@ -18,6 +19,7 @@ pub use catenary::{
     solve_end_force, solve_length_for_horizontal_force, solve_length_for_tension, CableProperties,
     Catenary, EndForce, SolveReport,
 };
+pub use catenary_workspaces::CatenaryWorkspace;
 pub use enclosure::CatenaryBox;
 pub use geometrico_static::{
     forward_geometrico_static, inverse_geometrico_static, CableState, StaticState,

@@ -71,13 +71,14 @@
 //!
 //! # Assumptions (stated, and checked by the tests on the exact solutions)
 //!
-//! Gravity along −z; every cable's unstretched length at most its
+//! Gravity along −z (a robot whose `cable_model` is `elastic` has massless
+//! cables here); every cable's unstretched length at most its
 //! `length_max` (which bounds its weight) and its tension at B at most its
 //! `tension_max` (or `breaking_load`; unbounded if neither is given).
 //! Equilibria beyond these limits are not commandable and not enclosed.
 
 use crate::interval::Interval;
-use crate::robot::Robot;
+use crate::robot::{CableModel, Robot};
 use crate::statics::{star_wrench_matrix, verified_lower_bound, weight_wrench_enclosure};
 use crate::workspace::{orientation, position};
 use crate::Error;
@@ -144,18 +145,29 @@ pub struct BoxInverseModel {
 }
 
 /// One cable's data over the box.
-struct BoxCable {
-    span: Interval,
-    rise: Interval,
-    chord: Interval,
-    weight_per_length: Interval,
-    stiffness: Option<Interval>,
-    max_length: f64,
-    max_tension: f64,
+pub(super) struct BoxCable {
+    pub span: Interval,
+    pub rise: Interval,
+    pub chord: Interval,
+    pub weight_per_length: Interval,
+    pub stiffness: Option<Interval>,
+    pub max_length: f64,
+    pub min_tension: f64,
+    pub max_tension: f64,
+}
+
+impl BoxCable {
+    /// `[0, w·length_max]`: the cable's weight, and the first bound of `s`.
+    pub(super) fn weight_range(&self) -> Interval {
+        Interval::new(
+            0.0,
+            (self.weight_per_length * Interval::point(self.max_length)).hi(),
+        )
+    }
 }
 
 /// The linear system of the module documentation, as `G·x ≤ h`.
-struct Polytope {
+pub(super) struct Polytope {
     g: DMatrix<f64>,
     h: Vec<f64>,
     m: usize,
@@ -164,7 +176,10 @@ struct Polytope {
 impl Polytope {
     /// Rigorous bounds of every `T*_i` within `limits` (`T*` then `s`), or
     /// `None` when the polytope is proven empty.
-    fn enclose(&self, limits: &[(f64, f64)]) -> Option<Vec<Interval>> {
+    pub(super) fn enclose(&self, limits: &[(f64, f64)]) -> Option<Vec<Interval>> {
+        if !consistent(limits) {
+            return None;
+        }
         let n = limits.len();
         let mut out = Vec::with_capacity(self.m);
         for i in 0..self.m {
@@ -207,13 +222,81 @@ fn box_cables(robot: &Robot, region: &[Interval]) -> Result<Vec<BoxCable>, Error
                 span,
                 rise: d[2],
                 chord: d.norm_squared().sqrt(),
-                weight_per_length: c.linear_mass.map_or(Interval::ZERO, |mu| mu * g),
+                weight_per_length: match robot.cable_model {
+                    CableModel::Elastic => Interval::ZERO,
+                    _ => c.linear_mass.map_or(Interval::ZERO, |mu| mu * g),
+                },
                 stiffness: c.axial_stiffness,
                 max_length: c.length_max.hi(),
+                min_tension: c.tension_min.map_or(0.0, |t| t.lo().max(0.0)),
                 max_tension,
             }
         })
         .collect())
+}
+
+/// The equilibrium over a pose box as the linear system of the module
+/// documentation: `A·x = b` with `x = (T*, s)`, its interval columns, and
+/// the polytope of its solutions.
+pub(super) struct BoxSystem {
+    pub cables: Vec<BoxCable>,
+    /// Columns of `A`: the `T*_i` ones, then the `s_i` ones.
+    pub columns: Vec<[Interval; 6]>,
+    /// `b = −(w_weight + w_applied)`.
+    pub rhs: Vec<Interval>,
+    pub polytope: Polytope,
+}
+
+impl BoxSystem {
+    pub(super) fn new(
+        robot: &Robot,
+        region: &[Interval],
+        applied: &[Interval; 6],
+    ) -> Result<BoxSystem, Error> {
+        if region.len() != 6 {
+            return Err(Error::InvalidArgument(format!(
+                "a pose box has 6 sides, found {}",
+                region.len()
+            )));
+        }
+        let cables = box_cables(robot, region)?;
+        let m = cables.len();
+        let star = star_wrench_matrix(robot, region);
+        let rotations = orientation(region);
+        let weight = weight_wrench_enclosure(robot, region);
+        let mut columns = star;
+        for c in &robot.cables {
+            let qb = rotations.rotate(&c.platform_point);
+            columns.push([
+                Interval::ZERO,
+                Interval::ZERO,
+                -Interval::ONE,
+                -qb[1],
+                qb[0],
+                Interval::ZERO,
+            ]);
+        }
+        let rhs: Vec<Interval> = (0..6).map(|k| -(weight[k] + applied[k])).collect();
+        let polytope = Polytope {
+            g: DMatrix::from_fn(12, 2 * m, |r, j| {
+                if r < 6 {
+                    columns[j][r].lo()
+                } else {
+                    -columns[j][r - 6].hi()
+                }
+            }),
+            h: (0..12)
+                .map(|r| if r < 6 { rhs[r].hi() } else { -rhs[r - 6].lo() })
+                .collect(),
+            m,
+        };
+        Ok(BoxSystem {
+            cables,
+            columns,
+            rhs,
+            polytope,
+        })
+    }
 }
 
 /// The weak cable configurations possible over the pose box `region` under
@@ -230,47 +313,11 @@ pub fn inverse_model_over_box(
     region: &[Interval],
     applied: &[Interval; 6],
 ) -> Result<BoxInverseModel, Error> {
-    if region.len() != 6 {
-        return Err(Error::InvalidArgument(format!(
-            "a pose box has 6 sides, found {}",
-            region.len()
-        )));
-    }
-    let cables = box_cables(robot, region)?;
+    let system = BoxSystem::new(robot, region, applied)?;
+    let (cables, polytope) = (&system.cables, &system.polytope);
     let m = cables.len();
-    let columns = star_wrench_matrix(robot, region);
-    let rotations = orientation(region);
-    let weight = weight_wrench_enclosure(robot, region);
-    // x = (T*_1..m, s_1..m); A·x = b.
-    let mut a = vec![[Interval::ZERO; 6]; 2 * m];
-    for (i, c) in robot.cables.iter().enumerate() {
-        a[i] = columns[i];
-        let qb = rotations.rotate(&c.platform_point);
-        a[m + i] = [
-            Interval::ZERO,
-            Interval::ZERO,
-            -Interval::ONE,
-            -qb[1],
-            qb[0],
-            Interval::ZERO,
-        ];
-    }
-    let b: Vec<Interval> = (0..6).map(|k| -(weight[k] + applied[k])).collect();
-    let polytope = Polytope {
-        g: DMatrix::from_fn(12, 2 * m, |r, j| {
-            if r < 6 {
-                a[j][r].lo()
-            } else {
-                -a[j][r - 6].hi()
-            }
-        }),
-        h: (0..12)
-            .map(|r| if r < 6 { b[r].hi() } else { -b[r - 6].lo() })
-            .collect(),
-        m,
-    };
     let roles_open: Vec<CableRole> = vec![CableRole::Undetermined; m];
-    let Some(open) = refine(&polytope, &cables, &roles_open) else {
+    let Some(open) = refine(polytope, cables, &roles_open, false, PASSES) else {
         return Ok(BoxInverseModel {
             roles: roles_open,
             configurations: Vec::new(),
@@ -304,7 +351,7 @@ pub fn inverse_model_over_box(
                 CableRole::Slack
             };
         }
-        match refine(&polytope, &cables, &chosen) {
+        match refine(polytope, cables, &chosen, false, PASSES) {
             Some(cables) => configurations.push(WeakConfiguration { cables }),
             None => excluded += 1,
         }
@@ -316,31 +363,49 @@ pub fn inverse_model_over_box(
     })
 }
 
-/// Passes of [`refine`]: each bounds `s` with the previous pass's lengths
-/// and tensions.
+/// Whether no equilibrium with the given roles exists in the box, proven by
+/// one verified LP (the dual bound of `min 0` above 0), with `s_i ∈ [0,
+/// w·length_max]`: the cheap test of [`refine`]'s first pass.
+pub(super) fn proven_empty(
+    polytope: &Polytope,
+    cables: &[BoxCable],
+    roles: &[CableRole],
+    tension_floor: bool,
+) -> bool {
+    let s: Vec<Interval> = cables.iter().map(BoxCable::weight_range).collect();
+    let limits = limits(cables, roles, &s, tension_floor);
+    if !consistent(&limits) {
+        return true;
+    }
+    verified_lower_bound(&polytope.g, &polytope.h, &limits, &vec![0.0; limits.len()]) > 0.0
+}
+
+/// Whether every limit has `lo ≤ hi`.
+fn consistent(limits: &[(f64, f64)]) -> bool {
+    limits.iter().all(|l| l.0 <= l.1)
+}
+
+/// Passes of [`refine`] in the inverse model: each bounds `s` with the
+/// previous pass's lengths and tensions.
 const PASSES: usize = 4;
 
 /// The enclosures of every cable for the given roles (`Undetermined`: either),
 /// or `None` when the LP polytope is proven empty. Each pass re-bounds the
-/// vertical forces `s_i` with the previous one's enclosures.
-fn refine(
+/// vertical forces `s_i` with the previous one's enclosures. With
+/// `tension_floor`, only equilibria with tensions at B of at least
+/// `tension_min` are considered (`T_B ≤ T*·C + s`).
+pub(super) fn refine(
     polytope: &Polytope,
     cables: &[BoxCable],
     roles: &[CableRole],
+    tension_floor: bool,
+    passes: usize,
 ) -> Option<Vec<CableEnclosure>> {
-    let mut weights: Vec<Interval> = cables
-        .iter()
-        .map(|c| {
-            Interval::new(
-                0.0,
-                (c.weight_per_length * Interval::point(c.max_length)).hi(),
-            )
-        })
-        .collect();
+    let mut weights: Vec<Interval> = cables.iter().map(BoxCable::weight_range).collect();
     let mut s = weights.clone();
     let mut out = Vec::new();
-    for _ in 0..PASSES {
-        let t = polytope.enclose(&limits(cables, roles, &s))?;
+    for _ in 0..passes {
+        let t = polytope.enclose(&limits(cables, roles, &s, tension_floor))?;
         out.clear();
         for i in 0..cables.len() {
             let (e, s_i, weight) = enclose_cable(&cables[i], roles[i], t[i], s[i], weights[i]);
@@ -355,8 +420,14 @@ fn refine(
     Some(out)
 }
 
-/// The LP limits of `x = (T*, s)` for the given roles and ranges of `s`.
-fn limits(cables: &[BoxCable], roles: &[CableRole], s: &[Interval]) -> Vec<(f64, f64)> {
+/// The LP limits of `x = (T*, s)` for the given roles and ranges of `s`
+/// (and tensions at B of at least `tension_min` with `tension_floor`).
+fn limits(
+    cables: &[BoxCable],
+    roles: &[CableRole],
+    s: &[Interval],
+    tension_floor: bool,
+) -> Vec<(f64, f64)> {
     let mut out: Vec<(f64, f64)> = cables
         .iter()
         .zip(roles.iter().zip(s))
@@ -367,11 +438,20 @@ fn limits(cables: &[BoxCable], roles: &[CableRole], s: &[Interval]) -> Vec<(f64,
             } else {
                 f64::INFINITY
             };
-            match role {
+            // T_B ≤ T*·C + s, so T_B ≥ τ_min needs T* ≥ (τ_min − s)/C.
+            let floor = if tension_floor && c.min_tension > 0.0 {
+                ((Interval::point(c.min_tension) - *s) / c.chord)
+                    .lo()
+                    .max(0.0)
+            } else {
+                0.0
+            };
+            let (lo, hi) = match role {
                 CableRole::Taut => (c.weight_per_length.lo(), hi),
                 CableRole::Slack => (0.0, c.weight_per_length.hi().min(hi)),
                 CableRole::Undetermined => (0.0, hi),
-            }
+            };
+            (lo.max(floor), hi)
         })
         .collect();
     out.extend(s.iter().map(|s| (s.lo(), s.hi())));
@@ -386,7 +466,7 @@ fn limits(cables: &[BoxCable], roles: &[CableRole], s: &[Interval]) -> Vec<(f64,
 /// weights in `[a, b]` the mean lies within `κ·L0` of either end, `κ =
 /// √ρ/(1 + √ρ)`, `ρ = a/b ≥ T_min/T_max` along the cable (the extreme weight
 /// functions are two-valued; the bound holds for any ES).
-fn enclose_cable(
+pub(super) fn enclose_cable(
     c: &BoxCable,
     role: CableRole,
     t: Interval,
@@ -502,6 +582,7 @@ mod tests {
                 weight_per_length: Interval::point(w),
                 stiffness: ea.is_finite().then(|| Interval::point(ea)),
                 max_length: 2.0 * chord,
+                min_tension: 0.0,
                 max_tension: f64::INFINITY,
             };
             // Enclosures as tight as the exact values, widened by 1e-12.

@@ -1,7 +1,7 @@
 //! Job files (TOML): a robot, the required workspace, constraints, solver
 //! settings and outputs. See `docs/FORMAT.md`.
 
-use super::robot_file::read_robot;
+use super::robot_file::{cable_model_problem, parse_cable_model, read_robot};
 use super::toml_reader::{Document, FileError, Table, Value};
 use crate::interval::{Interval, IntervalBox};
 use crate::solver::{Bisection, Measure, PaveSettings, Traversal};
@@ -26,6 +26,7 @@ pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
         root.deny_unknown(&[
             "name",
             "robot",
+            "cable_model",
             "workspace",
             "constraint",
             "solver",
@@ -38,7 +39,13 @@ pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
         if !robot_file.is_file() {
             return Err(robot_value.error(format!("robot file {} not found", robot_file.display())));
         }
-        let robot = read_robot(&robot_file)?;
+        let mut robot = read_robot(&robot_file)?;
+        if let Some(v) = root.get("cable_model") {
+            robot.cable_model = parse_cable_model(&v)?;
+            if let Some(problem) = cable_model_problem(&robot) {
+                return Err(v.error(format!("{problem} (robot file {})", robot_file.display())));
+            }
+        }
         let name = root.name_or_file_stem()?;
         let ws_value = root.required(
             "workspace",

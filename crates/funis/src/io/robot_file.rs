@@ -1,6 +1,6 @@
 //! Robot files (TOML, SI units): see `docs/FORMAT.md`.
 
-use super::toml_reader::{Document, FileError, Table};
+use super::toml_reader::{Document, FileError, Table, Value};
 use crate::interval::{IVec3, Interval};
 use crate::robot::{Cable, CableModel, Platform, Robot};
 use std::path::Path;
@@ -46,17 +46,10 @@ pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
                 IVec3([Interval::ZERO, Interval::ZERO, -g])
             }
         };
-        let cable_model = match root.get("cable_model") {
-            None => CableModel::Segment,
-            Some(v) => match v.as_str()? {
-                "segment" => CableModel::Segment,
-                other => {
-                    return Err(v.error(format!(
-                        "unknown cable model \"{other}\"; this version supports \"segment\""
-                    )))
-                }
-            },
-        };
+        let cable_model_value = root.get("cable_model");
+        let cable_model = cable_model_value
+            .as_ref()
+            .map_or(Ok(CableModel::Segment), parse_cable_model)?;
         let platform_value = root.required(
             "platform",
             "a [platform] table with mass (kg) and centre_of_mass (m)",
@@ -91,13 +84,61 @@ pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
         if cables.is_empty() {
             return Err(cables_value.error("a robot needs at least one [[cable]]"));
         }
-        Ok(Robot {
+        let robot = Robot {
             name,
             cables,
             platform,
             gravity,
             cable_model,
-        })
+        };
+        if let (Some(v), Some(problem)) = (&cable_model_value, cable_model_problem(&robot)) {
+            return Err(v.error(problem));
+        }
+        Ok(robot)
+    })
+}
+
+/// A `cable_model` value: `"segment"`, `"elastic"` or `"catenary"`.
+pub(super) fn parse_cable_model(v: &Value<'_>) -> Result<CableModel, FileError> {
+    match v.as_str()? {
+        "segment" => Ok(CableModel::Segment),
+        "elastic" => Ok(CableModel::Elastic),
+        "catenary" => Ok(CableModel::Catenary),
+        other => Err(v.error(format!(
+            "unknown cable model \"{other}\": expected \"segment\", \"elastic\" or \"catenary\""
+        ))),
+    }
+}
+
+/// What the robot lacks for its cable model, if anything: an axial
+/// stiffness on every cable for `elastic`, a linear mass and gravity along
+/// −z for `catenary`.
+pub(super) fn cable_model_problem(robot: &Robot) -> Option<String> {
+    let (key, what) = match robot.cable_model {
+        CableModel::Segment => return None,
+        CableModel::Elastic => (
+            "axial_stiffness",
+            "an elastic cable needs its axial stiffness E·S0 (N)",
+        ),
+        CableModel::Catenary => (
+            "linear_mass",
+            "a catenary cable needs its linear mass (kg/m)",
+        ),
+    };
+    let missing = robot.cables.iter().position(|c| match robot.cable_model {
+        CableModel::Elastic => c.axial_stiffness.is_none(),
+        _ => c.linear_mass.is_none(),
+    });
+    if let Some(i) = missing {
+        return Some(format!(
+            "cable {} has no `{key}`: {what}; give it in [cable_defaults] or in the cable",
+            i + 1
+        ));
+    }
+    let g = robot.gravity;
+    let along_z = g[0] == Interval::ZERO && g[1] == Interval::ZERO;
+    (robot.cable_model == CableModel::Catenary && !along_z).then(|| {
+        "the catenary model needs gravity along −z (give `gravity` as a number)".to_string()
     })
 }
 

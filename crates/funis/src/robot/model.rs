@@ -11,6 +11,15 @@ pub enum CableModel {
     /// workspace and of the segment statics).
     #[default]
     Segment,
+    /// Elastic segment: massless, straight, stretched by its tension (Hooke,
+    /// `axial_stiffness`). Its statics are the segment's; its lengths to
+    /// command are shorter than the chords.
+    Elastic,
+    /// Elastic catenary (Irvine): heavy and elastic, sagging under its
+    /// weight (`linear_mass`, `axial_stiffness`; inextensible without the
+    /// latter). The SEW and WFW constraints then use the inverse model over
+    /// pose boxes.
+    Catenary,
 }
 
 /// One cable, from its exit point on the base to its attachment point on the

@@ -16,7 +16,7 @@ pub use linear_systems::{
 };
 pub use strong_feasibility::strongly_feasible;
 pub use tension_distribution::{tension_distribution, TensionDistribution, TensionMethod};
-pub(crate) use verified_lp::verified_lower_bound;
+pub(crate) use verified_lp::{centred_solution, pivoted_columns, verified_lower_bound};
 pub use wrench_closure::{is_wrench_closure_f64, WrenchClosure};
 pub use wrench_feasibility::WrenchFeasible;
 pub use wrench_matrix::{nominal_weight_wrench, star_wrench_matrix, weight_wrench, wrench_matrix};

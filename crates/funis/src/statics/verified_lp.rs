@@ -76,7 +76,7 @@ pub(super) fn farkas_vector(w: &DMatrix<f64>, b: &[f64], with_rhs: bool) -> Opti
 }
 
 /// `T̂` with `W·T̂ = b` and the largest margin `s > 0` inside the limits.
-pub(super) fn centred_solution(
+pub(crate) fn centred_solution(
     w: &DMatrix<f64>,
     b: &[f64],
     limits: &[(f64, f64)],
@@ -194,11 +194,7 @@ pub(super) fn verify_interior_within(
     t_hat: &[f64],
     limits: &[(f64, f64)],
 ) -> bool {
-    let qr = mid.clone().col_piv_qr();
-    // The pivoted QR's column order puts six well-conditioned columns first.
-    let mut index_row = DMatrix::from_fn(1, mid.ncols(), |_, j| j as f64);
-    qr.p().permute_columns(&mut index_row);
-    let order: Vec<usize> = index_row.iter().map(|&j| j as usize).collect();
+    let order = pivoted_columns(mid);
     let (basic, nonbasic) = order.split_at(6);
     if nonbasic
         .iter()
@@ -225,6 +221,15 @@ pub(super) fn verify_interior_within(
     // The cheap enclosure first; the tighter Hansen–Bliek–Rohn one only when
     // it is not enough.
     within(enclose_solutions(&a_b, &b)) || within(enclose_solutions_hbr(&a_b, &b))
+}
+
+/// The columns of `mid` in the order of a column-pivoted QR: the first six
+/// are well conditioned (the basis of the Jansson-style checks).
+pub(crate) fn pivoted_columns(mid: &DMatrix<f64>) -> Vec<usize> {
+    let qr = mid.clone().col_piv_qr();
+    let mut index_row = DMatrix::from_fn(1, mid.ncols(), |_, j| j as f64);
+    qr.p().permute_columns(&mut index_row);
+    index_row.iter().map(|&j| j as usize).collect()
 }
 
 /// A rigorous lower bound of `min c·x` over `{G·x ≤ h, lo ≤ x ≤ hi}`

@@ -3,8 +3,9 @@
 //! is proven), and conclude valid / invalid / undetermined.
 
 use super::{CableLength, Inclination, POSE_DIM};
+use crate::cable::CatenaryWorkspace;
 use crate::interval::{Interval, IntervalBox};
-use crate::robot::Robot;
+use crate::robot::{CableModel, Robot};
 use crate::solver::{
     pave_resume, CheckpointError, Constraint, OutsideBox, PaveSettings, Paving, Problem, Progress,
     Status,
@@ -150,11 +151,17 @@ impl ConstraintSpec {
             ConstraintSpec::Inclination { min, max } => {
                 Box::new(Inclination::new(robot, *min, *max))
             }
+            ConstraintSpec::Sew if robot.cable_model == CableModel::Catenary => {
+                Box::new(CatenaryWorkspace::static_equilibrium(robot))
+            }
             ConstraintSpec::Sew => Box::new(crate::statics::StaticEquilibrium::new(robot)),
             ConstraintSpec::Wcw => Box::new(crate::statics::WrenchClosure::new(robot)),
             ConstraintSpec::Secw => Box::new(
                 crate::statics::WrenchClosure::static_equilibrium_closed(robot),
             ),
+            ConstraintSpec::Wfw { wrench } if robot.cable_model == CableModel::Catenary => {
+                Box::new(CatenaryWorkspace::wrench_feasible(robot, *wrench))
+            }
             ConstraintSpec::Wfw { wrench } => {
                 Box::new(crate::statics::WrenchFeasible::new(robot, *wrench))
             }
