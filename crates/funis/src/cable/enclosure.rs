@@ -1,6 +1,7 @@
 //! Interval enclosures of the elastic catenary (SPEC 4.1, issue 4 item 3):
-//! the end point B and the tension over boxes of the force at B, the
-//! unstretched length, the weight per length and the axial stiffness.
+//! the end point B, the tensions, the profile and the maximal sag over boxes
+//! of the force at B, the unstretched length, the weight per length and the
+//! axial stiffness.
 //!
 //! The end point is enclosed by the monotonicity test: over the box, the
 //! signs of its partial derivatives are proven in interval arithmetic
@@ -150,6 +151,77 @@ impl CatenaryBox {
     }
 }
 
+impl CatenaryBox {
+    /// An enclosure of the profile point at the unstretched abscissa
+    /// `p = s·L0` for every `s ∈ fraction` (clamped to `[0, 1]`): the end
+    /// point of the section `[0, p]`, whose force at its end is
+    /// `(H, V − w·L0·(1 − s))`.
+    #[must_use]
+    pub fn point_at(&self, fraction: Interval) -> [Interval; 2] {
+        let s = fraction.intersect(Interval::new(0.0, 1.0));
+        let section = CatenaryBox {
+            vertical: self.vertical
+                - self.weight_per_length * self.unstretched_length * (Interval::ONE - s),
+            unstretched_length: self.unstretched_length * s,
+            ..*self
+        };
+        section.end_point()
+    }
+
+    /// `n` boxes `[x, z]` (m) that together contain every cable of the
+    /// set: the points of the abscissa slices `[k/n, (k+1)/n]`.
+    #[must_use]
+    pub fn profile(&self, n: usize) -> Vec<[Interval; 2]> {
+        (0..n)
+            .map(|k| {
+                let lo = k as f64 / n as f64;
+                let hi = (k + 1) as f64 / n as f64;
+                self.point_at(Interval::new(lo, hi))
+            })
+            .collect()
+    }
+
+    /// An enclosure of the maximal sag `MS_[0,1]` (m, eq. 3.11; the largest
+    /// distance between the cable and its chord) over the box, for cables
+    /// going away from A (`x_B > 0`): the sag of eq. 3.7 evaluated at every
+    /// abscissa of the enclosure of `s_ms` (eq. 3.10), intersected with
+    /// `[0, (C/2)·tan(Δφ/2)]`, `Δφ = atan(V/H) − atan(V(0)/H)` the tangent's
+    /// turn (the cable is a convex arc within the triangle of its chord and
+    /// end tangents). `None` for a box where `x_B > 0` or `H > 0` is not
+    /// proven.
+    #[must_use]
+    pub fn max_sag(&self) -> Option<Interval> {
+        let [xb, zb] = self.end_point();
+        let h = self.horizontal;
+        if xb.lo() <= 0.0 || h.lo() <= 0.0 {
+            return None;
+        }
+        let pc0 = self.weight_per_length * self.unstretched_length;
+        let v0 = self.vertical - pc0;
+        let chord = (xb.sqr() + zb.sqr()).sqrt();
+        let turn = (self.vertical / h).atan() - (v0 / h).atan();
+        let half = turn
+            .scale(0.5)
+            .intersect(Interval::new(0.0, std::f64::consts::FRAC_PI_2));
+        let triangle = if half.hi() < std::f64::consts::FRAC_PI_2 {
+            (chord.scale(0.5) * Interval::point(half.hi()).tan()).hi()
+        } else {
+            f64::INFINITY
+        };
+        let bound = Interval::new(0.0, triangle);
+        if pc0.lo() <= 0.0 {
+            return Some(bound);
+        }
+        // Eq. 3.10 clamped to the cable, bound by bound.
+        let s_ms = zb * h / (xb * pc0) - v0 / pc0;
+        let s_ms = Interval::new(s_ms.lo().clamp(0.0, 1.0), s_ms.hi().clamp(0.0, 1.0));
+        let [px, pz] = self.point_at(s_ms);
+        let sag = (zb * px - xb * pz) / chord;
+        let out = sag.intersect(bound);
+        Some(if out.is_empty() { bound } else { out })
+    }
+}
+
 /// The sign of `∂x_B/∂w`: `∫ H·V(p)·(L0 − p)/T³ dp`, of the sign of V(p)
 /// where V(p) keeps one sign over the cable.
 fn sign_w_for_x(v0: i8, vb: i8) -> i8 {
@@ -205,6 +277,44 @@ mod tests {
             let l = c.unstretched_length;
             prop_assert!(tb.contains(c.tension(l)) || (tb.lo() - c.tension(l)).abs() < 1e-12 * tb.hi());
             prop_assert!(t0.contains(c.tension(0.0)) || (t0.lo() - c.tension(0.0)).abs() < 1e-12 * t0.hi());
+        }
+    }
+
+    proptest! {
+        /// Sampled catenaries of a box have their profile points and their
+        /// maximal sag (eq. 3.11, itself tested against the profile) in the
+        /// enclosures.
+        #[test]
+        fn profile_and_sag_enclosures_contain_sampled_catenaries(h in 5.0f64..2000.0, v in -2000.0f64..2000.0,
+                                                                l0 in 1.0f64..40.0, w in 0.01f64..5.0,
+                                                                log_ea in 3.0f64..8.0, rel in 0.0f64..0.05,
+                                                                f in prop::array::uniform6(0.0f64..=1.0)) {
+            let b = CatenaryBox {
+                horizontal: around(h, rel),
+                vertical: around(v, rel),
+                unstretched_length: around(l0, rel),
+                weight_per_length: around(w, rel),
+                axial_stiffness: around(10f64.powf(log_ea), rel),
+            };
+            let c = Catenary {
+                properties: CableProperties { weight_per_length: pick(b.weight_per_length, f[3]), axial_stiffness: pick(b.axial_stiffness, f[4]) },
+                unstretched_length: pick(b.unstretched_length, f[2]),
+                force: EndForce { horizontal: pick(b.horizontal, f[0]), vertical: pick(b.vertical, f[1]) },
+            };
+            let profile = b.profile(8);
+            let s = f[5];
+            let slice = ((s * 8.0) as usize).min(7);
+            let p = c.point(s * c.unstretched_length);
+            for k in 0..2 {
+                let slack = 1e-12 * (1.0 + p[k].abs() + c.unstretched_length);
+                prop_assert!(profile[slice][k].lo() - slack <= p[k] && p[k] <= profile[slice][k].hi() + slack,
+                             "{k}: {p:?} not in {:?}", profile[slice]);
+            }
+            if let Some(ms) = b.max_sag() {
+                let sag = c.max_sag(0.0, 1.0);
+                let slack = 1e-10 * (1.0 + c.unstretched_length);
+                prop_assert!(ms.lo() - slack <= sag && sag <= ms.hi() + slack, "{sag} not in {ms:?}");
+            }
         }
     }
 
