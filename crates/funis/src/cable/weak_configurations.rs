@@ -351,6 +351,11 @@ pub fn inverse_model_over_box(
                 CableRole::Slack
             };
         }
+        // One LP first: most impossible candidates end there.
+        if proven_empty(polytope, cables, &chosen, false) {
+            excluded += 1;
+            continue;
+        }
         match refine(polytope, cables, &chosen, false, PASSES) {
             Some(cables) => configurations.push(WeakConfiguration { cables }),
             None => excluded += 1,
