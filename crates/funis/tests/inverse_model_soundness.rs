@@ -2,12 +2,16 @@
 //! checked against the exact point-wise solver: at ≥ 1000 poses and parameter
 //! values drawn in each box, the exact elastic-catenary equilibrium's weak
 //! cable configuration must be one of the box's, and its forces, tensions,
-//! unstretched lengths and sags must lie in that configuration's enclosures.
+//! unstretched lengths and sags must lie in that configuration's enclosures,
+//! and the slack cables' wrench in its enclosure (eq. 3.38 corrected).
 
 mod common;
 
 use common::{example, point_robot, Rng};
-use funis::cable::{inverse_geometrico_static, inverse_model_over_box, BoxInverseModel, CableRole};
+use funis::cable::{
+    inverse_geometrico_static, inverse_model_over_box, slack_weight_wrench, BoxInverseModel,
+    CableRole,
+};
 use funis::interval::{IVec3, Interval};
 use funis::io::read_robot;
 use funis::robot::{inverse_kinematics, Geometry, Robot};
@@ -96,6 +100,35 @@ fn check_box(robot: &Robot, region: [Interval; 6], seed: u64) -> (BoxInverseMode
             panic!("configuration {roles:?} at {pose:?} not among the box's");
         };
         seen.hits[index].0 += 1;
+        // The slack cables' wrench lies in its enclosure (eq. 3.38 corrected).
+        let slack: Vec<usize> = (0..roles.len())
+            .filter(|&i| roles[i] == CableRole::Slack)
+            .collect();
+        let enclosure = slack_weight_wrench(robot, &region, &slack).unwrap();
+        let mut wrench = [0.0; 6];
+        for &i in &slack {
+            let f = state.cables[i].force_on_platform();
+            let qb: [f64; 3] = std::array::from_fn(|k| ik.attachment_points[i][k] - pose[k]);
+            let m = [
+                qb[1] * f[2] - qb[2] * f[1],
+                qb[2] * f[0] - qb[0] * f[2],
+                qb[0] * f[1] - qb[1] * f[0],
+            ];
+            for k in 0..3 {
+                wrench[k] += f[k];
+                wrench[k + 3] += m[k];
+            }
+        }
+        for k in 0..6 {
+            let slack_k = 1e-9 * (1.0 + wrench[k].abs());
+            assert!(
+                enclosure[k].lo() - slack_k <= wrench[k]
+                    && wrench[k] <= enclosure[k].hi() + slack_k,
+                "slack wrench {k}: {} outside {:?}",
+                wrench[k],
+                enclosure[k]
+            );
+        }
         for (i, (s, e)) in state
             .cables
             .iter()

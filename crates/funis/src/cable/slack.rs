@@ -1,6 +1,7 @@
 //! Slack cables (thesis 3.4.5; SPEC 4.7): the extreme height of the
-//! catenary (eq. 3.33–3.34) and the Ahmadi-Kashani & Bell approximation of
-//! an inextensible slack cable's forces (eq. 3.39–3.41).
+//! catenary (eq. 3.33–3.34), the longest cable that keeps a clearance (the
+//! purpose of eq. 3.35) and the Ahmadi-Kashani & Bell approximation of an
+//! inextensible slack cable's forces (eq. 3.39–3.41).
 //!
 //! * The cable's height is extreme where the vertical tension vanishes:
 //!   `s_zmax = 1 − V/P_c0` (eq. 3.33, normalised abscissa; inside the cable
@@ -18,9 +19,15 @@
 //!   `V = H·sinh(atanh(z_B/L0) + δ)` ([`akb_end_force`]). As transcribed,
 //!   eq. 3.41 adds a dimensionless μ to a force and is not used.
 //!
-//! The maximal length of a slack cable (eq. 3.35) and the slack cables'
-//! weight wrench (eq. 3.36–3.38) belong to the weak-configuration search,
-//! not built yet.
+//! * The maximal length of a slack cable (eq. 3.35): as transcribed it
+//!   reduces to `ρ_max = −L0` (its `z_max` of `c_−` makes the product
+//!   `(cot²α + 1)·cot α·z_max/2` exactly `−L0`), so it is not used. What it
+//!   is for — the longest cable whose lowest point stays at a given depth
+//!   below A (e.g. above the floor) — is [`longest_slack_length`], solved on
+//!   the inextensible catenary and checked against the solved profile.
+//! * The slack cables' weight wrench (eq. 3.36–3.38) is
+//!   [`super::slack_weight_wrench`]: eq. 3.38 with the vertical component
+//!   that eq. 3.36 leaves out.
 
 use super::EndForce;
 
@@ -72,6 +79,53 @@ pub fn akb_end_force(chord: [f64; 2], l0: f64, w: f64, delta: f64) -> EndForce {
     }
 }
 
+/// The longest inextensible cable over the chord `[x_B, z_B]` (m, x_B > 0)
+/// whose lowest point is `depth` (m) below A, with `depth > max(0, −z_B)`
+/// (the lowest point inside the span); `None` otherwise. The vertex is at
+/// `(x_v, −depth)` and, with `a = H/w`, `x_B = a·(acosh(1 + d/a) + acosh(1 +
+/// e/a))` (`d = depth`, `e = z_B + depth`), increasing in `a` from 0 to ∞:
+/// `a` by bisection, then `L0 = √(d² + 2ad) + √(e² + 2ae)`. Independent of
+/// the weight per length; an elastic cable of that length hangs lower.
+#[must_use]
+pub fn longest_slack_length(chord: [f64; 2], depth: f64) -> Option<f64> {
+    let [xb, zb] = chord;
+    let (d, e) = (depth, zb + depth);
+    if !(xb > 0.0 && d > 0.0 && e > 0.0 && xb.is_finite() && d.is_finite() && e.is_finite()) {
+        return None;
+    }
+    let span = |a: f64| a * (acosh_1p(d / a) + acosh_1p(e / a));
+    let (mut lo, mut hi) = (1e-300_f64, 1.0_f64);
+    while span(hi) < xb {
+        hi *= 2.0;
+        if !hi.is_finite() {
+            return None;
+        }
+    }
+    for _ in 0..2000 {
+        let mid = if hi / lo > 4.0 {
+            (lo * hi).sqrt()
+        } else {
+            0.5 * (lo + hi)
+        };
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if span(mid) < xb {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let a = 0.5 * (lo + hi);
+    Some((d * d + 2.0 * a * d).sqrt() + (e * e + 2.0 * a * e).sqrt())
+}
+
+/// `acosh(1 + q)` for `q ≥ 0` without cancellation near 0:
+/// `ln(1 + q + √(q·(q + 2)))`.
+fn acosh_1p(q: f64) -> f64 {
+    (q + (q * (q + 2.0)).sqrt()).ln_1p()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -93,6 +147,28 @@ mod tests {
     }
 
     proptest! {
+        /// The longest cable keeping the clearance hangs exactly at that
+        /// depth: the solved inextensible catenary's lowest point (where
+        /// V(p) = 0) is `depth` below A, and a longer cable hangs lower.
+        #[test]
+        fn longest_slack_length_reaches_the_depth(xb in 1.0f64..30.0, zb in -10.0f64..10.0, extra in 0.05f64..20.0,
+                                                 w in 0.1f64..5.0) {
+            let depth = (-zb).max(0.0) + extra;
+            let l0 = longest_slack_length([xb, zb], depth).unwrap();
+            let props = CableProperties { weight_per_length: w, axial_stiffness: f64::INFINITY };
+            for (length, deeper) in [(l0, false), (1.01 * l0, true)] {
+                let (c, _) = solve_end_force(props, [xb, zb], length).unwrap();
+                let vertex = length - c.force.vertical / w;
+                prop_assert!((0.0..=length).contains(&vertex));
+                let lowest = c.point(vertex)[1];
+                if deeper {
+                    prop_assert!(lowest < -depth);
+                } else {
+                    prop_assert!((lowest + depth).abs() <= 1e-8 * (1.0 + depth + l0), "{lowest} vs {}", -depth);
+                }
+            }
+        }
+
         /// Eq. 3.33–3.34 give the extreme height of the solved profile.
         #[test]
         fn extreme_height_matches_the_profile(xb in 0.5f64..20.0, zb in -20.0f64..20.0, slack in 1.01f64..2.0,

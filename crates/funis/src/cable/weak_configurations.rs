@@ -425,6 +425,37 @@ pub(super) fn refine(
     Some(out)
 }
 
+/// The wrench (N, N·m about Q, world frame) that the slack cables `slack`
+/// (indices) exert on the platform over the pose box: thesis eq. 3.38 with
+/// the vertical component that eq. 3.36 leaves out. Each pulls with
+/// `T*·(A − B) − s·z`, `T* ∈ [0, w]` (slack) and `s ∈ [0, w·length_max]`
+/// (module documentation).
+///
+/// # Errors
+///
+/// As [`inverse_model_over_box`]; [`Error::InvalidArgument`] for an index
+/// out of range.
+pub fn slack_weight_wrench(
+    robot: &Robot,
+    region: &[Interval],
+    slack: &[usize],
+) -> Result<[Interval; 6], Error> {
+    let system = BoxSystem::new(robot, region, &[Interval::ZERO; 6])?;
+    let m = system.cables.len();
+    let mut out = [Interval::ZERO; 6];
+    for &i in slack {
+        let c = system.cables.get(i).ok_or_else(|| {
+            Error::InvalidArgument(format!("cable index {i} out of range (the robot has {m})"))
+        })?;
+        let t = Interval::new(0.0, c.weight_per_length.hi());
+        let s = c.weight_range();
+        for (k, o) in out.iter_mut().enumerate() {
+            *o += system.columns[i][k] * t + system.columns[m + i][k] * s;
+        }
+    }
+    Ok(out)
+}
+
 /// The LP limits of `x = (T*, s)` for the given roles and ranges of `s`
 /// (and tensions at B of at least `tension_min` with `tension_floor`).
 fn limits(
