@@ -170,6 +170,22 @@ def test_catenary_ik_fk_and_plot(tmp_path) -> None:
     assert "Traceback" not in p.stderr
 
 
+def test_cable_obstacle_job_and_collide(tmp_path) -> None:
+    d = json.loads(run("analyze", "examples/obstacle/cables.toml", "--json", "--out", str(tmp_path / "c"),
+                       check_code=0).stdout)
+    assert d["verdict"] == "valid" and d["constraints"] == ["cable_obstacle"]
+    run("collide", "examples/obstacle/cables.toml", "--pose=-2,0,1.5,0,0,0", check_code=0)
+    # The platform centred in the pillar with every cable clear of it (its attachment points are outside).
+    run("collide", "examples/obstacle/cables.toml", "--pose=2.5,0,1.5,0,0,0", check_code=0)
+    # Cable 1's attachment point at the pillar's axis: proven colliding.
+    d = json.loads(run("collide", "examples/obstacle/cables.toml", "--pose=1.9968,0.4928,1.5,0,0,0", "--json",
+                       check_code=1).stdout)
+    assert d["verdict"] == "violated"
+    p = run("pave", "examples/cogiro/robot.toml", "--constraint", "cable_obstacle", "--region",
+            "0:1,0:1,1:2,0:0,0:0,0:0", "--eps", "0.5,1", "--out", str(tmp_path / "b.npz"), check_code=2)
+    assert "obstacle_mesh" in p.stderr and "Traceback" not in p.stderr
+
+
 def test_catenary_sew_job(tmp_path) -> None:
     d = json.loads(run("analyze", "examples/cogiro/sew_catenary.toml", "--json", "--out", str(tmp_path / "c"),
                        check_code=0).stdout)

@@ -123,3 +123,86 @@ fn platform_obstacle_paving_is_sound() {
         "every sampled pose of a colliding box collides"
     );
 }
+
+/// Cable/obstacle pavings checked by sampling: CoGiRo's cables (radius 2 mm)
+/// against a bumpy sphere next to the platform. In boxes declared free, 10⁴
+/// sampled poses have every cable segment farther than its radius plus the
+/// margins from the obstacle (parry's segment–mesh distance) and its exit
+/// point outside it; in boxes declared colliding, a cable's end is inside.
+#[test]
+fn cable_obstacle_paving_is_sound() {
+    use funis::collision::CableObstacle;
+    use funis::io::read_robot;
+    use funis::robot::{inverse_kinematics, Geometry};
+    use parry3d_f64::shape::Segment;
+
+    let robot = read_robot(&common::example("cogiro/robot.toml")).unwrap();
+    let centre = [1.3, 0.0, 2.3];
+    let (ov, ot) = bumpy_sphere(0.5, 10);
+    let ov: Vec<[f64; 3]> = ov
+        .iter()
+        .map(|p| [p[0] + centre[0], p[1] + centre[1], p[2] + centre[2]])
+        .collect();
+    let margin = 0.001;
+    let obstacle = Arc::new(
+        Mesh::new(
+            "bumpy sphere",
+            ov.clone(),
+            ot.clone(),
+            Placement::default(),
+            margin,
+        )
+        .unwrap(),
+    );
+    let c = CableObstacle::new(&robot, obstacle.clone(), None);
+    let d = 1f64.to_radians();
+    let region = IntervalBox::new(vec![
+        Interval::new(-0.6, 1.4),
+        Interval::new(-0.6, 0.6),
+        Interval::new(1.5, 2.7),
+        Interval::new(-d, d),
+        Interval::point(0.0),
+        Interval::point(0.0),
+    ]);
+    let paving = complete_paving(&c, region, vec![0.05, 0.05, 0.05, 0.05, 0.05, 0.05]);
+    println!("{:?}", paving.counts());
+    let obstacle_mesh = TriMesh::with_flags(
+        ov.iter().map(|p| Vector::new(p[0], p[1], p[2])).collect(),
+        ot.clone(),
+        TriMeshFlags::ORIENTED,
+    )
+    .unwrap();
+    let geometry = Geometry::nominal(&robot);
+    let id = Pose::identity();
+    let mut rng = Rng(52);
+    let mut colliding = 0;
+    for k in 0..10_000 {
+        let (b, p, inside) = paving_sample(&paving, k, &mut rng);
+        let ik = inverse_kinematics(&geometry, p);
+        let mut hits = false;
+        let mut closest = f64::INFINITY;
+        for (a, bw) in geometry.exit_points.iter().zip(&ik.attachment_points) {
+            let va = Vector::new(a[0], a[1], a[2]);
+            let vb = Vector::new(bw[0], bw[1], bw[2]);
+            let gap = distance(&id, &Segment::new(va, vb), &id, &obstacle_mesh)
+                .unwrap()
+                .distance;
+            closest = closest.min(gap);
+            hits |= gap <= 0.002
+                || obstacle_mesh.contains_point(&id, va)
+                || obstacle_mesh.contains_point(&id, vb);
+        }
+        if inside {
+            assert!(
+                !hits && closest > 0.002 + margin,
+                "box {b:?} declared free has a cable touching the obstacle at {p:?} (gap {closest})"
+            );
+        } else {
+            colliding += usize::from(hits);
+        }
+    }
+    assert_eq!(
+        colliding, 5_000,
+        "every sampled pose of a colliding box collides"
+    );
+}

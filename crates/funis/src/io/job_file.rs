@@ -139,7 +139,8 @@ fn parse_constraint(t: &Table<'_>, base: &Path) -> Result<ConstraintSpec, FileEr
         "kind",
         &format!("one of {}", ConstraintSpec::NAMES.join(", ")),
     )?;
-    match kind_value.as_str()? {
+    let kind = kind_value.as_str()?;
+    match kind {
         "cable_length" => {
             t.deny_unknown(&["kind"])?;
             Ok(ConstraintSpec::CableLength)
@@ -173,13 +174,22 @@ fn parse_constraint(t: &Table<'_>, base: &Path) -> Result<ConstraintSpec, FileEr
             }
             Ok(ConstraintSpec::Wfw { wrench })
         }
-        "platform_obstacle" => {
-            let keys = ["kind", "profile_error"];
+        "platform_obstacle" | "cable_obstacle" => {
+            let who_all: &[&str] = if kind == "platform_obstacle" {
+                &["platform", "obstacle"]
+            } else {
+                &["obstacle"]
+            };
+            let keys = ["kind", "profile_error", "cable_radius"];
             let placement_keys = ["mesh", "scale", "translation", "rotation_deg"];
-            let allowed: Vec<String> = ["platform", "obstacle"]
+            let allowed: Vec<String> = who_all
                 .iter()
                 .flat_map(|who| placement_keys.iter().map(move |k| format!("{who}_{k}")))
-                .chain(keys.iter().map(|k| (*k).to_string()))
+                .chain(
+                    keys.iter()
+                        .filter(|k| kind == "cable_obstacle" || **k != "cable_radius")
+                        .map(|k| (*k).to_string()),
+                )
                 .collect();
             t.deny_unknown(&allowed.iter().map(String::as_str).collect::<Vec<_>>())?;
             let profile_error = match t.get("profile_error") {
@@ -206,6 +216,16 @@ fn parse_constraint(t: &Table<'_>, base: &Path) -> Result<ConstraintSpec, FileEr
                 crate::collision::MeshSource::load(file, placement, profile_error)
                     .map_err(|e| file_value.error(e.to_string()))
             };
+            if kind == "cable_obstacle" {
+                let radius = match t.get("cable_radius") {
+                    Some(v) => Some(v.as_f64()?),
+                    None => None,
+                };
+                return Ok(ConstraintSpec::CableObstacle {
+                    obstacle: source("obstacle")?,
+                    radius,
+                });
+            }
             Ok(ConstraintSpec::PlatformObstacle {
                 platform: source("platform")?,
                 obstacle: source("obstacle")?,

@@ -54,11 +54,19 @@ pub enum ConstraintSpec {
         /// The obstacle mesh, placed in the world frame.
         obstacle: crate::collision::MeshSource,
     },
+    /// No interference between the (straight) cables and an obstacle mesh
+    /// (thesis 4.4).
+    CableObstacle {
+        /// The obstacle mesh, placed in the world frame.
+        obstacle: crate::collision::MeshSource,
+        /// The cables' radius (m); default half each cable's diameter.
+        radius: Option<f64>,
+    },
 }
 
 impl ConstraintSpec {
     /// The constraint names accepted in job files and on the command line.
-    pub const NAMES: [&'static str; 7] = [
+    pub const NAMES: [&'static str; 8] = [
         "cable_length",
         "inclination",
         "sew",
@@ -66,6 +74,7 @@ impl ConstraintSpec {
         "secw",
         "wfw",
         "platform_obstacle",
+        "cable_obstacle",
     ];
 
     /// Names of the wrench components of `wfw` (N, N·m).
@@ -96,10 +105,15 @@ impl ConstraintSpec {
             "cable_length" | "sew" | "wcw" | "secw" => &[],
             "wfw" => &Self::WRENCH_KEYS,
             "inclination" => &["min", "min_deg", "max", "max_deg"],
-            "platform_obstacle" => {
-                return Err(bad(
-                    "platform_obstacle needs its meshes: give it in a job file ([[constraint]] with platform_mesh and obstacle_mesh)".into(),
-                ))
+            "platform_obstacle" | "cable_obstacle" => {
+                return Err(bad(format!(
+                    "{name} needs its meshes: give it in a job file ([[constraint]] with {})",
+                    if name == "platform_obstacle" {
+                        "platform_mesh and obstacle_mesh"
+                    } else {
+                        "obstacle_mesh"
+                    }
+                )))
             }
             other => {
                 return Err(bad(format!(
@@ -167,6 +181,9 @@ impl ConstraintSpec {
             }
             ConstraintSpec::PlatformObstacle { platform, obstacle } => Box::new(
                 crate::collision::PlatformObstacle::new(platform.mesh()?, obstacle.mesh()?),
+            ),
+            ConstraintSpec::CableObstacle { obstacle, radius } => Box::new(
+                crate::collision::CableObstacle::new(robot, obstacle.mesh()?, *radius),
             ),
         })
     }

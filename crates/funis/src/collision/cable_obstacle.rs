@@ -1,0 +1,229 @@
+//! Cable/obstacle interference over pose boxes (thesis 4.4, SPEC 5.1–5.2):
+//! segment cables of known radius against an obstacle mesh, guaranteed.
+//!
+//! Over a pose box, cable i runs from a point of its exit-point box `[A]`
+//! to a point of `[B] = [Q] + R([angles])·[b]` (enclosed by
+//! [`crate::interval::RotationBox::rotate`]) with radius r: it lies in the
+//! *sheath* `K = hull([A] ∪ [B]) ⊕ ball(r)`, whose support function is
+//! `h_K(n) = max(h_[A](n), h_[B](n)) + r·‖n‖` — no hull is built. The box
+//! is:
+//!
+//! * **inside** (no cable meets the obstacle, at every pose and within the
+//!   margins) when, for every cable, (1) every obstacle facet whose grown box
+//!   meets K's box is separated from K along one of the axes {the facet's
+//!   normal, x, y, z, d × x, d × y, d × z, d × e_k, x × e_k, y × e_k,
+//!   z × e_k} (the normals of the hull's faces and of the edge pairs; d the chord at the
+//!   box's centre, e_k the facet's edges; any float axis is valid, the
+//!   projections are enclosed in interval arithmetic), with r grown by the
+//!   obstacle's margin; (2) the centre of `[A]` is outside the obstacle
+//!   (exact ray parity). K, a solid, then meets no point of the surface (the
+//!   facets outside its box are outside it), so it lies wholly outside the
+//!   obstacle — containment either way is excluded (a whole obstacle inside
+//!   K would put its surface in K);
+//! * **outside** (a cable meets the obstacle at every pose) when, for some
+//!   cable, a point set every cable contains — `[B]` or `[A]` — lies inside
+//!   the obstacle beyond its margin: it meets no grown facet and its centre
+//!   is inside; or when (1) holds and the centre of `[A]` is inside (the
+//!   whole sheath then is);
+//! * **undetermined** otherwise; bisection settles it down to ε.
+//!
+//! Cables are straight here (the segment model); sagging cables are not
+//! covered yet.
+
+use super::Mesh;
+use crate::interval::{IVec3, Interval};
+use crate::robot::Robot;
+use crate::solver::{Constraint, Verdict};
+use crate::workspace::{orientation, position};
+use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::math::Vector;
+use std::sync::Arc;
+
+/// The cable/obstacle constraint (see the module documentation).
+pub struct CableObstacle {
+    exit_points: Vec<IVec3>,
+    platform_points: Vec<IVec3>,
+    radii: Vec<f64>,
+    obstacle: Arc<Mesh>,
+}
+
+impl CableObstacle {
+    /// The constraint for the cables of `robot` against an obstacle mesh
+    /// (world frame). Each cable's radius is `radius` (m) if given, else
+    /// half its largest diameter (0 without one).
+    #[must_use]
+    pub fn new(robot: &Robot, obstacle: Arc<Mesh>, radius: Option<f64>) -> CableObstacle {
+        CableObstacle {
+            exit_points: robot.cables.iter().map(|c| c.exit_point).collect(),
+            platform_points: robot.cables.iter().map(|c| c.platform_point).collect(),
+            radii: robot
+                .cables
+                .iter()
+                .map(|c| radius.unwrap_or_else(|| c.diameter.map_or(0.0, |d| 0.5 * d.hi())))
+                .collect(),
+            obstacle,
+        }
+    }
+}
+
+/// A convex set given by the hull of two boxes thickened by a radius.
+struct Sheath {
+    a: IVec3,
+    b: IVec3,
+    radius: f64,
+}
+
+impl Sheath {
+    /// Upper bound of `max n·x` over the sheath.
+    fn support(&self, n: [f64; 3]) -> f64 {
+        let n_i = IVec3::point(n);
+        let top = self.a.dot(&n_i).hi().max(self.b.dot(&n_i).hi());
+        (Interval::point(top) + Interval::point(self.radius) * n_i.norm_squared().sqrt()).hi()
+    }
+
+    /// Lower bound of `min n·x` over the sheath.
+    fn floor(&self, n: [f64; 3]) -> f64 {
+        -self.support([-n[0], -n[1], -n[2]])
+    }
+
+    fn aabb(&self) -> Aabb {
+        let lo = [0, 1, 2].map(|k| (self.a[k].lo().min(self.b[k].lo()) - self.radius).next_down());
+        let hi = [0, 1, 2].map(|k| (self.a[k].hi().max(self.b[k].hi()) + self.radius).next_up());
+        Aabb::new(
+            Vector::new(lo[0], lo[1], lo[2]),
+            Vector::new(hi[0], hi[1], hi[2]),
+        )
+    }
+
+    fn direction(&self) -> [f64; 3] {
+        [0, 1, 2].map(|k| self.b[k].mid() - self.a[k].mid())
+    }
+
+    /// Whether the float points `points` all lie strictly beyond the sheath
+    /// along one of `axes`.
+    fn separated_from(&self, points: &[[f64; 3]], axes: &[[f64; 3]]) -> bool {
+        axes.iter().any(|&n| {
+            if n == [0.0; 3] {
+                return false;
+            }
+            let n_i = IVec3::point(n);
+            let proj: Vec<Interval> = points.iter().map(|p| IVec3::point(*p).dot(&n_i)).collect();
+            proj.iter().all(|x| x.lo() > self.support(n))
+                || proj.iter().all(|x| x.hi() < self.floor(n))
+        })
+    }
+
+    /// Whether the triangle is separated from the sheath (SAT over the axes
+    /// of the module documentation).
+    fn separated_from_facet(&self, t: [[f64; 3]; 3]) -> bool {
+        let sub = |p: [f64; 3], q: [f64; 3]| [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
+        let edges = [sub(t[1], t[0]), sub(t[2], t[1]), sub(t[0], t[2])];
+        let mut axes = vec![
+            cross(edges[0], edges[1]),
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
+        let d = self.direction();
+        for u in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
+            axes.push(cross(d, u));
+        }
+        for e in edges {
+            axes.push(cross(d, e));
+            for u in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
+                axes.push(cross(u, e));
+            }
+        }
+        self.separated_from(&t, &axes)
+    }
+
+    /// Whether no grown facet of `mesh` meets the sheath.
+    fn clear_of_surface(&self, mesh: &Mesh) -> bool {
+        mesh.tree()
+            .intersect_aabb(&self.aabb())
+            .all(|k| self.separated_from_facet(mesh.facet(k as usize)))
+    }
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// Whether the box lies inside the obstacle beyond its margin.
+fn box_inside(v: &IVec3, mesh: &Mesh) -> bool {
+    let point = Sheath {
+        a: *v,
+        b: *v,
+        radius: mesh.margin,
+    };
+    point.clear_of_surface(mesh) && mesh.contains(v.mid()) == Some(true)
+}
+
+/// What one cable's sheath does over the box.
+enum CableVerdict {
+    Free,
+    Colliding,
+    Unknown,
+}
+
+impl CableObstacle {
+    fn cable(&self, a: &IVec3, b: &IVec3, radius: f64) -> CableVerdict {
+        let mesh = &self.obstacle;
+        if box_inside(b, mesh) || box_inside(a, mesh) {
+            return CableVerdict::Colliding;
+        }
+        let sheath = Sheath {
+            a: *a,
+            b: *b,
+            radius: radius + mesh.margin,
+        };
+        if !sheath.clear_of_surface(mesh) {
+            return CableVerdict::Unknown;
+        }
+        // K meets no point of the surface (the facets outside its box are
+        // outside it): it is wholly inside or wholly outside the obstacle.
+        match mesh.contains(a.mid()) {
+            Some(true) => CableVerdict::Colliding,
+            Some(false) => CableVerdict::Free,
+            None => CableVerdict::Unknown,
+        }
+    }
+}
+
+impl Constraint for CableObstacle {
+    fn name(&self) -> &str {
+        "cable_obstacle"
+    }
+
+    fn cost(&self) -> u32 {
+        20
+    }
+
+    fn evaluate(&self, region: &mut [Interval]) -> Verdict {
+        let rotations = orientation(region);
+        let q = position(region);
+        let mut all_free = true;
+        for ((a, b), &r) in self
+            .exit_points
+            .iter()
+            .zip(&self.platform_points)
+            .zip(&self.radii)
+        {
+            let b = q + rotations.rotate(b);
+            match self.cable(a, &b, r) {
+                CableVerdict::Colliding => return Verdict::Outside,
+                CableVerdict::Unknown => all_free = false,
+                CableVerdict::Free => {}
+            }
+        }
+        if all_free {
+            Verdict::Inside
+        } else {
+            Verdict::Undetermined
+        }
+    }
+}
