@@ -21,10 +21,12 @@
 //!   obstacle — containment either way is excluded (a whole obstacle inside
 //!   K would put its surface in K);
 //! * **outside** (a cable meets the obstacle at every pose) when, for some
-//!   cable, a point set every cable contains — `[B]` or `[A]` — lies inside
-//!   the obstacle beyond its margin: it meets no grown facet and its centre
-//!   is inside; or when (1) holds and the centre of `[A]` is inside (the
-//!   whole sheath then is);
+//!   cable, a point set every segment of the box contains lies inside the
+//!   obstacle beyond its margin (it meets no grown facet and its centre is
+//!   inside, by exact ray parity): `[B]`, `[A]`, or the enclosure of
+//!   `a + λ·(b − a)` for a `λ` between two crossings of the mesh by the
+//!   centre segment (a crossing cable); or when (1) holds and the centre of
+//!   `[A]` is inside (the whole sheath then is);
 //! * **undetermined** otherwise; bisection settles it down to ε.
 //!
 //! Cables are straight here (the segment model); sagging cables are not
@@ -163,6 +165,53 @@ fn box_inside(v: &IVec3, mesh: &Mesh) -> bool {
     point.clear_of_surface(mesh) && mesh.contains(v.mid()) == Some(true)
 }
 
+/// Whether every segment from `[A]` to `[B]` passes through the obstacle:
+/// at the middle `λ` between two consecutive crossings of the mesh by the
+/// centre segment (found in floats: a guess), the enclosure of
+/// `a + λ·(b − a)` over the boxes lies inside the obstacle beyond its
+/// margin ([`box_inside`], which decides).
+fn crosses(a: &IVec3, b: &IVec3, mesh: &Mesh) -> bool {
+    let (p, q) = (a.mid(), b.mid());
+    let lo = [0, 1, 2].map(|k| p[k].min(q[k]));
+    let hi = [0, 1, 2].map(|k| p[k].max(q[k]));
+    let segment_box = Aabb::new(
+        Vector::new(lo[0], lo[1], lo[2]),
+        Vector::new(hi[0], hi[1], hi[2]),
+    );
+    let mut hits: Vec<f64> = mesh
+        .tree()
+        .intersect_aabb(&segment_box)
+        .filter_map(|k| segment_triangle(p, q, mesh.facet(k as usize)))
+        .collect();
+    hits.sort_by(f64::total_cmp);
+    hits.windows(2).any(|w| {
+        let lambda = Interval::point(0.5 * (w[0] + w[1]));
+        let point = IVec3([0, 1, 2].map(|k| a[k] + lambda * (b[k] - a[k])));
+        box_inside(&point, mesh)
+    })
+}
+
+/// The parameter `λ ∈ [0, 1]` where the segment `p → q` meets the triangle,
+/// in floats (Möller–Trumbore), if it does.
+fn segment_triangle(p: [f64; 3], q: [f64; 3], t: [[f64; 3]; 3]) -> Option<f64> {
+    let sub = |u: [f64; 3], v: [f64; 3]| [u[0] - v[0], u[1] - v[1], u[2] - v[2]];
+    let dot = |u: [f64; 3], v: [f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    let d = sub(q, p);
+    let (e1, e2) = (sub(t[1], t[0]), sub(t[2], t[0]));
+    let h = cross(d, e2);
+    let det = dot(e1, h);
+    if det.abs() < f64::MIN_POSITIVE {
+        return None;
+    }
+    let s = sub(p, t[0]);
+    let u = dot(s, h) / det;
+    let w = cross(s, e1);
+    let v = dot(d, w) / det;
+    let lambda = dot(e2, w) / det;
+    ((0.0..=1.0).contains(&u) && v >= 0.0 && u + v <= 1.0 && (0.0..=1.0).contains(&lambda))
+        .then_some(lambda)
+}
+
 /// What one cable's sheath does over the box.
 enum CableVerdict {
     Free,
@@ -182,7 +231,11 @@ impl CableObstacle {
             radius: radius + mesh.margin,
         };
         if !sheath.clear_of_surface(mesh) {
-            return CableVerdict::Unknown;
+            return if crosses(a, b, mesh) {
+                CableVerdict::Colliding
+            } else {
+                CableVerdict::Unknown
+            };
         }
         // K meets no point of the surface (the facets outside its box are
         // outside it): it is wholly inside or wholly outside the obstacle.
