@@ -162,7 +162,7 @@ def collision_section(crit: dict[str, float]) -> list[str]:
         return []
     decisive = json.loads(decisive_file.read_text())
     lines = [
-        "## Platform/obstacle interference (issue 5, thesis evaluation of SPEC 5.5)",
+        "## Platform/obstacle and cable/obstacle interference (issue 5, thesis evaluation of SPEC 5.5)",
         "",
         "Obstacle: the dog skin of dm-control 1.0.52 (33 900 facets); platform: the solo12 base of "
         "example-robot-data 6.0.0 (5 472 facets); 1 mm profile error on each. 3 375 pose boxes per case "
@@ -182,6 +182,20 @@ def collision_section(crit: dict[str, float]) -> list[str]:
                 continue
             lines.append(f"| {domain} boxes, obstacle {where} | {ns / 3375 / 1e3:.1f} µs | "
                          f"{100 * decisive[f'{domain}_{where}']:.1f} % |")
+    lines += ["", "Cable/obstacle (straight cables of 2 mm radius, every tolerance of the thesis's robot: exit "
+              "points in 50 mm cubes, attachment points in 25 mm cubes) on the thesis's 6-cable robot, the same "
+              "3 375 offsets around its U0 = (0, −1.25, −21 m, 7.5°, 0°, 5°), the dog far (+10 m in x) or near "
+              "(its nearest face 0.5 m beyond the attachment points along x). The thesis's obstacle/sheath test: "
+              "13–14 ms per pose box.", "",
+              "| case | per pose box (all 6 cables) | decisive |", "|---|---|---|"]
+    for domain in ("small", "large"):
+        for where in ("far", "near"):
+            ns = crit.get(f"collision_cable_obstacle_{domain}_{where}_3375")
+            key = f"cable_{domain}_{where}"
+            if ns is None or key not in decisive:
+                continue
+            lines.append(f"| {domain} boxes, obstacle {where} | {ns / 3375 / 1e3:.1f} µs | "
+                         f"{100 * decisive[key]:.1f} % |")
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from coal_comparison import compare
 

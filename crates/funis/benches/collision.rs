@@ -7,7 +7,8 @@
 //! or near (0.5 m from the platform at the central pose). Needs
 //! `FUNIS_TEST_MESHES` (the site-packages holding the wheels; `make bench`
 //! sets it). Besides the timings it writes the share of decisive boxes to
-//! `target/criterion/collision_decisive.json`.
+//! `target/criterion/collision_decisive.json`. The cable/obstacle test runs
+//! on the thesis's 6-cable robot around its U0 with the same offsets.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use funis::collision::{Mesh, Placement, PlatformObstacle};
@@ -18,6 +19,10 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 fn boxes(half: [f64; 6]) -> Vec<Vec<Interval>> {
+    boxes_around([0.0; 6], half)
+}
+
+fn boxes_around(origin: [f64; 6], half: [f64; 6]) -> Vec<Vec<Interval>> {
     let offsets = [-1.0, -0.5, 0.0, 0.5, 1.0];
     let angles = [-10f64.to_radians(), 0.0, 10f64.to_radians()];
     let mut out = Vec::with_capacity(3375);
@@ -27,7 +32,8 @@ fn boxes(half: [f64; 6]) -> Vec<Vec<Interval>> {
                 for a in angles {
                     for b in angles {
                         for c in angles {
-                            let centre = [x, y, z, a, b, c];
+                            let centre: [f64; 6] =
+                                std::array::from_fn(|k| origin[k] + [x, y, z, a, b, c][k]);
                             out.push(
                                 (0..6)
                                     .map(|k| {
@@ -129,6 +135,7 @@ fn collision(c: &mut Criterion) {
             );
         }
     }
+    cable_obstacle(c, &dog_file, &mut decisive);
     let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/criterion");
     std::fs::create_dir_all(&out).unwrap();
     std::fs::write(
@@ -136,6 +143,80 @@ fn collision(c: &mut Criterion) {
         serde_json::Value::Object(decisive).to_string(),
     )
     .unwrap();
+}
+
+/// The thesis's 6-cable robot (its tolerances) at U0 = (0, −1.25, −21 m,
+/// 7.5°, 0°, 5°) with the dog as obstacle, far (+10 m in x) or near (its
+/// nearest face 0.5 m beyond the platform's attachment points along x):
+/// the same 3 375 offsets around U0, small and large boxes.
+fn cable_obstacle(
+    c: &mut Criterion,
+    dog_file: &std::path::Path,
+    decisive: &mut serde_json::Map<String, serde_json::Value>,
+) {
+    use funis::collision::CableObstacle;
+    let robot = funis::io::read_robot(
+        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/thesis6/robot.toml"),
+    )
+    .unwrap();
+    let u0 = [
+        0.0,
+        -1.25,
+        -21.0,
+        7.5f64.to_radians(),
+        0.0,
+        5f64.to_radians(),
+    ];
+    let probe = Mesh::from_stl(dog_file, Placement::default(), 0.001).unwrap();
+    let root = probe.tree().root_aabb();
+    let centre = |axis: usize| u0[axis] - 0.5 * (root.mins[axis] + root.maxs[axis]);
+    for (obstacle_name, shift) in [
+        ("far", 10.0 - root.mins[0]),
+        ("near", u0[0] + 1.0 - root.mins[0]),
+    ] {
+        let dog = Arc::new(
+            Mesh::from_stl(
+                dog_file,
+                Placement {
+                    scale: 1.0,
+                    rotation: [0.0; 3],
+                    translation: [shift, centre(1), centre(2)],
+                },
+                0.001,
+            )
+            .unwrap(),
+        );
+        let constraint = CableObstacle::new(&robot, dog, None);
+        for (domain, half) in [
+            ("small", [0.005, 1f64.to_radians()]),
+            ("large", [0.25, 5f64.to_radians()]),
+        ] {
+            let half = [half[0], half[0], half[0], half[1], half[1], half[1]];
+            let cases = boxes_around(u0, half);
+            let decided = cases
+                .iter()
+                .filter(|b| constraint.evaluate(&mut (*b).clone()) != Verdict::Undetermined)
+                .count();
+            decisive.insert(
+                format!("cable_{domain}_{obstacle_name}"),
+                (decided as f64 / cases.len() as f64).into(),
+            );
+            c.bench_function(
+                &format!("collision/cable_obstacle_{domain}_{obstacle_name}_3375"),
+                |bench| {
+                    bench.iter(|| {
+                        let mut n = 0;
+                        for b in &cases {
+                            n += usize::from(
+                                constraint.evaluate(&mut black_box(b.clone())) == Verdict::Inside,
+                            );
+                        }
+                        n
+                    });
+                },
+            );
+        }
+    }
 }
 
 criterion_group! {
