@@ -110,29 +110,10 @@ fn collision(c: &mut Criterion) {
                 ],
             ),
         ] {
+            let key = format!("{domain}_{obstacle_name}");
             let cases = boxes(half);
-            let decided = cases
-                .iter()
-                .filter(|b| constraint.evaluate(&mut (*b).clone()) != Verdict::Undetermined)
-                .count();
-            decisive.insert(
-                format!("{domain}_{obstacle_name}"),
-                (decided as f64 / cases.len() as f64).into(),
-            );
-            c.bench_function(
-                &format!("collision/platform_obstacle_{domain}_{obstacle_name}_3375"),
-                |bench| {
-                    bench.iter(|| {
-                        let mut n = 0;
-                        for b in &cases {
-                            n += usize::from(
-                                constraint.evaluate(&mut black_box(b.clone())) == Verdict::Inside,
-                            );
-                        }
-                        n
-                    });
-                },
-            );
+            let bench = format!("collision/platform_obstacle_{key}_3375");
+            run_cases(c, &constraint, &cases, &bench, &key, &mut decisive);
         }
     }
     cable_obstacle(c, &dog_file, &mut decisive);
@@ -143,6 +124,35 @@ fn collision(c: &mut Criterion) {
         serde_json::Value::Object(decisive).to_string(),
     )
     .unwrap();
+}
+
+/// Records the share of decisive boxes of `cases` under `key` and times
+/// their evaluation as the bench `bench`.
+fn run_cases(
+    c: &mut Criterion,
+    constraint: &dyn Constraint,
+    cases: &[Vec<Interval>],
+    bench: &str,
+    key: &str,
+    decisive: &mut serde_json::Map<String, serde_json::Value>,
+) {
+    let decided = cases
+        .iter()
+        .filter(|b| constraint.evaluate(&mut (*b).clone()) != Verdict::Undetermined)
+        .count();
+    decisive.insert(
+        key.to_string(),
+        (decided as f64 / cases.len() as f64).into(),
+    );
+    c.bench_function(bench, |bench| {
+        bench.iter(|| {
+            let mut n = 0;
+            for b in cases {
+                n += usize::from(constraint.evaluate(&mut black_box(b.clone())) == Verdict::Inside);
+            }
+            n
+        });
+    });
 }
 
 /// The thesis's 6-cable robot (its tolerances) at U0 = (0, −1.25, −21 m,
@@ -192,28 +202,16 @@ fn cable_obstacle(
             ("large", [0.25, 5f64.to_radians()]),
         ] {
             let half = [half[0], half[0], half[0], half[1], half[1], half[1]];
+            let key = format!("{domain}_{obstacle_name}");
             let cases = boxes_around(u0, half);
-            let decided = cases
-                .iter()
-                .filter(|b| constraint.evaluate(&mut (*b).clone()) != Verdict::Undetermined)
-                .count();
-            decisive.insert(
-                format!("cable_{domain}_{obstacle_name}"),
-                (decided as f64 / cases.len() as f64).into(),
-            );
-            c.bench_function(
-                &format!("collision/cable_obstacle_{domain}_{obstacle_name}_3375"),
-                |bench| {
-                    bench.iter(|| {
-                        let mut n = 0;
-                        for b in &cases {
-                            n += usize::from(
-                                constraint.evaluate(&mut black_box(b.clone())) == Verdict::Inside,
-                            );
-                        }
-                        n
-                    });
-                },
+            let bench = format!("collision/cable_obstacle_{key}_3375");
+            run_cases(
+                c,
+                &constraint,
+                &cases,
+                &bench,
+                &format!("cable_{key}"),
+                decisive,
             );
         }
     }

@@ -51,30 +51,17 @@ fn bumpy_sphere(radius: f64, n: usize) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
     (v, t)
 }
 
+/// A validated mesh, unplaced, with `margin` (m).
+fn mesh(name: &str, v: &[[f64; 3]], t: &[[u32; 3]], margin: f64) -> Arc<Mesh> {
+    Arc::new(Mesh::new(name, v.to_vec(), t.to_vec(), Placement::default(), margin).unwrap())
+}
+
 #[test]
 fn platform_obstacle_paving_is_sound() {
     let (ov, ot) = bumpy_sphere(1.0, 12);
-    let obstacle = Arc::new(
-        Mesh::new(
-            "bumpy sphere",
-            ov.clone(),
-            ot.clone(),
-            Placement::default(),
-            0.002,
-        )
-        .unwrap(),
-    );
+    let obstacle = mesh("bumpy sphere", &ov, &ot, 0.002);
     let (pv, pt) = box_mesh([-0.15, -0.1, -0.05], [0.15, 0.1, 0.05]);
-    let platform = Arc::new(
-        Mesh::new(
-            "platform",
-            pv.clone(),
-            pt.clone(),
-            Placement::default(),
-            0.002,
-        )
-        .unwrap(),
-    );
+    let platform = mesh("platform", &pv, &pt, 0.002);
     let c = PlatformObstacle::new(platform, obstacle);
     let d = 20f64.to_radians();
     let region = IntervalBox::new(vec![
@@ -144,16 +131,7 @@ fn cable_obstacle_paving_is_sound() {
         .map(|p| [p[0] + centre[0], p[1] + centre[1], p[2] + centre[2]])
         .collect();
     let margin = 0.001;
-    let obstacle = Arc::new(
-        Mesh::new(
-            "bumpy sphere",
-            ov.clone(),
-            ot.clone(),
-            Placement::default(),
-            margin,
-        )
-        .unwrap(),
-    );
+    let obstacle = mesh("bumpy sphere", &ov, &ot, margin);
     let c = CableObstacle::new(&robot, obstacle.clone(), None);
     let d = 1f64.to_radians();
     let region = IntervalBox::new(vec![

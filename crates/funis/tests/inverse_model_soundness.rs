@@ -183,20 +183,19 @@ fn thesis6_boxes_enclose_the_exact_solutions() {
     // Two boxes where the segment model's tensions are all above 150 N, one
     // near the home pose where cables 1, 2, 5, 6 carry almost nothing.
     let d = 0.2f64.to_radians();
-    for (k, centre) in [
+    let centres = [
         [-1.128, 0.046, -21.998, 0.011, 0.126, -0.003],
         [0.785, -0.144, -19.556, -0.019, -0.085, 0.004],
         [0.0, 0.0, -21.0, 0.02, 0.0, 0.0],
-    ]
-    .into_iter()
-    .enumerate()
-    {
-        let (model, seen) = check_box(
-            &robot,
-            pose_box(centre, [0.02, 0.02, 0.02, d, d, d]),
-            k as u64 + 1,
-        );
-        println!("thesis6 {centre:?}: {}", seen.report(&model));
+    ];
+    check_boxes(&robot, "thesis6", &centres, [0.02, 0.02, 0.02, d, d, d], 1);
+}
+
+/// [`check_box`] on boxes of half-widths `half` around each centre.
+fn check_boxes(robot: &Robot, name: &str, centres: &[[f64; 6]], half: [f64; 6], seed: u64) {
+    for (k, centre) in centres.iter().enumerate() {
+        let (model, seen) = check_box(robot, pose_box(*centre, half), seed + k as u64);
+        println!("{name} {centre:?}: {}", seen.report(&model));
         assert!(seen.configurations >= 1);
     }
 }
@@ -232,19 +231,9 @@ fn cogiro_boxes_with_uncertain_stiffness_enclose_the_exact_solutions() {
         );
     }
     let d = 0.5f64.to_radians();
-    for (k, centre) in [
+    let centres = [
         [0.0, 0.0, 2.0, 0.0, 0.0, 0.0],
         [1.5, -1.0, 3.0, 0.0, 0.0, 0.0],
-    ]
-    .into_iter()
-    .enumerate()
-    {
-        let (model, seen) = check_box(
-            &robot,
-            pose_box(centre, [0.05, 0.05, 0.05, d, d, d]),
-            k as u64 + 11,
-        );
-        println!("cogiro {centre:?}: {}", seen.report(&model));
-        assert!(seen.configurations >= 1);
-    }
+    ];
+    check_boxes(&robot, "cogiro", &centres, [0.05, 0.05, 0.05, d, d, d], 11);
 }

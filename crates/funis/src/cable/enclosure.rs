@@ -248,6 +248,31 @@ mod tests {
         Interval::new(c - rel * c.abs(), c + rel * c.abs())
     }
 
+    /// The box of relative half-width `rel` around `(H, V, L0, w, EA)` and
+    /// the catenary at the fractions `f[0..5]` of its sides.
+    fn box_and_sample(centre: [f64; 5], rel: f64, f: &[f64]) -> (CatenaryBox, Catenary) {
+        let [h, v, l0, w, ea] = centre.map(|x| around(x, rel));
+        let b = CatenaryBox {
+            horizontal: h,
+            vertical: v,
+            unstretched_length: l0,
+            weight_per_length: w,
+            axial_stiffness: ea,
+        };
+        let c = Catenary {
+            properties: CableProperties {
+                weight_per_length: pick(w, f[3]),
+                axial_stiffness: pick(ea, f[4]),
+            },
+            unstretched_length: pick(l0, f[2]),
+            force: EndForce {
+                horizontal: pick(h, f[0]),
+                vertical: pick(v, f[1]),
+            },
+        };
+        (b, c)
+    }
+
     proptest! {
         /// Sampled catenaries of a box have their end point and tensions in
         /// the enclosures; small boxes are enclosed tightly.
@@ -255,20 +280,9 @@ mod tests {
         fn enclosures_contain_sampled_catenaries(h in 0.5f64..2000.0, v in -2000.0f64..2000.0, l0 in 1.0f64..40.0,
                                                 w in 0.01f64..5.0, log_ea in 3.0f64..8.0, rel in 0.0f64..0.05,
                                                 f in prop::array::uniform5(0.0f64..=1.0)) {
-            let b = CatenaryBox {
-                horizontal: around(h, rel),
-                vertical: around(v, rel),
-                unstretched_length: around(l0, rel),
-                weight_per_length: around(w, rel),
-                axial_stiffness: around(10f64.powf(log_ea), rel),
-            };
+            let (b, c) = box_and_sample([h, v, l0, w, 10f64.powf(log_ea)], rel, &f);
             let e = b.end_point();
             let (tb, t0) = b.end_tensions();
-            let c = Catenary {
-                properties: CableProperties { weight_per_length: pick(b.weight_per_length, f[3]), axial_stiffness: pick(b.axial_stiffness, f[4]) },
-                unstretched_length: pick(b.unstretched_length, f[2]),
-                force: EndForce { horizontal: pick(b.horizontal, f[0]), vertical: pick(b.vertical, f[1]) },
-            };
             let p = c.end_point();
             for k in 0..2 {
                 let slack = 1e-12 * (1.0 + p[k].abs());
@@ -289,18 +303,7 @@ mod tests {
                                                                 l0 in 1.0f64..40.0, w in 0.01f64..5.0,
                                                                 log_ea in 3.0f64..8.0, rel in 0.0f64..0.05,
                                                                 f in prop::array::uniform6(0.0f64..=1.0)) {
-            let b = CatenaryBox {
-                horizontal: around(h, rel),
-                vertical: around(v, rel),
-                unstretched_length: around(l0, rel),
-                weight_per_length: around(w, rel),
-                axial_stiffness: around(10f64.powf(log_ea), rel),
-            };
-            let c = Catenary {
-                properties: CableProperties { weight_per_length: pick(b.weight_per_length, f[3]), axial_stiffness: pick(b.axial_stiffness, f[4]) },
-                unstretched_length: pick(b.unstretched_length, f[2]),
-                force: EndForce { horizontal: pick(b.horizontal, f[0]), vertical: pick(b.vertical, f[1]) },
-            };
+            let (b, c) = box_and_sample([h, v, l0, w, 10f64.powf(log_ea)], rel, &f);
             let profile = b.profile(8);
             let s = f[5];
             let slice = ((s * 8.0) as usize).min(7);

@@ -139,11 +139,46 @@ impl Sheath {
         self.separated_from(&t, &axes)
     }
 
+    /// Whether the float box is separated from the sheath along x, y, z,
+    /// d × x, d × y or d × z (the faces of the box and of the hull's sides).
+    fn separated_from_box(&self, b: &Aabb) -> bool {
+        let corners: Vec<[f64; 3]> = (0..8)
+            .map(|k: usize| {
+                [0, 1, 2].map(|i| {
+                    if k >> i & 1 == 1 {
+                        b.maxs[i]
+                    } else {
+                        b.mins[i]
+                    }
+                })
+            })
+            .collect();
+        let d = self.direction();
+        let mut axes = vec![[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        for u in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
+            axes.push(cross(d, u));
+        }
+        self.separated_from(&corners, &axes)
+    }
+
+    /// The facets of `mesh` whose grown boxes the tree cannot separate from
+    /// the sheath (each tree node is tested as a box, so a long, thin sheath
+    /// does not keep every facet of its bounding box).
+    fn near_facets<'a>(&'a self, mesh: &'a Mesh) -> impl Iterator<Item = usize> + 'a {
+        let bounds = self.aabb();
+        mesh.tree()
+            .leaves(move |node| {
+                let b = node.aabb();
+                (0..3).all(|i| b.mins[i] <= bounds.maxs[i] && bounds.mins[i] <= b.maxs[i])
+                    && !self.separated_from_box(&b)
+            })
+            .map(|k| k as usize)
+    }
+
     /// Whether no grown facet of `mesh` meets the sheath.
     fn clear_of_surface(&self, mesh: &Mesh) -> bool {
-        mesh.tree()
-            .intersect_aabb(&self.aabb())
-            .all(|k| self.separated_from_facet(mesh.facet(k as usize)))
+        self.near_facets(mesh)
+            .all(|k| self.separated_from_facet(mesh.facet(k)))
     }
 }
 
@@ -172,16 +207,14 @@ fn box_inside(v: &IVec3, mesh: &Mesh) -> bool {
 /// margin ([`box_inside`], which decides).
 fn crosses(a: &IVec3, b: &IVec3, mesh: &Mesh) -> bool {
     let (p, q) = (a.mid(), b.mid());
-    let lo = [0, 1, 2].map(|k| p[k].min(q[k]));
-    let hi = [0, 1, 2].map(|k| p[k].max(q[k]));
-    let segment_box = Aabb::new(
-        Vector::new(lo[0], lo[1], lo[2]),
-        Vector::new(hi[0], hi[1], hi[2]),
-    );
-    let mut hits: Vec<f64> = mesh
-        .tree()
-        .intersect_aabb(&segment_box)
-        .filter_map(|k| segment_triangle(p, q, mesh.facet(k as usize)))
+    let centre = Sheath {
+        a: IVec3::point(p),
+        b: IVec3::point(q),
+        radius: 0.0,
+    };
+    let mut hits: Vec<f64> = centre
+        .near_facets(mesh)
+        .filter_map(|k| segment_triangle(p, q, mesh.facet(k)))
         .collect();
     hits.sort_by(f64::total_cmp);
     hits.windows(2).any(|w| {
