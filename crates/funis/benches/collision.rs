@@ -73,18 +73,7 @@ fn collision(c: &mut Criterion) {
     let centre = |axis: usize| -0.5 * (root.mins[axis] + root.maxs[axis]);
     let mut decisive = serde_json::Map::new();
     for (obstacle_name, shift) in [("far", 10.0 - root.mins[0]), ("near", near_shift)] {
-        let dog = Arc::new(
-            Mesh::from_stl(
-                &dog_file,
-                Placement {
-                    scale: 1.0,
-                    rotation: [0.0; 3],
-                    translation: [shift, centre(1), centre(2)],
-                },
-                0.001,
-            )
-            .unwrap(),
-        );
+        let dog = dog_at(&dog_file, [shift, centre(1), centre(2)]);
         let constraint = PlatformObstacle::new(Arc::clone(&solo), dog);
         for (domain, half) in [
             (
@@ -124,6 +113,16 @@ fn collision(c: &mut Criterion) {
         serde_json::Value::Object(decisive).to_string(),
     )
     .unwrap();
+}
+
+/// The dog mesh translated by `translation` (m), 1 mm profile error.
+fn dog_at(dog_file: &std::path::Path, translation: [f64; 3]) -> Arc<Mesh> {
+    let placement = Placement {
+        scale: 1.0,
+        rotation: [0.0; 3],
+        translation,
+    };
+    Arc::new(Mesh::from_stl(dog_file, placement, 0.001).unwrap())
 }
 
 /// Records the share of decisive boxes of `cases` under `key` and times
@@ -184,18 +183,7 @@ fn cable_obstacle(
         ("far", 10.0 - root.mins[0]),
         ("near", u0[0] + 1.0 - root.mins[0]),
     ] {
-        let dog = Arc::new(
-            Mesh::from_stl(
-                dog_file,
-                Placement {
-                    scale: 1.0,
-                    rotation: [0.0; 3],
-                    translation: [shift, centre(1), centre(2)],
-                },
-                0.001,
-            )
-            .unwrap(),
-        );
+        let dog = dog_at(dog_file, [shift, centre(1), centre(2)]);
         let constraint = CableObstacle::new(&robot, dog, None);
         for (domain, half) in [
             ("small", [0.005, 1f64.to_radians()]),
