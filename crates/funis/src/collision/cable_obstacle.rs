@@ -109,9 +109,13 @@ impl Sheath {
                 return false;
             }
             let n_i = IVec3::point(n);
-            let proj: Vec<Interval> = points.iter().map(|p| IVec3::point(*p).dot(&n_i)).collect();
-            proj.iter().all(|x| x.lo() > self.support(n))
-                || proj.iter().all(|x| x.hi() < self.floor(n))
+            let (lo, hi) = points
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                    let x = IVec3::point(*p).dot(&n_i);
+                    (lo.min(x.lo()), hi.max(x.hi()))
+                });
+            lo > self.support(n) || hi < self.floor(n)
         })
     }
 
@@ -120,20 +124,18 @@ impl Sheath {
     fn separated_from_facet(&self, t: [[f64; 3]; 3]) -> bool {
         let sub = |p: [f64; 3], q: [f64; 3]| [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
         let edges = [sub(t[1], t[0]), sub(t[2], t[1]), sub(t[0], t[2])];
-        let mut axes = vec![
-            cross(edges[0], edges[1]),
-            [1.0, 0.0, 0.0],
-            [0.0, 1.0, 0.0],
-            [0.0, 0.0, 1.0],
-        ];
         let d = self.direction();
-        for u in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
-            axes.push(cross(d, u));
+        // No allocation: the 19 axes in a fixed array.
+        let mut axes = [[0.0; 3]; 19];
+        axes[0] = cross(edges[0], edges[1]);
+        for (k, u) in UNIT.iter().enumerate() {
+            axes[1 + k] = *u;
+            axes[4 + k] = cross(d, *u);
         }
-        for e in edges {
-            axes.push(cross(d, e));
-            for u in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
-                axes.push(cross(u, e));
+        for (j, e) in edges.iter().enumerate() {
+            axes[7 + 4 * j] = cross(d, *e);
+            for (k, u) in UNIT.iter().enumerate() {
+                axes[8 + 4 * j + k] = cross(*u, *e);
             }
         }
         self.separated_from(&t, &axes)
@@ -142,21 +144,20 @@ impl Sheath {
     /// Whether the float box is separated from the sheath along x, y, z,
     /// d × x, d × y or d × z (the faces of the box and of the hull's sides).
     fn separated_from_box(&self, b: &Aabb) -> bool {
-        let corners: Vec<[f64; 3]> = (0..8)
-            .map(|k: usize| {
-                [0, 1, 2].map(|i| {
-                    if k >> i & 1 == 1 {
-                        b.maxs[i]
-                    } else {
-                        b.mins[i]
-                    }
-                })
+        let corners: [[f64; 3]; 8] = std::array::from_fn(|k| {
+            [0, 1, 2].map(|i| {
+                if k >> i & 1 == 1 {
+                    b.maxs[i]
+                } else {
+                    b.mins[i]
+                }
             })
-            .collect();
+        });
         let d = self.direction();
-        let mut axes = vec![[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-        for u in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
-            axes.push(cross(d, u));
+        let mut axes = [[0.0; 3]; 6];
+        for (k, u) in UNIT.iter().enumerate() {
+            axes[k] = *u;
+            axes[3 + k] = cross(d, *u);
         }
         self.separated_from(&corners, &axes)
     }
@@ -181,6 +182,9 @@ impl Sheath {
             .all(|k| self.separated_from_facet(mesh.facet(k)))
     }
 }
+
+/// The coordinate axes.
+const UNIT: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [
