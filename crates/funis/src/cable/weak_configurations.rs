@@ -41,12 +41,13 @@
 //!
 //! A cable is *taut* when `T* = H/D` exceeds its weight per unit length `w`
 //! (thesis eq. 3.42: the tension per unit chord length of the segment
-//! statics, `T_i > μ0·g`), *slack* otherwise. One LP pass with every role
-//! open classifies the cables as certainly taut, certainly slack or
+//! statics, `T_i > μ0·g`), *slack* otherwise. The enclosures with every role
+//! open classify the cables as certainly taut, certainly slack or
 //! undetermined over the box; every combination of the undetermined roles is
 //! then a candidate configuration, kept unless its polytope is proven empty
-//! (the thesis's bisection of the pose box is left to the caller: a smaller
-//! box decides more roles).
+//! (first by one LP, then by the refining passes below). The thesis's
+//! bisection of the pose box is left to the caller: a smaller box decides
+//! more roles.
 //!
 //! # Enclosures per configuration
 //!
