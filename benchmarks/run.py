@@ -332,9 +332,9 @@ def inverse_model_benchmark() -> list[str]:
 
     d = np.radians(0.5)
     cases = [
-        ("cogiro (E uncertain), 0.1 m × 0.1 m × 0.1 m × 1°³ at (0, 0, 2)", "cogiro/robot.toml", None,
+        ("cogiro (E uncertain), 0.1 m × 0.1 m × 0.1 m × 1°³ at (0, 0, 2)", "cogiro/robot.toml",
          [(-0.05, 0.05), (-0.05, 0.05), (1.95, 2.05), (-d, d), (-d, d), (-d, d)]),
-        ("cogiro, 0.1 m³ × 1°³ at (1.5, −1, 3)", "cogiro/robot.toml", None,
+        ("cogiro, 0.1 m³ × 1°³ at (1.5, −1, 3)", "cogiro/robot.toml",
          [(1.45, 1.55), (-1.05, -0.95), (2.95, 3.05), (-d, d), (-d, d), (-d, d)]),
     ]
     lines = [
@@ -352,7 +352,7 @@ def inverse_model_benchmark() -> list[str]:
         "|---|---|---|---|---|---|---|",
     ]
     rng = np.random.default_rng(5)
-    for title, path, _, region in cases:
+    for title, path, region in cases:
         robot = funis.Robot.from_file(ROOT / "examples" / path)
         t = time.perf_counter()
         model = robot.catenary_box_model(region)

@@ -148,10 +148,7 @@ def _print_box_model(robot: Robot, model: BoxInverseModel, as_json: bool) -> Non
     if as_json:
         print(json.dumps({
             "region": model.region.tolist(), "roles": model.roles, "excluded": model.excluded,
-            "configurations": [{"roles": c.roles, **{k: getattr(c, k).tolist() for k in
-                                                     ("chord_length", "tension_per_span", "horizontal_force",
-                                                      "vertical_force", "end_tension", "unstretched_length",
-                                                      "max_sag")}} for c in model.configurations],
+            "configurations": [c.to_dict() for c in model.configurations],
         }, indent=2))
         return
     console = Console()

@@ -353,6 +353,10 @@ class WeakConfiguration:
         """Indices (from 0) of the taut cables."""
         return [i for i, r in enumerate(self.roles) if r == "taut"]
 
+    def to_dict(self) -> dict[str, Any]:
+        """The roles and every enclosure as nested lists (JSON-ready)."""
+        return {"roles": self.roles, **{k: getattr(self, k).tolist() for k in _ENCLOSURES}}
+
 
 @dataclass(frozen=True)
 class BoxInverseModel:
