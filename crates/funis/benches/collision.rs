@@ -75,30 +75,7 @@ fn collision(c: &mut Criterion) {
     for (obstacle_name, shift) in [("far", 10.0 - root.mins[0]), ("near", near_shift)] {
         let dog = dog_at(&dog_file, [shift, centre(1), centre(2)]);
         let constraint = PlatformObstacle::new(Arc::clone(&solo), dog);
-        for (domain, half) in [
-            (
-                "small",
-                [
-                    0.005,
-                    0.005,
-                    0.005,
-                    1f64.to_radians(),
-                    1f64.to_radians(),
-                    1f64.to_radians(),
-                ],
-            ),
-            (
-                "large",
-                [
-                    0.25,
-                    0.25,
-                    0.25,
-                    5f64.to_radians(),
-                    5f64.to_radians(),
-                    5f64.to_radians(),
-                ],
-            ),
-        ] {
+        for (domain, half) in DOMAINS {
             let key = format!("{domain}_{obstacle_name}");
             let cases = boxes(half);
             let bench = format!("collision/platform_obstacle_{key}_3375");
@@ -106,6 +83,7 @@ fn collision(c: &mut Criterion) {
         }
     }
     cable_obstacle(c, &dog_file, &mut decisive);
+    cable_cable(c, &mut decisive);
     let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/criterion");
     std::fs::create_dir_all(&out).unwrap();
     std::fs::write(
@@ -164,18 +142,7 @@ fn cable_obstacle(
     decisive: &mut serde_json::Map<String, serde_json::Value>,
 ) {
     use funis::collision::CableObstacle;
-    let robot = funis::io::read_robot(
-        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/thesis6/robot.toml"),
-    )
-    .unwrap();
-    let u0 = [
-        0.0,
-        -1.25,
-        -21.0,
-        7.5f64.to_radians(),
-        0.0,
-        5f64.to_radians(),
-    ];
+    let (robot, u0) = thesis_robot();
     let probe = Mesh::from_stl(dog_file, Placement::default(), 0.001).unwrap();
     let root = probe.tree().root_aabb();
     let centre = |axis: usize| u0[axis] - 0.5 * (root.mins[axis] + root.maxs[axis]);
@@ -185,11 +152,7 @@ fn cable_obstacle(
     ] {
         let dog = dog_at(dog_file, [shift, centre(1), centre(2)]);
         let constraint = CableObstacle::new(&robot, dog, None);
-        for (domain, half) in [
-            ("small", [0.005, 1f64.to_radians()]),
-            ("large", [0.25, 5f64.to_radians()]),
-        ] {
-            let half = [half[0], half[0], half[0], half[1], half[1], half[1]];
+        for (domain, half) in DOMAINS {
             let key = format!("{domain}_{obstacle_name}");
             let cases = boxes_around(u0, half);
             let bench = format!("collision/cable_obstacle_{key}_3375");
@@ -202,6 +165,52 @@ fn cable_obstacle(
                 decisive,
             );
         }
+    }
+}
+
+/// One degree (rad).
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+/// The small and large pose boxes' half-widths (m, rad).
+const DOMAINS: [(&str, [f64; 6]); 2] = [
+    ("small", [0.005, 0.005, 0.005, DEG, DEG, DEG]),
+    ("large", [0.25, 0.25, 0.25, 5.0 * DEG, 5.0 * DEG, 5.0 * DEG]),
+];
+
+/// The thesis's 6-cable robot (its tolerances) and its central pose
+/// U0 = (0, −1.25, −21 m, 7.5°, 0°, 5°).
+fn thesis_robot() -> (funis::robot::Robot, [f64; 6]) {
+    let robot = funis::io::read_robot(
+        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/thesis6/robot.toml"),
+    )
+    .unwrap();
+    let u0 = [
+        0.0,
+        -1.25,
+        -21.0,
+        7.5f64.to_radians(),
+        0.0,
+        5f64.to_radians(),
+    ];
+    (robot, u0)
+}
+
+/// Cable/cable (thesis 4.5) for the 15 pairs of the thesis's robot (4 mm
+/// cables) over the same 3 375 offsets around U0, small and large boxes.
+fn cable_cable(c: &mut Criterion, decisive: &mut serde_json::Map<String, serde_json::Value>) {
+    let (robot, u0) = thesis_robot();
+    let constraint = funis::collision::CableCable::new(&robot, None);
+    for (domain, half) in DOMAINS {
+        let cases = boxes_around(u0, half);
+        let bench = format!("collision/cable_cable_{domain}_3375");
+        run_cases(
+            c,
+            &constraint,
+            &cases,
+            &bench,
+            &format!("cable_cable_{domain}"),
+            decisive,
+        );
     }
 }
 

@@ -184,3 +184,85 @@ fn cable_obstacle_paving_is_sound() {
         "every sampled pose of a colliding box collides"
     );
 }
+
+/// Two pairs of cables that cross (1–2 in the xz plane, 3–4 in the yz plane)
+/// a few centimetres apart, with tolerances on every point.
+const CROSSING_ROBOT: &str = r#"
+name = "crossing"
+[platform]
+mass = 1.0
+[cable_defaults]
+exit_point_tolerance = 0.001
+platform_point_tolerance = 0.0005
+diameter = 0.01
+length_min = 0.1
+length_max = 5.0
+[[cable]]
+exit_point = [-2.0, -0.1, 2.0]
+platform_point = [0.3, 0.0, 0.0]
+[[cable]]
+exit_point = [2.0, 0.1, 2.0]
+platform_point = [-0.3, 0.0, 0.0]
+[[cable]]
+exit_point = [0.1, -2.0, 2.0]
+platform_point = [0.0, 0.3, 0.2]
+[[cable]]
+exit_point = [-0.1, 2.0, 2.0]
+platform_point = [0.0, -0.3, 0.2]
+"#;
+
+#[test]
+fn cable_cable_paving_is_sound() {
+    use funis::collision::CableCable;
+    use funis::io::{parse_robot, Document};
+    use parry3d_f64::query::details::distance_segment_segment;
+    use parry3d_f64::shape::Segment;
+
+    let doc = Document::from_text(std::path::Path::new("crossing.toml"), CROSSING_ROBOT);
+    let robot = parse_robot(&doc).unwrap();
+    let c = CableCable::new(&robot, None);
+    assert_eq!(c.pairs().len(), 6);
+    let d = 6f64.to_radians();
+    let region = IntervalBox::new(vec![
+        Interval::new(-0.2, 0.2),
+        Interval::new(-0.2, 0.2),
+        Interval::new(0.0, 0.5),
+        Interval::point(0.0),
+        Interval::point(0.0),
+        Interval::new(-d, d),
+    ]);
+    let paving = complete_paving(&c, region, vec![0.1, 0.1, 0.1, 0.01, 0.01, 0.002]);
+    println!("{:?}", paving.counts());
+    let id = Pose::identity();
+    let mut rng = Rng(53);
+    let (mut colliding, mut closest_free) = (0, f64::INFINITY);
+    for k in 0..20_000 {
+        let (b, p, inside) = paving_sample(&paving, k, &mut rng);
+        let sampled = common::sample_robot(&robot, &mut rng);
+        let attachments: Vec<[f64; 3]> = sampled.cables.iter().map(|c| c.1).collect();
+        let world = to_world(&p, &attachments);
+        let segment = |i: usize| {
+            let (a, b) = (sampled.cables[i].0, world[i]);
+            Segment::new(Vector::new(a[0], a[1], a[2]), Vector::new(b[0], b[1], b[2]))
+        };
+        let gap = c
+            .pairs()
+            .iter()
+            .map(|&(i, j)| distance_segment_segment(&id, &segment(i), &segment(j)))
+            .fold(f64::INFINITY, f64::min);
+        if inside {
+            assert!(
+                gap > 0.01,
+                "box {b:?} declared free has two cables {gap} m apart at {p:?}"
+            );
+            closest_free = closest_free.min(gap);
+        } else {
+            colliding += usize::from(gap <= 0.01);
+        }
+    }
+    println!("closest pair in free boxes: {closest_free} m");
+    assert_eq!(
+        colliding, 10_000,
+        "every sampled pose of a colliding box collides"
+    );
+}

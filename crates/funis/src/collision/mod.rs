@@ -1,10 +1,12 @@
 //! Interference (thesis chapter 4, SPEC 5): validated meshes with their
 //! bounding-volume trees, and guaranteed collision tests over pose boxes.
 
+mod cable_cable;
 mod cable_obstacle;
 mod mesh;
 mod platform_obstacle;
 
+pub use cable_cable::CableCable;
 pub use cable_obstacle::CableObstacle;
 pub use mesh::{box_mesh, Mesh, MeshError, MeshSource, Placement};
 pub use platform_obstacle::PlatformObstacle;

@@ -217,18 +217,20 @@ fn parse_constraint(t: &Table<'_>, base: &Path) -> Result<ConstraintSpec, FileEr
                     .map_err(|e| file_value.error(e.to_string()))
             };
             if kind == "cable_obstacle" {
-                let radius = match t.get("cable_radius") {
-                    Some(v) => Some(v.as_f64()?),
-                    None => None,
-                };
                 return Ok(ConstraintSpec::CableObstacle {
                     obstacle: source("obstacle")?,
-                    radius,
+                    radius: cable_radius(t)?,
                 });
             }
             Ok(ConstraintSpec::PlatformObstacle {
                 platform: source("platform")?,
                 obstacle: source("obstacle")?,
+            })
+        }
+        "cable_cable" => {
+            t.deny_unknown(&["kind", "cable_radius"])?;
+            Ok(ConstraintSpec::CableCable {
+                radius: cable_radius(t)?,
             })
         }
         "inclination" => {
@@ -324,6 +326,19 @@ fn parse_settings(
     }
     s.checkpoint = Some(dir.join("checkpoint.json"));
     Ok((s, dir))
+}
+
+/// The optional `cable_radius` key (m, ≥ 0).
+fn cable_radius(t: &Table<'_>) -> Result<Option<f64>, FileError> {
+    let Some(v) = t.get("cable_radius") else {
+        return Ok(None);
+    };
+    let r = v.as_f64()?;
+    if r.is_finite() && r >= 0.0 {
+        Ok(Some(r))
+    } else {
+        Err(v.error(format!("expected a cable radius ≥ 0 (m), found {r}")))
+    }
 }
 
 fn positive(v: &Value<'_>) -> Result<f64, FileError> {

@@ -62,11 +62,17 @@ pub enum ConstraintSpec {
         /// The cables' radius (m); default half each cable's diameter.
         radius: Option<f64>,
     },
+    /// No two (straight) cables meet (thesis 4.5): the distance between
+    /// their chords exceeds the sum of their radii.
+    CableCable {
+        /// The cables' radius (m); default half each cable's diameter.
+        radius: Option<f64>,
+    },
 }
 
 impl ConstraintSpec {
     /// The constraint names accepted in job files and on the command line.
-    pub const NAMES: [&'static str; 8] = [
+    pub const NAMES: [&'static str; 9] = [
         "cable_length",
         "inclination",
         "sew",
@@ -75,7 +81,24 @@ impl ConstraintSpec {
         "wfw",
         "platform_obstacle",
         "cable_obstacle",
+        "cable_cable",
     ];
+
+    /// The constraint's name, as in job files.
+    #[must_use]
+    pub fn name(&self) -> &'static str {
+        match self {
+            ConstraintSpec::CableLength => "cable_length",
+            ConstraintSpec::Inclination { .. } => "inclination",
+            ConstraintSpec::Sew => "sew",
+            ConstraintSpec::Wcw => "wcw",
+            ConstraintSpec::Secw => "secw",
+            ConstraintSpec::Wfw { .. } => "wfw",
+            ConstraintSpec::PlatformObstacle { .. } => "platform_obstacle",
+            ConstraintSpec::CableObstacle { .. } => "cable_obstacle",
+            ConstraintSpec::CableCable { .. } => "cable_cable",
+        }
+    }
 
     /// Names of the wrench components of `wfw` (N, N·m).
     pub const WRENCH_KEYS: [&'static str; 6] = ["fx", "fy", "fz", "mx", "my", "mz"];
@@ -105,6 +128,7 @@ impl ConstraintSpec {
             "cable_length" | "sew" | "wcw" | "secw" => &[],
             "wfw" => &Self::WRENCH_KEYS,
             "inclination" => &["min", "min_deg", "max", "max_deg"],
+            "cable_cable" => &["radius"],
             "platform_obstacle" | "cable_obstacle" => {
                 return Err(bad(format!(
                     "{name} needs its meshes: give it in a job file ([[constraint]] with {})",
@@ -130,6 +154,9 @@ impl ConstraintSpec {
             "sew" => Ok(ConstraintSpec::Sew),
             "wcw" => Ok(ConstraintSpec::Wcw),
             "secw" => Ok(ConstraintSpec::Secw),
+            "cable_cable" => Ok(ConstraintSpec::CableCable {
+                radius: params.iter().find(|(k, _)| k == "radius").map(|(_, v)| *v),
+            }),
             "wfw" => {
                 // On the command line each component is a half-width: fx=10 means fx ∈ [−10, 10] N.
                 let mut wrench = [Interval::ZERO; 6];
@@ -157,9 +184,21 @@ impl ConstraintSpec {
     ///
     /// # Errors
     ///
-    /// [`crate::collision::MeshError`] if a mesh of the constraint no longer
-    /// reads.
-    pub fn build(&self, robot: &Robot) -> Result<Box<dyn Constraint>, crate::collision::MeshError> {
+    /// [`AnalysisError::Mesh`] if a mesh of the constraint no longer reads;
+    /// [`AnalysisError::Unsupported`] for a cable collision constraint with
+    /// sagging (catenary) cables.
+    pub fn build(&self, robot: &Robot) -> Result<Box<dyn Constraint>, AnalysisError> {
+        if robot.cable_model == CableModel::Catenary
+            && matches!(
+                self,
+                ConstraintSpec::CableObstacle { .. } | ConstraintSpec::CableCable { .. }
+            )
+        {
+            return Err(AnalysisError::Unsupported(format!(
+                "constraint {} treats cables as straight segments, but the robot's cable_model is \"catenary\": a sagging cable may meet what its chord misses (use cable_model = \"segment\" or \"elastic\" for this constraint; sagging cables in collisions are not supported yet)",
+                self.name()
+            )));
+        }
         Ok(match self {
             ConstraintSpec::CableLength => Box::new(CableLength::new(robot)),
             ConstraintSpec::Inclination { min, max } => {
@@ -185,6 +224,9 @@ impl ConstraintSpec {
             ConstraintSpec::CableObstacle { obstacle, radius } => Box::new(
                 crate::collision::CableObstacle::new(robot, obstacle.mesh()?, *radius),
             ),
+            ConstraintSpec::CableCable { radius } => {
+                Box::new(crate::collision::CableCable::new(robot, *radius))
+            }
         })
     }
 }
@@ -359,12 +401,13 @@ pub fn conclude(paving: Paving) -> Analysis {
 ///
 /// # Errors
 ///
-/// [`crate::collision::MeshError`] if a constraint's mesh does not read.
+/// [`AnalysisError`] if a constraint cannot be built (see
+/// [`ConstraintSpec::build`]).
 pub fn evaluate_poses(
     robot: &Robot,
     constraints: &[ConstraintSpec],
     poses: &[[f64; 6]],
-) -> Result<Vec<crate::solver::Verdict>, crate::collision::MeshError> {
+) -> Result<Vec<crate::solver::Verdict>, AnalysisError> {
     use crate::solver::Verdict;
     use rayon::prelude::*;
     let built: Vec<Box<dyn Constraint>> = constraints
@@ -398,6 +441,9 @@ pub enum AnalysisError {
     /// A constraint's mesh does not read.
     #[error(transparent)]
     Mesh(#[from] crate::collision::MeshError),
+    /// A constraint does not support the robot's model.
+    #[error("{0}")]
+    Unsupported(String),
     /// The workspace does not have the pose dimension.
     #[error(
         "the workspace has {found} dimensions, expected {POSE_DIM} (x, y, z, roll, pitch, yaw)"

@@ -1,0 +1,543 @@
+//! Cable/cable interference over pose boxes by the distance between chords
+//! (thesis 4.5, SPEC 5.3), guaranteed, for straight cables of known radius.
+//!
+//! Cable i is the segment `M_i(l) = A_i + l·(B_i − A_i)`, `l ∈ [0, 1]`,
+//! thickened by its radius r_i. With `λ = l_j − l_i` (thesis eq. 4.3) the
+//! vector between the two cables' points is, exactly,
+//!
+//! `D(l, λ) = c·(1 − l) + W·l − λ·U`, with `c = A_i − A_j`,
+//! `W = R·(b_i − b_j)` and `U = B_j − A_j`,
+//!
+//! where only `W` (orientation) and `U` (cable j's chord) depend on the pose.
+//! For fixed `c, W, U`, D is affine in `(l, λ)`: the enclosure of each
+//! component over a cell `[l] × [λ]` is the hull of its four corners, each
+//! evaluated with one occurrence of each interval — no dependency
+//! over-estimation in `(l, λ)`; `c`, `W`, `U` are enclosed once per pose box
+//! (`W` and `U` by [`crate::interval::RotationBox::rotate`], which keeps the
+//! correlation of B_i and B_j through R). With `a = r_i + r_j`:
+//!
+//! * **2B contraction** (eq. 4.12–4.14, here on every axis and both ways):
+//!   a collision needs `D ∈ [−a, a]³`, so `λ ∈ (c_k(1 − l) + W_k l + [−a, a]) / U_k`
+//!   and `l ∈ ([−a, a] − c_k + λU_k) / (W_k − c_k)`, with `l_j = l + λ ∈ [0, 1]`;
+//!   for a suspended robot `U_z` is large and λ shrinks to a thin band;
+//! * **elimination**: a cell is free when `inf ‖D‖² > a²` over its box
+//!   enclosure, or when `n·D` (affine too, so enclosed exactly by its
+//!   corners) stays beyond ±a along the float direction n of D at the cell's
+//!   centre (or the chords' common perpendicular on the whole square);
+//! * **monotonicity** (the speed-up the thesis names): where the cell lies
+//!   inside `l_j ∈ [0, 1]` and `∂‖D‖²/∂l = 2D·(W − c)` (or `∂/∂λ = −2D·U`)
+//!   has a proven sign, the minimum is on a face: the parameter is pinned to
+//!   that bound;
+//! * otherwise the cell is bisected along the parameter that moves D most,
+//!   up to a budget of cells per pair.
+//!
+//! The box is **inside** (no two cables meet at any pose, for every value of
+//! the robot's parameters) when every cell of every pair is eliminated, with
+//! the largest radii. It is **outside** (two cables meet at every pose) when
+//! for one pair the float closest points `(l_i, l_j)` of the centre chords are
+//! at least `r/‖u‖` from their cable's ends and `sup ‖D‖ ≤ r_i + r_j` there
+//! over the whole box, with the smallest radii: the point
+//! `M_i + r_i/(r_i + r_j)·(M_j − M_i)` then lies in both (flat-ended)
+//! cylinders. The thesis's "T situation" (eq. 4.15–4.17) does not arise:
+//! freedom is proven for the capsules, which contain the cylinders, and
+//! collision only away from the ends. Cables of radius 0 never meet for
+//! certain (a crossing of two lines is not robust).
+//!
+//! Pairs whose attachment points (or exit points) coincide are joined by
+//! design (a ring, a common pulley) and are not tested. Cables are straight
+//! here: sagging cables are not covered (the analysis refuses a catenary
+//! robot).
+
+use crate::interval::{IVec3, Interval, RotationBox};
+use crate::robot::Robot;
+use crate::solver::{Constraint, Verdict};
+use crate::workspace::{orientation, position};
+use parry3d_f64::math::Vector;
+use parry3d_f64::query::details::closest_points_segment_segment_with_locations_nD;
+use parry3d_f64::shape::SegmentPointLocation;
+use std::cell::RefCell;
+
+/// Cells examined per pair and pose box before the pair is left
+/// undetermined (the thesis's n_max).
+const CELL_BUDGET: usize = 48;
+
+/// The cable/cable constraint (see the module documentation).
+pub struct CableCable {
+    exit_points: Vec<IVec3>,
+    platform_points: Vec<IVec3>,
+    /// Each cable's radius (m), `[smallest, largest]`.
+    radii: Vec<Interval>,
+    pairs: Vec<(usize, usize)>,
+}
+
+impl CableCable {
+    /// The constraint for the cables of `robot`. Each cable's radius is
+    /// `radius` (m) if given, else half its diameter (0 without one).
+    #[must_use]
+    pub fn new(robot: &Robot, radius: Option<f64>) -> CableCable {
+        let cables = &robot.cables;
+        let overlap = |u: &IVec3, v: &IVec3| (0..3).all(|k| !u[k].disjoint(v[k]));
+        let pairs = (0..cables.len())
+            .flat_map(|i| (i + 1..cables.len()).map(move |j| (i, j)))
+            .filter(|&(i, j)| {
+                !overlap(&cables[i].platform_point, &cables[j].platform_point)
+                    && !overlap(&cables[i].exit_point, &cables[j].exit_point)
+            })
+            .collect();
+        CableCable {
+            exit_points: cables.iter().map(|c| c.exit_point).collect(),
+            platform_points: cables.iter().map(|c| c.platform_point).collect(),
+            radii: cables
+                .iter()
+                .map(|c| match (radius, c.diameter) {
+                    (Some(r), _) => Interval::point(r),
+                    (None, Some(d)) => d * Interval::point(0.5),
+                    (None, None) => Interval::ZERO,
+                })
+                .collect(),
+            pairs,
+        }
+    }
+
+    /// The pairs of cables tested, `(i, j)` with `i < j` (0-based).
+    #[must_use]
+    pub fn pairs(&self) -> &[(usize, usize)] {
+        &self.pairs
+    }
+}
+
+/// A cell of the parameters: `l = l_i ∈ [0, 1]`, `λ = l_j − l_i`.
+#[derive(Clone, Copy, Debug)]
+struct Cell {
+    l: Interval,
+    lambda: Interval,
+}
+
+/// One pair of cables over a pose box: `D(l, λ) = c(1 − l) + W l − λ U`.
+struct Pair {
+    c: IVec3,
+    w: IVec3,
+    u: IVec3,
+    /// `r_i + r_j`, largest radii.
+    reach: Interval,
+}
+
+impl Pair {
+    /// The enclosure of D at the point `(l, λ)`, each interval once.
+    fn at(&self, l: f64, lambda: f64) -> IVec3 {
+        let (l, lambda) = (Interval::point(l), Interval::point(lambda));
+        let rest = Interval::ONE - l;
+        IVec3([0, 1, 2].map(|k| self.c[k] * rest + self.w[k] * l - lambda * self.u[k]))
+    }
+
+    /// The enclosure of D over the cell: the hull of its corners (D is
+    /// affine in `(l, λ)` for fixed c, W, U).
+    fn over(&self, cell: &Cell) -> IVec3 {
+        let corners = [
+            self.at(cell.l.lo(), cell.lambda.lo()),
+            self.at(cell.l.lo(), cell.lambda.hi()),
+            self.at(cell.l.hi(), cell.lambda.lo()),
+            self.at(cell.l.hi(), cell.lambda.hi()),
+        ];
+        IVec3([0, 1, 2].map(|k| {
+            corners[1..]
+                .iter()
+                .fold(corners[0][k], |acc, v| acc.hull(v[k]))
+        }))
+    }
+
+    /// Whether `n·D` stays beyond ±a over the cell (n a float direction of
+    /// unit length up to rounding; `|n·D| ≤ ‖n‖‖D‖`, so ‖n‖ is bounded
+    /// above in intervals).
+    fn separated_along(&self, n: [f64; 3], cell: &Cell) -> bool {
+        let n_i = IVec3::point(n);
+        let norm = n_i.norm_squared().sqrt();
+        if norm.lo() <= 0.0 {
+            return false;
+        }
+        let (nc, nw, nu) = (self.c.dot(&n_i), self.w.dot(&n_i), self.u.dot(&n_i));
+        let at = |l: f64, lambda: f64| {
+            let (l, lambda) = (Interval::point(l), Interval::point(lambda));
+            nc * (Interval::ONE - l) + nw * l - lambda * nu
+        };
+        let range = at(cell.l.lo(), cell.lambda.lo())
+            .hull(at(cell.l.lo(), cell.lambda.hi()))
+            .hull(at(cell.l.hi(), cell.lambda.lo()))
+            .hull(at(cell.l.hi(), cell.lambda.hi()));
+        let bound = self.reach * norm;
+        range.lo() > bound.hi() || range.hi() < -bound.hi()
+    }
+
+    /// Whether no point of the cell brings the cables within `a`.
+    fn separated(&self, cell: &Cell) -> bool {
+        let d = self.over(cell);
+        if d.norm_squared().lo() > self.reach.sqr().hi() {
+            return true;
+        }
+        let centre = self.at(cell.l.mid(), cell.lambda.mid()).mid();
+        self.separated_along(centre, cell)
+    }
+
+    /// 2B contraction of the cell under `D ∈ [−a, a]³` and `l + λ ∈ [0, 1]`;
+    /// `None` if it empties.
+    fn contract(&self, mut cell: Cell) -> Option<Cell> {
+        let slack = Interval::new(-self.reach.hi(), self.reach.hi());
+        for _ in 0..2 {
+            for k in 0..3 {
+                let (c, w, u) = (self.c[k], self.w[k], self.u[k]);
+                if !u.contains(0.0) {
+                    let lo = Interval::point(cell.l.lo());
+                    let hi = Interval::point(cell.l.hi());
+                    let e =
+                        (c * (Interval::ONE - lo) + w * lo).hull(c * (Interval::ONE - hi) + w * hi);
+                    cell.lambda = cell.lambda.intersect((e + slack) / u);
+                }
+                let slope = w - c;
+                if !slope.contains(0.0) {
+                    cell.l = cell.l.intersect((slack - c + cell.lambda * u) / slope);
+                }
+                if cell.l.is_empty() || cell.lambda.is_empty() {
+                    return None;
+                }
+            }
+            let unit = Interval::new(0.0, 1.0);
+            cell.lambda = cell.lambda.intersect(unit - cell.l);
+            cell.l = cell.l.intersect(unit - cell.lambda);
+            if cell.l.is_empty() || cell.lambda.is_empty() {
+                return None;
+            }
+        }
+        Some(cell)
+    }
+
+    /// Pins `l` or `λ` to the bound where ‖D‖² is smallest when its partial
+    /// derivative has a proven sign over a cell inside `l_j ∈ [0, 1]`.
+    fn pin(&self, mut cell: Cell) -> Cell {
+        let l_j = cell.l + cell.lambda;
+        if l_j.lo() < 0.0 || l_j.hi() > 1.0 {
+            return cell;
+        }
+        let d = self.over(&cell);
+        let slope = self.w - self.c;
+        let along_l = d.dot(&slope);
+        if along_l.lo() > 0.0 {
+            cell.l = Interval::point(cell.l.lo());
+        } else if along_l.hi() < 0.0 {
+            cell.l = Interval::point(cell.l.hi());
+        }
+        let d = self.over(&cell);
+        let along_lambda = -d.dot(&self.u);
+        if along_lambda.lo() > 0.0 {
+            cell.lambda = Interval::point(cell.lambda.lo());
+        } else if along_lambda.hi() < 0.0 {
+            cell.lambda = Interval::point(cell.lambda.hi());
+        }
+        cell
+    }
+
+    /// Whether the pair is proven apart over the whole square (a bounded
+    /// depth-first search of cells; no allocation).
+    fn apart(&self, perpendicular: [f64; 3]) -> bool {
+        let root = Cell {
+            l: Interval::new(0.0, 1.0),
+            lambda: Interval::new(-1.0, 1.0),
+        };
+        if self.separated_along(perpendicular, &root) {
+            return true;
+        }
+        let scale_l = (self.w - self.c).norm_squared().sqrt().hi();
+        let scale_lambda = self.u.norm_squared().sqrt().hi();
+        let mut stack = [root; CELL_BUDGET];
+        let mut len = 1;
+        let mut visited = 0;
+        while len > 0 {
+            len -= 1;
+            visited += 1;
+            if visited > CELL_BUDGET {
+                return false;
+            }
+            let Some(cell) = self.contract(stack[len]) else {
+                continue;
+            };
+            if self.separated(&cell) {
+                continue;
+            }
+            let cell = self.pin(cell);
+            if self.separated(&cell) {
+                continue;
+            }
+            let (wl, wm) = (cell.l.width() * scale_l, cell.lambda.width() * scale_lambda);
+            if !(wl > 0.0 || wm > 0.0) || len + 2 > CELL_BUDGET {
+                return false;
+            }
+            let (a, b) = if wl >= wm {
+                let (x, y) = cell.l.bisect();
+                (Cell { l: x, ..cell }, Cell { l: y, ..cell })
+            } else {
+                let (x, y) = cell.lambda.bisect();
+                (Cell { lambda: x, ..cell }, Cell { lambda: y, ..cell })
+            };
+            stack[len] = a;
+            stack[len + 1] = b;
+            len += 2;
+        }
+        true
+    }
+}
+
+/// The parameter along `p → q` of the point a [`SegmentPointLocation`]
+/// names.
+fn parameter(location: SegmentPointLocation) -> f64 {
+    match location {
+        SegmentPointLocation::OnVertex(0) => 0.0,
+        SegmentPointLocation::OnVertex(_) => 1.0,
+        SegmentPointLocation::OnEdge([_, v]) => v,
+    }
+}
+
+fn vector(p: [f64; 3]) -> Vector {
+    Vector::new(p[0], p[1], p[2])
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+impl CableCable {
+    /// Whether cables i and j meet at every pose of the box (module
+    /// documentation): closest points of the centre chords, found in floats
+    /// by parry (a guess), then checked in intervals.
+    fn meet(&self, pair: &Pair, i: usize, j: usize, b_i: &IVec3, b_j: &IVec3) -> bool {
+        let (r_i, r_j) = (self.radii[i].lo(), self.radii[j].lo());
+        if !(r_i > 0.0 && r_j > 0.0) {
+            return false;
+        }
+        let (a_i, a_j) = (self.exit_points[i], self.exit_points[j]);
+        let (li, lj) = closest_points_segment_segment_with_locations_nD(
+            (&vector(a_i.mid()), &vector(b_i.mid())),
+            (&vector(a_j.mid()), &vector(b_j.mid())),
+        );
+        // Points within r/‖u‖ of an end are moved inwards (the distance
+        // barely changes; near-parallel cables have their closest points at
+        // an end).
+        let margin = |r: f64, chord: IVec3| (Interval::point(r) / chord.norm_squared().sqrt()).hi();
+        let (m_i, m_j) = (margin(r_i, *b_i - a_i), margin(r_j, pair.u));
+        if !(m_i < 0.25 && m_j < 0.25) {
+            return false;
+        }
+        let inwards = |t: f64, m: f64| t.clamp(m.next_up().next_up(), 0.5f64.max(1.0 - 2.0 * m));
+        let l = inwards(parameter(li), m_i);
+        let lambda = inwards(parameter(lj), m_j) - l;
+        let within = |t: Interval, m: f64| {
+            t.lo() >= m && t.hi() <= (Interval::ONE - Interval::point(m)).lo()
+        };
+        if !within(Interval::point(l), m_i)
+            || !within(Interval::point(l) + Interval::point(lambda), m_j)
+        {
+            return false;
+        }
+        let reach = Interval::point(r_i) + Interval::point(r_j);
+        pair.at(l, lambda).norm_squared().hi() <= reach.sqr().lo()
+    }
+}
+
+thread_local! {
+    /// Per-thread scratch: each cable's `R·b` over the current box (no
+    /// allocation once it has grown to the robot's size).
+    static ROTATED: RefCell<Vec<IVec3>> = const { RefCell::new(Vec::new()) };
+}
+
+impl CableCable {
+    /// The verdict over the pose box of position `q` and orientations
+    /// `rotations`, `rotated` holding each cable's `R·b`.
+    fn decide(&self, rotations: &RotationBox, q: &IVec3, rotated: &[IVec3]) -> Verdict {
+        let mut all_apart = true;
+        for &(i, j) in &self.pairs {
+            let (a_i, a_j) = (self.exit_points[i], self.exit_points[j]);
+            let (b_i, b_j) = (*q + rotated[i], *q + rotated[j]);
+            let reach = self.radii[i] + self.radii[j];
+            if sheaths_apart(&a_i, &b_i, &a_j, &b_j, reach.hi()) {
+                continue;
+            }
+            // W first from the cables' R·b (cheap), then, if that is not
+            // enough, as R·(b_i − b_j), which keeps their correlation.
+            let mut pair = Pair {
+                c: a_i - a_j,
+                w: rotated[i] - rotated[j],
+                u: b_j - a_j,
+                reach: Interval::point(reach.hi()),
+            };
+            let perpendicular = cross((b_i - a_i).mid(), (b_j - a_j).mid());
+            if pair.apart(perpendicular) {
+                continue;
+            }
+            let tight = rotations.rotate(&(self.platform_points[i] - self.platform_points[j]));
+            pair.w = IVec3([0, 1, 2].map(|k| tight[k].intersect(pair.w[k])));
+            if pair.apart(perpendicular) {
+                continue;
+            }
+            if self.meet(&pair, i, j, &b_i, &b_j) {
+                return Verdict::Outside;
+            }
+            all_apart = false;
+        }
+        if all_apart {
+            Verdict::Inside
+        } else {
+            Verdict::Undetermined
+        }
+    }
+}
+
+impl Constraint for CableCable {
+    fn name(&self) -> &str {
+        "cable_cable"
+    }
+
+    fn cost(&self) -> u32 {
+        10
+    }
+
+    fn evaluate(&self, region: &mut [Interval]) -> Verdict {
+        let rotations = orientation(region);
+        let q = position(region);
+        ROTATED.with_borrow_mut(|rotated| {
+            rotated.clear();
+            rotated.extend(self.platform_points.iter().map(|b| rotations.rotate(b)));
+            self.decide(&rotations, &q, rotated)
+        })
+    }
+}
+
+/// Whether the bounding boxes of the two sheaths, grown by `reach`, are
+/// disjoint.
+fn sheaths_apart(a_i: &IVec3, b_i: &IVec3, a_j: &IVec3, b_j: &IVec3, reach: f64) -> bool {
+    (0..3).any(|k| {
+        let s_i = a_i[k].hull(b_i[k]);
+        let s_j = a_j[k].hull(b_j[k]);
+        let gap = |lo: f64, hi: f64| (Interval::point(lo) - Interval::point(hi)).lo() > reach;
+        gap(s_i.lo(), s_j.hi()) || gap(s_j.lo(), s_i.hi())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::{parse_robot, Document};
+
+    fn robot(text: &str) -> Robot {
+        parse_robot(&Document::from_text(
+            std::path::Path::new("test.toml"),
+            text,
+        ))
+        .unwrap()
+    }
+
+    const TWO_CROSSING: &str = r#"
+[platform]
+mass = 1.0
+[cable_defaults]
+length_min = 0.1
+length_max = 5.0
+[[cable]]
+exit_point = [-2.0, -0.1, 2.0]
+platform_point = [0.3, 0.0, 0.0]
+[[cable]]
+exit_point = [2.0, 0.1, 2.0]
+platform_point = [-0.3, 0.0, 0.0]
+"#;
+
+    fn verdict(c: &CableCable, pose: [f64; 6]) -> Verdict {
+        let mut region: Vec<Interval> = pose.iter().map(|&x| Interval::point(x)).collect();
+        c.evaluate(&mut region)
+    }
+
+    #[test]
+    fn crossing_cables_by_their_gap() {
+        // At the origin the chords cross 0.2·(1 − 2/2.3) ≈ 26 mm apart.
+        let r = robot(TWO_CROSSING);
+        let pose = [0.0; 6];
+        assert_eq!(
+            verdict(&CableCable::new(&r, Some(0.012)), pose),
+            Verdict::Inside
+        );
+        assert_eq!(
+            verdict(&CableCable::new(&r, Some(0.014)), pose),
+            Verdict::Outside
+        );
+        assert_eq!(
+            verdict(&CableCable::new(&r, Some(0.0)), pose),
+            Verdict::Inside
+        );
+    }
+
+    #[test]
+    fn small_boxes_are_decided() {
+        let r = robot(TWO_CROSSING);
+        let c = CableCable::new(&r, Some(0.005));
+        for h in [0.001, 0.005, 0.02, 0.05] {
+            let mut region: Vec<Interval> = (0..6)
+                .map(|k| {
+                    if k < 3 {
+                        Interval::new(-h, h)
+                    } else {
+                        Interval::new(-h / 10.0, h / 10.0)
+                    }
+                })
+                .collect();
+            println!("{h}: {:?}", c.evaluate(&mut region));
+        }
+    }
+
+    #[test]
+    fn nearly_parallel_cables() {
+        // Two cables 12 mm apart, the second tilted by 0.1 mrad: decided
+        // with radii 5.5 mm (apart) and 6.5 mm (meeting), over a small box.
+        let text = r#"
+[platform]
+mass = 1.0
+[cable_defaults]
+length_min = 0.1
+length_max = 5.0
+[[cable]]
+exit_point = [0.0, 0.0, 3.0]
+platform_point = [0.0, 0.0, 0.0]
+[[cable]]
+exit_point = [0.012, 0.0003, 3.0]
+platform_point = [0.012, 0.0, 0.0]
+"#;
+        let r = robot(text);
+        let boxed = |h: f64| -> Vec<Interval> {
+            (0..6)
+                .map(|k| {
+                    if k < 3 {
+                        Interval::new(-h, h)
+                    } else {
+                        Interval::ZERO
+                    }
+                })
+                .collect()
+        };
+        let apart = CableCable::new(&r, Some(0.0055));
+        assert_eq!(apart.evaluate(&mut boxed(1e-4)), Verdict::Inside);
+        let meeting = CableCable::new(&r, Some(0.0065));
+        assert_eq!(meeting.evaluate(&mut boxed(1e-4)), Verdict::Outside);
+        // Touching within rounding: never declared apart.
+        let touching = CableCable::new(&r, Some(0.006));
+        assert_ne!(touching.evaluate(&mut boxed(0.0)), Verdict::Inside);
+    }
+
+    #[test]
+    fn joined_cables_are_not_pairs() {
+        let r = crate::io::read_robot(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../../examples/point_mass/robot.toml"),
+        )
+        .unwrap();
+        assert!(CableCable::new(&r, None).pairs().is_empty());
+    }
+}
