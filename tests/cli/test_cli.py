@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import subprocess
+from pathlib import Path
 
 from ..conftest import funis_command
 
@@ -186,12 +187,36 @@ def test_cable_obstacle_job_and_collide(tmp_path) -> None:
     assert "obstacle_mesh" in p.stderr and "Traceback" not in p.stderr
 
 
+def test_cable_cable_job_pave_and_collide(tmp_path) -> None:
+    job = "examples/cogiro/cable_cable.toml"
+    d = json.loads(run("analyze", job, "--json", "--out", str(tmp_path / "c"), check_code=1).stdout)
+    assert d["verdict"] == "undetermined" and d["constraints"] == ["cable_cable"]
+    assert d["counts"]["inside"] > 0 and d["counts"]["outside"] == 0
+    # Cable 8 through cable 6 near its attachment point, and a pose just clear of it.
+    pose = "--pose=-0.96875,-0.59375,2.84375,0,-9.0625,{}"
+    run("collide", job, "--deg", pose.format(-29.8), check_code=1)
+    run("collide", job, "--deg", pose.format(-29.2), check_code=0)
+    # From the command line, with a radius (m): thicker cables, a wider undetermined band.
+    d = json.loads(run("pave", "examples/cogiro/robot.toml", "--constraint", "cable_cable:radius=0.01",
+                       "--region=-1:1,-1:1,2:3,0:0,0:0,0:0", "--eps", "0.5,1", "--json", "--out", str(tmp_path / "b.npz"),
+                       check_code=0).stdout)
+    assert d["counts"]["inside"] > 0 and d["counts"]["undetermined"] == 0
+    p = run("pave", "examples/cogiro/robot.toml", "--constraint", "cable_cable:width=1", "--region",
+            "0:1,0:1,1:2,0:0,0:0,0:0", "--eps", "0.5,1", "--out", str(tmp_path / "x.npz"), check_code=2)
+    assert "no parameter width" in p.stderr and "Traceback" not in p.stderr
+    # Sagging cables are refused, not silently treated as chords.
+    catenary = tmp_path / "catenary.toml"
+    catenary.write_text(Path(job).read_text().replace('robot = "robot.toml"',
+                                                      f'robot = "{Path("examples/cogiro/robot.toml").resolve()}"\n'
+                                                      'cable_model = "catenary"'))
+    p = run("analyze", str(catenary), "--out", str(tmp_path / "k"), check_code=2)
+    assert "straight segments" in p.stderr and "Traceback" not in p.stderr
+
+
 def test_catenary_sew_job(tmp_path) -> None:
     d = json.loads(run("analyze", "examples/cogiro/sew_catenary.toml", "--json", "--out", str(tmp_path / "c"),
                        check_code=0).stdout)
     assert d["verdict"] == "valid" and d["counts"]["inside"] > 0
-    from pathlib import Path
-
     job = Path("examples/cogiro/sew_catenary.toml").read_text().replace(
         'robot = "robot.toml"', f'robot = "{Path("examples/thesis6/robot_surveyed.toml").resolve()}"')
     bad = tmp_path / "bad.toml"
