@@ -145,6 +145,11 @@ class Analysis:
         Constraint names; ``boxes.constraint`` indexes this list.
     boxes : Boxes
         Every box with its status.
+    design : list of dict
+        The design checks not proven apart (thesis 4.2.5): ``{"kind": "obstacle/workspace" |
+        "obstacle/exit_point" | "workspace/exit_point", "cable": i or None (0-based), "constraint":
+        k or None (the obstacle's constraint, 0-based), "contact": "meets" | "undetermined"}``. One
+        that meets makes the verdict invalid; an undetermined one keeps it from being valid.
     """
 
     verdict: str
@@ -155,6 +160,7 @@ class Analysis:
     time_s: float
     constraints: list[str]
     boxes: Boxes
+    design: list[dict[str, Any]] = field(default_factory=list)
     extra: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
@@ -164,7 +170,7 @@ class Analysis:
         return cls(
             verdict=s["verdict"], witness=s["witness"], status=s["status"], counts=s["counts"],
             volumes=s["volumes"], time_s=s["time_s"], constraints=s["constraints"],
-            boxes=Boxes(lo, hi, status, constraint),
+            boxes=Boxes(lo, hi, status, constraint), design=s["design"],
         )
 
     @property
@@ -186,6 +192,7 @@ class Analysis:
             "undetermined_fraction": self.undetermined_fraction,
             "time_s": self.time_s,
             "constraints": self.constraints,
+            "design": self.design,
             **self.extra,
         }
 

@@ -285,6 +285,12 @@ def _report(name: str, result: Analysis, files: list[Path], console: Console) ->
         w = result.witness
         box = ", ".join(f"{n} ∈ [{lo:.6g}, {hi:.6g}]" for n, (lo, hi) in zip(POSE_NAMES, w["region"]))
         console.print(f"  witness: [red]{w['constraint']}[/red] fails everywhere in {box} (angles in rad)")
+    for d in result.design:
+        what = d["kind"].replace("workspace", "required workspace").replace("exit_point", "exit-point box")
+        where = "".join([f" of cable {d['cable'] + 1}" if d["cable"] is not None else "",
+                         f" (obstacle of constraint {d['constraint'] + 1})" if d["constraint"] is not None else ""])
+        verb = "[red]meet[/red]" if d["contact"] == "meets" else "[yellow]may meet[/yellow]"
+        console.print(f"  design: {what}{where} {verb}")
     for f in files:
         console.print(f"  wrote {f}")
 

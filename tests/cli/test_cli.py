@@ -213,6 +213,19 @@ def test_cable_cable_job_pave_and_collide(tmp_path) -> None:
     assert "straight segments" in p.stderr and "Traceback" not in p.stderr
 
 
+def test_design_clash_makes_the_job_invalid(tmp_path) -> None:
+    # The pillar moved into the required workspace: no control avoids it (thesis 4.2.5).
+    job = Path("examples/obstacle/cables.toml").read_text()
+    job = job.replace('robot = "../cogiro/robot.toml"', f'robot = "{Path("examples/cogiro/robot.toml").resolve()}"')
+    job = job.replace('obstacle_mesh = "pillar.stl"', f'obstacle_mesh = "{Path("examples/obstacle/pillar.stl").resolve()}"')
+    moved = tmp_path / "moved.toml"
+    moved.write_text(job.replace("obstacle_translation = [2.5, 0.0, 0.0]", "obstacle_translation = [-2.0, 0.0, 0.0]"))
+    p = run("analyze", str(moved), "--out", str(tmp_path / "m"), check_code=1)
+    assert "INVALID" in p.stdout and "design: obstacle/required workspace" in p.stdout and "meet" in p.stdout
+    d = json.loads((tmp_path / "m" / "result.json").read_text())
+    assert d["design"] == [{"kind": "obstacle/workspace", "cable": None, "constraint": 0, "contact": "meets"}]
+
+
 def test_catenary_sew_job(tmp_path) -> None:
     d = json.loads(run("analyze", "examples/cogiro/sew_catenary.toml", "--json", "--out", str(tmp_path / "c"),
                        check_code=0).stdout)

@@ -582,7 +582,7 @@ fn verdict_codes<'py>(
     let verdicts = run_parallel(py, threads, None, |_| {
         funis::workspace::evaluate_poses(robot, specs, &rows)
     })?
-    .map_err(|e| to_py_err(funis::workspace::AnalysisError::from(e).into()))?;
+    .map_err(|e| to_py_err(e.into()))?;
     let codes = verdicts
         .into_iter()
         .map(|v| match v {

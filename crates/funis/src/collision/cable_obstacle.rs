@@ -195,13 +195,60 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 }
 
 /// Whether the box lies inside the obstacle beyond its margin.
-fn box_inside(v: &IVec3, mesh: &Mesh) -> bool {
+pub(super) fn box_inside(v: &IVec3, mesh: &Mesh) -> bool {
     let point = Sheath {
         a: *v,
         b: *v,
         radius: mesh.margin,
     };
     point.clear_of_surface(mesh) && mesh.contains(v.mid()) == Some(true)
+}
+
+/// Whether the box and the obstacle are proven apart (`Some(false)`), proven
+/// to share a point (`Some(true)`: a point of the box inside the obstacle
+/// beyond its margin, or a mesh vertex inside the box shrunk by the margin —
+/// the real surface lies within the margin of the mesh), or neither.
+pub(super) fn box_meets(v: &IVec3, mesh: &Mesh) -> Option<bool> {
+    let whole = Sheath {
+        a: *v,
+        b: *v,
+        radius: mesh.margin,
+    };
+    if whole.clear_of_surface(mesh) {
+        return mesh.contains(v.mid());
+    }
+    // Points of the box that may lie deep inside: its centre, and the centre
+    // of its intersection with the mesh's bounding box.
+    let root = mesh.tree().root_aabb();
+    let overlap = IVec3([0, 1, 2].map(|k| {
+        Interval::try_new(v[k].lo().max(root.mins[k]), v[k].hi().min(root.maxs[k])).unwrap_or(v[k])
+    }));
+    if [v.mid(), overlap.mid()]
+        .iter()
+        .any(|p| box_inside(&IVec3::point(*p), mesh))
+    {
+        return Some(true);
+    }
+    let m = Interval::point(mesh.margin);
+    let shrunk = IVec3([0, 1, 2].map(|k| {
+        Interval::try_new(
+            (Interval::point(v[k].lo()) + m).hi(),
+            (Interval::point(v[k].hi()) - m).lo(),
+        )
+        .unwrap_or(Interval::EMPTY)
+    }));
+    if (0..3).any(|k| shrunk[k].is_empty()) {
+        return None;
+    }
+    let core = Sheath {
+        a: shrunk,
+        b: shrunk,
+        radius: 0.0,
+    };
+    let vertex_inside = core
+        .near_facets(mesh)
+        .any(|k| mesh.facet(k).iter().any(|p| shrunk.contains(*p)));
+    vertex_inside.then_some(true)
 }
 
 /// Whether every segment from `[A]` to `[B]` passes through the obstacle:

@@ -3,10 +3,12 @@
 
 mod cable_cable;
 mod cable_obstacle;
+mod design;
 mod mesh;
 mod platform_obstacle;
 
 pub use cable_cable::CableCable;
 pub use cable_obstacle::CableObstacle;
+pub use design::{design_clashes, Contact, DesignCheck, DesignClash};
 pub use mesh::{box_mesh, Mesh, MeshError, MeshSource, Placement};
 pub use platform_obstacle::PlatformObstacle;

@@ -251,6 +251,34 @@ pub struct Job {
 }
 
 impl Job {
+    /// The design checks (thesis 4.2.5) of the job's robot against its
+    /// required positions and the obstacles of its constraints, those not
+    /// proven apart.
+    ///
+    /// # Errors
+    ///
+    /// [`AnalysisError::Mesh`] if an obstacle mesh no longer reads.
+    pub fn design_clashes(&self) -> Result<Vec<crate::collision::DesignClash>, AnalysisError> {
+        let meshes = self
+            .constraints
+            .iter()
+            .enumerate()
+            .filter_map(|(k, c)| match c {
+                ConstraintSpec::PlatformObstacle { obstacle, .. }
+                | ConstraintSpec::CableObstacle { obstacle, .. } => Some((k, obstacle)),
+                _ => None,
+            })
+            .map(|(k, o)| Ok((k, o.mesh()?)))
+            .collect::<Result<Vec<_>, crate::collision::MeshError>>()?;
+        let obstacles: Vec<(usize, &crate::collision::Mesh)> =
+            meshes.iter().map(|(k, m)| (*k, m.as_ref())).collect();
+        Ok(crate::collision::design_clashes(
+            &self.robot,
+            &super::position(&self.workspace.0),
+            &obstacles,
+        ))
+    }
+
     /// A job paving `region` for `robot` (no file, results in memory).
     #[must_use]
     pub fn for_region(
@@ -319,6 +347,10 @@ pub struct Analysis {
     pub verdict: AnalysisVerdict,
     /// A box of the workspace outside a constraint, if the verdict is invalid.
     pub witness: Option<OutsideBox>,
+    /// The design checks not proven apart (obstacles against the required
+    /// workspace and the exit points, exit points in the workspace).
+    #[serde(default)]
+    pub design: Vec<crate::collision::DesignClash>,
     /// Every box with its status.
     pub paving: Paving,
 }
@@ -342,6 +374,9 @@ pub struct Summary {
     pub time_s: f64,
     /// Constraint names, in index order.
     pub constraints: Vec<String>,
+    /// The design checks not proven apart.
+    #[serde(default)]
+    pub design: Vec<crate::collision::DesignClash>,
 }
 
 /// A witness box and the name of the constraint it violates.
@@ -368,20 +403,30 @@ impl Analysis {
             volumes: self.paving.volumes(),
             time_s: self.paving.elapsed_s,
             constraints: self.paving.constraint_names.clone(),
+            design: self.design.clone(),
         }
     }
 }
 
-/// The verdict a paving supports.
+/// The verdict a paving and the design checks support: invalid with a
+/// witness box or a design check proven to meet, valid when every box is
+/// inside and every design check apart.
 #[must_use]
-pub fn conclude(paving: Paving) -> Analysis {
+pub fn conclude(paving: Paving, design: Vec<crate::collision::DesignClash>) -> Analysis {
     let witness = paving
         .witness
         .clone()
         .or_else(|| paving.outside.first().cloned());
-    let verdict = if witness.is_some() {
+    let verdict = if witness.is_some()
+        || design
+            .iter()
+            .any(|c| c.contact == crate::collision::Contact::Meets)
+    {
         AnalysisVerdict::Invalid
-    } else if paving.status == Status::Complete && paving.undetermined.is_empty() {
+    } else if paving.status == Status::Complete
+        && paving.undetermined.is_empty()
+        && design.is_empty()
+    {
         AnalysisVerdict::Valid
     } else {
         AnalysisVerdict::Undetermined
@@ -389,6 +434,7 @@ pub fn conclude(paving: Paving) -> Analysis {
     Analysis {
         verdict,
         witness,
+        design,
         paving,
     }
 }
@@ -510,6 +556,7 @@ pub fn analyze(
         }
         None => Paving::start(job.workspace.clone(), problem.names().to_vec()),
     };
+    let design = job.design_clashes()?;
     let paving = pave_resume(&problem, &job.settings, paving, progress)?;
-    Ok(conclude(paving))
+    Ok(conclude(paving, design))
 }
