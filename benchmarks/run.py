@@ -204,6 +204,15 @@ def collision_section(crit: dict[str, float]) -> list[str]:
         key = f"cable_cable_{domain}"
         if ns is not None and key in decisive:
             lines.append(f"| {domain} boxes | {ns / 3375 / 1e3:.1f} µs | {100 * decisive[key]:.1f} % |")
+    lines += ["", "Cable/platform (the thesis's platform/sheath test; its 6 cables against the solo12 base as platform "
+              "mesh, 1 mm profile error, the first 2 cm of each cable from its attachment point not tested), the same "
+              "3 375 offsets around U0.", "",
+              "| case | per pose box (all 6 cables) | decisive |", "|---|---|---|"]
+    for domain in ("small", "large"):
+        ns = crit.get(f"collision_cable_platform_{domain}_3375")
+        key = f"cable_platform_{domain}"
+        if ns is not None and key in decisive:
+            lines.append(f"| {domain} boxes | {ns / 3375 / 1e3:.1f} µs | {100 * decisive[key]:.1f} % |")
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from coal_comparison import compare
 

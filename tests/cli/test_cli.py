@@ -213,6 +213,20 @@ def test_cable_cable_job_pave_and_collide(tmp_path) -> None:
     assert "straight segments" in p.stderr and "Traceback" not in p.stderr
 
 
+def test_cable_platform_job_and_collide(tmp_path) -> None:
+    job = "examples/obstacle/cable_platform.toml"
+    d = json.loads(run("analyze", job, "--json", "--out", str(tmp_path / "c"), check_code=0).stdout)
+    assert d["verdict"] == "valid" and d["constraints"] == ["cable_platform"]
+    run("collide", job, "--pose=0.5,0.2,2,0,0,0", check_code=0)
+    # Upside down, the cables rise through the body: proven colliding.
+    run("collide", job, "--deg", "--pose=0,0,2,180,0,0", check_code=1)
+    bad = tmp_path / "bad.toml"
+    bad.write_text(Path(job).read_text().replace("attachment_clearance = 0.02", "attachment_clearance = -1")
+                   .replace('robot = "../cogiro/robot.toml"', f'robot = "{Path("examples/cogiro/robot.toml").resolve()}"'))
+    p = run("analyze", str(bad), check_code=2)
+    assert "attachment_clearance" in p.stderr and "positive" in p.stderr and "Traceback" not in p.stderr
+
+
 def test_design_clash_makes_the_job_invalid(tmp_path) -> None:
     # The pillar moved into the required workspace: no control avoids it (thesis 4.2.5).
     job = Path("examples/obstacle/cables.toml").read_text()

@@ -84,6 +84,7 @@ fn collision(c: &mut Criterion) {
     }
     cable_obstacle(c, &dog_file, &mut decisive);
     cable_cable(c, &mut decisive);
+    cable_platform(c, &solo, &mut decisive);
     let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/criterion");
     std::fs::create_dir_all(&out).unwrap();
     std::fs::write(
@@ -209,6 +210,30 @@ fn cable_cable(c: &mut Criterion, decisive: &mut serde_json::Map<String, serde_j
             &cases,
             &bench,
             &format!("cable_cable_{domain}"),
+            decisive,
+        );
+    }
+}
+
+/// Cable/platform (the thesis's Plf/S_i test) for the 6 cables of the
+/// thesis's robot (4 mm) against the solo12 base as platform mesh (1 mm
+/// profile error, 2 cm attachment clearance), the same 3 375 offsets.
+fn cable_platform(
+    c: &mut Criterion,
+    solo: &Arc<Mesh>,
+    decisive: &mut serde_json::Map<String, serde_json::Value>,
+) {
+    let (robot, u0) = thesis_robot();
+    let constraint = funis::collision::CablePlatform::new(&robot, Arc::clone(solo), None, 0.02);
+    for (domain, half) in DOMAINS {
+        let cases = boxes_around(u0, half);
+        let bench = format!("collision/cable_platform_{domain}_3375");
+        run_cases(
+            c,
+            &constraint,
+            &cases,
+            &bench,
+            &format!("cable_platform_{domain}"),
             decisive,
         );
     }

@@ -266,3 +266,105 @@ fn cable_cable_paving_is_sound() {
         "every sampled pose of a colliding box collides"
     );
 }
+
+/// Four cables leaving the top face of a 0.4 m cube platform (cable 1 and 3
+/// along its diagonal), with tolerances on every point.
+const CUBE_ROBOT: &str = r#"
+name = "cube"
+[platform]
+mass = 1.0
+[cable_defaults]
+exit_point_tolerance = 0.005
+platform_point_tolerance = 0.001
+diameter = 0.004
+length_min = 0.1
+length_max = 9.0
+[[cable]]
+exit_point = [-2.0, -2.0, 3.0]
+platform_point = [-0.1, -0.1, 0.2]
+[[cable]]
+exit_point = [2.0, -2.0, 3.0]
+platform_point = [0.1, -0.1, 0.2]
+[[cable]]
+exit_point = [2.0, 2.0, 3.0]
+platform_point = [0.1, 0.1, 0.2]
+[[cable]]
+exit_point = [-2.0, 2.0, 3.0]
+platform_point = [-0.1, 0.1, 0.2]
+"#;
+
+#[test]
+fn cable_platform_paving_is_sound() {
+    use funis::collision::CablePlatform;
+    use funis::interval::rotation_matrix_f64;
+    use funis::io::{parse_robot, Document};
+    use parry3d_f64::shape::Segment;
+
+    let robot = parse_robot(&Document::from_text(
+        std::path::Path::new("cube.toml"),
+        CUBE_ROBOT,
+    ))
+    .unwrap();
+    let (v, t) = box_mesh([-0.2; 3], [0.2; 3]);
+    let margin = 0.001;
+    let cube = mesh("cube", &v, &t, margin);
+    let clearance = 0.01;
+    let c = CablePlatform::new(&robot, cube, None, clearance);
+    let d = 1f64.to_radians();
+    let region = IntervalBox::new(vec![
+        Interval::new(-0.2, 0.2),
+        Interval::new(-0.2, 0.2),
+        Interval::new(0.0, 0.5),
+        Interval::new(-80.0 * d, 80.0 * d),
+        Interval::new(-5.0 * d, 5.0 * d),
+        Interval::new(-5.0 * d, 5.0 * d),
+    ]);
+    let paving = complete_paving(&c, region, vec![0.2, 0.2, 0.25, 0.02, 0.05, 0.05]);
+    println!("{:?}", paving.counts());
+    let cube_mesh = TriMesh::with_flags(
+        v.iter().map(|p| Vector::new(p[0], p[1], p[2])).collect(),
+        t.clone(),
+        TriMeshFlags::ORIENTED,
+    )
+    .unwrap();
+    let id = Pose::identity();
+    let mut rng = Rng(54);
+    let mut colliding = 0;
+    for k in 0..20_000 {
+        let (b, p, inside) = paving_sample(&paving, k, &mut rng);
+        let sampled = common::sample_robot(&robot, &mut rng);
+        let r = rotation_matrix_f64([p[3], p[4], p[5]]);
+        let mut hits = false;
+        let mut closest = f64::INFINITY;
+        for (a, b_local, _, _) in &sampled.cables {
+            // The exit point in the platform frame, Rᵀ(A − Q), and the
+            // first point tested, `clearance` from the attachment point.
+            let rel = [0, 1, 2].map(|i| a[i] - p[i]);
+            let a_local: [f64; 3] = std::array::from_fn(|j| (0..3).map(|i| r[i][j] * rel[i]).sum());
+            let chord = [0, 1, 2].map(|i| a_local[i] - b_local[i]);
+            let length = chord.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let start = [0, 1, 2].map(|i| b_local[i] + clearance * chord[i] / length);
+            let (va, vs) = (
+                Vector::new(a_local[0], a_local[1], a_local[2]),
+                Vector::new(start[0], start[1], start[2]),
+            );
+            let gap = distance(&id, &Segment::new(vs, va), &id, &cube_mesh)
+                .unwrap()
+                .distance;
+            closest = closest.min(gap);
+            hits |= gap <= 0.002 || cube_mesh.contains_point(&id, vs);
+        }
+        if inside {
+            assert!(
+                !hits && closest > 0.002 + margin,
+                "box {b:?} declared free has a cable touching the platform at {p:?} (gap {closest})"
+            );
+        } else {
+            colliding += usize::from(hits);
+        }
+    }
+    assert_eq!(
+        colliding, 10_000,
+        "every sampled pose of a colliding box collides"
+    );
+}

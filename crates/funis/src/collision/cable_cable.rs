@@ -87,14 +87,7 @@ impl CableCable {
         CableCable {
             exit_points: cables.iter().map(|c| c.exit_point).collect(),
             platform_points: cables.iter().map(|c| c.platform_point).collect(),
-            radii: cables
-                .iter()
-                .map(|c| match (radius, c.diameter) {
-                    (Some(r), _) => Interval::point(r),
-                    (None, Some(d)) => d * Interval::point(0.5),
-                    (None, None) => Interval::ZERO,
-                })
-                .collect(),
+            radii: super::cable_obstacle::cable_radii(robot, radius),
             pairs,
         }
     }

@@ -58,14 +58,24 @@ impl CableObstacle {
         CableObstacle {
             exit_points: robot.cables.iter().map(|c| c.exit_point).collect(),
             platform_points: robot.cables.iter().map(|c| c.platform_point).collect(),
-            radii: robot
-                .cables
-                .iter()
-                .map(|c| radius.unwrap_or_else(|| c.diameter.map_or(0.0, |d| 0.5 * d.hi())))
-                .collect(),
+            radii: cable_radii(robot, radius).iter().map(|r| r.hi()).collect(),
             obstacle,
         }
     }
+}
+
+/// Each cable's radius (m), `[smallest, largest]`: `radius` if given, else
+/// half its diameter (0 without one).
+pub(super) fn cable_radii(robot: &Robot, radius: Option<f64>) -> Vec<Interval> {
+    robot
+        .cables
+        .iter()
+        .map(|c| match (radius, c.diameter) {
+            (Some(r), _) => Interval::point(r),
+            (None, Some(d)) => d * Interval::point(0.5),
+            (None, None) => Interval::ZERO,
+        })
+        .collect()
 }
 
 /// A convex set given by the hull of two boxes thickened by a radius.
@@ -297,37 +307,36 @@ fn segment_triangle(p: [f64; 3], q: [f64; 3], t: [[f64; 3]; 3]) -> Option<f64> {
 }
 
 /// What one cable's sheath does over the box.
-enum CableVerdict {
+pub(super) enum CableVerdict {
     Free,
     Colliding,
     Unknown,
 }
 
-impl CableObstacle {
-    fn cable(&self, a: &IVec3, b: &IVec3, radius: f64) -> CableVerdict {
-        let mesh = &self.obstacle;
-        if box_inside(b, mesh) || box_inside(a, mesh) {
-            return CableVerdict::Colliding;
-        }
-        let sheath = Sheath {
-            a: *a,
-            b: *b,
-            radius: radius + mesh.margin,
+/// The verdict of every segment from `[A]` to `[B]` thickened by `radius`
+/// against `mesh` (module documentation), in the mesh's frame.
+pub(super) fn cable_verdict(mesh: &Mesh, a: &IVec3, b: &IVec3, radius: f64) -> CableVerdict {
+    if box_inside(b, mesh) || box_inside(a, mesh) {
+        return CableVerdict::Colliding;
+    }
+    let sheath = Sheath {
+        a: *a,
+        b: *b,
+        radius: radius + mesh.margin,
+    };
+    if !sheath.clear_of_surface(mesh) {
+        return if crosses(a, b, mesh) {
+            CableVerdict::Colliding
+        } else {
+            CableVerdict::Unknown
         };
-        if !sheath.clear_of_surface(mesh) {
-            return if crosses(a, b, mesh) {
-                CableVerdict::Colliding
-            } else {
-                CableVerdict::Unknown
-            };
-        }
-        // K meets no point of the surface (the facets outside its box are
-        // outside it): it is wholly inside or wholly outside the obstacle.
-        match mesh.contains(a.mid()) {
-            Some(true) => CableVerdict::Colliding,
-            Some(false) => CableVerdict::Free,
-            None => CableVerdict::Unknown,
-        }
+    }
+    // K meets no point of the surface (the facets outside its box are
+    // outside it): it is wholly inside or wholly outside the obstacle.
+    match mesh.contains(a.mid()) {
+        Some(true) => CableVerdict::Colliding,
+        Some(false) => CableVerdict::Free,
+        None => CableVerdict::Unknown,
     }
 }
 
@@ -351,7 +360,7 @@ impl Constraint for CableObstacle {
             .zip(&self.radii)
         {
             let b = q + rotations.rotate(b);
-            match self.cable(a, &b, r) {
+            match cable_verdict(&self.obstacle, a, &b, r) {
                 CableVerdict::Colliding => return Verdict::Outside,
                 CableVerdict::Unknown => all_free = false,
                 CableVerdict::Free => {}

@@ -3,12 +3,14 @@
 
 mod cable_cable;
 mod cable_obstacle;
+mod cable_platform;
 mod design;
 mod mesh;
 mod platform_obstacle;
 
 pub use cable_cable::CableCable;
 pub use cable_obstacle::CableObstacle;
+pub use cable_platform::CablePlatform;
 pub use design::{design_clashes, Contact, DesignCheck, DesignClash};
 pub use mesh::{box_mesh, Mesh, MeshError, MeshSource, Placement};
 pub use platform_obstacle::PlatformObstacle;

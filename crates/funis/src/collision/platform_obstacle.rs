@@ -95,11 +95,6 @@ fn beyond_plane(facet: [[f64; 3]; 3], points: &[IVec3], margin: f64) -> bool {
     d.iter().all(|x| x.lo() > reach.hi()) || d.iter().all(|x| x.hi() < -reach.hi())
 }
 
-/// `Rᵀ·v` for an enclosure of the rotations.
-fn transposed_times(m: &IMat3, v: &IVec3) -> IVec3 {
-    IVec3([0, 1, 2].map(|i| m.0[0][i] * v[0] + m.0[1][i] * v[1] + m.0[2][i] * v[2]))
-}
-
 struct PoseBox {
     rotations: RotationBox,
     /// The rotation matrices' enclosure, computed when first needed (it
@@ -115,7 +110,7 @@ impl PoseBox {
 
     fn to_platform(&self, v: &IVec3) -> IVec3 {
         let m = self.matrix.get_or_init(|| self.rotations.matrix());
-        transposed_times(m, &(*v - self.position))
+        m.mul_vec_transposed(&(*v - self.position))
     }
 }
 

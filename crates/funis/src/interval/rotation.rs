@@ -236,6 +236,17 @@ impl RotationBox {
         IVec3([0, 1, 2].map(|i| rotated_coordinate(self, v, i, 0)))
     }
 
+    /// The natural enclosure of the rotation matrices, entry by entry (from
+    /// the sines and cosines of the whole box: cheap, wider than
+    /// [`RotationBox::matrix`]).
+    #[must_use]
+    pub fn natural_matrix(&self) -> IMat3 {
+        IMat3(
+            self.rows
+                .map(|row| row.map(|x| x.intersect(Interval::new(-1.0, 1.0)))),
+        )
+    }
+
     /// Tight enclosure of the rotation matrices, entry by entry.
     #[must_use]
     pub fn matrix(&self) -> IMat3 {

@@ -90,6 +90,12 @@ impl Neg for IVec3 {
 }
 
 impl IMat3 {
+    /// `Mᵀ·v` by interval evaluation (e.g. `Rᵀ·v`, world to platform frame).
+    #[must_use]
+    pub fn mul_vec_transposed(&self, v: &IVec3) -> IVec3 {
+        IVec3([0, 1, 2].map(|i| self.0[0][i] * v[0] + self.0[1][i] * v[1] + self.0[2][i] * v[2]))
+    }
+
     /// Matrix–vector product by interval evaluation (each entry of `v`
     /// appears once per row).
     #[inline]

@@ -174,22 +174,27 @@ fn parse_constraint(t: &Table<'_>, base: &Path) -> Result<ConstraintSpec, FileEr
             }
             Ok(ConstraintSpec::Wfw { wrench })
         }
-        "platform_obstacle" | "cable_obstacle" => {
-            let who_all: &[&str] = if kind == "platform_obstacle" {
-                &["platform", "obstacle"]
-            } else {
-                &["obstacle"]
+        "platform_obstacle" | "cable_obstacle" | "cable_platform" => {
+            let who_all: &[&str] = match kind {
+                "platform_obstacle" => &["platform", "obstacle"],
+                "cable_obstacle" => &["obstacle"],
+                _ => &["platform"],
             };
-            let keys = ["kind", "profile_error", "cable_radius"];
+            let keys: &[&str] = match kind {
+                "platform_obstacle" => &["kind", "profile_error"],
+                "cable_obstacle" => &["kind", "profile_error", "cable_radius"],
+                _ => &[
+                    "kind",
+                    "profile_error",
+                    "cable_radius",
+                    "attachment_clearance",
+                ],
+            };
             let placement_keys = ["mesh", "scale", "translation", "rotation_deg"];
             let allowed: Vec<String> = who_all
                 .iter()
                 .flat_map(|who| placement_keys.iter().map(move |k| format!("{who}_{k}")))
-                .chain(
-                    keys.iter()
-                        .filter(|k| kind == "cable_obstacle" || **k != "cable_radius")
-                        .map(|k| (*k).to_string()),
-                )
+                .chain(keys.iter().map(|k| (*k).to_string()))
                 .collect();
             t.deny_unknown(&allowed.iter().map(String::as_str).collect::<Vec<_>>())?;
             let profile_error = match t.get("profile_error") {
@@ -216,6 +221,17 @@ fn parse_constraint(t: &Table<'_>, base: &Path) -> Result<ConstraintSpec, FileEr
                 crate::collision::MeshSource::load(file, placement, profile_error)
                     .map_err(|e| file_value.error(e.to_string()))
             };
+            if kind == "cable_platform" {
+                let clearance = match t.get("attachment_clearance") {
+                    Some(v) => positive(&v)?,
+                    None => DEFAULT_ATTACHMENT_CLEARANCE,
+                };
+                return Ok(ConstraintSpec::CablePlatform {
+                    platform: source("platform")?,
+                    radius: cable_radius(t)?,
+                    clearance,
+                });
+            }
             if kind == "cable_obstacle" {
                 return Ok(ConstraintSpec::CableObstacle {
                     obstacle: source("obstacle")?,
@@ -327,6 +343,10 @@ fn parse_settings(
     s.checkpoint = Some(dir.join("checkpoint.json"));
     Ok((s, dir))
 }
+
+/// Length of cable from its attachment point that `cable_platform` does not
+/// test by default (m).
+const DEFAULT_ATTACHMENT_CLEARANCE: f64 = 0.02;
 
 /// The optional `cable_radius` key (m, ≥ 0).
 fn cable_radius(t: &Table<'_>) -> Result<Option<f64>, FileError> {

@@ -62,6 +62,16 @@ pub enum ConstraintSpec {
         /// The cables' radius (m); default half each cable's diameter.
         radius: Option<f64>,
     },
+    /// No (straight) cable meets the platform's mesh beyond `clearance`
+    /// from its attachment point (thesis 4.2).
+    CablePlatform {
+        /// The platform mesh, placed in the platform frame.
+        platform: crate::collision::MeshSource,
+        /// The cables' radius (m); default half each cable's diameter.
+        radius: Option<f64>,
+        /// Length of cable from the attachment point not tested (m).
+        clearance: f64,
+    },
     /// No two (straight) cables meet (thesis 4.5): the distance between
     /// their chords exceeds the sum of their radii.
     CableCable {
@@ -72,7 +82,7 @@ pub enum ConstraintSpec {
 
 impl ConstraintSpec {
     /// The constraint names accepted in job files and on the command line.
-    pub const NAMES: [&'static str; 9] = [
+    pub const NAMES: [&'static str; 10] = [
         "cable_length",
         "inclination",
         "sew",
@@ -81,6 +91,7 @@ impl ConstraintSpec {
         "wfw",
         "platform_obstacle",
         "cable_obstacle",
+        "cable_platform",
         "cable_cable",
     ];
 
@@ -96,6 +107,7 @@ impl ConstraintSpec {
             ConstraintSpec::Wfw { .. } => "wfw",
             ConstraintSpec::PlatformObstacle { .. } => "platform_obstacle",
             ConstraintSpec::CableObstacle { .. } => "cable_obstacle",
+            ConstraintSpec::CablePlatform { .. } => "cable_platform",
             ConstraintSpec::CableCable { .. } => "cable_cable",
         }
     }
@@ -129,13 +141,13 @@ impl ConstraintSpec {
             "wfw" => &Self::WRENCH_KEYS,
             "inclination" => &["min", "min_deg", "max", "max_deg"],
             "cable_cable" => &["radius"],
-            "platform_obstacle" | "cable_obstacle" => {
+            "platform_obstacle" | "cable_obstacle" | "cable_platform" => {
                 return Err(bad(format!(
                     "{name} needs its meshes: give it in a job file ([[constraint]] with {})",
-                    if name == "platform_obstacle" {
-                        "platform_mesh and obstacle_mesh"
-                    } else {
-                        "obstacle_mesh"
+                    match name {
+                        "platform_obstacle" => "platform_mesh and obstacle_mesh",
+                        "cable_obstacle" => "obstacle_mesh",
+                        _ => "platform_mesh",
                     }
                 )))
             }
@@ -191,7 +203,9 @@ impl ConstraintSpec {
         if robot.cable_model == CableModel::Catenary
             && matches!(
                 self,
-                ConstraintSpec::CableObstacle { .. } | ConstraintSpec::CableCable { .. }
+                ConstraintSpec::CableObstacle { .. }
+                    | ConstraintSpec::CablePlatform { .. }
+                    | ConstraintSpec::CableCable { .. }
             )
         {
             return Err(AnalysisError::Unsupported(format!(
@@ -224,6 +238,16 @@ impl ConstraintSpec {
             ConstraintSpec::CableObstacle { obstacle, radius } => Box::new(
                 crate::collision::CableObstacle::new(robot, obstacle.mesh()?, *radius),
             ),
+            ConstraintSpec::CablePlatform {
+                platform,
+                radius,
+                clearance,
+            } => Box::new(crate::collision::CablePlatform::new(
+                robot,
+                platform.mesh()?,
+                *radius,
+                *clearance,
+            )),
             ConstraintSpec::CableCable { radius } => {
                 Box::new(crate::collision::CableCable::new(robot, *radius))
             }

@@ -1,0 +1,147 @@
+//! Cable/platform interference over pose boxes (thesis 4.2, SPEC 5.1–5.2):
+//! straight cables of known radius against the platform's own mesh,
+//! guaranteed, in the platform frame.
+//!
+//! Over a pose box, cable i runs from its attachment point `b` (a box,
+//! platform frame) to `[A^P] = Rᵀ([A] − [Q])`, enclosed with the natural
+//! enclosure of the rotation matrices. A cable always touches the platform
+//! where it is attached: the first `clearance` metres of it from `b` (the
+//! attachment hardware) are not tested — the thesis's sheath likewise leaves
+//! out the attachment point's box. The rest of the cable starts in
+//! `[C] = b + clearance·[û]`, `û` the unit vector from b to `A^P`, and is
+//! decided exactly as a cable against an obstacle
+//! ([`super::CableObstacle`]): **inside** when the sheath from `[C]` to
+//! `[A^P]`, thickened by the radius and the platform's margin, meets no
+//! facet and `[A^P]`'s centre is outside the platform; **outside** (the
+//! cable crosses the platform at every pose) when a point every cable of
+//! the box holds lies inside the platform beyond its margin; otherwise
+//! undetermined.
+
+use super::cable_obstacle::{cable_radii, cable_verdict, CableVerdict};
+use super::Mesh;
+use crate::interval::{IVec3, Interval};
+use crate::robot::Robot;
+use crate::solver::{Constraint, Verdict};
+use crate::workspace::{orientation, position};
+use std::sync::Arc;
+
+/// The cable/platform constraint (see the module documentation).
+pub struct CablePlatform {
+    exit_points: Vec<IVec3>,
+    platform_points: Vec<IVec3>,
+    radii: Vec<f64>,
+    platform: Arc<Mesh>,
+    clearance: f64,
+}
+
+impl CablePlatform {
+    /// The constraint for the cables of `robot` against its platform mesh
+    /// (platform frame). Radii as in [`super::CableObstacle::new`]; the
+    /// first `clearance` metres (> 0) of each cable from its attachment
+    /// point are not tested.
+    #[must_use]
+    pub fn new(
+        robot: &Robot,
+        platform: Arc<Mesh>,
+        radius: Option<f64>,
+        clearance: f64,
+    ) -> CablePlatform {
+        CablePlatform {
+            exit_points: robot.cables.iter().map(|c| c.exit_point).collect(),
+            platform_points: robot.cables.iter().map(|c| c.platform_point).collect(),
+            radii: cable_radii(robot, radius).iter().map(|r| r.hi()).collect(),
+            platform,
+            clearance,
+        }
+    }
+}
+
+impl Constraint for CablePlatform {
+    fn name(&self) -> &str {
+        "cable_platform"
+    }
+
+    fn cost(&self) -> u32 {
+        20
+    }
+
+    fn evaluate(&self, region: &mut [Interval]) -> Verdict {
+        let rotations = orientation(region).natural_matrix();
+        let q = position(region);
+        let clearance = Interval::point(self.clearance);
+        let mut all_free = true;
+        for ((a, b), &r) in self
+            .exit_points
+            .iter()
+            .zip(&self.platform_points)
+            .zip(&self.radii)
+        {
+            let a_local = rotations.mul_vec_transposed(&(*a - q));
+            let chord = a_local - *b;
+            let length = chord.norm_squared().sqrt();
+            if length.lo() <= self.clearance {
+                all_free = false;
+                continue;
+            }
+            let start = IVec3([0, 1, 2].map(|k| {
+                b[k] + clearance * (chord[k] / length).intersect(Interval::new(-1.0, 1.0))
+            }));
+            match cable_verdict(&self.platform, &a_local, &start, r) {
+                CableVerdict::Colliding => return Verdict::Outside,
+                CableVerdict::Unknown => all_free = false,
+                CableVerdict::Free => {}
+            }
+        }
+        if all_free {
+            Verdict::Inside
+        } else {
+            Verdict::Undetermined
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collision::{box_mesh, Placement};
+
+    #[test]
+    fn cables_past_and_through_the_platform() {
+        // A point robot whose four cables leave the top face of a 0.4 m cube
+        // platform upwards: free; turned upside down, they cross it.
+        let text = r#"
+[platform]
+mass = 1.0
+[cable_defaults]
+length_min = 0.1
+length_max = 9.0
+diameter = 0.004
+[[cable]]
+exit_point = [-2.0, -2.0, 3.0]
+platform_point = [-0.1, -0.1, 0.2]
+[[cable]]
+exit_point = [2.0, -2.0, 3.0]
+platform_point = [0.1, -0.1, 0.2]
+[[cable]]
+exit_point = [2.0, 2.0, 3.0]
+platform_point = [0.1, 0.1, 0.2]
+[[cable]]
+exit_point = [-2.0, 2.0, 3.0]
+platform_point = [-0.1, 0.1, 0.2]
+"#;
+        let robot = crate::io::parse_robot(&crate::io::Document::from_text(
+            std::path::Path::new("t.toml"),
+            text,
+        ))
+        .unwrap();
+        let (v, t) = box_mesh([-0.2; 3], [0.2; 3]);
+        let cube = Arc::new(Mesh::new("cube", v, t, Placement::default(), 0.001).unwrap());
+        let c = CablePlatform::new(&robot, cube, None, 0.01);
+        let pose = |x: [f64; 6], h: f64| -> Vec<Interval> {
+            (0..6).map(|k| Interval::new(x[k] - h, x[k] + h)).collect()
+        };
+        assert_eq!(c.evaluate(&mut pose([0.0; 6], 0.01)), Verdict::Inside);
+        let flipped = [0.0, 0.0, 0.0, std::f64::consts::PI, 0.0, 0.0];
+        assert_eq!(c.evaluate(&mut pose(flipped, 0.01)), Verdict::Outside);
+    }
+}
