@@ -1,8 +1,6 @@
 """Type stub of the native module funis._core (checked against the built module by the tests)."""
 
-from typing import Callable
-
-from typing import Any
+from typing import Any, Callable, Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -109,4 +107,5 @@ def catenary_length(
     tension: float | None = None,
 ) -> tuple[float, float, float]: ...
 def evaluate_job_poses(job: Job, poses: npt.NDArray[np.float64], threads: int = 0) -> npt.NDArray[np.int8]: ...
+def explain_job_pose(job: Job, pose: Sequence[float]) -> list[tuple[str, int, str | None]]: ...
 def interval_op(op: str, args: list[tuple[float, float]]) -> tuple[float, float] | None: ...

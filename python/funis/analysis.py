@@ -105,6 +105,17 @@ class Job:
         """
         return _core.evaluate_job_poses(self._native, _poses_array(poses), threads)
 
+    def explain_pose(self, pose: Sequence[float]) -> list[dict[str, Any]]:
+        """Each constraint's verdict at one float pose (m, rad; a degenerate box with every
+        tolerance) and which part of it fails or is undecided: ``[{"constraint": name, "verdict":
+        "inside" | "outside" | "undetermined", "culprit": text or None}]`` (e.g. ``"cables 6 and 8
+        meet"``)."""
+        p = [float(x) for x in pose]
+        if len(p) != 6:
+            raise InvalidArgumentError(f"a pose has 6 components (x, y, z, roll, pitch, yaw), got {len(p)}")
+        return [{"constraint": name, "verdict": STATUS_NAMES[code], "culprit": culprit}
+                for name, code, culprit in _core.explain_job_pose(self._native, p)]
+
     def with_settings(
         self,
         *,

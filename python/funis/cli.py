@@ -233,13 +233,18 @@ def cmd_collide(args: argparse.Namespace) -> int:
     kinds = [c["kind"] if isinstance(c, dict) else str(c) for c in job.to_dict()["constraints"]]
     verdict = int(job.evaluate_poses([pose])[0])
     label = {1: "satisfied", 0: "violated", 2: "undetermined"}[verdict]
+    details = job.explain_pose(pose) if verdict != 1 else []
+    culprits = [f"{d['constraint']}: {d['culprit']}" for d in details if d["culprit"] and d["verdict"] != "inside"]
     if args.json:
-        print(json.dumps({"pose": pose, "verdict": label, "constraints": kinds}))
+        print(json.dumps({"pose": pose, "verdict": label, "constraints": kinds, "details": details}))
     else:
         colour = {1: "green", 0: "red", 2: "yellow"}[verdict]
         proven = " (proven, with every tolerance)" if verdict != 2 else ""
-        Console().print(f"{job.name} at {_pose_title(job.robot, pose).split(' at ', 1)[1]}: "
-                        f"{', '.join(kinds)} [bold {colour}]{label.upper()}[/bold {colour}]{proven}")
+        console = Console()
+        console.print(f"{job.name} at {_pose_title(job.robot, pose).split(' at ', 1)[1]}: "
+                      f"{', '.join(kinds)} [bold {colour}]{label.upper()}[/bold {colour}]{proven}")
+        for c in culprits:
+            console.print(f"  {c}")
     return 0 if verdict == 1 else 1
 
 
@@ -284,7 +289,8 @@ def _report(name: str, result: Analysis, files: list[Path], console: Console) ->
     if result.witness:
         w = result.witness
         box = ", ".join(f"{n} ∈ [{lo:.6g}, {hi:.6g}]" for n, (lo, hi) in zip(POSE_NAMES, w["region"]))
-        console.print(f"  witness: [red]{w['constraint']}[/red] fails everywhere in {box} (angles in rad)")
+        console.print(f"  witness: [red]{w['constraint']}[/red] fails everywhere in {box} (angles in rad)"
+                      + (f": {w['culprit']}" if w.get("culprit") else ""))
     for d in result.design:
         what = d["kind"].replace("workspace", "required workspace").replace("exit_point", "exit-point box")
         where = "".join([f" of cable {d['cable'] + 1}" if d["cable"] is not None else "",

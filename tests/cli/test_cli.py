@@ -175,6 +175,13 @@ def test_cable_obstacle_job_and_collide(tmp_path) -> None:
     d = json.loads(run("analyze", "examples/obstacle/cables.toml", "--json", "--out", str(tmp_path / "c"),
                        check_code=0).stdout)
     assert d["verdict"] == "valid" and d["constraints"] == ["cable_obstacle"]
+    # Extended to x = 1 m: invalid, and the witness names the cable.
+    job = Path("examples/obstacle/cables.toml").read_text().replace("[[-3.0, -0.5]", "[[-3.0, 1.0]")
+    job = job.replace('"../cogiro/robot.toml"', f'"{Path("examples/cogiro/robot.toml").resolve()}"')
+    extended = tmp_path / "extended.toml"
+    extended.write_text(job.replace('"pillar.stl"', f'"{Path("examples/obstacle/pillar.stl").resolve()}"'))
+    d = json.loads(run("analyze", str(extended), "--json", "--out", str(tmp_path / "e"), check_code=1).stdout)
+    assert d["verdict"] == "invalid" and d["witness"]["culprit"] == "cable 6 meets the obstacle"
     run("collide", "examples/obstacle/cables.toml", "--pose=-2,0,1.5,0,0,0", check_code=0)
     # The platform centred in the pillar with every cable clear of it (its attachment points are outside).
     run("collide", "examples/obstacle/cables.toml", "--pose=2.5,0,1.5,0,0,0", check_code=0)
@@ -194,7 +201,10 @@ def test_cable_cable_job_pave_and_collide(tmp_path) -> None:
     assert d["counts"]["inside"] > 0 and d["counts"]["outside"] == 0
     # Cable 8 through cable 6 near its attachment point, and a pose just clear of it.
     pose = "--pose=-0.96875,-0.59375,2.84375,0,-9.0625,{}"
-    run("collide", job, "--deg", pose.format(-29.8), check_code=1)
+    p = run("collide", job, "--deg", pose.format(-29.8), check_code=1)
+    assert "cables 6 and 8 meet" in p.stdout
+    d = json.loads(run("collide", job, "--deg", pose.format(-29.8), "--json", check_code=1).stdout)
+    assert d["details"] == [{"constraint": "cable_cable", "verdict": "outside", "culprit": "cables 6 and 8 meet"}]
     run("collide", job, "--deg", pose.format(-29.2), check_code=0)
     # From the command line, with a radius (m): thicker cables, a wider undetermined band.
     d = json.loads(run("pave", "examples/cogiro/robot.toml", "--constraint", "cable_cable:radius=0.01",
@@ -219,7 +229,8 @@ def test_cable_platform_job_and_collide(tmp_path) -> None:
     assert d["verdict"] == "valid" and d["constraints"] == ["cable_platform"]
     run("collide", job, "--pose=0.5,0.2,2,0,0,0", check_code=0)
     # Upside down, the cables rise through the body: proven colliding.
-    run("collide", job, "--deg", "--pose=0,0,2,180,0,0", check_code=1)
+    p = run("collide", job, "--deg", "--pose=0,0,2,180,0,0", check_code=1)
+    assert "meets the platform" in p.stdout
     bad = tmp_path / "bad.toml"
     bad.write_text(Path(job).read_text().replace("attachment_clearance = 0.02", "attachment_clearance = -1")
                    .replace('robot = "../cogiro/robot.toml"', f'robot = "{Path("examples/cogiro/robot.toml").resolve()}"'))

@@ -548,6 +548,32 @@ fn evaluate_poses<'py>(
     verdict_codes(py, &robot.0, &specs, &poses, threads)
 }
 
+/// Each constraint's verdict code at one pose of a job and which part of
+/// it fails or is undecided: `[(name, code, culprit or None)]`.
+#[pyfunction]
+fn explain_job_pose(job: &PyJob, pose: [f64; 6]) -> PyResult<Vec<(String, i8, Option<String>)>> {
+    let explained = core(funis::workspace::explain_pose(
+        &job.0.robot,
+        &job.0.constraints,
+        pose,
+    ))?;
+    Ok(job
+        .0
+        .constraints
+        .iter()
+        .zip(explained)
+        .map(|(c, (v, culprit))| (c.name().to_string(), verdict_code(v), culprit))
+        .collect())
+}
+
+fn verdict_code(v: funis::solver::Verdict) -> i8 {
+    match v {
+        funis::solver::Verdict::Inside => BoxTable::INSIDE,
+        funis::solver::Verdict::Outside => BoxTable::OUTSIDE,
+        funis::solver::Verdict::Undetermined => BoxTable::UNDETERMINED,
+    }
+}
+
 /// The same with a job's robot and constraints (meshes included).
 #[pyfunction]
 #[pyo3(signature = (job, poses, threads=0))]
@@ -583,14 +609,7 @@ fn verdict_codes<'py>(
         funis::workspace::evaluate_poses(robot, specs, &rows)
     })?
     .map_err(|e| to_py_err(e.into()))?;
-    let codes = verdicts
-        .into_iter()
-        .map(|v| match v {
-            funis::solver::Verdict::Inside => BoxTable::INSIDE,
-            funis::solver::Verdict::Outside => BoxTable::OUTSIDE,
-            funis::solver::Verdict::Undetermined => BoxTable::UNDETERMINED,
-        })
-        .collect();
+    let codes = verdicts.into_iter().map(verdict_code).collect();
     Ok(PyArray1::from_vec(py, codes))
 }
 
@@ -757,6 +776,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(interval_op, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_poses, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_job_poses, m)?)?;
+    m.add_function(wrap_pyfunction!(explain_job_pose, m)?)?;
     m.add_function(wrap_pyfunction!(catenary_end_forces, m)?)?;
     m.add_function(wrap_pyfunction!(catenary_profile, m)?)?;
     m.add_function(wrap_pyfunction!(catenary_length, m)?)?;

@@ -344,45 +344,70 @@ thread_local! {
     static ROTATED: RefCell<Vec<IVec3>> = const { RefCell::new(Vec::new()) };
 }
 
+/// What one pair of cables does over the box.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum PairVerdict {
+    Apart,
+    Meet,
+    Unknown,
+}
+
 impl CableCable {
-    /// The verdict over the pose box of position `q` and orientations
+    /// Cables i and j over the pose box of position `q` and orientations
     /// `rotations`, `rotated` holding each cable's `R·b`.
-    fn decide(&self, rotations: &RotationBox, q: &IVec3, rotated: &[IVec3]) -> Verdict {
-        let mut all_apart = true;
-        for &(i, j) in &self.pairs {
-            let (a_i, a_j) = (self.exit_points[i], self.exit_points[j]);
-            let (b_i, b_j) = (*q + rotated[i], *q + rotated[j]);
-            let reach = self.radii[i] + self.radii[j];
-            if sheaths_apart(&a_i, &b_i, &a_j, &b_j, reach.hi()) {
-                continue;
-            }
-            // W first from the cables' R·b (cheap), then, if that is not
-            // enough, as R·(b_i − b_j), which keeps their correlation.
-            let mut pair = Pair {
-                c: a_i - a_j,
-                w: rotated[i] - rotated[j],
-                u: b_j - a_j,
-                reach: Interval::point(reach.hi()),
-            };
-            let perpendicular = cross((b_i - a_i).mid(), (b_j - a_j).mid());
-            if pair.apart(perpendicular) {
-                continue;
-            }
-            let tight = rotations.rotate(&(self.platform_points[i] - self.platform_points[j]));
-            pair.w = IVec3([0, 1, 2].map(|k| tight[k].intersect(pair.w[k])));
-            if pair.apart(perpendicular) {
-                continue;
-            }
-            if self.meet(&pair, i, j, &b_i, &b_j) {
-                return Verdict::Outside;
-            }
-            all_apart = false;
+    fn pair(
+        &self,
+        (i, j): (usize, usize),
+        rotations: &RotationBox,
+        q: &IVec3,
+        rotated: &[IVec3],
+    ) -> PairVerdict {
+        let (a_i, a_j) = (self.exit_points[i], self.exit_points[j]);
+        let (b_i, b_j) = (*q + rotated[i], *q + rotated[j]);
+        let reach = self.radii[i] + self.radii[j];
+        if sheaths_apart(&a_i, &b_i, &a_j, &b_j, reach.hi()) {
+            return PairVerdict::Apart;
         }
-        if all_apart {
-            Verdict::Inside
+        // W first from the cables' R·b (cheap), then, if that is not
+        // enough, as R·(b_i − b_j), which keeps their correlation.
+        let mut pair = Pair {
+            c: a_i - a_j,
+            w: rotated[i] - rotated[j],
+            u: b_j - a_j,
+            reach: Interval::point(reach.hi()),
+        };
+        let perpendicular = cross((b_i - a_i).mid(), (b_j - a_j).mid());
+        if pair.apart(perpendicular) {
+            return PairVerdict::Apart;
+        }
+        let tight = rotations.rotate(&(self.platform_points[i] - self.platform_points[j]));
+        pair.w = IVec3([0, 1, 2].map(|k| tight[k].intersect(pair.w[k])));
+        if pair.apart(perpendicular) {
+            PairVerdict::Apart
+        } else if self.meet(&pair, i, j, &b_i, &b_j) {
+            PairVerdict::Meet
         } else {
-            Verdict::Undetermined
+            PairVerdict::Unknown
         }
+    }
+
+    /// Each pair's verdict over `region`, until `stop` returns true.
+    fn pairs_over(
+        &self,
+        region: &[Interval],
+        mut stop: impl FnMut((usize, usize), PairVerdict) -> bool,
+    ) {
+        let rotations = orientation(region);
+        let q = position(region);
+        ROTATED.with_borrow_mut(|rotated| {
+            rotated.clear();
+            rotated.extend(self.platform_points.iter().map(|b| rotations.rotate(b)));
+            for &ij in &self.pairs {
+                if stop(ij, self.pair(ij, &rotations, &q, rotated)) {
+                    break;
+                }
+            }
+        });
     }
 }
 
@@ -396,13 +421,38 @@ impl Constraint for CableCable {
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
-        let rotations = orientation(region);
-        let q = position(region);
-        ROTATED.with_borrow_mut(|rotated| {
-            rotated.clear();
-            rotated.extend(self.platform_points.iter().map(|b| rotations.rotate(b)));
-            self.decide(&rotations, &q, rotated)
-        })
+        let mut verdict = Verdict::Inside;
+        self.pairs_over(region, |_, v| match v {
+            PairVerdict::Meet => {
+                verdict = Verdict::Outside;
+                true
+            }
+            PairVerdict::Unknown => {
+                verdict = Verdict::Undetermined;
+                false
+            }
+            PairVerdict::Apart => false,
+        });
+        verdict
+    }
+
+    fn culprit(&self, region: &[Interval]) -> Option<String> {
+        let (mut meet, mut unknown) = (None, None);
+        self.pairs_over(region, |ij, v| {
+            match v {
+                PairVerdict::Meet => meet = Some(ij),
+                PairVerdict::Unknown => unknown = unknown.or(Some(ij)),
+                PairVerdict::Apart => {}
+            }
+            meet.is_some()
+        });
+        match (meet, unknown) {
+            (Some((i, j)), _) => Some(format!("cables {} and {} meet", i + 1, j + 1)),
+            (None, Some((i, j))) => {
+                Some(format!("cables {} and {} not proven apart", i + 1, j + 1))
+            }
+            (None, None) => None,
+        }
     }
 }
 

@@ -340,6 +340,53 @@ pub(super) fn cable_verdict(mesh: &Mesh, a: &IVec3, b: &IVec3, radius: f64) -> C
     }
 }
 
+impl CableObstacle {
+    /// Each cable's verdict over `region`, lazily, in order.
+    fn cables<'a>(&'a self, region: &[Interval]) -> impl Iterator<Item = CableVerdict> + 'a {
+        let rotations = orientation(region);
+        let q = position(region);
+        (0..self.radii.len()).map(move |i| {
+            let b = q + rotations.rotate(&self.platform_points[i]);
+            cable_verdict(&self.obstacle, &self.exit_points[i], &b, self.radii[i])
+        })
+    }
+}
+
+/// The verdict of a constraint on every cable: outside at the first
+/// colliding cable, inside when every cable is free.
+pub(super) fn all_cables(verdicts: impl Iterator<Item = CableVerdict>) -> Verdict {
+    let mut all_free = true;
+    for v in verdicts {
+        match v {
+            CableVerdict::Colliding => return Verdict::Outside,
+            CableVerdict::Unknown => all_free = false,
+            CableVerdict::Free => {}
+        }
+    }
+    if all_free {
+        Verdict::Inside
+    } else {
+        Verdict::Undetermined
+    }
+}
+
+/// The first colliding cable, else the first undecided one (1-based in the
+/// text), against `what`.
+pub(super) fn cable_culprit(
+    verdicts: impl Iterator<Item = CableVerdict>,
+    what: &str,
+) -> Option<String> {
+    let mut unknown = None;
+    for (i, v) in verdicts.enumerate() {
+        match v {
+            CableVerdict::Colliding => return Some(format!("cable {} meets the {what}", i + 1)),
+            CableVerdict::Unknown => unknown = unknown.or(Some(i)),
+            CableVerdict::Free => {}
+        }
+    }
+    unknown.map(|i| format!("cable {} not proven clear of the {what}", i + 1))
+}
+
 impl Constraint for CableObstacle {
     fn name(&self) -> &str {
         "cable_obstacle"
@@ -350,26 +397,10 @@ impl Constraint for CableObstacle {
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
-        let rotations = orientation(region);
-        let q = position(region);
-        let mut all_free = true;
-        for ((a, b), &r) in self
-            .exit_points
-            .iter()
-            .zip(&self.platform_points)
-            .zip(&self.radii)
-        {
-            let b = q + rotations.rotate(b);
-            match cable_verdict(&self.obstacle, a, &b, r) {
-                CableVerdict::Colliding => return Verdict::Outside,
-                CableVerdict::Unknown => all_free = false,
-                CableVerdict::Free => {}
-            }
-        }
-        if all_free {
-            Verdict::Inside
-        } else {
-            Verdict::Undetermined
-        }
+        all_cables(self.cables(region))
+    }
+
+    fn culprit(&self, region: &[Interval]) -> Option<String> {
+        cable_culprit(self.cables(region), "obstacle")
     }
 }

@@ -17,7 +17,7 @@
 //! the box holds lies inside the platform beyond its margin; otherwise
 //! undetermined.
 
-use super::cable_obstacle::{cable_radii, cable_verdict, CableVerdict};
+use super::cable_obstacle::{all_cables, cable_culprit, cable_radii, cable_verdict, CableVerdict};
 use super::Mesh;
 use crate::interval::{IVec3, Interval};
 use crate::robot::Robot;
@@ -56,6 +56,28 @@ impl CablePlatform {
     }
 }
 
+impl CablePlatform {
+    /// Each cable's verdict over `region`, lazily, in order.
+    fn cables<'a>(&'a self, region: &[Interval]) -> impl Iterator<Item = CableVerdict> + 'a {
+        let rotations = orientation(region).natural_matrix();
+        let q = position(region);
+        let clearance = Interval::point(self.clearance);
+        (0..self.radii.len()).map(move |i| {
+            let b = &self.platform_points[i];
+            let a_local = rotations.mul_vec_transposed(&(self.exit_points[i] - q));
+            let chord = a_local - *b;
+            let length = chord.norm_squared().sqrt();
+            if length.lo() <= self.clearance {
+                return CableVerdict::Unknown;
+            }
+            let start = IVec3([0, 1, 2].map(|k| {
+                b[k] + clearance * (chord[k] / length).intersect(Interval::new(-1.0, 1.0))
+            }));
+            cable_verdict(&self.platform, &a_local, &start, self.radii[i])
+        })
+    }
+}
+
 impl Constraint for CablePlatform {
     fn name(&self) -> &str {
         "cable_platform"
@@ -66,37 +88,11 @@ impl Constraint for CablePlatform {
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
-        let rotations = orientation(region).natural_matrix();
-        let q = position(region);
-        let clearance = Interval::point(self.clearance);
-        let mut all_free = true;
-        for ((a, b), &r) in self
-            .exit_points
-            .iter()
-            .zip(&self.platform_points)
-            .zip(&self.radii)
-        {
-            let a_local = rotations.mul_vec_transposed(&(*a - q));
-            let chord = a_local - *b;
-            let length = chord.norm_squared().sqrt();
-            if length.lo() <= self.clearance {
-                all_free = false;
-                continue;
-            }
-            let start = IVec3([0, 1, 2].map(|k| {
-                b[k] + clearance * (chord[k] / length).intersect(Interval::new(-1.0, 1.0))
-            }));
-            match cable_verdict(&self.platform, &a_local, &start, r) {
-                CableVerdict::Colliding => return Verdict::Outside,
-                CableVerdict::Unknown => all_free = false,
-                CableVerdict::Free => {}
-            }
-        }
-        if all_free {
-            Verdict::Inside
-        } else {
-            Verdict::Undetermined
-        }
+        all_cables(self.cables(region))
+    }
+
+    fn culprit(&self, region: &[Interval]) -> Option<String> {
+        cable_culprit(self.cables(region), "platform")
     }
 }
 

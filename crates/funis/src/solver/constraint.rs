@@ -44,4 +44,12 @@ pub trait Constraint: Send + Sync {
     fn functions(&self, region: &[Interval], out: &mut Vec<Interval>) {
         let _ = (region, out);
     }
+
+    /// Which part of the constraint fails or is undecided over `region`
+    /// (e.g. `"cables 6 and 8"`), for witnesses and single-pose reports. The
+    /// default names none.
+    fn culprit(&self, region: &[Interval]) -> Option<String> {
+        let _ = region;
+        None
+    }
 }

@@ -371,6 +371,10 @@ pub struct Analysis {
     pub verdict: AnalysisVerdict,
     /// A box of the workspace outside a constraint, if the verdict is invalid.
     pub witness: Option<OutsideBox>,
+    /// Which part of the witness's constraint fails there (e.g. `"cables 6
+    /// and 8 meet"`), if the constraint says.
+    #[serde(default)]
+    pub culprit: Option<String>,
     /// The design checks not proven apart (obstacles against the required
     /// workspace and the exit points, exit points in the workspace).
     #[serde(default)]
@@ -410,6 +414,8 @@ pub struct WitnessSummary {
     pub region: IntervalBox,
     /// The violated constraint's name.
     pub constraint: String,
+    /// Which part of it fails (e.g. `"cable 3 meets the obstacle"`).
+    pub culprit: Option<String>,
 }
 
 impl Analysis {
@@ -421,6 +427,7 @@ impl Analysis {
             witness: self.witness.as_ref().map(|w| WitnessSummary {
                 region: w.region.clone(),
                 constraint: self.paving.constraint_names[w.constraint].clone(),
+                culprit: self.culprit.clone(),
             }),
             status: self.paving.status,
             counts: self.paving.counts(),
@@ -458,6 +465,7 @@ pub fn conclude(paving: Paving, design: Vec<crate::collision::DesignClash>) -> A
     Analysis {
         verdict,
         witness,
+        culprit: None,
         design,
         paving,
     }
@@ -503,6 +511,33 @@ pub fn evaluate_poses(
             }
         })
         .collect())
+}
+
+/// Each constraint's verdict at the float pose (m, rad) with every
+/// tolerance of the robot, and which part of it fails or is undecided, in
+/// the order of `constraints`: a single-pose report (`funis collide`).
+///
+/// # Errors
+///
+/// [`AnalysisError`] if a constraint cannot be built.
+pub fn explain_pose(
+    robot: &Robot,
+    constraints: &[ConstraintSpec],
+    pose: [f64; 6],
+) -> Result<Vec<(crate::solver::Verdict, Option<String>)>, AnalysisError> {
+    constraints
+        .iter()
+        .map(|c| {
+            let built = c.build(robot)?;
+            let mut region: Vec<Interval> = pose.iter().map(|&x| Interval::point(x)).collect();
+            let verdict = built.evaluate(&mut region);
+            let culprit = match verdict {
+                crate::solver::Verdict::Inside => None,
+                _ => built.culprit(&region),
+            };
+            Ok((verdict, culprit))
+        })
+        .collect()
 }
 
 /// Errors of the analysis process.
@@ -582,5 +617,10 @@ pub fn analyze(
     };
     let design = job.design_clashes()?;
     let paving = pave_resume(&problem, &job.settings, paving, progress)?;
-    Ok(conclude(paving, design))
+    let mut analysis = conclude(paving, design);
+    analysis.culprit = analysis
+        .witness
+        .as_ref()
+        .and_then(|w| built[w.constraint].culprit(&w.region.0));
+    Ok(analysis)
 }

@@ -6,8 +6,8 @@ mod inclination;
 mod pose_box;
 
 pub use analysis::{
-    analyze, conclude, evaluate_poses, Analysis, AnalysisError, AnalysisVerdict, ConstraintSpec,
-    Job, Summary, WitnessSummary,
+    analyze, conclude, evaluate_poses, explain_pose, Analysis, AnalysisError, AnalysisVerdict,
+    ConstraintSpec, Job, Summary, WitnessSummary,
 };
 pub use cable_length::CableLength;
 pub use inclination::Inclination;
