@@ -154,6 +154,71 @@ def criterion_results() -> dict[str, float]:
     return out
 
 
+#: The thesis's per-test figures (tables 4.5–4.8: mean time in µs, % decisive or None) per
+#: (test, domain, obstacle); one 2009 Xeon E5520 core. Its per-leg tests (A_i/X, A_i/Ob, Plf, Ob/S)
+#: are per cable, its large domain a paving of 6 m × 1.5 m × 6 m × 17° × 22° × 12° down to 50 mm × 2°.
+THESIS = {
+    ("A_i/X", "small", "far"): (1.81, 100), ("A_i/X", "small", "near"): (1.80, 100),
+    ("A_i/X", "large", "far"): (1.79, 100), ("A_i/X", "large", "near"): (1.80, 100),
+    ("A_i/Ob", "small", "far"): (1.26, 100), ("A_i/Ob", "small", "near"): (1.25, 100),
+    ("A_i/Ob", "large", "far"): (1.25, 100), ("A_i/Ob", "large", "near"): (1.25, 100),
+    ("Ob/X", "small", "far"): (1.29, 100), ("Ob/X", "small", "near"): (1.60, 100),
+    ("Ob/X", "large", "far"): (1.81, 100), ("Ob/X", "large", "near"): (1.89, 100),
+    ("Plf/{C_i+S_i}", "small", "far"): (260.1, 11.4), ("Plf/{C_i+S_i}", "small", "near"): (258.3, 44.0),
+    ("Plf/{C_i+S_i}", "large", "far"): (57.6, 16.6), ("Plf/{C_i+S_i}", "large", "near"): (58.3, 32.1),
+    ("Ob/{C_i}+Ob/{S_i}", "small", "far"): (23.4 + 14100, 94.6), ("Ob/{C_i}+Ob/{S_i}", "small", "near"): (11.3 + 13200, 56.3),
+    ("Ob/{C_i}+Ob/{S_i}", "large", "far"): (4.23 + 2980, 83.3), ("Ob/{C_i}+Ob/{S_i}", "large", "near"): (9.77 + 13000, 65.9),
+    ("Ob/Plf", "small", "far"): (30, None), ("Ob/Plf", "small", "near"): (30, None),
+    ("Ob/Plf", "large", "far"): (40, None), ("Ob/Plf", "large", "near"): (2510, None),
+    ("LLG (15 pairs)", "small", "far"): (5130, 100), ("LLG (15 pairs)", "small", "near"): (5100, 100),
+    ("LLG (15 pairs)", "large", "far"): (5560, 49.5), ("LLG (15 pairs)", "large", "near"): (5470, 49.0),
+}
+
+
+def _time(us: float) -> str:
+    return f"{us / 1e3:.2f} ms" if us >= 1e3 else f"{us:.1f} µs"
+
+
+def thesis_tables(crit: dict[str, float], decisive: dict[str, float]) -> list[str]:
+    """Tables 4.5–4.8 of the thesis side by side with funis on the same kinds of tests."""
+    # (thesis test, funis criterion bench, decisive key, what funis times) per domain and obstacle.
+    tests = [
+        ("A_i/X", "exit_points_{d}", "exit_points_{d}", "the 6 exit-point boxes against the pose box's positions"),
+        ("A_i/Ob", "design_{d}_{w}", "design_{d}_{w}", "every design check: A_i/X, A_i/Ob and Ob/X together"),
+        ("Ob/X", None, None, "(in the row above)"),
+        ("Plf/{C_i+S_i}", "cable_platform_{d}", "cable_platform_{d}", "6 cables against the solo12 base"),
+        ("Ob/{C_i}+Ob/{S_i}", "cable_obstacle_{d}_{w}", "cable_{d}_{w}", "6 cables against the dog"),
+        ("Ob/Plf", "platform_obstacle_{d}_{w}", "{d}_{w}", "solo12 against the dog"),
+        ("LLG (15 pairs)", "cable_cable_{d}", "cable_cable_{d}", "15 pairs"),
+    ]
+    lines = ["", "### Side by side with the thesis's tables 4.5–4.8", "",
+             "The thesis's figures are its means (one 2009 Xeon E5520 core; per cable for its per-leg tests, "
+             "while funis's are for all cables together), its large domain a paving down to 50 mm × 2° where funis "
+             "uses fixed 0.5 m × 10° boxes: orders of magnitude, not ratios. Decisive: proven free or proven "
+             "colliding. Totals are per pose box for every test together; the thesis's goal was < 1 ms per "
+             "collision-free pose box.", "",
+             "| test | domain, obstacle | thesis | thesis decisive | funis | funis decisive | funis times |",
+             "|---|---|---|---|---|---|---|"]
+    for d in ("small", "large"):
+        for w in ("far", "near"):
+            total = 0.0
+            for name, bench, key, what in tests:
+                t_us, t_dec = THESIS[(name, d, w)]
+                cell, dec = "", ""
+                if bench is not None:
+                    ns = crit.get(f"collision_{bench.format(d=d, w=w)}_3375")
+                    k = key.format(d=d, w=w)
+                    if ns is None or k not in decisive:
+                        continue
+                    us = ns / 3375 / 1e3
+                    total += us
+                    cell, dec = _time(us), f"{100 * decisive[k]:.1f} %"
+                lines.append(f"| {name} | {d}, {w} | {_time(t_us)} | {'' if t_dec is None else f'{t_dec:g} %'} | "
+                             f"{cell} | {dec} | {what} |")
+            lines.append(f"| **all tests** | {d}, {w} | | | **{_time(total)}** | | |")
+    return lines
+
+
 def collision_section(crit: dict[str, float]) -> list[str]:
     """Platform/obstacle interference after the thesis's evaluation, from the `collision` criterion
     bench and the decisive shares it writes."""
@@ -213,6 +278,7 @@ def collision_section(crit: dict[str, float]) -> list[str]:
         key = f"cable_platform_{domain}"
         if ns is not None and key in decisive:
             lines.append(f"| {domain} boxes | {ns / 3375 / 1e3:.1f} µs | {100 * decisive[key]:.1f} % |")
+    lines += thesis_tables(crit, decisive)
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from coal_comparison import compare
 

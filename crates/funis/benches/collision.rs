@@ -152,6 +152,22 @@ fn cable_obstacle(
         ("near", u0[0] + 1.0 - root.mins[0]),
     ] {
         let dog = dog_at(dog_file, [shift, centre(1), centre(2)]);
+        let design = DesignChecks {
+            robot: robot.clone(),
+            obstacle: Some(Arc::clone(&dog)),
+        };
+        for (domain, half) in DOMAINS {
+            let key = format!("design_{domain}_{obstacle_name}");
+            let cases = boxes_around(u0, half);
+            run_cases(
+                c,
+                &design,
+                &cases,
+                &format!("collision/{key}_3375"),
+                &key,
+                decisive,
+            );
+        }
         let constraint = CableObstacle::new(&robot, dog, None);
         for (domain, half) in DOMAINS {
             let key = format!("{domain}_{obstacle_name}");
@@ -196,10 +212,58 @@ fn thesis_robot() -> (funis::robot::Robot, [f64; 6]) {
     (robot, u0)
 }
 
+/// The design checks of a pose box's positions (thesis 4.2.5: the exit-point
+/// boxes against the positions and, with an obstacle, the obstacle against
+/// both), timed like a constraint: inside when every check is apart,
+/// outside when one meets.
+struct DesignChecks {
+    robot: funis::robot::Robot,
+    obstacle: Option<Arc<Mesh>>,
+}
+
+impl Constraint for DesignChecks {
+    fn name(&self) -> &str {
+        "design"
+    }
+
+    fn evaluate(&self, region: &mut [Interval]) -> Verdict {
+        let positions = funis::workspace::position(region);
+        let obstacles: Vec<(usize, &Mesh)> =
+            self.obstacle.iter().map(|m| (0, m.as_ref())).collect();
+        let clashes = funis::collision::design_clashes(&self.robot, &positions, &obstacles);
+        if clashes.is_empty() {
+            Verdict::Inside
+        } else if clashes
+            .iter()
+            .any(|c| c.contact == funis::collision::Contact::Meets)
+        {
+            Verdict::Outside
+        } else {
+            Verdict::Undetermined
+        }
+    }
+}
+
 /// Cable/cable (thesis 4.5) for the 15 pairs of the thesis's robot (4 mm
 /// cables) over the same 3 375 offsets around U0, small and large boxes.
 fn cable_cable(c: &mut Criterion, decisive: &mut serde_json::Map<String, serde_json::Value>) {
     let (robot, u0) = thesis_robot();
+    let exit_points = DesignChecks {
+        robot: robot.clone(),
+        obstacle: None,
+    };
+    for (domain, half) in DOMAINS {
+        let key = format!("exit_points_{domain}");
+        let cases = boxes_around(u0, half);
+        run_cases(
+            c,
+            &exit_points,
+            &cases,
+            &format!("collision/{key}_3375"),
+            &key,
+            decisive,
+        );
+    }
     let constraint = funis::collision::CableCable::new(&robot, None);
     for (domain, half) in DOMAINS {
         let cases = boxes_around(u0, half);
