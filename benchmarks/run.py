@@ -176,7 +176,9 @@ THESIS = {
 
 
 def _time(us: float) -> str:
-    return f"{us / 1e3:.2f} ms" if us >= 1e3 else f"{us:.1f} µs"
+    if us >= 1e3:
+        return f"{us / 1e3:.2f} ms"
+    return f"{us:.1f} µs" if us >= 1 else f"{us * 1e3:.0f} ns"
 
 
 def thesis_tables(crit: dict[str, float], decisive: dict[str, float]) -> list[str]:
@@ -227,7 +229,7 @@ def collision_section(crit: dict[str, float]) -> list[str]:
         return []
     decisive = json.loads(decisive_file.read_text())
     lines = [
-        "## Platform/obstacle and cable/obstacle interference (issue 5, thesis evaluation of SPEC 5.5)",
+        "## Interference (issue 5, thesis evaluation of SPEC 5.5)",
         "",
         "Obstacle: the dog skin of dm-control 1.0.52 (33 900 facets); platform: the solo12 base of "
         "example-robot-data 6.0.0 (5 472 facets); 1 mm profile error on each. 3 375 pose boxes per case "
