@@ -336,7 +336,7 @@ class WeakConfiguration:
     unstretched_length : numpy.ndarray
         Unstretched length to command L0 (m).
     max_sag : numpy.ndarray
-        Largest distance from the cable to its chord (m).
+        Largest distance from the cable to its chord segment (m): the radius of a cylinder around the chord holding the cable.
     """
 
     roles: list[str]

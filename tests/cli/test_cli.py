@@ -214,13 +214,15 @@ def test_cable_cable_job_pave_and_collide(tmp_path) -> None:
     p = run("pave", "examples/cogiro/robot.toml", "--constraint", "cable_cable:width=1", "--region",
             "0:1,0:1,1:2,0:0,0:0,0:0", "--eps", "0.5,1", "--out", str(tmp_path / "x.npz"), check_code=2)
     assert "no parameter width" in p.stderr and "Traceback" not in p.stderr
-    # Sagging cables are refused, not silently treated as chords.
+    # Sagging cables: each in a cylinder around its chord of the radius the inverse model bounds; the
+    # pose just clear of the straight cables is no longer proven so.
     catenary = tmp_path / "catenary.toml"
     catenary.write_text(Path(job).read_text().replace('robot = "robot.toml"',
                                                       f'robot = "{Path("examples/cogiro/robot.toml").resolve()}"\n'
                                                       'cable_model = "catenary"'))
-    p = run("analyze", str(catenary), "--out", str(tmp_path / "k"), check_code=2)
-    assert "straight segments" in p.stderr and "Traceback" not in p.stderr
+    run("collide", str(catenary), "--pose=0,0,2,0,0,0", check_code=0)
+    p = run("collide", str(catenary), "--deg", pose.format(-29.2), check_code=1)
+    assert "UNDETERMINED" in p.stdout and "cables 6 and 8 not proven apart" in p.stdout
 
 
 def test_cable_platform_job_and_collide(tmp_path) -> None:

@@ -368,3 +368,149 @@ fn cable_platform_paving_is_sound() {
         "every sampled pose of a colliding box collides"
     );
 }
+
+/// Sagging (catenary) cables of CoGiRo against the pillar of
+/// `examples/obstacle` (thesis 4.6.2): in each pose box declared free, exact
+/// elastic-catenary equilibria (the point-wise solver, at poses and
+/// parameter values drawn in the box, operated within the tension limits)
+/// have every profile point clear of the pillar by more than the cable's
+/// radius and the profile error.
+#[test]
+fn sagging_cable_obstacle_is_sound() {
+    use funis::cable::inverse_geometrico_static;
+    use funis::collision::CableObstacle;
+    use funis::io::read_robot;
+    use funis::robot::CableModel;
+    use funis::solver::{Constraint, Verdict};
+
+    let mut robot = read_robot(&common::example("cogiro/robot.toml")).unwrap();
+    robot.cable_model = CableModel::Catenary;
+    let margin = 0.005;
+    let placement = Placement {
+        scale: 1.0,
+        rotation: [0.0; 3],
+        translation: [2.5, 0.0, 0.0],
+    };
+    let pillar = Arc::new(
+        Mesh::from_stl(&common::example("obstacle/pillar.stl"), placement, margin).unwrap(),
+    );
+    let c = CableObstacle::new(&robot, Arc::clone(&pillar), None);
+    // The pillar of pillar.stl (0.5 m × 0.5 m × 4 m) where the job places it.
+    let (v, t) = box_mesh([2.25, -0.25, 0.0], [2.75, 0.25, 4.0]);
+    let exact = TriMesh::with_flags(
+        v.iter().map(|p| Vector::new(p[0], p[1], p[2])).collect(),
+        t,
+        TriMeshFlags::ORIENTED,
+    )
+    .unwrap();
+    let d = 0.5f64.to_radians();
+    let mut boxes = Vec::new();
+    for x in [-2.5, -1.5, -0.5, 0.5, 1.5] {
+        for y in [-0.8, 0.0, 0.8] {
+            for z in [1.2, 1.8] {
+                let centre = [x, y, z];
+                let region: Vec<Interval> = (0..6)
+                    .map(|k| {
+                        if k < 3 {
+                            Interval::new(centre[k] - 0.02, centre[k] + 0.02)
+                        } else {
+                            Interval::new(-d, d)
+                        }
+                    })
+                    .collect();
+                let verdict = c.evaluate(&mut region.clone());
+                boxes.push((region, verdict));
+            }
+        }
+    }
+    let free: Vec<&Vec<Interval>> = boxes
+        .iter()
+        .filter(|(_, v)| *v == Verdict::Inside)
+        .map(|(r, _)| r)
+        .collect();
+    println!(
+        "{} boxes: {} free, {} colliding, {} undetermined",
+        boxes.len(),
+        free.len(),
+        boxes.iter().filter(|(_, v)| *v == Verdict::Outside).count(),
+        boxes
+            .iter()
+            .filter(|(_, v)| *v == Verdict::Undetermined)
+            .count()
+    );
+    assert!(
+        free.len() >= 10 && free.len() < boxes.len(),
+        "a mix of verdicts is needed"
+    );
+    let id = Pose::identity();
+    let mut rng = Rng(55);
+    let (mut checked, mut skipped, mut closest) = (0, 0, f64::INFINITY);
+    while checked < 10_000 {
+        let region = free[rng.index(free.len())];
+        let r = common::point_robot(&robot, &mut rng);
+        let pose: [f64; 6] = std::array::from_fn(|k| rng.in_interval(region[k]));
+        let Ok(state) = inverse_geometrico_static(&r, pose, [0.0; 6]) else {
+            skipped += 1;
+            continue;
+        };
+        // The guarantee holds for the robot operated within its limits.
+        let operated = state.cables.iter().zip(&r.cables).all(|(s, c)| {
+            let l0 = s.catenary.unstretched_length;
+            let tb = s.catenary.tension(l0);
+            l0 <= c.length_max.hi()
+                && c.tension_max.is_none_or(|t| tb <= t.hi())
+                && c.tension_min.is_none_or(|t| tb >= t.lo())
+        });
+        if !operated {
+            skipped += 1;
+            continue;
+        }
+        checked += 1;
+        for (s, cable) in state.cables.iter().zip(&r.cables) {
+            let a = cable.exit_point.mid();
+            let e = s.horizontal_direction;
+            for [x, z] in s.catenary.profile(400) {
+                let p = Vector::new(a[0] + x * e[0], a[1] + x * e[1], a[2] + z);
+                let gap = exact.distance_to_point(&id, p, true);
+                closest = closest.min(gap);
+                assert!(
+                    gap > 0.002 + margin,
+                    "box {region:?} declared free: cable at {p:?} within {gap} m of the pillar (pose {pose:?})"
+                );
+            }
+        }
+    }
+    println!("{checked} equilibria checked ({skipped} skipped), closest profile point {closest} m");
+}
+
+/// An obstacle 1 cm under the middle of a CoGiRo cable's chord: clear of
+/// the straight cable, not of the sagging one (its sag there is several
+/// centimetres), which must not be declared free.
+#[test]
+fn sagging_cable_is_not_its_chord() {
+    use funis::collision::CableObstacle;
+    use funis::io::read_robot;
+    use funis::robot::{inverse_kinematics, CableModel, Geometry};
+    use funis::solver::{Constraint, Verdict};
+
+    let straight = read_robot(&common::example("cogiro/robot.toml")).unwrap();
+    let pose = [0.0, 0.0, 2.0, 0.0, 0.0, 0.0];
+    let ik = inverse_kinematics(&Geometry::nominal(&straight), pose);
+    let a = straight.cables[0].exit_point.mid();
+    let b = ik.attachment_points[0];
+    let mid: [f64; 3] = std::array::from_fn(|k| 0.5 * (a[k] + b[k]));
+    let top = mid[2] - 0.01;
+    // 1 cm across: the chord (slope ≈ 0.37) drops 2 mm over it.
+    let (v, t) = box_mesh(
+        [mid[0] - 0.005, mid[1] - 0.005, top - 0.1],
+        [mid[0] + 0.005, mid[1] + 0.005, top],
+    );
+    let cube = mesh("cube", &v, &t, 0.001);
+    let region = || -> Vec<Interval> { pose.iter().map(|&x| Interval::point(x)).collect() };
+    let c = CableObstacle::new(&straight, Arc::clone(&cube), None);
+    assert_eq!(c.evaluate(&mut region()), Verdict::Inside);
+    let mut sagging = straight.clone();
+    sagging.cable_model = CableModel::Catenary;
+    let c = CableObstacle::new(&sagging, cube, None);
+    assert_ne!(c.evaluate(&mut region()), Verdict::Inside);
+}

@@ -27,6 +27,6 @@ pub use geometrico_static::{
 pub use slack::{akb_delta, akb_end_force, extreme_height, longest_slack_length};
 pub use slenderness::{level_span_sag_ratio, max_sag_ratio, shortest_length_ratio};
 pub use weak_configurations::{
-    inverse_model_over_box, slack_weight_wrench, BoxInverseModel, CableEnclosure, CableRole,
-    WeakConfiguration,
+    inverse_model_over_box, operated_model_over_box, slack_weight_wrench, BoxInverseModel,
+    CableEnclosure, CableRole, WeakConfiguration,
 };

@@ -115,7 +115,9 @@ pub struct CableEnclosure {
     pub end_tension: Interval,
     /// Unstretched length to command `L0` (m).
     pub unstretched_length: Interval,
-    /// Largest distance from the cable to its chord (m).
+    /// Largest distance from the cable to its chord segment A_iB_i (m): an
+    /// upper bound of the sag, and the radius of a cylinder around the chord
+    /// holding the whole cable.
     pub max_sag: Interval,
 }
 
@@ -314,11 +316,35 @@ pub fn inverse_model_over_box(
     region: &[Interval],
     applied: &[Interval; 6],
 ) -> Result<BoxInverseModel, Error> {
+    box_model(robot, region, applied, false)
+}
+
+/// The same restricted to equilibria where every tension at B is at least
+/// the cable's `tension_min`: the robot operated within its limits, so that
+/// slack cables (and cables barely taut) are left out.
+///
+/// # Errors
+///
+/// As [`inverse_model_over_box`].
+pub fn operated_model_over_box(
+    robot: &Robot,
+    region: &[Interval],
+    applied: &[Interval; 6],
+) -> Result<BoxInverseModel, Error> {
+    box_model(robot, region, applied, true)
+}
+
+fn box_model(
+    robot: &Robot,
+    region: &[Interval],
+    applied: &[Interval; 6],
+    tension_floor: bool,
+) -> Result<BoxInverseModel, Error> {
     let system = BoxSystem::new(robot, region, applied)?;
     let (cables, polytope) = (&system.cables, &system.polytope);
     let m = cables.len();
     let roles_open: Vec<CableRole> = vec![CableRole::Undetermined; m];
-    let Some(open) = refine(polytope, cables, &roles_open, false, PASSES) else {
+    let Some(open) = refine(polytope, cables, &roles_open, tension_floor, PASSES) else {
         return Ok(BoxInverseModel {
             roles: roles_open,
             configurations: Vec::new(),
@@ -353,11 +379,11 @@ pub fn inverse_model_over_box(
             };
         }
         // One LP first: most impossible candidates end there.
-        if proven_empty(polytope, cables, &chosen, false) {
+        if proven_empty(polytope, cables, &chosen, tension_floor) {
             excluded += 1;
             continue;
         }
-        match refine(polytope, cables, &chosen, false, PASSES) {
+        match refine(polytope, cables, &chosen, tension_floor, PASSES) {
             Some(cables) => configurations.push(WeakConfiguration { cables }),
             None => excluded += 1,
         }
@@ -552,7 +578,13 @@ pub(super) fn enclose_cable(
         .sqrt()
         .scale(0.5)
         .hi();
-    let sag_hi = if triangle {
+    // The cable lies in the ellipsoid of foci A, B and major axis its
+    // stretched length, every point of which is within the semi-minor axis
+    // of the segment AB; and in the triangle of its chord and end tangents,
+    // of height ≤ (C/2)·tan(Δφ/2), whose points project into AB when both
+    // base angles are ≤ π/2 (Δφ ≤ π/2): a bound on the distance to the
+    // chord segment, not only to its line (collisions use it).
+    let sag_hi = if turn <= std::f64::consts::FRAC_PI_2 {
         (chord.scale(0.5) * half_turn.tan()).hi().min(ellipse)
     } else {
         ellipse

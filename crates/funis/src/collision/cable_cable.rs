@@ -44,10 +44,11 @@
 //! certain (a crossing of two lines is not robust).
 //!
 //! Pairs whose attachment points (or exit points) coincide are joined by
-//! design (a ring, a common pulley) and are not tested. Cables are straight
-//! here: sagging cables are not covered (the analysis refuses a catenary
-//! robot).
+//! design (a ring, a common pulley) and are not tested. Sagging (catenary)
+//! cables: each radius grows by the bound of the cable's distance to its
+//! chord (module `sagging`), and only freedom is proven.
 
+use super::sagging::Shapes;
 use crate::interval::{IVec3, Interval, RotationBox};
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
@@ -68,6 +69,7 @@ pub struct CableCable {
     /// Each cable's radius (m), `[smallest, largest]`.
     radii: Vec<Interval>,
     pairs: Vec<(usize, usize)>,
+    sagging: Option<Robot>,
 }
 
 impl CableCable {
@@ -89,6 +91,7 @@ impl CableCable {
             platform_points: cables.iter().map(|c| c.platform_point).collect(),
             radii: super::cable_obstacle::cable_radii(robot, radius),
             pairs,
+            sagging: super::sagging::sagging(robot),
         }
     }
 
@@ -361,10 +364,17 @@ impl CableCable {
         rotations: &RotationBox,
         q: &IVec3,
         rotated: &[IVec3],
+        shapes: &Shapes,
     ) -> PairVerdict {
         let (a_i, a_j) = (self.exit_points[i], self.exit_points[j]);
         let (b_i, b_j) = (*q + rotated[i], *q + rotated[j]);
-        let reach = self.radii[i] + self.radii[j];
+        let (Some(r_i), Some(r_j)) = (
+            shapes.radius(i, self.radii[i].hi()),
+            shapes.radius(j, self.radii[j].hi()),
+        ) else {
+            return PairVerdict::Unknown;
+        };
+        let reach = Interval::point(r_i) + Interval::point(r_j);
         if sheaths_apart(&a_i, &b_i, &a_j, &b_j, reach.hi()) {
             return PairVerdict::Apart;
         }
@@ -384,7 +394,7 @@ impl CableCable {
         pair.w = IVec3([0, 1, 2].map(|k| tight[k].intersect(pair.w[k])));
         if pair.apart(perpendicular) {
             PairVerdict::Apart
-        } else if self.meet(&pair, i, j, &b_i, &b_j) {
+        } else if shapes.straight() && self.meet(&pair, i, j, &b_i, &b_j) {
             PairVerdict::Meet
         } else {
             PairVerdict::Unknown
@@ -399,11 +409,12 @@ impl CableCable {
     ) {
         let rotations = orientation(region);
         let q = position(region);
+        let shapes = Shapes::over(self.sagging.as_ref(), region);
         ROTATED.with_borrow_mut(|rotated| {
             rotated.clear();
             rotated.extend(self.platform_points.iter().map(|b| rotations.rotate(b)));
             for &ij in &self.pairs {
-                if stop(ij, self.pair(ij, &rotations, &q, rotated)) {
+                if stop(ij, self.pair(ij, &rotations, &q, rotated, &shapes)) {
                     break;
                 }
             }

@@ -29,9 +29,11 @@
 //!   `[A]` is inside (the whole sheath then is);
 //! * **undetermined** otherwise; bisection settles it down to ε.
 //!
-//! Cables are straight here (the segment model); sagging cables are not
-//! covered yet.
+//! Sagging (catenary) cables: each lies within a bound of its chord
+//! (module `sagging`), the radius grows by it, and only the ends prove a
+//! collision.
 
+use super::sagging::{sagging, Shapes};
 use super::Mesh;
 use crate::interval::{IVec3, Interval};
 use crate::robot::Robot;
@@ -47,6 +49,7 @@ pub struct CableObstacle {
     platform_points: Vec<IVec3>,
     radii: Vec<f64>,
     obstacle: Arc<Mesh>,
+    sagging: Option<Robot>,
 }
 
 impl CableObstacle {
@@ -60,6 +63,7 @@ impl CableObstacle {
             platform_points: robot.cables.iter().map(|c| c.platform_point).collect(),
             radii: cable_radii(robot, radius).iter().map(|r| r.hi()).collect(),
             obstacle,
+            sagging: sagging(robot),
         }
     }
 }
@@ -314,18 +318,29 @@ pub(super) enum CableVerdict {
 }
 
 /// The verdict of every segment from `[A]` to `[B]` thickened by `radius`
-/// against `mesh` (module documentation), in the mesh's frame.
-pub(super) fn cable_verdict(mesh: &Mesh, a: &IVec3, b: &IVec3, radius: f64) -> CableVerdict {
+/// against `mesh` (module documentation), in the mesh's frame; with
+/// `straight` false the cable is only known to lie within `radius` of the
+/// segment, so that the segment crossing the mesh proves nothing.
+pub(super) fn cable_verdict(
+    mesh: &Mesh,
+    a: &IVec3,
+    b: &IVec3,
+    radius: Option<f64>,
+    straight: bool,
+) -> CableVerdict {
     if box_inside(b, mesh) || box_inside(a, mesh) {
         return CableVerdict::Colliding;
     }
+    let Some(radius) = radius else {
+        return CableVerdict::Unknown;
+    };
     let sheath = Sheath {
         a: *a,
         b: *b,
         radius: radius + mesh.margin,
     };
     if !sheath.clear_of_surface(mesh) {
-        return if crosses(a, b, mesh) {
+        return if straight && crosses(a, b, mesh) {
             CableVerdict::Colliding
         } else {
             CableVerdict::Unknown
@@ -345,9 +360,17 @@ impl CableObstacle {
     fn cables<'a>(&'a self, region: &[Interval]) -> impl Iterator<Item = CableVerdict> + 'a {
         let rotations = orientation(region);
         let q = position(region);
+        let shapes = Shapes::over(self.sagging.as_ref(), region);
         (0..self.radii.len()).map(move |i| {
             let b = q + rotations.rotate(&self.platform_points[i]);
-            cable_verdict(&self.obstacle, &self.exit_points[i], &b, self.radii[i])
+            let radius = shapes.radius(i, self.radii[i]);
+            cable_verdict(
+                &self.obstacle,
+                &self.exit_points[i],
+                &b,
+                radius,
+                shapes.straight(),
+            )
         })
     }
 }

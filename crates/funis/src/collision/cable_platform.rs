@@ -15,9 +15,10 @@
 //! facet and `[A^P]`'s centre is outside the platform; **outside** (the
 //! cable crosses the platform at every pose) when a point every cable of
 //! the box holds lies inside the platform beyond its margin; otherwise
-//! undetermined.
+//! undetermined. Sagging (catenary) cables as in [`super::CableObstacle`].
 
 use super::cable_obstacle::{all_cables, cable_culprit, cable_radii, cable_verdict, CableVerdict};
+use super::sagging::{sagging, Shapes};
 use super::Mesh;
 use crate::interval::{IVec3, Interval};
 use crate::robot::Robot;
@@ -32,6 +33,7 @@ pub struct CablePlatform {
     radii: Vec<f64>,
     platform: Arc<Mesh>,
     clearance: f64,
+    sagging: Option<Robot>,
 }
 
 impl CablePlatform {
@@ -52,6 +54,7 @@ impl CablePlatform {
             radii: cable_radii(robot, radius).iter().map(|r| r.hi()).collect(),
             platform,
             clearance,
+            sagging: sagging(robot),
         }
     }
 }
@@ -62,6 +65,7 @@ impl CablePlatform {
         let rotations = orientation(region).natural_matrix();
         let q = position(region);
         let clearance = Interval::point(self.clearance);
+        let shapes = Shapes::over(self.sagging.as_ref(), region);
         (0..self.radii.len()).map(move |i| {
             let b = &self.platform_points[i];
             let a_local = rotations.mul_vec_transposed(&(self.exit_points[i] - q));
@@ -73,7 +77,8 @@ impl CablePlatform {
             let start = IVec3([0, 1, 2].map(|k| {
                 b[k] + clearance * (chord[k] / length).intersect(Interval::new(-1.0, 1.0))
             }));
-            cable_verdict(&self.platform, &a_local, &start, self.radii[i])
+            let radius = shapes.radius(i, self.radii[i]);
+            cable_verdict(&self.platform, &a_local, &start, radius, shapes.straight())
         })
     }
 }

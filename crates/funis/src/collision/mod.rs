@@ -7,6 +7,7 @@ mod cable_platform;
 mod design;
 mod mesh;
 mod platform_obstacle;
+mod sagging;
 
 pub use cable_cable::CableCable;
 pub use cable_obstacle::CableObstacle;

@@ -196,23 +196,8 @@ impl ConstraintSpec {
     ///
     /// # Errors
     ///
-    /// [`AnalysisError::Mesh`] if a mesh of the constraint no longer reads;
-    /// [`AnalysisError::Unsupported`] for a cable collision constraint with
-    /// sagging (catenary) cables.
+    /// [`AnalysisError::Mesh`] if a mesh of the constraint no longer reads.
     pub fn build(&self, robot: &Robot) -> Result<Box<dyn Constraint>, AnalysisError> {
-        if robot.cable_model == CableModel::Catenary
-            && matches!(
-                self,
-                ConstraintSpec::CableObstacle { .. }
-                    | ConstraintSpec::CablePlatform { .. }
-                    | ConstraintSpec::CableCable { .. }
-            )
-        {
-            return Err(AnalysisError::Unsupported(format!(
-                "constraint {} treats cables as straight segments, but the robot's cable_model is \"catenary\": a sagging cable may meet what its chord misses (use cable_model = \"segment\" or \"elastic\" for this constraint; sagging cables in collisions are not supported yet)",
-                self.name()
-            )));
-        }
         Ok(match self {
             ConstraintSpec::CableLength => Box::new(CableLength::new(robot)),
             ConstraintSpec::Inclination { min, max } => {
@@ -546,9 +531,6 @@ pub enum AnalysisError {
     /// A constraint's mesh does not read.
     #[error(transparent)]
     Mesh(#[from] crate::collision::MeshError),
-    /// A constraint does not support the robot's model.
-    #[error("{0}")]
-    Unsupported(String),
     /// The workspace does not have the pose dimension.
     #[error(
         "the workspace has {found} dimensions, expected {POSE_DIM} (x, y, z, roll, pitch, yaw)"
