@@ -594,4 +594,57 @@ platform_point = [0.012, 0.0, 0.0]
         .unwrap();
         assert!(CableCable::new(&r, None).pairs().is_empty());
     }
+
+    fn ivec(centre: [f64; 3], half: f64) -> IVec3 {
+        IVec3(centre.map(|c| Interval::new(c - half, c + half)))
+    }
+
+    fn pick(x: Interval, f: f64) -> f64 {
+        (x.lo() + f * (x.hi() - x.lo())).clamp(x.lo(), x.hi())
+    }
+
+    proptest::proptest! {
+        /// The corner enclosure of D over a cell holds D at every point of
+        /// the cell and every value of c, W, U; a point of the cell within
+        /// `a` of zero survives the contraction, is not declared separated,
+        /// and pinning keeps the cell's minimum of ‖D‖.
+        #[test]
+        fn cell_enclosures_hold_their_points(
+            c in proptest::array::uniform3(-3.0f64..3.0),
+            w in proptest::array::uniform3(-3.0f64..3.0),
+            u in proptest::array::uniform3(-3.0f64..3.0),
+            half in 0.0f64..0.05,
+            l in (0.0f64..1.0, 0.0f64..0.5),
+            lambda in (-1.0f64..1.0, 0.0f64..0.5),
+            f in proptest::array::uniform4(0.0f64..1.0),
+            g in proptest::array::uniform3(0.0f64..1.0),
+            reach in 0.0f64..1.0,
+        ) {
+            let pair = Pair { c: ivec(c, half), w: ivec(w, half), u: ivec(u, half), reach: Interval::point(reach) };
+            let cell = Cell {
+                l: Interval::new(l.0, (l.0 + l.1).min(1.0)),
+                lambda: Interval::new(lambda.0, (lambda.0 + lambda.1).min(1.0)),
+            };
+            let (x, y) = (pick(cell.l, f[0]), pick(cell.lambda, f[1]));
+            let (cp, wp, up) = (
+                [0, 1, 2].map(|k| pick(pair.c[k], g[k])),
+                [0, 1, 2].map(|k| pick(pair.w[k], f[2] * g[k])),
+                [0, 1, 2].map(|k| pick(pair.u[k], f[3])),
+            );
+            let d: [f64; 3] = std::array::from_fn(|k| cp[k] * (1.0 - x) + wp[k] * x - y * up[k]);
+            let over = pair.over(&cell);
+            for k in 0..3 {
+                proptest::prop_assert!(over[k].lo() - 1e-12 <= d[k] && d[k] <= over[k].hi() + 1e-12);
+            }
+            let norm = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            let feasible = (0.0..=1.0).contains(&(x + y));
+            if norm < reach * (1.0 - 1e-9) && feasible {
+                proptest::prop_assert!(!pair.separated(&cell));
+                let contracted = pair.contract(cell);
+                proptest::prop_assert!(contracted.is_some_and(|k| k.l.contains(x) && k.lambda.contains(y)));
+                let pinned = pair.pin(contracted.unwrap());
+                proptest::prop_assert!(!pair.separated(&pinned), "pinning lost a point within reach");
+            }
+        }
+    }
 }
