@@ -263,23 +263,20 @@ def collision_section(crit: dict[str, float]) -> list[str]:
                 continue
             lines.append(f"| {domain} boxes, obstacle {where} | {ns / 3375 / 1e3:.1f} µs | "
                          f"{100 * decisive[key]:.1f} % |")
-    lines += ["", "Cable/cable (thesis 4.5; the 15 pairs of the thesis's robot, 2 mm cable radius, every tolerance), "
-              "the same 3 375 offsets around U0. The thesis measured 5.1 ms per pose box for its 15 pairs.", "",
-              "| case | per pose box (15 pairs) | decisive |", "|---|---|---|"]
-    for domain in ("small", "large"):
-        ns = crit.get(f"collision_cable_cable_{domain}_3375")
-        key = f"cable_cable_{domain}"
-        if ns is not None and key in decisive:
-            lines.append(f"| {domain} boxes | {ns / 3375 / 1e3:.1f} µs | {100 * decisive[key]:.1f} % |")
-    lines += ["", "Cable/platform (the thesis's platform/sheath test; its 6 cables against the solo12 base as platform "
-              "mesh, 1 mm profile error, the first 2 cm of each cable from its attachment point not tested), the same "
-              "3 375 offsets around U0.", "",
-              "| case | per pose box (all 6 cables) | decisive |", "|---|---|---|"]
-    for domain in ("small", "large"):
-        ns = crit.get(f"collision_cable_platform_{domain}_3375")
-        key = f"cable_platform_{domain}"
-        if ns is not None and key in decisive:
-            lines.append(f"| {domain} boxes | {ns / 3375 / 1e3:.1f} µs | {100 * decisive[key]:.1f} % |")
+    for test, text, what in [
+        ("cable_cable", "Cable/cable (thesis 4.5; the 15 pairs of the thesis's robot, 2 mm cable radius, every "
+         "tolerance), the same 3 375 offsets around U0. The thesis measured 5.1 ms per pose box for its 15 pairs.",
+         "15 pairs"),
+        ("cable_platform", "Cable/platform (the thesis's platform/sheath test; its 6 cables against the solo12 base "
+         "as platform mesh, 1 mm profile error, the first 2 cm of each cable from its attachment point not tested), "
+         "the same 3 375 offsets around U0.", "all 6 cables"),
+    ]:
+        lines += ["", text, "", f"| case | per pose box ({what}) | decisive |", "|---|---|---|"]
+        for domain in ("small", "large"):
+            ns = crit.get(f"collision_{test}_{domain}_3375")
+            key = f"{test}_{domain}"
+            if ns is not None and key in decisive:
+                lines.append(f"| {domain} boxes | {ns / 3375 / 1e3:.1f} µs | {100 * decisive[key]:.1f} % |")
     lines += thesis_tables(crit, decisive)
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from coal_comparison import compare

@@ -483,27 +483,27 @@ mod tests {
     use super::*;
     use crate::io::{parse_robot, Document};
 
-    fn robot(text: &str) -> Robot {
+    /// A tolerance-free robot with the cables `(exit point, platform
+    /// point)`.
+    fn robot(cables: &[([f64; 3], [f64; 3])]) -> Robot {
+        let mut text = String::from("[platform]\nmass = 1.0\n");
+        for (a, b) in cables {
+            text += &format!(
+                "[[cable]]\nexit_point = {a:?}\nplatform_point = {b:?}\nlength_min = 0.1\nlength_max = 5.0\n"
+            );
+        }
         parse_robot(&Document::from_text(
             std::path::Path::new("test.toml"),
-            text,
+            &text,
         ))
         .unwrap()
     }
 
-    const TWO_CROSSING: &str = r#"
-[platform]
-mass = 1.0
-[cable_defaults]
-length_min = 0.1
-length_max = 5.0
-[[cable]]
-exit_point = [-2.0, -0.1, 2.0]
-platform_point = [0.3, 0.0, 0.0]
-[[cable]]
-exit_point = [2.0, 0.1, 2.0]
-platform_point = [-0.3, 0.0, 0.0]
-"#;
+    /// Two cables crossing in the xz plane.
+    const TWO_CROSSING: [([f64; 3], [f64; 3]); 2] = [
+        ([-2.0, -0.1, 2.0], [0.3, 0.0, 0.0]),
+        ([2.0, 0.1, 2.0], [-0.3, 0.0, 0.0]),
+    ];
 
     fn verdict(c: &CableCable, pose: [f64; 6]) -> Verdict {
         let mut region: Vec<Interval> = pose.iter().map(|&x| Interval::point(x)).collect();
@@ -513,7 +513,7 @@ platform_point = [-0.3, 0.0, 0.0]
     #[test]
     fn crossing_cables_by_their_gap() {
         // At the origin the chords cross 0.2·(1 − 2/2.3) ≈ 26 mm apart.
-        let r = robot(TWO_CROSSING);
+        let r = robot(&TWO_CROSSING);
         let pose = [0.0; 6];
         assert_eq!(
             verdict(&CableCable::new(&r, Some(0.012)), pose),
@@ -531,7 +531,7 @@ platform_point = [-0.3, 0.0, 0.0]
 
     #[test]
     fn small_boxes_are_decided() {
-        let r = robot(TWO_CROSSING);
+        let r = robot(&TWO_CROSSING);
         let c = CableCable::new(&r, Some(0.005));
         for h in [0.001, 0.005, 0.02, 0.05] {
             let mut region: Vec<Interval> = (0..6)
@@ -551,20 +551,10 @@ platform_point = [-0.3, 0.0, 0.0]
     fn nearly_parallel_cables() {
         // Two cables 12 mm apart, the second tilted by 0.1 mrad: decided
         // with radii 5.5 mm (apart) and 6.5 mm (meeting), over a small box.
-        let text = r#"
-[platform]
-mass = 1.0
-[cable_defaults]
-length_min = 0.1
-length_max = 5.0
-[[cable]]
-exit_point = [0.0, 0.0, 3.0]
-platform_point = [0.0, 0.0, 0.0]
-[[cable]]
-exit_point = [0.012, 0.0003, 3.0]
-platform_point = [0.012, 0.0, 0.0]
-"#;
-        let r = robot(text);
+        let r = robot(&[
+            ([0.0, 0.0, 3.0], [0.0, 0.0, 0.0]),
+            ([0.012, 0.0003, 3.0], [0.012, 0.0, 0.0]),
+        ]);
         let boxed = |h: f64| -> Vec<Interval> {
             (0..6)
                 .map(|k| {
