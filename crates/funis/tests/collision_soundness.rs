@@ -514,3 +514,85 @@ fn sagging_cable_is_not_its_chord() {
     let c = CableObstacle::new(&sagging, cube, None);
     assert_ne!(c.evaluate(&mut region()), Verdict::Inside);
 }
+
+/// thesis6 as designed (no tolerances, tensions up to 2 kN; one weak
+/// configuration): 1 cm cubes along a cable, 1–10 cm from its chord on the
+/// side it sags to. Every cube declared clear is clear of the exact
+/// equilibrium's cable by more than its radius and the margin; and the
+/// sections (thesis Algo. 4.8b) prove cubes clear inside the cylinder of the
+/// cable's largest sag, which alone cannot.
+#[test]
+fn sagging_cable_sections_are_sound_and_useful() {
+    use funis::cable::inverse_geometrico_static;
+    use funis::collision::CableObstacle;
+    use funis::interval::IVec3;
+    use funis::io::read_robot;
+    use funis::robot::{inverse_kinematics, CableModel, Geometry};
+    use funis::solver::{Constraint, Verdict};
+
+    let mut robot = read_robot(&common::example("thesis6/robot.toml")).unwrap();
+    robot.cable_model = CableModel::Catenary;
+    for c in &mut robot.cables {
+        c.exit_point = IVec3(c.exit_point.0.map(|x| Interval::point(x.mid())));
+        c.platform_point = IVec3(c.platform_point.0.map(|x| Interval::point(x.mid())));
+        c.axial_stiffness = c.axial_stiffness.map(|k| Interval::point(k.mid()));
+        c.tension_max = Some(Interval::point(2000.0));
+    }
+    let pose = [-1.128, 0.046, -21.998, 0.011, 0.126, -0.003];
+    let ik = inverse_kinematics(&Geometry::nominal(&robot), pose);
+    let a = robot.cables[0].exit_point.mid();
+    let b = ik.attachment_points[0];
+    let d: [f64; 3] = std::array::from_fn(|k| b[k] - a[k]);
+    let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let unit = d.map(|x| x / norm(d));
+    // The side the cable sags to: −z, less its component along the chord.
+    let down = [
+        unit[2] * unit[0],
+        unit[2] * unit[1],
+        unit[2] * unit[2] - 1.0,
+    ];
+    let n = down.map(|x| x / norm(down));
+    let state = inverse_geometrico_static(&robot, pose, [0.0; 6]).unwrap();
+    let e = state.cables[0].horizontal_direction;
+    let profile = state.cables[0].catenary.profile(4000);
+    let sag = state.cables[0].catenary.max_sag(0.0, 1.0);
+    let (mut clear, mut by_sections) = (0, 0);
+    for t in [0.03, 0.1, 0.3, 0.5, 0.7, 0.9, 0.97] {
+        for offset in [0.01, 0.02, 0.03, 0.045, 0.06, 0.08, 0.1] {
+            let centre: [f64; 3] = std::array::from_fn(|k| a[k] + t * d[k] + offset * n[k]);
+            let (v, tri) = box_mesh(centre.map(|x| x - 0.005), centre.map(|x| x + 0.005));
+            let cube = mesh("cube", &v, &tri, 0.001);
+            let c = CableObstacle::new(&robot, cube, None);
+            let mut region: Vec<Interval> = pose.iter().map(|&x| Interval::point(x)).collect();
+            if c.evaluate(&mut region) != Verdict::Inside {
+                continue;
+            }
+            let exact = TriMesh::with_flags(
+                v.iter().map(|p| Vector::new(p[0], p[1], p[2])).collect(),
+                tri,
+                TriMeshFlags::ORIENTED,
+            )
+            .unwrap();
+            let closest = profile
+                .iter()
+                .map(|[x, z]| {
+                    let p = Vector::new(a[0] + x * e[0], a[1] + x * e[1], a[2] + z);
+                    exact.distance_to_point(&Pose::identity(), p, true)
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                closest > 0.002 + 0.001,
+                "cube at t = {t}, {offset} m from the chord declared clear; the cable passes {closest} m from it"
+            );
+            clear += 1;
+            by_sections += usize::from(offset + 0.005 < sag);
+        }
+    }
+    println!(
+        "largest sag {sag} m: {clear} of 49 cubes proven clear, {by_sections} inside its cylinder"
+    );
+    assert!(
+        by_sections >= 5,
+        "the sections should prove cubes inside the cylinder clear"
+    );
+}

@@ -208,6 +208,17 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
+/// Whether the hull of the boxes `a` and `b` grown by `radius` meets no
+/// facet of `mesh` (margins included by the caller).
+pub(super) fn clear_of_surface(a: &IVec3, b: &IVec3, radius: f64, mesh: &Mesh) -> bool {
+    Sheath {
+        a: *a,
+        b: *b,
+        radius,
+    }
+    .clear_of_surface(mesh)
+}
+
 /// Whether the box lies inside the obstacle beyond its margin.
 pub(super) fn box_inside(v: &IVec3, mesh: &Mesh) -> bool {
     let point = Sheath {
@@ -363,14 +374,19 @@ impl CableObstacle {
         let shapes = Shapes::over(self.sagging.as_ref(), region);
         (0..self.radii.len()).map(move |i| {
             let b = q + rotations.rotate(&self.platform_points[i]);
+            let a = &self.exit_points[i];
             let radius = shapes.radius(i, self.radii[i]);
-            cable_verdict(
-                &self.obstacle,
-                &self.exit_points[i],
-                &b,
-                radius,
-                shapes.straight(),
-            )
+            match cable_verdict(&self.obstacle, a, &b, radius, shapes.straight()) {
+                // A sagging cable whose cylinder meets the obstacle: by
+                // sections, which join end to end from A (outside).
+                CableVerdict::Unknown
+                    if shapes.sections_clear(i, a, &b, self.radii[i], &self.obstacle)
+                        && self.obstacle.contains(a.mid()) == Some(false) =>
+                {
+                    CableVerdict::Free
+                }
+                v => v,
+            }
         })
     }
 }
