@@ -377,11 +377,9 @@ impl CableObstacle {
             let a = &self.exit_points[i];
             let radius = shapes.radius(i, self.radii[i]);
             match cable_verdict(&self.obstacle, a, &b, radius, shapes.straight()) {
-                // A sagging cable whose cylinder meets the obstacle: by
-                // sections, which join end to end from A (outside).
+                // A sagging cable whose cylinder meets the obstacle: by sections.
                 CableVerdict::Unknown
-                    if shapes.sections_clear(i, a, &b, self.radii[i], &self.obstacle)
-                        && self.obstacle.contains(a.mid()) == Some(false) =>
+                    if shapes.sections_clear(i, a, &b, self.radii[i], &self.obstacle) =>
                 {
                     CableVerdict::Free
                 }

@@ -85,9 +85,9 @@ impl Shapes {
     }
 
     /// Whether, for every configuration, cable i (radius `r`, exit point box
-    /// `a`, attachment point box `b`, world frame) keeps clear of the
-    /// surface of `mesh`, section by section (module documentation);
-    /// `false` when not proven.
+    /// `a`, attachment point box `b`, world frame) keeps clear of `mesh`,
+    /// outside it, section by section (module documentation); `false` when
+    /// not proven.
     pub(super) fn sections_clear(
         &self,
         i: usize,
@@ -117,7 +117,7 @@ impl Shapes {
 const SECTION_DEPTH: u32 = 6;
 
 /// Whether every cable of `cat` from `a` to `b` (its plane's horizontal
-/// direction `towards`) keeps `radius` clear of `mesh`'s surface: each
+/// direction `towards`) keeps `radius` clear of `mesh`, outside it: each
 /// section lies in the hull of its end points' boxes grown by its sag bound
 /// `(S/2)·tan(Δφ/2)`, with `Δφ ≤ w·L0·(v − u)/H` the turn of its tangent and
 /// `S` its stretched length (valid while `Δφ ≤ π/2`: the triangle of its
@@ -172,7 +172,9 @@ fn catenary_clear(
             stack.push((u, m, depth + 1));
         }
     }
-    true
+    // The sections join end to end and meet no facet: they are all outside
+    // when one point of them is (the centre of the box of A that they hold).
+    point(0.0).is_some_and(|p| mesh.contains(p.mid()) == Some(false))
 }
 
 /// Over the pose box and every weak configuration with tensions of at least
