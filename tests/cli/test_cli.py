@@ -214,6 +214,9 @@ def test_cable_cable_job_pave_and_collide(tmp_path) -> None:
     p = run("pave", "examples/cogiro/robot.toml", "--constraint", "cable_cable:width=1", "--region",
             "0:1,0:1,1:2,0:0,0:0,0:0", "--eps", "0.5,1", "--out", str(tmp_path / "x.npz"), check_code=2)
     assert "no parameter width" in p.stderr and "Traceback" not in p.stderr
+    p = run("pave", "examples/cogiro/robot.toml", "--constraint", "cable_cable:radius=-0.01", "--region",
+            "0:1,0:1,1:2,0:0,0:0,0:0", "--eps", "0.5,1", "--out", str(tmp_path / "n.npz"), check_code=2)
+    assert "radius must be a length" in p.stderr and "Traceback" not in p.stderr
     # Sagging cables: each in a cylinder around its chord of the radius the inverse model bounds; the
     # pose just clear of the straight cables is no longer proven so.
     catenary = tmp_path / "catenary.toml"

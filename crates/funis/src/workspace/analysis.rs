@@ -166,9 +166,16 @@ impl ConstraintSpec {
             "sew" => Ok(ConstraintSpec::Sew),
             "wcw" => Ok(ConstraintSpec::Wcw),
             "secw" => Ok(ConstraintSpec::Secw),
-            "cable_cable" => Ok(ConstraintSpec::CableCable {
-                radius: params.iter().find(|(k, _)| k == "radius").map(|(_, v)| *v),
-            }),
+            "cable_cable" => {
+                let radius = params.iter().find(|(k, _)| k == "radius").map(|(_, v)| *v);
+                if radius.is_some_and(|r| !(r.is_finite() && r >= 0.0)) {
+                    return Err(bad(format!(
+                        "cable_cable: radius must be a length ≥ 0 (m), found {}",
+                        radius.unwrap_or_default()
+                    )));
+                }
+                Ok(ConstraintSpec::CableCable { radius })
+            }
             "wfw" => {
                 // On the command line each component is a half-width: fx=10 means fx ∈ [−10, 10] N.
                 let mut wrench = [Interval::ZERO; 6];
