@@ -331,15 +331,17 @@ pub(super) enum CableVerdict {
 /// The verdict of every segment from `[A]` to `[B]` thickened by `radius`
 /// against `mesh` (module documentation), in the mesh's frame; with
 /// `straight` false the cable is only known to lie within `radius` of the
-/// segment, so that the segment crossing the mesh proves nothing.
+/// segment, so that the segment crossing the mesh proves nothing. `[A]`
+/// holds a point of the cable; `[B]` does when `b_on_cable`.
 pub(super) fn cable_verdict(
     mesh: &Mesh,
     a: &IVec3,
     b: &IVec3,
     radius: Option<f64>,
     straight: bool,
+    b_on_cable: bool,
 ) -> CableVerdict {
-    if box_inside(b, mesh) || box_inside(a, mesh) {
+    if (b_on_cable && box_inside(b, mesh)) || box_inside(a, mesh) {
         return CableVerdict::Colliding;
     }
     let Some(radius) = radius else {
@@ -376,7 +378,7 @@ impl CableObstacle {
             let b = q + rotations.rotate(&self.platform_points[i]);
             let a = &self.exit_points[i];
             let radius = shapes.radius(i, self.radii[i]);
-            match cable_verdict(&self.obstacle, a, &b, radius, shapes.straight()) {
+            match cable_verdict(&self.obstacle, a, &b, radius, shapes.straight(), true) {
                 // A sagging cable whose cylinder meets the obstacle: by sections.
                 CableVerdict::Unknown
                     if shapes.sections_clear(i, a, &b, self.radii[i], &self.obstacle) =>

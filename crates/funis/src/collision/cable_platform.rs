@@ -78,7 +78,9 @@ impl CablePlatform {
                 b[k] + clearance * (chord[k] / length).intersect(Interval::new(-1.0, 1.0))
             }));
             let radius = shapes.radius(i, self.radii[i]);
-            cable_verdict(&self.platform, &a_local, &start, radius, shapes.straight())
+            // The start is a point of the cable only when it is its chord.
+            let straight = shapes.straight();
+            cable_verdict(&self.platform, &a_local, &start, radius, straight, straight)
         })
     }
 }
