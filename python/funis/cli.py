@@ -230,10 +230,13 @@ def cmd_fk(args: argparse.Namespace) -> int:
 def cmd_collide(args: argparse.Namespace) -> int:
     job = Job.from_file(args.job)
     pose = _pose(args)
-    kinds = [c["kind"] if isinstance(c, dict) else str(c) for c in job.to_dict()["constraints"]]
-    verdict = int(job.evaluate_poses([pose])[0])
+    # One evaluation per constraint (a sagging cable's costs tenths of a second): the conjunction's
+    # verdict follows from theirs.
+    details = job.explain_pose(pose)
+    kinds = [d["constraint"] for d in details]
+    states = [d["verdict"] for d in details]
+    verdict = 0 if "outside" in states else 1 if all(s == "inside" for s in states) else 2
     label = {1: "satisfied", 0: "violated", 2: "undetermined"}[verdict]
-    details = job.explain_pose(pose) if verdict != 1 else []
     culprits = [f"{d['constraint']}: {d['culprit']}" for d in details if d["culprit"] and d["verdict"] != "inside"]
     if args.json:
         print(json.dumps({"pose": pose, "verdict": label, "constraints": kinds, "details": details}))
