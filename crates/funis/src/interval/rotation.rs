@@ -331,6 +331,28 @@ mod tests {
         }
 
         #[test]
+        fn natural_matrix_and_its_transpose_enclose_points(
+            b in angle_box(), t in prop::array::uniform3(0.0f64..=1.0),
+            v in prop::array::uniform3((-2.0f64..2.0, 0.0f64..0.1)), s in prop::array::uniform3(0.0f64..=1.0),
+        ) {
+            let angles = b.map(|(lo, hi)| Interval::new(lo, hi));
+            let m = RotationBox::new(angles).natural_matrix();
+            let p = [0, 1, 2].map(|k| lerp(b[k].0, b[k].1, t[k]));
+            let exact = rotation_from_trig(&p.map(point_trig));
+            for i in 0..3 { for j in 0..3 {
+                prop_assert!(!exact[i][j].disjoint(m.0[i][j]), "R[{i}][{j}] {} vs {}", exact[i][j], m.0[i][j]);
+            }}
+            // Rᵀ·v at a point of the box of v lies in the enclosure.
+            let vb = IVec3(v.map(|(c, w)| Interval::new(c - w, c + w)));
+            let q = [0, 1, 2].map(|k| lerp(vb[k].lo(), vb[k].hi(), s[k]));
+            let back = m.mul_vec_transposed(&vb);
+            for j in 0..3 {
+                let x = (0..3).fold(Interval::ZERO, |acc, i| acc + exact[i][j] * Interval::point(q[i]));
+                prop_assert!(!x.disjoint(back[j]), "coordinate {j}: {} vs {}", x, back[j]);
+            }
+        }
+
+        #[test]
         fn rotate_box_encloses_points(b in angle_box(), t in prop::array::uniform3(0.0f64..=1.0),
                                       v in prop::array::uniform3((-2.0f64..2.0, 0.0f64..0.1)),
                                       s in prop::array::uniform3(0.0f64..=1.0)) {
