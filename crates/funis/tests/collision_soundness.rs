@@ -596,3 +596,281 @@ fn sagging_cable_sections_are_sound_and_useful() {
         "the sections should prove cubes inside the cylinder clear"
     );
 }
+
+/// The smallest distance between two polylines (parry's segment distance,
+/// pruned by the bounding boxes of runs of 16 segments).
+fn polyline_distance(p: &[[f64; 3]], q: &[[f64; 3]]) -> f64 {
+    use parry3d_f64::query::details::distance_segment_segment;
+    use parry3d_f64::shape::Segment;
+    let runs = |v: &[[f64; 3]]| -> Vec<(usize, [f64; 3], [f64; 3])> {
+        (0..v.len() - 1)
+            .step_by(16)
+            .map(|k| {
+                let end = (k + 16).min(v.len() - 1);
+                let (mut lo, mut hi) = (v[k], v[k]);
+                for x in &v[k..=end] {
+                    for d in 0..3 {
+                        lo[d] = lo[d].min(x[d]);
+                        hi[d] = hi[d].max(x[d]);
+                    }
+                }
+                (k, lo, hi)
+            })
+            .collect()
+    };
+    let (rp, rq) = (runs(p), runs(q));
+    let segment = |v: &[[f64; 3]], k: usize| {
+        Segment::new(
+            Vector::new(v[k][0], v[k][1], v[k][2]),
+            Vector::new(v[k + 1][0], v[k + 1][1], v[k + 1][2]),
+        )
+    };
+    // The runs' pairs, closest bounding boxes first.
+    let mut pairs: Vec<(f64, usize, usize)> = rp
+        .iter()
+        .flat_map(|&(i, lo_i, hi_i)| {
+            rq.iter().map(move |&(j, lo_j, hi_j)| {
+                let gap = (0..3)
+                    .map(|d| (lo_i[d] - hi_j[d]).max(lo_j[d] - hi_i[d]).max(0.0))
+                    .fold(0.0f64, |s, g| s + g * g)
+                    .sqrt();
+                (gap, i, j)
+            })
+        })
+        .collect();
+    pairs.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let id = Pose::identity();
+    let mut best = f64::INFINITY;
+    for (gap, i, j) in pairs {
+        if gap >= best {
+            break;
+        }
+        for a in i..(i + 16).min(p.len() - 1) {
+            for b in j..(j + 16).min(q.len() - 1) {
+                best = best.min(distance_segment_segment(
+                    &id,
+                    &segment(p, a),
+                    &segment(q, b),
+                ));
+            }
+        }
+    }
+    best
+}
+
+/// CoGiRo's cables sagging (catenary) while it turns about the vertical
+/// (the region of `examples/cogiro/cable_cable.toml`): in each pose box
+/// declared free, exact elastic-catenary equilibria (drawn in the box,
+/// operated within the tension limits) keep every two tested cables
+/// farther apart than the sum of their radii.
+#[test]
+fn sagging_cable_cable_is_sound() {
+    use funis::cable::inverse_geometrico_static;
+    use funis::collision::CableCable;
+    use funis::io::read_robot;
+    use funis::robot::CableModel;
+    use funis::solver::{Constraint, Verdict};
+
+    let mut robot = read_robot(&common::example("cogiro/robot.toml")).unwrap();
+    robot.cable_model = CableModel::Catenary;
+    let c = CableCable::new(&robot, None);
+    let d = 0.25f64.to_radians();
+    let mut boxes = Vec::new();
+    for yaw in [-30.0f64, -27.0, -24.0, -20.0, -10.0, 0.0] {
+        for pitch in [-10.0f64, 0.0] {
+            let centre = [0.5, -0.5, 2.8, 0.0, pitch.to_radians(), yaw.to_radians()];
+            let region: Vec<Interval> = (0..6)
+                .map(|k| {
+                    let h = if k < 3 { 0.01 } else { d };
+                    Interval::new(centre[k] - h, centre[k] + h)
+                })
+                .collect();
+            let verdict = c.evaluate(&mut region.clone());
+            println!(
+                "yaw {yaw} pitch {pitch}: {verdict:?} {:?}",
+                c.culprit(&region)
+            );
+            boxes.push((region, verdict));
+        }
+    }
+    let free: Vec<&Vec<Interval>> = boxes
+        .iter()
+        .filter(|(_, v)| *v == Verdict::Inside)
+        .map(|(r, _)| r)
+        .collect();
+    // The first-level cylinders alone (no sections) prove 4 of them.
+    assert!(
+        free.len() >= 8 && free.len() < boxes.len(),
+        "the sections should prove more boxes free, and not all"
+    );
+    let mut rng = Rng(57);
+    let (mut checked, mut skipped, mut closest) = (0, 0, f64::INFINITY);
+    while checked < 10_000 {
+        let region = free[rng.index(free.len())];
+        let r = common::point_robot(&robot, &mut rng);
+        let pose: [f64; 6] = std::array::from_fn(|k| rng.in_interval(region[k]));
+        let Ok(state) = inverse_geometrico_static(&r, pose, [0.0; 6]) else {
+            skipped += 1;
+            continue;
+        };
+        let operated = state.cables.iter().zip(&r.cables).all(|(s, c)| {
+            let l0 = s.catenary.unstretched_length;
+            let tb = s.catenary.tension(l0);
+            l0 <= c.length_max.hi()
+                && c.tension_max.is_none_or(|t| tb <= t.hi())
+                && c.tension_min.is_none_or(|t| tb >= t.lo())
+        });
+        if !operated {
+            skipped += 1;
+            continue;
+        }
+        checked += 1;
+        let profiles: Vec<Vec<[f64; 3]>> = state
+            .cables
+            .iter()
+            .zip(&r.cables)
+            .map(|(s, cable)| {
+                let a = cable.exit_point.mid();
+                let e = s.horizontal_direction;
+                s.catenary
+                    .profile(400)
+                    .iter()
+                    .map(|[x, z]| [a[0] + x * e[0], a[1] + x * e[1], a[2] + z])
+                    .collect()
+            })
+            .collect();
+        for &(i, j) in c.pairs() {
+            let gap = polyline_distance(&profiles[i], &profiles[j]);
+            closest = closest.min(gap);
+            assert!(
+                gap > 0.004 - 1e-5,
+                "cables {} and {} {gap} m apart at {pose:?}, in a box declared free",
+                i + 1,
+                j + 1
+            );
+        }
+    }
+    println!("{checked} equilibria checked ({skipped} skipped), closest pair {closest} m");
+}
+
+/// thesis6 as designed, its cables sagging (one weak configuration,
+/// tensions up to 2 kN), against its own 1 m cube platform (cables 3 and 4
+/// leave its bottom edges and rise along its sides): in each pose box
+/// declared free, the exact equilibria (drawn in the box) have every point
+/// of every cable beyond its first `clearance` metres from B clear of the
+/// cube by more than its radius and the margin.
+#[test]
+fn sagging_cable_platform_is_sound() {
+    use funis::cable::inverse_geometrico_static;
+    use funis::collision::CablePlatform;
+    use funis::interval::{rotation_matrix_f64, IVec3};
+    use funis::io::read_robot;
+    use funis::robot::CableModel;
+    use funis::solver::{Constraint, Verdict};
+
+    let mut robot = read_robot(&common::example("thesis6/robot.toml")).unwrap();
+    robot.cable_model = CableModel::Catenary;
+    for c in &mut robot.cables {
+        c.exit_point = IVec3(c.exit_point.0.map(|x| Interval::point(x.mid())));
+        c.platform_point = IVec3(c.platform_point.0.map(|x| Interval::point(x.mid())));
+        c.axial_stiffness = c.axial_stiffness.map(|k| Interval::point(k.mid()));
+        c.tension_max = Some(Interval::point(2000.0));
+    }
+    let (v, t) = box_mesh([-0.5, -0.5, -1.0], [0.5, 0.5, 0.0]);
+    let margin = 0.001;
+    let cube = mesh("cube", &v, &t, margin);
+    let clearance = 0.02;
+    let c = CablePlatform::new(&robot, cube, None, clearance);
+    let d = 0.05f64.to_radians();
+    let mut boxes = Vec::new();
+    for x in [-0.05, 0.0, 0.05] {
+        for roll in [-0.5f64, 0.0, 0.5] {
+            let centre = [
+                -1.128 + x,
+                0.046,
+                -21.998,
+                0.011 + roll.to_radians(),
+                0.126,
+                -0.003,
+            ];
+            let region: Vec<Interval> = (0..6)
+                .map(|k| {
+                    let h = if k < 3 { 0.002 } else { d };
+                    Interval::new(centre[k] - h, centre[k] + h)
+                })
+                .collect();
+            let verdict = c.evaluate(&mut region.clone());
+            println!("x {x} roll {roll}: {verdict:?} {:?}", c.culprit(&region));
+            boxes.push((region, verdict));
+        }
+    }
+    let free: Vec<&Vec<Interval>> = boxes
+        .iter()
+        .filter(|(_, v)| *v == Verdict::Inside)
+        .map(|(r, _)| r)
+        .collect();
+    // The first-level cylinders alone (no sections) prove none of them.
+    assert_eq!(
+        free.len(),
+        boxes.len(),
+        "the sections should prove every box free"
+    );
+    let cube_mesh = TriMesh::with_flags(
+        v.iter().map(|p| Vector::new(p[0], p[1], p[2])).collect(),
+        t,
+        TriMeshFlags::ORIENTED,
+    )
+    .unwrap();
+    let id = Pose::identity();
+    let mut rng = Rng(58);
+    let (mut checked, mut closest) = (0, f64::INFINITY);
+    while checked < 10_000 {
+        let region = free[rng.index(free.len())];
+        let pose: [f64; 6] = std::array::from_fn(|k| rng.in_interval(region[k]));
+        let state = inverse_geometrico_static(&robot, pose, [0.0; 6]).unwrap();
+        checked += 1;
+        let r = rotation_matrix_f64([pose[3], pose[4], pose[5]]);
+        for (s, cable) in state.cables.iter().zip(&robot.cables) {
+            let a = cable.exit_point.mid();
+            let e = s.horizontal_direction;
+            let profile: Vec<[f64; 3]> = s
+                .catenary
+                .profile(2000)
+                .iter()
+                .map(|[x, z]| {
+                    let rel = [
+                        a[0] + x * e[0] - pose[0],
+                        a[1] + x * e[1] - pose[1],
+                        a[2] + z - pose[2],
+                    ];
+                    std::array::from_fn(|j| (0..3).map(|i| r[i][j] * rel[i]).sum())
+                })
+                .collect();
+            // Arc length from B, along the polyline (which is shorter).
+            let mut arc = 0.0;
+            for k in (0..profile.len() - 1).rev() {
+                let p = profile[k];
+                let q = profile[k + 1];
+                arc += (0..3).map(|i| (p[i] - q[i]).powi(2)).sum::<f64>().sqrt();
+                if arc <= clearance {
+                    continue;
+                }
+                let point = Vector::new(p[0], p[1], p[2]);
+                let gap = cube_mesh.distance_to_point(&id, point, true);
+                closest = closest.min(gap);
+                assert!(
+                    gap > 0.002 + margin,
+                    "box {region:?} declared free: cable at {p:?} (platform frame) within {gap} m of the platform (pose {pose:?})"
+                );
+            }
+        }
+    }
+    println!("{checked} equilibria checked, closest profile point {closest} m");
+    // A platform 0.1 m wider along y: cables 3 and 4 leave its bottom face
+    // and rise through it.
+    let (v, t) = box_mesh([-0.5, -0.6, -1.0], [0.5, 0.6, 0.0]);
+    let wide = CablePlatform::new(&robot, mesh("wide", &v, &t, margin), None, clearance);
+    for (region, _) in &boxes {
+        assert_ne!(wide.evaluate(&mut region.clone()), Verdict::Inside);
+    }
+}

@@ -46,7 +46,9 @@
 //! Pairs whose attachment points (or exit points) coincide are joined by
 //! design (a ring, a common pulley) and are not tested. Sagging (catenary)
 //! cables: each radius grows by the bound of the cable's distance to its
-//! chord (module `sagging`), and only freedom is proven.
+//! chord (module `sagging`), then the pair is tested section against
+//! section (thesis Algo. 4.8a, [`segments_apart`] per pair of sections), and
+//! only freedom is proven.
 
 use super::sagging::Shapes;
 use crate::interval::{IVec3, Interval, RotationBox};
@@ -392,7 +394,10 @@ impl CableCable {
         }
         let tight = rotations.rotate(&(self.platform_points[i] - self.platform_points[j]));
         pair.w = IVec3([0, 1, 2].map(|k| tight[k].intersect(pair.w[k])));
-        if pair.apart(perpendicular) {
+        let radii = [self.radii[i].hi(), self.radii[j].hi()];
+        if pair.apart(perpendicular)
+            || shapes.sections_apart((i, j), [[&a_i, &b_i], [&a_j, &b_j]], radii)
+        {
             PairVerdict::Apart
         } else if shapes.straight() && self.meet(&pair, i, j, &b_i, &b_j) {
             PairVerdict::Meet
@@ -465,6 +470,30 @@ impl Constraint for CableCable {
             (None, None) => None,
         }
     }
+}
+
+/// Whether every segment from a point of `[p_i]` to one of `[q_i]` keeps
+/// farther than `reach` from every segment from `[p_j]` to `[q_j]`: their
+/// sheaths' bounding boxes apart, or the pair's cells all eliminated
+/// (`D = c(1 − l) + W·l − λ·U` with `c = p_i − p_j`, `W = q_i − q_j`,
+/// `U = q_j − p_j`).
+pub(super) fn segments_apart(
+    p_i: &IVec3,
+    q_i: &IVec3,
+    p_j: &IVec3,
+    q_j: &IVec3,
+    reach: f64,
+) -> bool {
+    if sheaths_apart(p_i, q_i, p_j, q_j, reach) {
+        return true;
+    }
+    let pair = Pair {
+        c: *p_i - *p_j,
+        w: *q_i - *q_j,
+        u: *q_j - *p_j,
+        reach: Interval::point(reach),
+    };
+    pair.apart(cross((*q_i - *p_i).mid(), (*q_j - *p_j).mid()))
 }
 
 /// Whether the bounding boxes of the two sheaths, grown by `reach`, are

@@ -381,7 +381,14 @@ impl CableObstacle {
             match cable_verdict(&self.obstacle, a, &b, radius, shapes.straight(), true) {
                 // A sagging cable whose cylinder meets the obstacle: by sections.
                 CableVerdict::Unknown
-                    if shapes.sections_clear(i, a, &b, self.radii[i], &self.obstacle) =>
+                    if shapes.sections_clear(
+                        i,
+                        [a, &b],
+                        self.radii[i],
+                        &self.obstacle,
+                        None,
+                        0.0,
+                    ) =>
                 {
                     CableVerdict::Free
                 }

@@ -15,10 +15,14 @@
 //! facet and `[A^P]`'s centre is outside the platform; **outside** (the
 //! cable crosses the platform at every pose) when a point every cable of
 //! the box holds lies inside the platform beyond its margin; otherwise
-//! undetermined. Sagging (catenary) cables as in [`super::CableObstacle`].
+//! undetermined. Sagging (catenary) cables as in [`super::CableObstacle`]:
+//! the cylinder around the chord grown by the sag starts `clearance·cos θ`
+//! along the chord from b, θ ≤ π/2 the largest turn of the cable's tangent
+//! (its first `clearance` metres project within that), then the sections
+//! (module `sagging`) are tested in the platform frame.
 
 use super::cable_obstacle::{all_cables, cable_culprit, cable_radii, cable_verdict, CableVerdict};
-use super::sagging::{sagging, Shapes};
+use super::sagging::{sagging, Frame, Shapes};
 use super::Mesh;
 use crate::interval::{IVec3, Interval};
 use crate::robot::Robot;
@@ -62,25 +66,55 @@ impl CablePlatform {
 impl CablePlatform {
     /// Each cable's verdict over `region`, lazily, in order.
     fn cables<'a>(&'a self, region: &[Interval]) -> impl Iterator<Item = CableVerdict> + 'a {
-        let rotations = orientation(region).natural_matrix();
+        let orientations = orientation(region);
+        let rotations = orientations.natural_matrix();
         let q = position(region);
-        let clearance = Interval::point(self.clearance);
         let shapes = Shapes::over(self.sagging.as_ref(), region);
+        let local = move |p: &IVec3| rotations.mul_vec_transposed(&(*p - q));
         (0..self.radii.len()).map(move |i| {
             let b = &self.platform_points[i];
-            let a_local = rotations.mul_vec_transposed(&(self.exit_points[i] - q));
+            let a_local = local(&self.exit_points[i]);
             let chord = a_local - *b;
             let length = chord.norm_squared().sqrt();
-            if length.lo() <= self.clearance {
+            // The cable beyond its first `clearance` metres lies in the
+            // cylinder around its chord from this far along it.
+            let along = shapes.chord_clearance(i, self.clearance);
+            if length.lo() <= along {
                 return CableVerdict::Unknown;
             }
             let start = IVec3([0, 1, 2].map(|k| {
-                b[k] + clearance * (chord[k] / length).intersect(Interval::new(-1.0, 1.0))
+                b[k] + Interval::point(along)
+                    * (chord[k] / length).intersect(Interval::new(-1.0, 1.0))
             }));
             let radius = shapes.radius(i, self.radii[i]);
             // The start is a point of the cable only when it is its chord.
             let straight = shapes.straight();
-            cable_verdict(&self.platform, &a_local, &start, radius, straight, straight)
+            match cable_verdict(&self.platform, &a_local, &start, radius, straight, straight) {
+                // A sagging cable whose cylinder meets the platform: by
+                // sections, in the world frame, each tested in the
+                // platform's.
+                CableVerdict::Unknown if !straight => {
+                    let b_world = q + orientations.rotate(b);
+                    let (a, r) = (&self.exit_points[i], self.radii[i]);
+                    let frame = Frame {
+                        rotations: &rotations,
+                        ends: [&a_local, b],
+                    };
+                    if shapes.sections_clear(
+                        i,
+                        [a, &b_world],
+                        r,
+                        &self.platform,
+                        Some(frame),
+                        self.clearance,
+                    ) {
+                        CableVerdict::Free
+                    } else {
+                        CableVerdict::Unknown
+                    }
+                }
+                v => v,
+            }
         })
     }
 }
