@@ -326,7 +326,7 @@ impl<'a> Sectioned<'a> {
         if denominator.lo() > 0.0 {
             turn = turn.min((h * load / denominator).atan().hi());
         }
-        let sag = if turn >= 0.0 && turn <= FRAC_PI_2 {
+        let sag = if (0.0..=FRAC_PI_2).contains(&turn) {
             ((length * self.stretch).scale(0.5) * Interval::point(turn).scale(0.5).tan()).hi()
         } else {
             f64::INFINITY
