@@ -221,6 +221,41 @@ def thesis_tables(crit: dict[str, float], decisive: dict[str, float]) -> list[st
     return lines
 
 
+# Thesis table 4.4 (%): per domain, for λ and l_j, (lowest, highest) non-empty width, mean, std, emptied.
+THESIS_CONTRACTION = {
+    ("lambda", "small"): (0.03, 9.35, 3.71, 2.65, 7.00),
+    ("lambda", "large"): (1.18, 13.1, 4.06, 1.54, 49.1),
+    ("l_j", "small"): (0.0, 29.0, 7.71, 8.73, 36.3),
+    ("l_j", "large"): (0.0, 31.3, 4.55, 7.78, 25.4),
+}
+
+
+def contraction_table(decisive: dict) -> list[str]:
+    """Thesis table 4.4 (the 2B contraction of the pair square, cable/cable) side by side with funis."""
+    if not all(f"contraction_{d}" in decisive for d in ("small", "large")):
+        return []
+    lines = ["", "### Side by side with the thesis's table 4.4: the 2B contraction of cable/cable", "",
+             "Over the 15 pairs × 3 375 boxes per domain, the whole square (l ∈ [0, 1], λ ∈ [−1, 1]) contracted "
+             "once: the share emptied (the pair proven apart by it alone), and for the others the final width of "
+             "λ (of 2) and of l_j = l + λ (of 1), in % of the initial domain (smaller is better). The thesis "
+             "contracts λ only (eq. 4.12–4.14) and reads l_j from its bisection of l_i and λ; funis contracts both "
+             "ways on every axis. The thesis's emptied share for l_j is its bisection's.", "",
+             "| parameter | domain | thesis: range | mean ± std | emptied | funis: range | mean ± std | emptied |",
+             "|---|---|---|---|---|---|---|---|"]
+    for name, label in (("lambda", "λ"), ("l_j", "l_j")):
+        for d in ("small", "large"):
+            lo, hi, mean, std, empty = THESIS_CONTRACTION[(name, d)]
+            f = decisive[f"contraction_{d}"]
+            st = f[name]
+            if st["min"] is None:  # every square emptied
+                funis = f"— | — | {100 * f['empty']:.1f} %"
+            else:
+                funis = (f"[{100 * st['min']:.2f} %, {100 * st['max']:.2f} %] | {100 * st['mean']:.2f} ± "
+                         f"{100 * st['std']:.2f} % | {100 * f['empty']:.1f} %")
+            lines.append(f"| {label} | {d} | [{lo:g} %, {hi:g} %] | {mean:g} ± {std:g} % | {empty:g} % | {funis} |")
+    return lines
+
+
 def collision_section(crit: dict[str, float]) -> list[str]:
     """Platform/obstacle interference after the thesis's evaluation, from the `collision` criterion
     bench and the decisive shares it writes."""
@@ -278,6 +313,7 @@ def collision_section(crit: dict[str, float]) -> list[str]:
             if ns is not None and key in decisive:
                 lines.append(f"| {domain} boxes | {ns / 3375 / 1e3:.1f} µs | {100 * decisive[key]:.1f} % |")
     lines += thesis_tables(crit, decisive)
+    lines += contraction_table(decisive)
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from coal_comparison import compare
 

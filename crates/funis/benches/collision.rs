@@ -267,6 +267,10 @@ fn cable_cable(c: &mut Criterion, decisive: &mut serde_json::Map<String, serde_j
     let constraint = funis::collision::CableCable::new(&robot, None);
     for (domain, half) in DOMAINS {
         let cases = boxes_around(u0, half);
+        decisive.insert(
+            format!("contraction_{domain}"),
+            contraction_statistics(&constraint, &cases),
+        );
         let bench = format!("collision/cable_cable_{domain}_3375");
         run_cases(
             c,
@@ -277,6 +281,35 @@ fn cable_cable(c: &mut Criterion, decisive: &mut serde_json::Map<String, serde_j
             decisive,
         );
     }
+}
+
+/// Thesis table 4.4: over every pair and case, the share of root squares
+/// the 2B contraction empties, and for the others the final widths of λ and
+/// `l_j` (as shares of their initial domains): min, mean, standard
+/// deviation, max.
+fn contraction_statistics(
+    constraint: &funis::collision::CableCable,
+    cases: &[Vec<Interval>],
+) -> serde_json::Value {
+    let all: Vec<Option<[f64; 2]>> = cases
+        .iter()
+        .flat_map(|b| constraint.root_contractions(b))
+        .collect();
+    let kept: Vec<[f64; 2]> = all.iter().flatten().copied().collect();
+    let stats = |k: usize| {
+        let v: Vec<f64> = kept.iter().map(|w| w[k]).collect();
+        let n = v.len().max(1) as f64;
+        let mean = v.iter().sum::<f64>() / n;
+        let std = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n).sqrt();
+        let min = v.iter().copied().fold(f64::INFINITY, f64::min);
+        let max = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        serde_json::json!({ "min": min, "mean": mean, "std": std, "max": max })
+    };
+    serde_json::json!({
+        "empty": (all.len() - kept.len()) as f64 / all.len().max(1) as f64,
+        "lambda": stats(0),
+        "l_j": stats(1),
+    })
 }
 
 /// Cable/platform (the thesis's Plf/S_i test) for the 6 cables of the

@@ -102,6 +102,32 @@ impl CableCable {
     pub fn pairs(&self) -> &[(usize, usize)] {
         &self.pairs
     }
+
+    /// The 2B contraction of each tested pair's whole square (`l ∈ [0, 1]`,
+    /// `λ ∈ [−1, 1]`) over a pose box, the cables taken straight with their
+    /// largest radii (thesis table 4.4): per pair, the width after it of λ
+    /// (its share of 2) and of `l_j = l + λ` within `[0, 1]`; `None` when it
+    /// empties the square (the pair apart).
+    #[must_use]
+    pub fn root_contractions(&self, region: &[Interval]) -> Vec<Option<[f64; 2]>> {
+        let rotations = orientation(region);
+        let q = position(region);
+        self.pairs
+            .iter()
+            .map(|&(i, j)| {
+                let b_j = q + rotations.rotate(&self.platform_points[j]);
+                let pair = Pair {
+                    c: self.exit_points[i] - self.exit_points[j],
+                    w: rotations.rotate(&(self.platform_points[i] - self.platform_points[j])),
+                    u: b_j - self.exit_points[j],
+                    reach: self.radii[i] + self.radii[j],
+                };
+                let cell = pair.contract(Cell::ROOT)?;
+                let l_j = (cell.l + cell.lambda).intersect(Interval::new(0.0, 1.0));
+                Some([0.5 * cell.lambda.width(), l_j.width()])
+            })
+            .collect()
+    }
 }
 
 /// A cell of the parameters: `l = l_i ∈ [0, 1]`, `λ = l_j − l_i`.
@@ -109,6 +135,14 @@ impl CableCable {
 struct Cell {
     l: Interval,
     lambda: Interval,
+}
+
+impl Cell {
+    /// The whole square.
+    const ROOT: Cell = Cell {
+        l: Interval::from_bounds_unchecked(0.0, 1.0),
+        lambda: Interval::from_bounds_unchecked(-1.0, 1.0),
+    };
 }
 
 /// One pair of cables over a pose box: `D(l, λ) = c(1 − l) + W l − λ U`.
@@ -236,10 +270,7 @@ impl Pair {
     /// Whether the pair is proven apart over the whole square (a bounded
     /// depth-first search of cells; no allocation).
     fn apart(&self, perpendicular: [f64; 3]) -> bool {
-        let root = Cell {
-            l: Interval::new(0.0, 1.0),
-            lambda: Interval::new(-1.0, 1.0),
-        };
+        let root = Cell::ROOT;
         if self.separated_along(perpendicular, &root) {
             return true;
         }
