@@ -236,6 +236,14 @@ def test_cable_platform_job_and_collide(tmp_path) -> None:
     # Upside down, the cables rise through the body: proven colliding.
     p = run("collide", job, "--deg", "--pose=0,0,2,180,0,0", check_code=1)
     assert "meets the platform" in p.stdout
+    # Sagging cables: proven clear too, section by section in the platform frame.
+    catenary = tmp_path / "catenary.toml"
+    catenary.write_text(Path(job).read_text().replace(
+        'robot = "../cogiro/robot.toml"',
+        f'robot = "{Path("examples/cogiro/robot.toml").resolve()}"\ncable_model = "catenary"').replace(
+        'platform_mesh = "body.stl"', f'platform_mesh = "{Path("examples/obstacle/body.stl").resolve()}"'))
+    p = run("collide", str(catenary), "--deg", "--pose=0,0,2,3,2,-4", check_code=0)
+    assert "cable_platform SATISFIED" in p.stdout
     bad = tmp_path / "bad.toml"
     bad.write_text(Path(job).read_text().replace("attachment_clearance = 0.02", "attachment_clearance = -1")
                    .replace('robot = "../cogiro/robot.toml"', f'robot = "{Path("examples/cogiro/robot.toml").resolve()}"'))
