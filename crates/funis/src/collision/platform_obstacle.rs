@@ -95,6 +95,44 @@ fn beyond_plane(facet: [[f64; 3]; 3], points: &[IVec3], margin: f64) -> bool {
     d.iter().all(|x| x.lo() > reach.hi()) || d.iter().all(|x| x.hi() < -reach.hi())
 }
 
+/// Whether, along one of the 9 cross products of an edge of the triangle of
+/// vertex boxes `world` (their centres) and an edge of `facet` — the
+/// edge–edge axes of the separating-axis theorem — the two triangles'
+/// projections are apart by more than `margin` (any fixed axis separates
+/// soundly: each triangle projects within the hull of its vertices').
+fn edge_separated(world: &[IVec3], facet: [[f64; 3]; 3], margin: f64) -> bool {
+    let centre: Vec<[f64; 3]> = world.iter().map(IVec3::mid).collect();
+    let obstacle = facet.map(IVec3::point);
+    let edge = |v: &[[f64; 3]], k: usize| {
+        let (a, b) = (v[k], v[(k + 1) % 3]);
+        [b[0] - a[0], b[1] - a[1], b[2] - a[2]]
+    };
+    (0..3).any(|k| {
+        (0..3).any(|l| {
+            let (e, f) = (edge(&centre, k), edge(&facet, l));
+            let n = IVec3::point([
+                e[1] * f[2] - e[2] * f[1],
+                e[2] * f[0] - e[0] * f[2],
+                e[0] * f[1] - e[1] * f[0],
+            ]);
+            let reach = n.norm_squared().sqrt() * Interval::point(margin);
+            if !(reach.lo() > 0.0) {
+                return false;
+            }
+            let span = |points: &[IVec3]| {
+                points
+                    .iter()
+                    .map(|p| n.dot(p))
+                    .reduce(Interval::hull)
+                    .unwrap_or(Interval::ZERO)
+            };
+            let (p, o) = (span(world), span(&obstacle));
+            let gap = |lo: f64, hi: f64| (Interval::point(lo) - Interval::point(hi)).lo();
+            gap(o.lo(), p.hi()) > reach.hi() || gap(p.lo(), o.hi()) > reach.hi()
+        })
+    })
+}
+
 struct PoseBox {
     rotations: RotationBox,
     /// The rotation matrices' enclosure, computed when first needed (it
@@ -143,6 +181,7 @@ impl PlatformObstacle {
             .map(|u| pose.to_platform(&IVec3::point(*u)))
             .collect();
         beyond_plane(platform_facet, &local, margin)
+            || edge_separated(&world, obstacle_facet, margin)
     }
 
     /// Whether the point set `set` (in `mesh`'s frame, already grown by the
@@ -270,6 +309,60 @@ mod tests {
                 Interval::new(c[k] - h, c[k] + h)
             })
             .collect()
+    }
+
+    /// A tetrahedron with its top edge along x at z = 0 (`up`: mirrored,
+    /// its bottom edge along y at z = 0), shifted by `dz`.
+    fn wedge(up: bool, dz: f64, margin: f64) -> Arc<Mesh> {
+        let v = if up {
+            vec![
+                [0.0, -1.0, dz],
+                [0.0, 1.0, dz],
+                [-1.0, 0.0, dz + 1.0],
+                [1.0, 0.0, dz + 1.0],
+            ]
+        } else {
+            vec![
+                [-1.0, 0.0, dz],
+                [1.0, 0.0, dz],
+                [0.0, -1.0, dz - 1.0],
+                [0.0, 1.0, dz - 1.0],
+            ]
+        };
+        // Outward orientation from the centroid.
+        let c: [f64; 3] = std::array::from_fn(|k| v.iter().map(|p| p[k]).sum::<f64>() / 4.0);
+        let t = [[0u32, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]].map(|[a, b, d]| {
+            let (p, q, r) = (v[a as usize], v[b as usize], v[d as usize]);
+            let n = [
+                (q[1] - p[1]) * (r[2] - p[2]) - (q[2] - p[2]) * (r[1] - p[1]),
+                (q[2] - p[2]) * (r[0] - p[0]) - (q[0] - p[0]) * (r[2] - p[2]),
+                (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]),
+            ];
+            let out: f64 = (0..3).map(|k| n[k] * (p[k] - c[k])).sum();
+            if out > 0.0 {
+                [a, b, d]
+            } else {
+                [a, d, b]
+            }
+        });
+        // Both turned alike, so that the facets' bounding boxes overlap.
+        let placement = Placement {
+            rotation: [0.5, 0.4, 0.3],
+            ..Placement::default()
+        };
+        Arc::new(Mesh::new("wedge", v, t.to_vec(), placement, margin).unwrap())
+    }
+
+    /// Two tetrahedra edge to edge, crossed, 1 cm apart: no face plane
+    /// separates their nearest facets; the cross product of the two edges
+    /// (an edge–edge axis) does. Overlapping by 1 cm, they are not free.
+    #[test]
+    fn edge_to_edge_tetrahedra() {
+        let point = region([0.0; 6], 0.0, 0.0);
+        let c = PlatformObstacle::new(wedge(false, 0.0, 0.001), wedge(true, 0.01, 0.001));
+        assert_eq!(c.evaluate(&mut point.clone()), Verdict::Inside);
+        let c = PlatformObstacle::new(wedge(false, 0.0, 0.001), wedge(true, -0.01, 0.001));
+        assert_ne!(c.evaluate(&mut point.clone()), Verdict::Inside);
     }
 
     #[test]
