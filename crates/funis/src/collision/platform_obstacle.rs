@@ -115,10 +115,8 @@ fn edge_separated(world: &[IVec3], facet: [[f64; 3]; 3], margin: f64) -> bool {
                 e[2] * f[0] - e[0] * f[2],
                 e[0] * f[1] - e[1] * f[0],
             ]);
+            // A null axis (parallel edges) projects everything to 0: no gap.
             let reach = n.norm_squared().sqrt() * Interval::point(margin);
-            if !(reach.lo() > 0.0) {
-                return false;
-            }
             let span = |points: &[IVec3]| {
                 points
                     .iter()
