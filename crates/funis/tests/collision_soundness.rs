@@ -874,3 +874,84 @@ fn sagging_cable_platform_is_sound() {
         assert_ne!(wide.evaluate(&mut region.clone()), Verdict::Inside);
     }
 }
+
+/// The design checks (thesis 4.2.5) checked by sampling: 400 random
+/// required-workspace boxes around a bumpy sphere. In every box declared
+/// apart from it, 10⁴ sampled points (over all of them) lie outside the
+/// obstacle, farther than its margin from its surface; every box declared
+/// to meet it holds a point inside it (parry's containment of a corner or
+/// the centre, or a crossing of its surface).
+#[test]
+fn design_checks_are_sound() {
+    use funis::collision::{design_clashes, Contact, DesignCheck};
+    use funis::interval::IVec3;
+    use funis::io::{parse_robot, Document};
+    use parry3d_f64::query::intersection_test;
+    use parry3d_f64::shape::Cuboid;
+
+    let robot = parse_robot(&Document::from_text(
+        std::path::Path::new("far.toml"),
+        "[platform]\nmass = 1.0\n[[cable]]\nexit_point = [9.0, 9.0, 9.0]\nplatform_point = [0.0, 0.0, 0.0]\nlength_min = 0.1\nlength_max = 30.0\n",
+    ))
+    .unwrap();
+    let (v, t) = bumpy_sphere(1.0, 12);
+    let margin = 0.002;
+    let obstacle = mesh("bumpy sphere", &v, &t, margin);
+    let exact = TriMesh::with_flags(
+        v.iter().map(|p| Vector::new(p[0], p[1], p[2])).collect(),
+        t.clone(),
+        TriMeshFlags::ORIENTED,
+    )
+    .unwrap();
+    let id = Pose::identity();
+    let mut rng = Rng(59);
+    let (mut apart, mut meets, mut undetermined) = (Vec::new(), 0, 0);
+    for _ in 0..400 {
+        let centre: [f64; 3] = std::array::from_fn(|_| -1.6 + 3.2 * rng.next_f64());
+        let half: [f64; 3] = std::array::from_fn(|_| 0.01 + 0.3 * rng.next_f64());
+        let positions = IVec3(std::array::from_fn(|k| {
+            Interval::new(centre[k] - half[k], centre[k] + half[k])
+        }));
+        let contact = design_clashes(&robot, &positions, &[(0, &obstacle)])
+            .iter()
+            .find(|c| c.kind == DesignCheck::ObstacleWorkspace)
+            .map_or(Contact::Apart, |c| c.contact);
+        match contact {
+            Contact::Apart => apart.push(positions),
+            Contact::Meets => {
+                meets += 1;
+                let cuboid = Cuboid::new(Vector::new(half[0], half[1], half[2]));
+                let at = Pose::translation(centre[0], centre[1], centre[2]);
+                let inside = exact
+                    .contains_point(&id, Vector::new(centre[0], centre[1], centre[2]))
+                    || intersection_test(&at, &cuboid, &id, &exact).unwrap().intersecting;
+                assert!(
+                    inside,
+                    "box {positions:?} declared to meet the obstacle holds no point of it"
+                );
+            }
+            Contact::Undetermined => undetermined += 1,
+        }
+    }
+    println!(
+        "{} apart, {meets} meet, {undetermined} undetermined",
+        apart.len()
+    );
+    assert!(
+        apart.len() > 50 && meets > 50,
+        "a mix of verdicts is needed"
+    );
+    let mut closest = f64::INFINITY;
+    for _ in 0..10_000 {
+        let b = &apart[rng.index(apart.len())];
+        let p: [f64; 3] = std::array::from_fn(|k| rng.in_interval(b[k]));
+        let point = Vector::new(p[0], p[1], p[2]);
+        let gap = exact.distance_to_point(&id, point, true);
+        closest = closest.min(gap);
+        assert!(
+            !exact.contains_point(&id, point) && gap > margin,
+            "box {b:?} declared apart: {p:?} is {gap} m from the obstacle"
+        );
+    }
+    println!("closest sampled point of a box declared apart: {closest} m");
+}

@@ -316,7 +316,7 @@ impl Pair {
 
 /// The parameter along `p → q` of the point a [`SegmentPointLocation`]
 /// names.
-fn parameter(location: SegmentPointLocation) -> f64 {
+pub(super) fn parameter(location: SegmentPointLocation) -> f64 {
     match location {
         SegmentPointLocation::OnVertex(0) => 0.0,
         SegmentPointLocation::OnVertex(_) => 1.0,
@@ -324,7 +324,7 @@ fn parameter(location: SegmentPointLocation) -> f64 {
     }
 }
 
-fn vector(p: [f64; 3]) -> Vector {
+pub(super) fn vector(p: [f64; 3]) -> Vector {
     Vector::new(p[0], p[1], p[2])
 }
 

@@ -13,8 +13,10 @@
 //!   meets K's box is separated from K along one of the axes {the facet's
 //!   normal, x, y, z, d × x, d × y, d × z, d × e_k, x × e_k, y × e_k,
 //!   z × e_k} (the normals of the hull's faces and of the edge pairs; d the chord at the
-//!   box's centre, e_k the facet's edges; any float axis is valid, the
-//!   projections are enclosed in interval arithmetic), with r grown by the
+//!   box's centre, e_k the facet's edges), or, failing them, the directions
+//!   between the closest points of the centre chord and each edge (found
+//!   in floats: any float axis is valid, the projections are enclosed in
+//!   interval arithmetic), with r grown by the
 //!   obstacle's margin; (2) the centre of `[A]` is outside the obstacle
 //!   (exact ray parity). K, a solid, then meets no point of the surface (the
 //!   facets outside its box are outside it), so it lies wholly outside the
@@ -33,6 +35,7 @@
 //! (module `sagging`), the radius grows by it, and only the ends prove a
 //! collision.
 
+use super::cable_cable::{parameter, vector};
 use super::sagging::{sagging, Shapes};
 use super::Mesh;
 use crate::interval::{IVec3, Interval};
@@ -41,6 +44,7 @@ use crate::solver::{Constraint, Verdict};
 use crate::workspace::{orientation, position};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::Vector;
+use parry3d_f64::query::details::closest_points_segment_segment_with_locations_nD;
 use std::sync::Arc;
 
 /// The cable/obstacle constraint (see the module documentation).
@@ -152,7 +156,25 @@ impl Sheath {
                 axes[8 + 4 * j + k] = cross(*u, *e);
             }
         }
-        self.separated_from(&t, &axes)
+        self.separated_from(&t, &axes) || self.separated_from(&t, &self.closest_directions(t))
+    }
+
+    /// For each edge of the triangle, the direction from it to the centre
+    /// segment between their closest points (in floats, by parry): the
+    /// separating direction of a thin sheath and a triangle where their
+    /// nearest features are an edge and the chord, e.g. a cable parallel to
+    /// an edge, for which every cross product above vanishes or misses.
+    fn closest_directions(&self, t: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+        let (a, b) = (self.a.mid(), self.b.mid());
+        std::array::from_fn(|k| {
+            let (p, q) = (t[k], t[(k + 1) % 3]);
+            let (on_chord, on_edge) = closest_points_segment_segment_with_locations_nD(
+                (&vector(a), &vector(b)),
+                (&vector(p), &vector(q)),
+            );
+            let (s, u) = (parameter(on_chord), parameter(on_edge));
+            [0, 1, 2].map(|i| (a[i] + s * (b[i] - a[i])) - (p[i] + u * (q[i] - p[i])))
+        })
     }
 
     /// Whether the float box is separated from the sheath along x, y, z,
@@ -448,5 +470,62 @@ impl Constraint for CableObstacle {
 
     fn culprit(&self, region: &[Interval]) -> Option<String> {
         cable_culprit(self.cables(region), "obstacle")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collision::{box_mesh, Placement};
+
+    /// The unit cube, 1 mm margin.
+    fn cube() -> Mesh {
+        let (v, t) = box_mesh([0.0; 3], [1.0; 3]);
+        Mesh::new("cube", v, t, Placement::default(), 0.001).unwrap()
+    }
+
+    fn free(mesh: &Mesh, a: [f64; 3], b: [f64; 3], radius: f64) -> bool {
+        let v = cable_verdict(
+            mesh,
+            &IVec3::point(a),
+            &IVec3::point(b),
+            Some(radius),
+            true,
+            true,
+        );
+        matches!(v, CableVerdict::Free)
+    }
+
+    /// Cables grazing the cube's edge x = y = 1 at a distance δ, along it
+    /// and across it, and lying on a face: free only when δ exceeds the
+    /// radius (2 mm) plus the margin (1 mm).
+    #[test]
+    fn cables_grazing_an_edge() {
+        let c = cube();
+        let s = std::f64::consts::FRAC_1_SQRT_2;
+        for (delta, expected) in [(0.0035, true), (0.0025, false), (0.0, false)] {
+            let o = 1.0 + delta * s;
+            // Along the edge.
+            assert_eq!(
+                free(&c, [o, o, -1.0], [o, o, 2.0], 0.002),
+                expected,
+                "along, δ = {delta}"
+            );
+            // Across it, in the plane z = 0.5.
+            let (a, b) = ([o - 1.0, o + 1.0, 0.5], [o + 1.0, o - 1.0, 0.5]);
+            assert_eq!(free(&c, a, b, 0.002), expected, "across, δ = {delta}");
+        }
+        // On the face z = 1, and through the cube: never free; through it,
+        // proven colliding.
+        assert!(!free(&c, [-1.0, 0.5, 1.0], [2.0, 0.5, 1.0], 0.002));
+        let through = cable_verdict(
+            &c,
+            &IVec3::point([-1.0, 0.5, 0.5]),
+            &IVec3::point([2.0, 0.5, 0.5]),
+            Some(0.002),
+            true,
+            true,
+        );
+        assert!(matches!(through, CableVerdict::Colliding));
     }
 }
