@@ -319,13 +319,17 @@ impl Mesh {
             [0.141_421_7, -0.732_050_3, 0.301_029_1],
             [-0.693_147_7, -0.434_294_9, -0.182_321_3],
         ];
+        // Tree nodes are kept when the segment meets them grown by this much
+        // (far beyond the slab test's rounding), so that no facet it crosses
+        // is missed.
+        let slack = 1e-9 * reach;
         'direction: for d in directions {
             let far = [0, 1, 2].map(|i| q[i] + reach * d[i]);
-            let lo = Vector::new(q[0].min(far[0]), q[1].min(far[1]), q[2].min(far[2]));
-            let hi = Vector::new(q[0].max(far[0]), q[1].max(far[1]), q[2].max(far[2]));
-            let segment_box = Aabb::new(lo, hi);
             let mut crossings = 0u32;
-            for k in self.tree.intersect_aabb(&segment_box) {
+            for k in self
+                .tree
+                .leaves(|node| segment_meets_box(q, far, &node.aabb(), slack))
+            {
                 match segment_crosses(q, far, self.facet(k as usize)) {
                     Some(true) => crossings += 1,
                     Some(false) => {}
@@ -336,6 +340,29 @@ impl Mesh {
         }
         None
     }
+}
+
+/// Whether the segment `[q, f]` meets the box grown by `slack` (the slab
+/// test, in floats: `slack` must dominate its rounding).
+fn segment_meets_box(q: [f64; 3], f: [f64; 3], b: &Aabb, slack: f64) -> bool {
+    let (mut enter, mut leave) = (0.0f64, 1.0f64);
+    for i in 0..3 {
+        let (lo, hi) = (b.mins[i] - slack, b.maxs[i] + slack);
+        let d = f[i] - q[i];
+        if d == 0.0 {
+            if q[i] < lo || q[i] > hi {
+                return false;
+            }
+            continue;
+        }
+        let (a, c) = ((lo - q[i]) / d, (hi - q[i]) / d);
+        enter = enter.max(a.min(c));
+        leave = leave.min(a.max(c));
+        if enter > leave {
+            return false;
+        }
+    }
+    true
 }
 
 fn coord(p: [f64; 3]) -> robust::Coord3D<f64> {
