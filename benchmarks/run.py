@@ -221,6 +221,22 @@ def thesis_tables(crit: dict[str, float], decisive: dict[str, float]) -> list[st
     return lines
 
 
+def build_table(crit: dict[str, float]) -> list[str]:
+    """Thesis table 4.3 (static times) side by side with funis's mesh construction."""
+    dog, solo = crit.get("collision_mesh_build_dog"), crit.get("collision_mesh_build_solo12")
+    if dog is None or solo is None:
+        return []
+    return ["", "### Side by side with the thesis's table 4.3: static times", "",
+            "funis: reading the binary STL, validating the mesh (closed, oriented, no degenerate facet) and "
+            "building parry's tree, per mesh. The thesis's obstacle tree (OBT) and overhead (OH) are for its "
+            "scene, its sheath tree build (STB) per cable; funis builds no sheath tree (a sheath is its support "
+            "function, evaluated per box, inside the cable tests' timings).", "",
+            "| step | thesis (mean) | funis |", "|---|---|---|",
+            f"| obstacle tree (OBT): the dog, 33 900 facets | 0.347 s | {dog / 1e9 * 1e3:.1f} ms |",
+            f"| platform mesh: solo12, 5 472 facets | (in OH, 0.348 s) | {solo / 1e9 * 1e3:.1f} ms |",
+            "| sheath tree build (STB), per cable | 19.8 µs | none built |"]
+
+
 # Thesis table 4.4 (%): per domain, for λ and l_j, (lowest, highest) non-empty width, mean, std, emptied.
 THESIS_CONTRACTION = {
     ("lambda", "small"): (0.03, 9.35, 3.71, 2.65, 7.00),
@@ -312,6 +328,7 @@ def collision_section(crit: dict[str, float]) -> list[str]:
             key = f"{test}_{domain}"
             if ns is not None and key in decisive:
                 lines.append(f"| {domain} boxes | {ns / 3375 / 1e3:.1f} µs | {100 * decisive[key]:.1f} % |")
+    lines += build_table(crit)
     lines += thesis_tables(crit, decisive)
     lines += contraction_table(decisive)
     sys.path.insert(0, str(Path(__file__).resolve().parent))

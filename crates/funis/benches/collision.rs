@@ -56,15 +56,18 @@ fn collision(c: &mut Criterion) {
         return;
     };
     let base = PathBuf::from(base);
-    let solo = Arc::new(
-        Mesh::from_stl(
-            &base.join("cmeel.prefix/share/example-robot-data/robots/solo_description/meshes/stl/solo12/solo_12_base.stl"),
-            Placement::default(),
-            0.001,
-        )
-        .unwrap(),
-    );
     let dog_file = base.join("dm_control/suite/dog_assets/SKINbody.stl");
+    // Thesis table 4.3: the trees' construction (here reading the STL,
+    // validating the mesh and building its tree).
+    let solo_file = base.join(
+        "cmeel.prefix/share/example-robot-data/robots/solo_description/meshes/stl/solo12/solo_12_base.stl",
+    );
+    for (name, file) in [("dog", &dog_file), ("solo12", &solo_file)] {
+        c.bench_function(&format!("collision/mesh_build_{name}"), |b| {
+            b.iter(|| Mesh::from_stl(file, Placement::default(), 0.001).unwrap());
+        });
+    }
+    let solo = Arc::new(Mesh::from_stl(&solo_file, Placement::default(), 0.001).unwrap());
     let probe = Mesh::from_stl(&dog_file, Placement::default(), 0.001).unwrap();
     let root = probe.tree().root_aabb();
     let solo_root = solo.tree().root_aabb();
