@@ -227,7 +227,7 @@ def build_table(crit: dict[str, float]) -> list[str]:
     if dog is None or solo is None:
         return []
     return ["", "### Side by side with the thesis's table 4.3: static times", "",
-            "funis: reading the binary STL, validating the mesh (closed, oriented, no degenerate facet) and "
+            "funis: reading the STL file, validating the mesh (closed, oriented, no degenerate facet) and "
             "building parry's tree, per mesh. The thesis's obstacle tree (OBT) and overhead (OH) are for its "
             "scene, its sheath tree build (STB) per cable; funis builds no sheath tree (a sheath is its support "
             "function, evaluated per box, inside the cable tests' timings).", "",
