@@ -131,6 +131,14 @@ fn edge_separated(world: &[IVec3], facet: [[f64; 3]; 3], margin: f64) -> bool {
     })
 }
 
+/// How a pair of facets is separated over a pose box.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Separation {
+    ByPlanes,
+    ByEdges,
+    Near,
+}
+
 struct PoseBox {
     rotations: RotationBox,
     /// The rotation matrices' enclosure, computed when first needed (it
@@ -152,8 +160,10 @@ impl PoseBox {
 
 impl PlatformObstacle {
     /// Whether platform facet `i` and obstacle facet `j` are separated for
-    /// every pose of the box.
-    fn separated(&self, pose: &PoseBox, i: usize, j: usize) -> bool {
+    /// every pose of the box: by their boxes or their planes
+    /// ([`Separation::ByPlanes`]), by an edge–edge axis
+    /// ([`Separation::ByEdges`]), or not proven ([`Separation::Near`]).
+    fn separation(&self, pose: &PoseBox, i: usize, j: usize) -> Separation {
         let margin = self.platform.margin + self.obstacle.margin;
         let platform_facet = self.platform.facet(i);
         let obstacle_facet = self.obstacle.facet(j);
@@ -168,18 +178,21 @@ impl PlatformObstacle {
         if !overlaps(
             &grown(hull, self.platform.margin),
             self.obstacle.facet_box(j),
-        ) {
-            return true;
-        }
-        if beyond_plane(obstacle_facet, &world, margin) {
-            return true;
+        ) || beyond_plane(obstacle_facet, &world, margin)
+        {
+            return Separation::ByPlanes;
         }
         let local: Vec<IVec3> = obstacle_facet
             .iter()
             .map(|u| pose.to_platform(&IVec3::point(*u)))
             .collect();
-        beyond_plane(platform_facet, &local, margin)
-            || edge_separated(&world, obstacle_facet, margin)
+        if beyond_plane(platform_facet, &local, margin) {
+            Separation::ByPlanes
+        } else if edge_separated(&world, obstacle_facet, margin) {
+            Separation::ByEdges
+        } else {
+            Separation::Near
+        }
     }
 
     /// Whether the point set `set` (in `mesh`'s frame, already grown by the
@@ -259,24 +272,33 @@ impl Constraint for PlatformObstacle {
             .leaf_pairs(self.obstacle.tree(), |a, b| {
                 overlaps(&grown(pose.to_world(&ivec(&a.aabb())), margin), &b.aabb())
             });
-        let mut crossing = Vec::new();
+        // The surfaces are apart when every pair is separated. Where they
+        // may cross, the first 8 pairs that no plane separates (those the
+        // edge axes separate included: they are often facets deep in the
+        // other volume) are candidates to prove a collision.
+        let (mut crossing, mut candidates) = (false, Vec::new());
         for (i, j) in pairs {
-            if !self.separated(&pose, i as usize, j as usize) {
-                crossing.push((i as usize, j as usize));
-                if crossing.len() >= 8 {
-                    break;
-                }
+            let s = self.separation(&pose, i as usize, j as usize);
+            if s == Separation::ByPlanes {
+                continue;
+            }
+            crossing |= s == Separation::Near;
+            if candidates.len() < 8 {
+                candidates.push((i as usize, j as usize));
+            }
+            if crossing && candidates.len() >= 8 {
+                break;
             }
         }
-        if crossing.is_empty() {
+        if !crossing {
             return Verdict::Inside;
         }
-        // The surfaces may cross: a collision is proven if the centroid of a
-        // facet met there lies inside the other volume at every pose.
+        // A collision is proven if the centroid of a candidate facet lies
+        // inside the other volume at every pose.
         let centroid = |f: [[f64; 3]; 3]| -> [f64; 3] {
             std::array::from_fn(|k| (f[0][k] + f[1][k] + f[2][k]) / 3.0)
         };
-        for (i, j) in crossing {
+        for (i, j) in candidates {
             let c = pose.to_world(&IVec3::point(centroid(self.platform.facet(i))));
             if Self::side(&self.obstacle, &grown(c, self.platform.margin)) == Some(true) {
                 return Verdict::Outside;
