@@ -369,6 +369,61 @@ fn cable_platform_paving_is_sound() {
     );
 }
 
+/// Exact elastic-catenary equilibria drawn in the boxes `free` (a box,
+/// then a pose and the robot's parameters in it; the point-wise solver),
+/// kept when operated within the robot's limits (L0 ≤ length_max, tensions
+/// at B within [tension_min, tension_max]: the guarantee's assumptions),
+/// until `n` are handed to `check` with the box, the pose and each cable's
+/// profile of `points` points, A first, in the world frame. Returns how
+/// many draws were skipped.
+fn operated_equilibria(
+    robot: &funis::robot::Robot,
+    free: &[&Vec<Interval>],
+    (seed, n, points): (u64, usize, usize),
+    mut check: impl FnMut(&[Interval], [f64; 6], &[Vec<[f64; 3]>]),
+) -> usize {
+    use funis::cable::inverse_geometrico_static;
+    let mut rng = Rng(seed);
+    let (mut checked, mut skipped) = (0, 0);
+    while checked < n {
+        let region = free[rng.index(free.len())];
+        let r = common::point_robot(robot, &mut rng);
+        let pose: [f64; 6] = std::array::from_fn(|k| rng.in_interval(region[k]));
+        let Ok(state) = inverse_geometrico_static(&r, pose, [0.0; 6]) else {
+            skipped += 1;
+            continue;
+        };
+        let operated = state.cables.iter().zip(&r.cables).all(|(s, c)| {
+            let l0 = s.catenary.unstretched_length;
+            let tb = s.catenary.tension(l0);
+            l0 <= c.length_max.hi()
+                && c.tension_max.is_none_or(|t| tb <= t.hi())
+                && c.tension_min.is_none_or(|t| tb >= t.lo())
+        });
+        if !operated {
+            skipped += 1;
+            continue;
+        }
+        checked += 1;
+        let profiles: Vec<Vec<[f64; 3]>> = state
+            .cables
+            .iter()
+            .zip(&r.cables)
+            .map(|(s, cable)| {
+                let a = cable.exit_point.mid();
+                let e = s.horizontal_direction;
+                s.catenary
+                    .profile(points)
+                    .iter()
+                    .map(|[x, z]| [a[0] + x * e[0], a[1] + x * e[1], a[2] + z])
+                    .collect()
+            })
+            .collect();
+        check(region, pose, &profiles);
+    }
+    skipped
+}
+
 /// Sagging (catenary) cables of CoGiRo against the pillar of
 /// `examples/obstacle` (thesis 4.6.2): in each pose box declared free, exact
 /// elastic-catenary equilibria (the point-wise solver, at poses and
@@ -377,7 +432,6 @@ fn cable_platform_paving_is_sound() {
 /// radius and the profile error.
 #[test]
 fn sagging_cable_obstacle_is_sound() {
-    use funis::cable::inverse_geometrico_static;
     use funis::collision::CableObstacle;
     use funis::io::read_robot;
     use funis::robot::CableModel;
@@ -443,44 +497,24 @@ fn sagging_cable_obstacle_is_sound() {
         "a mix of verdicts is needed"
     );
     let id = Pose::identity();
-    let mut rng = Rng(55);
-    let (mut checked, mut skipped, mut closest) = (0, 0, f64::INFINITY);
-    while checked < 10_000 {
-        let region = free[rng.index(free.len())];
-        let r = common::point_robot(&robot, &mut rng);
-        let pose: [f64; 6] = std::array::from_fn(|k| rng.in_interval(region[k]));
-        let Ok(state) = inverse_geometrico_static(&r, pose, [0.0; 6]) else {
-            skipped += 1;
-            continue;
-        };
-        // The guarantee holds for the robot operated within its limits.
-        let operated = state.cables.iter().zip(&r.cables).all(|(s, c)| {
-            let l0 = s.catenary.unstretched_length;
-            let tb = s.catenary.tension(l0);
-            l0 <= c.length_max.hi()
-                && c.tension_max.is_none_or(|t| tb <= t.hi())
-                && c.tension_min.is_none_or(|t| tb >= t.lo())
-        });
-        if !operated {
-            skipped += 1;
-            continue;
-        }
-        checked += 1;
-        for (s, cable) in state.cables.iter().zip(&r.cables) {
-            let a = cable.exit_point.mid();
-            let e = s.horizontal_direction;
-            for [x, z] in s.catenary.profile(400) {
-                let p = Vector::new(a[0] + x * e[0], a[1] + x * e[1], a[2] + z);
-                let gap = exact.distance_to_point(&id, p, true);
+    let mut closest = f64::INFINITY;
+    let skipped = operated_equilibria(
+        &robot,
+        &free,
+        (55, 10_000, 400),
+        |region, pose, profiles| {
+            for p in profiles.iter().flatten() {
+                let point = Vector::new(p[0], p[1], p[2]);
+                let gap = exact.distance_to_point(&id, point, true);
                 closest = closest.min(gap);
                 assert!(
-                    gap > 0.002 + margin,
-                    "box {region:?} declared free: cable at {p:?} within {gap} m of the pillar (pose {pose:?})"
-                );
+                gap > 0.002 + margin,
+                "box {region:?} declared free: cable at {p:?} within {gap} m of the pillar (pose {pose:?})"
+            );
             }
-        }
-    }
-    println!("{checked} equilibria checked ({skipped} skipped), closest profile point {closest} m");
+        },
+    );
+    println!("10000 equilibria checked ({skipped} skipped), closest profile point {closest} m");
 }
 
 /// An obstacle 1 cm under the middle of a CoGiRo cable's chord: clear of
@@ -665,7 +699,6 @@ fn polyline_distance(p: &[[f64; 3]], q: &[[f64; 3]]) -> f64 {
 /// farther apart than the sum of their radii.
 #[test]
 fn sagging_cable_cable_is_sound() {
-    use funis::cable::inverse_geometrico_static;
     use funis::collision::CableCable;
     use funis::io::read_robot;
     use funis::robot::CableModel;
@@ -703,42 +736,8 @@ fn sagging_cable_cable_is_sound() {
         free.len() >= 8 && free.len() < boxes.len(),
         "the sections should prove more boxes free, and not all"
     );
-    let mut rng = Rng(57);
-    let (mut checked, mut skipped, mut closest) = (0, 0, f64::INFINITY);
-    while checked < 10_000 {
-        let region = free[rng.index(free.len())];
-        let r = common::point_robot(&robot, &mut rng);
-        let pose: [f64; 6] = std::array::from_fn(|k| rng.in_interval(region[k]));
-        let Ok(state) = inverse_geometrico_static(&r, pose, [0.0; 6]) else {
-            skipped += 1;
-            continue;
-        };
-        let operated = state.cables.iter().zip(&r.cables).all(|(s, c)| {
-            let l0 = s.catenary.unstretched_length;
-            let tb = s.catenary.tension(l0);
-            l0 <= c.length_max.hi()
-                && c.tension_max.is_none_or(|t| tb <= t.hi())
-                && c.tension_min.is_none_or(|t| tb >= t.lo())
-        });
-        if !operated {
-            skipped += 1;
-            continue;
-        }
-        checked += 1;
-        let profiles: Vec<Vec<[f64; 3]>> = state
-            .cables
-            .iter()
-            .zip(&r.cables)
-            .map(|(s, cable)| {
-                let a = cable.exit_point.mid();
-                let e = s.horizontal_direction;
-                s.catenary
-                    .profile(400)
-                    .iter()
-                    .map(|[x, z]| [a[0] + x * e[0], a[1] + x * e[1], a[2] + z])
-                    .collect()
-            })
-            .collect();
+    let mut closest = f64::INFINITY;
+    let skipped = operated_equilibria(&robot, &free, (57, 10_000, 400), |_, pose, profiles| {
         for &(i, j) in c.pairs() {
             let gap = polyline_distance(&profiles[i], &profiles[j]);
             closest = closest.min(gap);
@@ -749,8 +748,8 @@ fn sagging_cable_cable_is_sound() {
                 j + 1
             );
         }
-    }
-    println!("{checked} equilibria checked ({skipped} skipped), closest pair {closest} m");
+    });
+    println!("10000 equilibria checked ({skipped} skipped), closest pair {closest} m");
 }
 
 /// thesis6 as designed, its cables sagging (one weak configuration,
@@ -761,7 +760,6 @@ fn sagging_cable_cable_is_sound() {
 /// cube by more than its radius and the margin.
 #[test]
 fn sagging_cable_platform_is_sound() {
-    use funis::cable::inverse_geometrico_static;
     use funis::collision::CablePlatform;
     use funis::interval::{rotation_matrix_f64, IVec3};
     use funis::io::read_robot;
@@ -822,50 +820,42 @@ fn sagging_cable_platform_is_sound() {
     )
     .unwrap();
     let id = Pose::identity();
-    let mut rng = Rng(58);
-    let (mut checked, mut closest) = (0, f64::INFINITY);
-    while checked < 10_000 {
-        let region = free[rng.index(free.len())];
-        let pose: [f64; 6] = std::array::from_fn(|k| rng.in_interval(region[k]));
-        let state = inverse_geometrico_static(&robot, pose, [0.0; 6]).unwrap();
-        checked += 1;
-        let r = rotation_matrix_f64([pose[3], pose[4], pose[5]]);
-        for (s, cable) in state.cables.iter().zip(&robot.cables) {
-            let a = cable.exit_point.mid();
-            let e = s.horizontal_direction;
-            let profile: Vec<[f64; 3]> = s
-                .catenary
-                .profile(2000)
-                .iter()
-                .map(|[x, z]| {
-                    let rel = [
-                        a[0] + x * e[0] - pose[0],
-                        a[1] + x * e[1] - pose[1],
-                        a[2] + z - pose[2],
-                    ];
-                    std::array::from_fn(|j| (0..3).map(|i| r[i][j] * rel[i]).sum())
-                })
-                .collect();
-            // Arc length from B, along the polyline (which is shorter).
-            let mut arc = 0.0;
-            for k in (0..profile.len() - 1).rev() {
-                let p = profile[k];
-                let q = profile[k + 1];
-                arc += (0..3).map(|i| (p[i] - q[i]).powi(2)).sum::<f64>().sqrt();
-                if arc <= clearance {
-                    continue;
-                }
-                let point = Vector::new(p[0], p[1], p[2]);
-                let gap = cube_mesh.distance_to_point(&id, point, true);
-                closest = closest.min(gap);
-                assert!(
+    let mut closest = f64::INFINITY;
+    let skipped = operated_equilibria(
+        &robot,
+        &free,
+        (58, 10_000, 2000),
+        |region, pose, profiles| {
+            let r = rotation_matrix_f64([pose[3], pose[4], pose[5]]);
+            for world in profiles {
+                // In the platform frame: Rᵀ(P − Q).
+                let profile: Vec<[f64; 3]> = world
+                    .iter()
+                    .map(|p| {
+                        let rel = [p[0] - pose[0], p[1] - pose[1], p[2] - pose[2]];
+                        std::array::from_fn(|j| (0..3).map(|i| r[i][j] * rel[i]).sum())
+                    })
+                    .collect();
+                // Arc length from B, along the polyline (which is shorter).
+                let mut arc = 0.0;
+                for k in (0..profile.len() - 1).rev() {
+                    let (p, q) = (profile[k], profile[k + 1]);
+                    arc += (0..3).map(|i| (p[i] - q[i]).powi(2)).sum::<f64>().sqrt();
+                    if arc <= clearance {
+                        continue;
+                    }
+                    let point = Vector::new(p[0], p[1], p[2]);
+                    let gap = cube_mesh.distance_to_point(&id, point, true);
+                    closest = closest.min(gap);
+                    assert!(
                     gap > 0.002 + margin,
                     "box {region:?} declared free: cable at {p:?} (platform frame) within {gap} m of the platform (pose {pose:?})"
                 );
+                }
             }
-        }
-    }
-    println!("{checked} equilibria checked, closest profile point {closest} m");
+        },
+    );
+    println!("10000 equilibria checked ({skipped} skipped), closest profile point {closest} m");
     // A platform 0.1 m wider along y: cables 3 and 4 leave its bottom face
     // and rise through it.
     let (v, t) = box_mesh([-0.5, -0.6, -1.0], [0.5, 0.6, 0.0]);
@@ -924,7 +914,9 @@ fn design_checks_are_sound() {
                 let at = Pose::translation(centre[0], centre[1], centre[2]);
                 let inside = exact
                     .contains_point(&id, Vector::new(centre[0], centre[1], centre[2]))
-                    || intersection_test(&at, &cuboid, &id, &exact).unwrap().intersecting;
+                    || intersection_test(&at, &cuboid, &id, &exact)
+                        .unwrap()
+                        .intersecting;
                 assert!(
                     inside,
                     "box {positions:?} declared to meet the obstacle holds no point of it"
