@@ -549,8 +549,23 @@ fn sagging_cable_is_not_its_chord() {
     assert_ne!(c.evaluate(&mut region()), Verdict::Inside);
 }
 
-/// thesis6 as designed (no tolerances, tensions up to 2 kN; one weak
-/// configuration): 1 cm cubes along a cable, 1–10 cm from its chord on the
+/// thesis6 as designed (no tolerances, a single axial stiffness, tensions
+/// up to 2 kN), its cables sagging (catenary).
+fn thesis6_as_designed() -> funis::robot::Robot {
+    use funis::interval::IVec3;
+    use funis::robot::CableModel;
+    let mut robot = funis::io::read_robot(&common::example("thesis6/robot.toml")).unwrap();
+    robot.cable_model = CableModel::Catenary;
+    for c in &mut robot.cables {
+        c.exit_point = IVec3(c.exit_point.0.map(|x| Interval::point(x.mid())));
+        c.platform_point = IVec3(c.platform_point.0.map(|x| Interval::point(x.mid())));
+        c.axial_stiffness = c.axial_stiffness.map(|k| Interval::point(k.mid()));
+        c.tension_max = Some(Interval::point(2000.0));
+    }
+    robot
+}
+
+/// thesis6 as designed (one weak configuration): 1 cm cubes along a cable, 1–10 cm from its chord on the
 /// side it sags to. Every cube declared clear is clear of the exact
 /// equilibrium's cable by more than its radius and the margin; and the
 /// sections (thesis Algo. 4.8b) prove cubes clear inside the cylinder of the
@@ -559,19 +574,10 @@ fn sagging_cable_is_not_its_chord() {
 fn sagging_cable_sections_are_sound_and_useful() {
     use funis::cable::inverse_geometrico_static;
     use funis::collision::CableObstacle;
-    use funis::interval::IVec3;
-    use funis::io::read_robot;
-    use funis::robot::{inverse_kinematics, CableModel, Geometry};
+    use funis::robot::{inverse_kinematics, Geometry};
     use funis::solver::{Constraint, Verdict};
 
-    let mut robot = read_robot(&common::example("thesis6/robot.toml")).unwrap();
-    robot.cable_model = CableModel::Catenary;
-    for c in &mut robot.cables {
-        c.exit_point = IVec3(c.exit_point.0.map(|x| Interval::point(x.mid())));
-        c.platform_point = IVec3(c.platform_point.0.map(|x| Interval::point(x.mid())));
-        c.axial_stiffness = c.axial_stiffness.map(|k| Interval::point(k.mid()));
-        c.tension_max = Some(Interval::point(2000.0));
-    }
+    let robot = thesis6_as_designed();
     let pose = [-1.128, 0.046, -21.998, 0.011, 0.126, -0.003];
     let ik = inverse_kinematics(&Geometry::nominal(&robot), pose);
     let a = robot.cables[0].exit_point.mid();
@@ -761,19 +767,10 @@ fn sagging_cable_cable_is_sound() {
 #[test]
 fn sagging_cable_platform_is_sound() {
     use funis::collision::CablePlatform;
-    use funis::interval::{rotation_matrix_f64, IVec3};
-    use funis::io::read_robot;
-    use funis::robot::CableModel;
+    use funis::interval::rotation_matrix_f64;
     use funis::solver::{Constraint, Verdict};
 
-    let mut robot = read_robot(&common::example("thesis6/robot.toml")).unwrap();
-    robot.cable_model = CableModel::Catenary;
-    for c in &mut robot.cables {
-        c.exit_point = IVec3(c.exit_point.0.map(|x| Interval::point(x.mid())));
-        c.platform_point = IVec3(c.platform_point.0.map(|x| Interval::point(x.mid())));
-        c.axial_stiffness = c.axial_stiffness.map(|k| Interval::point(k.mid()));
-        c.tension_max = Some(Interval::point(2000.0));
-    }
+    let robot = thesis6_as_designed();
     let (v, t) = box_mesh([-0.5, -0.5, -1.0], [0.5, 0.5, 0.0]);
     let margin = 0.001;
     let cube = mesh("cube", &v, &t, margin);
