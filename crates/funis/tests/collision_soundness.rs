@@ -369,6 +369,36 @@ fn cable_platform_paving_is_sound() {
     );
 }
 
+/// The pose box of half-widths `half` (m, rad) around `centre`.
+fn pose_box(centre: [f64; 6], [position, angle]: [f64; 2]) -> Vec<Interval> {
+    (0..6)
+        .map(|k| {
+            let h = if k < 3 { position } else { angle };
+            Interval::new(centre[k] - h, centre[k] + h)
+        })
+        .collect()
+}
+
+/// The boxes declared free (inside) among `boxes`.
+fn free_boxes(boxes: &[(Vec<Interval>, funis::solver::Verdict)]) -> Vec<&Vec<Interval>> {
+    boxes
+        .iter()
+        .filter(|(_, v)| *v == funis::solver::Verdict::Inside)
+        .map(|(r, _)| r)
+        .collect()
+}
+
+/// The distance from `p` to the solid `mesh` (0 inside): `Ok` when above
+/// `min`, else `Err`.
+fn clear_of(mesh: &TriMesh, p: [f64; 3], min: f64) -> Result<f64, f64> {
+    let gap = mesh.distance_to_point(&Pose::identity(), Vector::new(p[0], p[1], p[2]), true);
+    if gap > min {
+        Ok(gap)
+    } else {
+        Err(gap)
+    }
+}
+
 /// Exact elastic-catenary equilibria drawn in the boxes `free` (a box,
 /// then a pose and the robot's parameters in it; the point-wise solver),
 /// kept when operated within the robot's limits (L0 ≤ length_max, tensions
@@ -462,26 +492,13 @@ fn sagging_cable_obstacle_is_sound() {
     for x in [-2.5, -1.5, -0.5, 0.5, 1.5] {
         for y in [-0.8, 0.0, 0.8] {
             for z in [1.2, 1.8] {
-                let centre = [x, y, z];
-                let region: Vec<Interval> = (0..6)
-                    .map(|k| {
-                        if k < 3 {
-                            Interval::new(centre[k] - 0.02, centre[k] + 0.02)
-                        } else {
-                            Interval::new(-d, d)
-                        }
-                    })
-                    .collect();
+                let region = pose_box([x, y, z, 0.0, 0.0, 0.0], [0.02, d]);
                 let verdict = c.evaluate(&mut region.clone());
                 boxes.push((region, verdict));
             }
         }
     }
-    let free: Vec<&Vec<Interval>> = boxes
-        .iter()
-        .filter(|(_, v)| *v == Verdict::Inside)
-        .map(|(r, _)| r)
-        .collect();
+    let free = free_boxes(&boxes);
     println!(
         "{} boxes: {} free, {} colliding, {} undetermined",
         boxes.len(),
@@ -496,21 +513,16 @@ fn sagging_cable_obstacle_is_sound() {
         free.len() >= 10 && free.len() < boxes.len(),
         "a mix of verdicts is needed"
     );
-    let id = Pose::identity();
     let mut closest = f64::INFINITY;
     let skipped = operated_equilibria(
         &robot,
         &free,
         (55, 10_000, 400),
         |region, pose, profiles| {
-            for p in profiles.iter().flatten() {
-                let point = Vector::new(p[0], p[1], p[2]);
-                let gap = exact.distance_to_point(&id, point, true);
-                closest = closest.min(gap);
-                assert!(
-                gap > 0.002 + margin,
-                "box {region:?} declared free: cable at {p:?} within {gap} m of the pillar (pose {pose:?})"
-            );
+            for &p in profiles.iter().flatten() {
+                let gap = clear_of(&exact, p, 0.002 + margin);
+                assert!(gap.is_ok(), "box {region:?} declared free: cable at {p:?} {gap:?} m from the pillar (pose {pose:?})");
+                closest = closest.min(gap.unwrap());
             }
         },
     );
@@ -708,7 +720,7 @@ fn sagging_cable_cable_is_sound() {
     use funis::collision::CableCable;
     use funis::io::read_robot;
     use funis::robot::CableModel;
-    use funis::solver::{Constraint, Verdict};
+    use funis::solver::Constraint;
 
     let mut robot = read_robot(&common::example("cogiro/robot.toml")).unwrap();
     robot.cable_model = CableModel::Catenary;
@@ -718,12 +730,7 @@ fn sagging_cable_cable_is_sound() {
     for yaw in [-30.0f64, -27.0, -24.0, -20.0, -10.0, 0.0] {
         for pitch in [-10.0f64, 0.0] {
             let centre = [0.5, -0.5, 2.8, 0.0, pitch.to_radians(), yaw.to_radians()];
-            let region: Vec<Interval> = (0..6)
-                .map(|k| {
-                    let h = if k < 3 { 0.01 } else { d };
-                    Interval::new(centre[k] - h, centre[k] + h)
-                })
-                .collect();
+            let region = pose_box(centre, [0.01, d]);
             let verdict = c.evaluate(&mut region.clone());
             println!(
                 "yaw {yaw} pitch {pitch}: {verdict:?} {:?}",
@@ -732,11 +739,7 @@ fn sagging_cable_cable_is_sound() {
             boxes.push((region, verdict));
         }
     }
-    let free: Vec<&Vec<Interval>> = boxes
-        .iter()
-        .filter(|(_, v)| *v == Verdict::Inside)
-        .map(|(r, _)| r)
-        .collect();
+    let free = free_boxes(&boxes);
     // The first-level cylinders alone (no sections) prove 4 of them.
     assert!(
         free.len() >= 8 && free.len() < boxes.len(),
@@ -788,22 +791,13 @@ fn sagging_cable_platform_is_sound() {
                 0.126,
                 -0.003,
             ];
-            let region: Vec<Interval> = (0..6)
-                .map(|k| {
-                    let h = if k < 3 { 0.002 } else { d };
-                    Interval::new(centre[k] - h, centre[k] + h)
-                })
-                .collect();
+            let region = pose_box(centre, [0.002, d]);
             let verdict = c.evaluate(&mut region.clone());
             println!("x {x} roll {roll}: {verdict:?} {:?}", c.culprit(&region));
             boxes.push((region, verdict));
         }
     }
-    let free: Vec<&Vec<Interval>> = boxes
-        .iter()
-        .filter(|(_, v)| *v == Verdict::Inside)
-        .map(|(r, _)| r)
-        .collect();
+    let free = free_boxes(&boxes);
     // The first-level cylinders alone (no sections) prove none of them.
     assert_eq!(
         free.len(),
@@ -816,7 +810,6 @@ fn sagging_cable_platform_is_sound() {
         TriMeshFlags::ORIENTED,
     )
     .unwrap();
-    let id = Pose::identity();
     let mut closest = f64::INFINITY;
     let skipped = operated_equilibria(
         &robot,
@@ -841,13 +834,9 @@ fn sagging_cable_platform_is_sound() {
                     if arc <= clearance {
                         continue;
                     }
-                    let point = Vector::new(p[0], p[1], p[2]);
-                    let gap = cube_mesh.distance_to_point(&id, point, true);
-                    closest = closest.min(gap);
-                    assert!(
-                    gap > 0.002 + margin,
-                    "box {region:?} declared free: cable at {p:?} (platform frame) within {gap} m of the platform (pose {pose:?})"
-                );
+                    let gap = clear_of(&cube_mesh, p, 0.002 + margin);
+                    assert!(gap.is_ok(), "box {region:?} declared free: cable at {p:?} (platform frame) {gap:?} m from the platform (pose {pose:?})");
+                    closest = closest.min(gap.unwrap());
                 }
             }
         },
