@@ -101,7 +101,7 @@ fn beyond_plane(facet: [[f64; 3]; 3], points: &[IVec3], margin: f64) -> bool {
 /// projections are apart by more than `margin` (any fixed axis separates
 /// soundly: each triangle projects within the hull of its vertices').
 fn edge_separated(world: &[IVec3], facet: [[f64; 3]; 3], margin: f64) -> bool {
-    let centre: Vec<[f64; 3]> = world.iter().map(IVec3::mid).collect();
+    let centre: [[f64; 3]; 3] = std::array::from_fn(|k| world[k].mid());
     let obstacle = facet.map(IVec3::point);
     let edge = |v: &[[f64; 3]], k: usize| {
         let (a, b) = (v[k], v[(k + 1) % 3]);
