@@ -70,10 +70,9 @@ impl CablePlatform {
         let rotations = orientations.natural_matrix();
         let q = position(region);
         let shapes = Shapes::over(self.sagging.as_ref(), region);
-        let local = move |p: &IVec3| rotations.mul_vec_transposed(&(*p - q));
         (0..self.radii.len()).map(move |i| {
             let b = &self.platform_points[i];
-            let a_local = local(&self.exit_points[i]);
+            let a_local = rotations.mul_vec_transposed(&(self.exit_points[i] - q));
             let chord = a_local - *b;
             let length = chord.norm_squared().sqrt();
             // The cable beyond its first `clearance` metres lies in the
