@@ -933,3 +933,28 @@ fn design_checks_are_sound() {
     }
     println!("closest sampled point of a box declared apart: {closest} m");
 }
+
+/// `Mesh::contains` (exact ray parity over the facets its ray's segment
+/// meets) against parry's pseudo-normal containment on a non-convex mesh:
+/// 10 000 random points, none left undecided, all agreeing.
+#[test]
+fn containment_agrees_with_parry() {
+    let (v, t) = bumpy_sphere(1.0, 12);
+    let ours = mesh("bumpy sphere", &v, &t, 0.0);
+    let exact = TriMesh::with_flags(
+        v.iter().map(|p| Vector::new(p[0], p[1], p[2])).collect(),
+        t.clone(),
+        TriMeshFlags::ORIENTED,
+    )
+    .unwrap();
+    let mut rng = Rng(60);
+    let mut inside = 0;
+    for _ in 0..10_000 {
+        let p: [f64; 3] = std::array::from_fn(|_| -1.4 + 2.8 * rng.next_f64());
+        let theirs = exact.contains_point(&Pose::identity(), Vector::new(p[0], p[1], p[2]));
+        assert_eq!(ours.contains(p), Some(theirs), "at {p:?}");
+        inside += usize::from(theirs);
+    }
+    println!("{inside} of 10 000 points inside");
+    assert!(inside > 1000 && inside < 9000);
+}
