@@ -51,6 +51,9 @@ fn dog_and_solo12_paving_is_sound() {
     .unwrap();
     assert_eq!(dog.triangles.len(), 33_900);
     assert_eq!(solo.triangles.len(), 5_472);
+    // One shell each: one vertex of each stands for it in the containment
+    // check below.
+    assert_eq!((dog.shells.len(), solo.shells.len()), (1, 1));
     let root = dog.tree().root_aabb();
     // A slab of poses from inside the dog to beyond its box along x.
     let (y, z) = (

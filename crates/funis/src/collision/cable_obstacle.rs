@@ -476,7 +476,37 @@ impl Constraint for CableObstacle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::collision::{box_mesh, Placement};
+    use crate::collision::{box_mesh, join_shells, Placement};
+
+    /// Issue 12: a cable inside the overlap of two shells of the obstacle
+    /// (ray parity counted it outside both), and inside a second shell
+    /// listed after a far one: colliding.
+    #[test]
+    fn cables_inside_any_shell_collide() {
+        let parts = [
+            ([9.0; 3], [10.0; 3]),
+            ([0.0; 3], [1.0; 3]),
+            ([0.5, 0.0, 0.0], [1.5, 1.0, 1.0]),
+        ];
+        let (v, t) = join_shells(parts.iter().map(|&(lo, hi)| box_mesh(lo, hi)));
+        let m = Mesh::new("three boxes", v, t, Placement::default(), 0.001).unwrap();
+        for (a, b) in [
+            ([0.7, 0.5, 0.3], [0.8, 0.5, 0.7]),
+            ([0.2, 0.5, 0.3], [0.3, 0.5, 0.7]),
+            ([1.2, 0.5, 0.3], [1.3, 0.5, 0.7]),
+        ] {
+            let v = cable_verdict(
+                &m,
+                &IVec3::point(a),
+                &IVec3::point(b),
+                Some(0.002),
+                true,
+                true,
+            );
+            assert!(matches!(v, CableVerdict::Colliding), "{a:?}–{b:?}");
+        }
+        assert!(free(&m, [2.0, 0.5, 0.3], [2.5, 0.5, 0.7], 0.002));
+    }
 
     /// The unit cube, 1 mm margin.
     fn cube() -> Mesh {

@@ -135,3 +135,42 @@ impl Constraint for CablePlatform {
         cable_culprit(self.cables(region), "platform")
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collision::{box_mesh, join_shells, Placement};
+
+    fn verdict(exit_point: [f64; 3], radius: f64, shells: &[([f64; 3], [f64; 3])]) -> Verdict {
+        let text = format!(
+            "[platform]\nmass = 1.0\n[[cable]]\nexit_point = {exit_point:?}\nplatform_point = [0.3, 0.0, 0.0]\nlength_max = 9.0\n"
+        );
+        let robot = crate::io::parse_robot(&crate::io::Document::from_text(
+            std::path::Path::new("t.toml"),
+            &text,
+        ))
+        .unwrap();
+        let (v, t) = join_shells(shells.iter().map(|&(lo, hi)| box_mesh(lo, hi)));
+        let mesh = Arc::new(Mesh::new("shells", v, t, Placement::default(), 0.001).unwrap());
+        let c = CablePlatform::new(&robot, mesh, Some(radius), 0.01);
+        c.evaluate(&mut [Interval::ZERO; 6])
+    }
+
+    /// Issue 12: a cable inside the overlap of two shells of the platform
+    /// (ray parity counted it outside both) collides; a shell swallowed by
+    /// a thick cable is met.
+    #[test]
+    fn every_shell_of_the_platform_counts() {
+        let overlapping = [([-1.0; 3], [1.0; 3]), ([0.0, -1.0, -1.0], [2.0, 1.0, 1.0])];
+        assert_eq!(
+            verdict([0.7, 0.0, 0.0], 0.002, &overlapping),
+            Verdict::Outside
+        );
+        let small = [
+            ([-0.1; 3], [0.2, 0.1, 0.1]),
+            ([2.0, -0.005, -0.005], [2.01, 0.005, 0.005]),
+        ];
+        assert_ne!(verdict([4.0, 0.0, 0.0], 0.05, &small), Verdict::Inside);
+        assert_eq!(verdict([4.0, 0.0, 0.5], 0.05, &small), Verdict::Inside);
+    }
+}

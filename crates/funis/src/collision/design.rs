@@ -117,7 +117,7 @@ pub fn design_clashes(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::collision::{box_mesh, Placement};
+    use crate::collision::{box_mesh, join_shells, Placement};
     use crate::interval::Interval;
 
     fn robot() -> Robot {
@@ -144,6 +144,33 @@ exit_point = [4.0, 0.0, 3.0]
     fn cube(centre: [f64; 3], half: f64) -> Mesh {
         let (v, t) = box_mesh(centre.map(|c| c - half), centre.map(|c| c + half));
         Mesh::new("cube", v, t, Placement::default(), 0.001).unwrap()
+    }
+
+    /// Issue 12: an exit point and the workspace inside the overlap of two
+    /// shells of an obstacle (ray parity counted them outside both), and a
+    /// shell in the workspace listed after a far one.
+    #[test]
+    fn every_shell_of_an_obstacle_counts() {
+        let r = robot();
+        let parts = [
+            ([3.5, -0.5, 2.5], [4.2, 0.5, 3.5]),
+            ([3.8, -0.5, 2.5], [4.5, 0.5, 3.5]),
+            ([20.0; 3], [21.0; 3]),
+            ([1.9, -0.1, 0.9], [2.1, 0.1, 1.1]),
+        ];
+        let (v, t) = join_shells(parts.iter().map(|&(lo, hi)| box_mesh(lo, hi)));
+        let mesh = Mesh::new("shells", v, t, Placement::default(), 0.001).unwrap();
+        let w = positions([3.9, -0.1, 2.6], [4.1, 0.1, 2.7]);
+        let found: Vec<_> = design_clashes(&r, &w, &[(0, &mesh)])
+            .iter()
+            .map(|c| (c.kind, c.cable, c.contact))
+            .collect();
+        assert!(found.contains(&(DesignCheck::ObstacleWorkspace, None, Contact::Meets)));
+        assert!(found.contains(&(DesignCheck::ObstacleExitPoint, Some(1), Contact::Meets)));
+        let w = positions([1.0, -1.0, 0.5], [3.0, 1.0, 2.0]);
+        let found = design_clashes(&r, &w, &[(0, &mesh)]);
+        assert_eq!(found[0].kind, DesignCheck::ObstacleWorkspace);
+        assert_eq!(found[0].contact, Contact::Meets);
     }
 
     fn positions(lo: [f64; 3], hi: [f64; 3]) -> IVec3 {

@@ -1,14 +1,17 @@
 //! Validated triangle meshes (SPEC 5; issue 5 item 1): read from STL
 //! (binary or ASCII, `stl_io`), placed (scale, roll–pitch–yaw rotation,
-//! translation), checked closed and consistently oriented, and indexed by a
-//! bounding-volume tree of `parry3d-f64` whose leaves are grown by every
-//! margin (profile error, rounding of the placement).
+//! translation), checked closed and consistently oriented, split into
+//! closed shells each turned outward (module `shells`: the solid is the
+//! union of theirs), and indexed by a bounding-volume tree of `parry3d-f64`
+//! whose leaves are grown by every margin (profile error, rounding of the
+//! placement).
 //!
 //! The tree is only a pruning device: the guarantees come from interval
 //! tests on its nodes' boxes (see [`super::platform_obstacle`]) and from
 //! exact predicates (`robust`, Shewchuk's orientation test) for the
 //! point-in-volume parity.
 
+use super::shells::{orient_shells, Shell};
 use crate::interval::rotation_matrix_f64;
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::Vector;
@@ -124,8 +127,12 @@ impl MeshSource {
 pub struct Mesh {
     /// Vertices (m) after placement, as computed in floats.
     pub vertices: Vec<[f64; 3]>,
-    /// Triangles, counter-clockwise seen from outside (or all clockwise).
+    /// Triangles, counter-clockwise seen from outside (each shell of the
+    /// file is turned over if it was clockwise).
     pub triangles: Vec<[u32; 3]>,
+    /// The closed shells (connected components through edges): the solid
+    /// is the union of the solids they bound.
+    pub shells: Vec<Shell>,
     /// Margin (m) around every facet: the profile error (the real surface
     /// lies within it of the mesh, on either side) plus a bound on the
     /// placement's rounding.
@@ -172,11 +179,11 @@ impl Mesh {
     /// # Errors
     ///
     /// [`MeshError::Invalid`] if the surface is not closed and consistently
-    /// oriented, or has a degenerate facet or a bad index.
+    /// oriented, or has a degenerate facet, a bad index or a flat shell.
     pub fn new(
         name: &str,
         vertices: Vec<[f64; 3]>,
-        triangles: Vec<[u32; 3]>,
+        mut triangles: Vec<[u32; 3]>,
         placement: Placement,
         profile_error: f64,
     ) -> Result<Mesh, MeshError> {
@@ -257,6 +264,7 @@ impl Mesh {
                 "edge ({a}, {b}) of facet {k} has no opposite facet: the surface is not closed"
             )));
         }
+        let shells = orient_shells(&placed, &mut triangles, &edges).map_err(invalid)?;
         let leaf_boxes: Vec<Aabb> = triangles
             .iter()
             .map(|t| {
@@ -274,6 +282,7 @@ impl Mesh {
         Ok(Mesh {
             vertices: placed,
             triangles,
+            shells,
             margin,
             tree,
             leaf_boxes,
@@ -298,9 +307,11 @@ impl Mesh {
         self.triangles[k].map(|i| self.vertices[i as usize])
     }
 
-    /// Whether the float point `q` is inside the closed surface, by the
-    /// parity of the crossings of a segment from `q` to a point outside the
-    /// mesh's box, with exact orientation predicates; `None` if every
+    /// Whether the float point `q` is inside the solid (the union of the
+    /// shells' solids), by the winding number along a segment from `q` to a
+    /// point outside the mesh's box — the signed count of the facets it
+    /// crosses, with exact orientation predicates (every shell faces
+    /// outward, so it counts the shells holding `q`); `None` if every
     /// segment tried passes through an edge or vertex (degenerate), or `q`
     /// is on the surface.
     #[must_use]
@@ -325,18 +336,17 @@ impl Mesh {
         let slack = 1e-9 * reach;
         'direction: for d in directions {
             let far = [0, 1, 2].map(|i| q[i] + reach * d[i]);
-            let mut crossings = 0u32;
+            let mut winding = 0i64;
             for k in self
                 .tree
                 .leaves(|node| segment_meets_box(q, far, &node.aabb(), slack))
             {
                 match segment_crosses(q, far, self.facet(k as usize)) {
-                    Some(true) => crossings += 1,
-                    Some(false) => {}
+                    Some(c) => winding += i64::from(c),
                     None => continue 'direction,
                 }
             }
-            return Some(crossings % 2 == 1);
+            return Some(winding != 0);
         }
         None
     }
@@ -373,19 +383,22 @@ fn coord(p: [f64; 3]) -> robust::Coord3D<f64> {
     }
 }
 
-/// Whether the segment `[q, f]` crosses the triangle's interior, exactly;
-/// `None` in degenerate cases (an end on the triangle's plane, the segment
-/// through an edge or a vertex).
-fn segment_crosses(q: [f64; 3], f: [f64; 3], t: [[f64; 3]; 3]) -> Option<bool> {
+/// How the segment `[q, f]` crosses the triangle, exactly: `1` from its
+/// back (the inside of an outward facet) to its front, `-1` the other way,
+/// `0` not at all; `None` in degenerate cases (an end on the triangle's
+/// plane, the segment through an edge or a vertex).
+fn segment_crosses(q: [f64; 3], f: [f64; 3], t: [[f64; 3]; 3]) -> Option<i8> {
     let [a, b, c] = t.map(coord);
     let (cq, cf) = (coord(q), coord(f));
+    // Shewchuk: positive when the point lies on the side from which a, b, c
+    // turn clockwise, i.e. behind the facet.
     let sq = robust::orient3d(a, b, c, cq);
     let sf = robust::orient3d(a, b, c, cf);
     if sq == 0.0 || sf == 0.0 {
         return None;
     }
     if (sq > 0.0) == (sf > 0.0) {
-        return Some(false);
+        return Some(0);
     }
     let s1 = robust::orient3d(cq, cf, a, b);
     let s2 = robust::orient3d(cq, cf, b, c);
@@ -393,7 +406,12 @@ fn segment_crosses(q: [f64; 3], f: [f64; 3], t: [[f64; 3]; 3]) -> Option<bool> {
     if s1 == 0.0 || s2 == 0.0 || s3 == 0.0 {
         return None;
     }
-    Some((s1 > 0.0) == (s2 > 0.0) && (s2 > 0.0) == (s3 > 0.0))
+    let through = (s1 > 0.0) == (s2 > 0.0) && (s2 > 0.0) == (s3 > 0.0);
+    Some(match (through, sq > 0.0) {
+        (false, _) => 0,
+        (true, true) => 1,
+        (true, false) => -1,
+    })
 }
 
 /// A closed box mesh (12 facets, outward orientation), for tests and
@@ -426,6 +444,22 @@ pub fn box_mesh(lo: [f64; 3], hi: [f64; 3]) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
     (v, t)
 }
 
+/// One mesh of several shells: the parts' vertices and triangles, each
+/// part's indices shifted past the previous parts' vertices (for tests and
+/// procedural obstacles).
+#[must_use]
+pub fn join_shells(
+    parts: impl IntoIterator<Item = (Vec<[f64; 3]>, Vec<[u32; 3]>)>,
+) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
+    let (mut v, mut t) = (Vec::new(), Vec::new());
+    for (pv, pt) in parts {
+        let base = v.len() as u32;
+        v.extend(pv);
+        t.extend(pt.iter().map(|f| f.map(|i| i + base)));
+    }
+    (v, t)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -437,6 +471,57 @@ mod tests {
         assert_eq!(m.contains([0.5, 1.0, 1.5]), Some(true));
         assert_eq!(m.contains([1.5, 1.0, 1.5]), Some(false));
         assert_eq!(m.contains([0.5, -0.1, 1.5]), Some(false));
+    }
+
+    fn boxes(list: &[([f64; 3], [f64; 3])]) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
+        join_shells(list.iter().map(|&(lo, hi)| box_mesh(lo, hi)))
+    }
+
+    /// Issue 12: the solid of a mesh of several shells is the union of
+    /// theirs, whatever their order, orientation, overlap or nesting.
+    #[test]
+    fn several_shells_make_a_union() {
+        let (v, mut t) = boxes(&[
+            ([4.5, -0.5, -0.5], [5.5, 0.5, 0.5]),
+            ([-0.1; 3], [0.1; 3]),
+            ([0.0, 0.0, 0.0], [0.3, 0.3, 0.3]),
+            ([-2.0; 3], [-1.0; 3]),
+            ([-1.8; 3], [-1.2; 3]),
+        ]);
+        // The fourth box clockwise (turned over at load).
+        for f in &mut t[36..48] {
+            f.swap(0, 1);
+        }
+        let m = Mesh::new("five boxes", v, t, Placement::default(), 0.0).unwrap();
+        assert_eq!(m.shells.len(), 5);
+        for (p, inside) in [
+            ([5.0, 0.0, 0.0], true),
+            ([-0.05, -0.05, -0.05], true),
+            // In both overlapping boxes: parity would say outside.
+            ([0.05, 0.05, 0.05], true),
+            ([0.2, 0.2, 0.2], true),
+            ([-1.1, -1.1, -1.1], true),
+            // In the nested box: the cavity is filled.
+            ([-1.5, -1.5, -1.5], true),
+            ([2.0, 0.0, 0.0], false),
+            ([0.5, 0.5, 0.5], false),
+        ] {
+            assert_eq!(m.contains(p), Some(inside), "at {p:?}");
+        }
+        // A shell turned outward from its first vertex.
+        let s = &m.shells[3];
+        assert_eq!(m.vertices[s.vertex as usize][0], -2.0);
+        // A flat closed shell (two facets back to back) has no volume.
+        let flat = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        let e = Mesh::new(
+            "flat",
+            flat,
+            vec![[0, 1, 2], [0, 2, 1]],
+            Placement::default(),
+            0.0,
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("no volume"), "{e}");
     }
 
     #[test]

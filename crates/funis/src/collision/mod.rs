@@ -8,10 +8,12 @@ mod design;
 mod mesh;
 mod platform_obstacle;
 mod sagging;
+mod shells;
 
 pub use cable_cable::CableCable;
 pub use cable_obstacle::CableObstacle;
 pub use cable_platform::CablePlatform;
 pub use design::{design_clashes, Contact, DesignCheck, DesignClash};
-pub use mesh::{box_mesh, Mesh, MeshError, MeshSource, Placement};
+pub use mesh::{box_mesh, join_shells, Mesh, MeshError, MeshSource, Placement};
 pub use platform_obstacle::PlatformObstacle;
+pub use shells::Shell;

@@ -11,12 +11,17 @@
 //!   world enclosures of the platform facet's vertices lie strictly beyond
 //!   the sum of the margins on one side of the obstacle facet's plane, or the
 //!   obstacle facet's vertices, taken into the platform frame, beyond the
-//!   platform facet's plane — so the two surfaces never meet; and (2) neither
-//!   volume contains the other: the enclosure of one platform vertex over the
-//!   box touches no obstacle facet and one of its points is outside the
-//!   obstacle (exact ray parity), and the same for one obstacle vertex
-//!   against the platform. Surfaces apart and no containment means disjoint
-//!   volumes (parry alone would miss a platform entirely inside an obstacle);
+//!   platform facet's plane — so the two surfaces never meet; and (2) no
+//!   shell of either mesh lies in the other's volume: for each shell of the
+//!   platform, the enclosure of one of its vertices over the box touches no
+//!   obstacle facet and one of its points is outside the obstacle (exact
+//!   winding number), and the same for one vertex of each obstacle shell
+//!   against the platform. A shell whose surface meets no surface of the
+//!   other mesh is wholly inside or wholly outside its volume, so surfaces
+//!   apart and no shell inside means disjoint volumes (parry alone would
+//!   miss a platform entirely inside an obstacle, and one vertex for a whole
+//!   mesh of several shells would miss a shell swallowed by the other body,
+//!   issue 12);
 //! * **outside** (colliding at every pose) when the enclosure of a platform
 //!   vertex lies entirely inside the obstacle, or that of an obstacle vertex
 //!   inside the platform (it touches no facet and one point is inside), or,
@@ -241,31 +246,44 @@ impl Constraint for PlatformObstacle {
             matrix: std::cell::OnceCell::new(),
             position: position(region),
         };
-        // Containment first: it can prove a collision.
-        let vertex = pose.to_world(&IVec3::point(self.platform.vertices[0]));
-        let platform_in_obstacle = Self::side(&self.obstacle, &grown(vertex, self.platform.margin));
-        // An obstacle vertex outside the platform's world enclosure is not
-        // inside it (no rotation matrix needed).
-        let u = IVec3::point(self.obstacle.vertices[0]);
-        let platform_box = pose.to_world(&ivec(&self.platform.tree().root_aabb()));
-        let obstacle_in_platform = if overlaps(
-            &grown(u, self.obstacle.margin),
-            &aabb(&grown(platform_box, self.platform.margin)),
-        ) {
-            Self::side(
-                &self.platform,
-                &grown(pose.to_platform(&u), self.obstacle.margin),
-            )
-        } else {
-            Some(false)
-        };
-        if platform_in_obstacle == Some(true) || obstacle_in_platform == Some(true) {
-            return Verdict::Outside;
+        let margin = self.platform.margin;
+        let platform_box = grown(
+            pose.to_world(&ivec(&self.platform.tree().root_aabb())),
+            margin,
+        );
+        // Far apart: no facet pair and no containment to examine.
+        if !overlaps(&platform_box, &self.obstacle.tree().root_aabb()) {
+            return Verdict::Inside;
         }
-        if platform_in_obstacle.is_none() || obstacle_in_platform.is_none() {
+        // Containment first: it can prove a collision. Each shell of either
+        // mesh may lie in the other's volume on its own: one vertex per shell.
+        let mut undecided = false;
+        for shell in &self.platform.shells {
+            let v = pose.to_world(&IVec3::point(self.platform.vertices[shell.vertex as usize]));
+            match Self::side(&self.obstacle, &grown(v, margin)) {
+                Some(true) => return Verdict::Outside,
+                Some(false) => {}
+                None => undecided = true,
+            }
+        }
+        let platform_box = aabb(&platform_box);
+        for shell in &self.obstacle.shells {
+            let u = IVec3::point(self.obstacle.vertices[shell.vertex as usize]);
+            // A vertex outside the platform's world enclosure is not inside
+            // it (no rotation matrix needed).
+            if !overlaps(&grown(u, self.obstacle.margin), &platform_box) {
+                continue;
+            }
+            let local = grown(pose.to_platform(&u), self.obstacle.margin);
+            match Self::side(&self.platform, &local) {
+                Some(true) => return Verdict::Outside,
+                Some(false) => {}
+                None => undecided = true,
+            }
+        }
+        if undecided {
             return Verdict::Undetermined;
         }
-        let margin = self.platform.margin;
         let pairs = self
             .platform
             .tree()
@@ -315,11 +333,37 @@ impl Constraint for PlatformObstacle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::collision::{box_mesh, Placement};
+    use crate::collision::{box_mesh, join_shells, Placement};
 
     fn cube(lo: [f64; 3], hi: [f64; 3], margin: f64) -> Arc<Mesh> {
-        let (v, t) = box_mesh(lo, hi);
-        Arc::new(Mesh::new("cube", v, t, Placement::default(), margin).unwrap())
+        cubes(&[(lo, hi)], margin)
+    }
+
+    /// Boxes as the shells of one mesh, in this order.
+    fn cubes(list: &[([f64; 3], [f64; 3])], margin: f64) -> Arc<Mesh> {
+        let (v, t) = join_shells(list.iter().map(|&(lo, hi)| box_mesh(lo, hi)));
+        Arc::new(Mesh::new("cubes", v, t, Placement::default(), margin).unwrap())
+    }
+
+    /// Issue 12: a shell of the obstacle swallowed by the platform, and a
+    /// shell of the platform inside the obstacle, each listed after a far
+    /// shell (the first vertex of the mesh alone proved them free).
+    #[test]
+    fn every_shell_counts_in_both_roles() {
+        let (far, small, unit) = (
+            ([4.5, -0.5, -0.5], [5.5, 0.5, 0.5]),
+            ([-0.1; 3], [0.1; 3]),
+            ([-0.5; 3], [0.5; 3]),
+        );
+        let pose = region([0.0; 6], 0.01, 2f64.to_radians());
+        let swallowed = PlatformObstacle::new(cubes(&[unit], 0.001), cubes(&[far, small], 0.001));
+        assert_eq!(swallowed.evaluate(&mut pose.clone()), Verdict::Outside);
+        let inside = PlatformObstacle::new(cubes(&[far, small], 0.001), cubes(&[unit], 0.001));
+        assert_eq!(inside.evaluate(&mut pose.clone()), Verdict::Outside);
+        // Moved 2 m along y, both are free.
+        let away = region([0.0, 2.0, 0.0, 0.0, 0.0, 0.0], 0.01, 2f64.to_radians());
+        assert_eq!(swallowed.evaluate(&mut away.clone()), Verdict::Inside);
+        assert_eq!(inside.evaluate(&mut away.clone()), Verdict::Inside);
     }
 
     fn region(c: [f64; 6], w: f64, a: f64) -> Vec<Interval> {

@@ -2,6 +2,8 @@
 //! generator, and plain-float evaluation of the workspace constraints.
 #![allow(dead_code)]
 
+pub mod meshes;
+
 use funis::interval::{rotation_matrix_f64, Interval, IntervalBox};
 use funis::robot::Robot;
 use funis::solver::{pave, Constraint, PaveSettings, Paving, Problem, Status};
