@@ -319,17 +319,14 @@ pub fn solve_end_force(
     let mut cat = make(h, v);
     let mut r = residual_vector(&cat, chord);
     let mut norm = r[0].hypot(r[1]);
-    for iteration in 1..=60 {
-        if norm <= tol {
-            return Ok((
-                cat,
-                SolveReport {
-                    iterations: iteration - 1,
-                    fallback: false,
-                    residual: norm,
-                },
-            ));
-        }
+    // Newton runs until the force itself has converged (a full step that
+    // changes it by less than a few ulps) or no step improves the closure:
+    // a closure tolerance alone stops too early for stiff or near-taut
+    // cables, whose stretch is comparable to it (issue 12). The tolerance
+    // only accepts the result.
+    let mut iterations = 0;
+    while iterations < 60 {
+        iterations += 1;
         let [[a, b], [cc, d]] = cat.flexibility();
         let det = a * d - b * cc;
         if !(det.is_finite() && det != 0.0) {
@@ -356,7 +353,8 @@ pub fn solve_end_force(
             }
             step *= 0.5;
         }
-        if !improved {
+        let settled = step == 1.0 && dh.abs().max(dv.abs()) <= 4.0 * f64::EPSILON * h.hypot(v);
+        if !improved || settled || norm == 0.0 {
             break;
         }
     }
@@ -364,7 +362,7 @@ pub fn solve_end_force(
         return Ok((
             cat,
             SolveReport {
-                iterations: 60,
+                iterations,
                 fallback: false,
                 residual: norm,
             },
