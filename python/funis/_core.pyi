@@ -89,7 +89,13 @@ def catenary_end_forces(
     axial_stiffness: npt.NDArray[np.float64],
     weight_per_length: npt.NDArray[np.float64],
     strict: bool,
-) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.bool_]]: ...
+) -> tuple[
+    npt.NDArray[np.float64],
+    npt.NDArray[np.float64],
+    npt.NDArray[np.float64],
+    npt.NDArray[np.float64],
+    npt.NDArray[np.bool_],
+]: ...
 def catenary_profile(
     horizontal: float,
     vertical: float,

@@ -12,7 +12,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from . import _core
-from ._files import write_json_atomically, write_npz_atomically
+from ._files import output_lock, write_json_atomically, write_npz_atomically
 from .errors import InvalidArgumentError, ResultFileError
 from .robot import Robot
 
@@ -283,9 +283,12 @@ def analyze(
     if not isinstance(job, Job):
         job = Job.from_file(job)
     checkpoint = job.checkpoint if (resume or refine) else None
-    if checkpoint is not None and not checkpoint.is_file():
-        raise InvalidArgumentError(f"no checkpoint to resume: {checkpoint} does not exist (run without --resume first)")
-    native = _core.run_analysis(job._native, None if checkpoint is None else str(checkpoint), refine, threads, progress)
+    with output_lock(job.output_dir):
+        if checkpoint is not None and not checkpoint.is_file():
+            raise InvalidArgumentError(
+                f"no checkpoint to resume: {checkpoint} does not exist (run without --resume first)")
+        native = _core.run_analysis(job._native, None if checkpoint is None else str(checkpoint), refine, threads,
+                                    progress)
     return Analysis._from_native(native)
 
 

@@ -35,8 +35,12 @@ def catenary_end_forces(dx: ArrayLike, dz: ArrayLike, unstretched_length: ArrayL
     dict
         ``horizontal_b``, ``vertical_b``: the force on the cable at B by the platform (N);
         ``horizontal_a``, ``vertical_a``: the force on the cable at A by the frame (N);
-        ``tension_a``, ``tension_b`` (N); ``max_sag``: the largest distance between the cable and
-        its chord (m); ``converged``: whether each solve succeeded. Scalars for scalar inputs
+        ``tension_a``, ``tension_b`` (N); ``max_sag``: the thesis's maximal sag MS (eq. 3.11), the
+        largest distance between the cable and its chord's *line* (m);
+        ``max_distance_to_chord``: the largest distance between the cable and the chord *segment*
+        AB (m), the one to read a clearance from — larger than ``max_sag`` for a slack cable that
+        dips behind an end (below A when B is above it); ``converged``: whether each solve
+        succeeded. Scalars for scalar inputs
         (a failure then raises :class:`funis.errors.ConvergenceError`), arrays otherwise (NaN
         where ``converged`` is false).
 
@@ -52,11 +56,12 @@ def catenary_end_forces(dx: ArrayLike, dz: ArrayLike, unstretched_length: ArrayL
     scalar = arrays[0].ndim == 0
     shape = arrays[0].shape
     flat = [np.ascontiguousarray(a.ravel()) for a in arrays]
-    h, v, sag, ok = _core.catenary_end_forces(*flat, strict=scalar)
+    h, v, sag, distance, ok = _core.catenary_end_forces(*flat, strict=scalar)
     v_a = -(v - flat[4] * flat[2])
     out = {
         "horizontal_b": h, "vertical_b": v, "horizontal_a": -h, "vertical_a": v_a,
-        "tension_b": np.hypot(h, v), "tension_a": np.hypot(h, v_a), "max_sag": sag, "converged": ok,
+        "tension_b": np.hypot(h, v), "tension_a": np.hypot(h, v_a), "max_sag": sag,
+        "max_distance_to_chord": distance, "converged": ok,
     }
     if scalar:
         return {k: (bool(x[0]) if k == "converged" else float(x[0])) for k, x in out.items()}

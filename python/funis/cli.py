@@ -12,8 +12,8 @@ verdict invalid or undetermined (``tensions``: infeasible), 2 bad usage or bad i
 from __future__ import annotations
 
 import argparse
-import json
 import math
+import shlex
 import sys
 from pathlib import Path
 from typing import Any, Sequence
@@ -22,6 +22,7 @@ from rich.console import Console
 from rich.table import Table
 
 from . import __version__
+from ._files import json_text, output_lock
 from .analysis import POSE_NAMES, Analysis, Job, analyze, pave
 from .errors import FunisError, InvalidArgumentError
 from .progress import progress_bar
@@ -78,8 +79,8 @@ def _parse_constraint(text: str) -> tuple[str, dict[str, float]]:
     return name.strip(), values
 
 
-def _interval_text(x: Sequence[float]) -> str:
-    lo, hi = x
+def _interval_text(x: Sequence[float | str]) -> str:
+    lo, hi = (float(v) for v in x)   # "inf" / "-inf" in the core's JSON
     if lo == hi:
         return f"{lo:g}"
     mid, half = (lo + hi) / 2, (hi - lo) / 2
@@ -90,7 +91,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     robot = Robot.from_file(args.robot)
     data = robot.to_dict()
     if args.json:
-        print(json.dumps(data, indent=2))
+        print(json_text(data, indent=2))
         return 0
     console = Console()
     console.print(f"[bold]{robot.name}[/bold]: {robot.n_cables} cables, cable model {data['cable_model']}, "
@@ -117,26 +118,47 @@ def _pose(args: argparse.Namespace, option: str = "pose") -> list[float]:
     return pose
 
 
+# Beyond these, fk says that the equilibrium found is far from its start (m, degrees).
+FAR_POSITION, FAR_ANGLE_DEG = 0.25, 15.0
+
+
 def _print_catenaries(robot: Robot, eq: CatenaryEquilibrium, title: str, as_json: bool) -> None:
     if as_json:
-        print(json.dumps({"pose": eq.pose, "unstretched_lengths": eq.unstretched_lengths.tolist(),
+        print(json_text({"pose": eq.pose, "unstretched_lengths": eq.unstretched_lengths.tolist(),
                           "tension_a": eq.tension_a.tolist(), "tension_b": eq.tension_b.tolist(),
                           "force_on_platform": eq.force_on_platform.tolist(),
                           "force_on_frame": eq.force_on_frame.tolist(), "max_sag": eq.max_sag.tolist(),
-                          "status": eq.status, "residual": eq.residual, "iterations": eq.iterations}, indent=2))
+                          "max_distance_to_chord": eq.max_distance_to_chord,
+                          "status": eq.status, "residual": eq.residual, "iterations": eq.iterations,
+                          "stability": eq.stability, "smallest_scaled_stiffness": eq.smallest_scaled_stiffness,
+                          "moved_from_start": eq.moved_from_start}, indent=2))
         return
     table = Table("cable", "L0 (m)", "tension at A (N)", "tension at B (N)", "force on platform (N)",
-                  "max sag (mm)", "status", title=title)
+                  "farthest from chord AB (mm)", "status", title=title)
     vec = lambda v: "(" + ", ".join(f"{x:.2f}" for x in v) + ")"
     for i in range(robot.n_cables):
         table.add_row(str(i + 1), f"{eq.unstretched_lengths[i]:.6f}", f"{eq.tension_a[i]:.2f}",
-                      f"{eq.tension_b[i]:.2f}", vec(eq.force_on_platform[i]), f"{1e3 * eq.max_sag[i]:.2f}",
+                      f"{eq.tension_b[i]:.2f}", vec(eq.force_on_platform[i]), f"{1e3 * eq.max_distance_to_chord[i]:.2f}",
                       eq.status[i])
     console = Console()
     console.print(table)
     console.print(f"equilibrium residual {eq.residual:.3e} N after {eq.iterations} Newton iterations "
                   f"({'massless elastic' if robot.cable_model == 'elastic' else 'elastic catenary'} cables, "
                   "nominal parameters)")
+    stiffness = f"smallest scaled stiffness {eq.smallest_scaled_stiffness:.3g}"
+    if eq.stability == "stable":
+        console.print(f"stable equilibrium ({stiffness})")
+    elif eq.stability == "unstable":
+        console.print(f"[bold red]UNSTABLE equilibrium[/] ({stiffness}): the platform would leave it; "
+                      "the robot settles elsewhere (try another --start)")
+    else:
+        console.print(f"[yellow]marginally stable equilibrium[/] ({stiffness}): a direction of almost no stiffness")
+    if eq.moved_from_start is not None:
+        moved, turned = eq.moved_from_start
+        far = moved > FAR_POSITION or turned > math.radians(FAR_ANGLE_DEG)
+        note = (" [yellow]far from the start: the robot may not reach this equilibrium from there[/]"
+                if far else "")
+        console.print(f"{moved:.4g} m and {math.degrees(turned):.3g}° from the start{note}")
 
 
 def _pose_title(robot: Robot, pose: Sequence[float]) -> str:
@@ -146,9 +168,9 @@ def _pose_title(robot: Robot, pose: Sequence[float]) -> str:
 
 def _print_box_model(robot: Robot, model: BoxInverseModel, as_json: bool) -> None:
     if as_json:
-        print(json.dumps({
+        print(json_text({
             "region": model.region.tolist(), "roles": model.roles, "excluded": model.excluded,
-            "configurations": [c.to_dict() for c in model.configurations],
+            "configurations": [c.to_dict() for c in model.configurations], "notes": model.notes,
         }, indent=2))
         return
     console = Console()
@@ -164,14 +186,16 @@ def _print_box_model(robot: Robot, model: BoxInverseModel, as_json: bool) -> Non
     for n, c in enumerate(model.configurations, start=1):
         taut = ", ".join(str(i + 1) for i in c.taut) or "none"
         table = Table("cable", "role", "L0 to command (m)", "tension at B (N)", "H (N)", "F_z at B (N)",
-                      "max sag (mm)", title=f"configuration {n}: taut cables {taut}")
+                      "farthest from chord AB (mm)", title=f"configuration {n}: taut cables {taut}")
         for i, role in enumerate(c.roles):
             table.add_row(str(i + 1), role, span(c.unstretched_length[i]), span(c.end_tension[i], f=".1f"),
                           span(c.horizontal_force[i], f=".1f"), span(c.vertical_force[i], f=".1f"),
                           span(c.max_sag[i], 1e3, ".1f"))
         console.print(table)
     console.print("enclosures hold for every pose of the box and every parameter value within its tolerance, "
-                  "for lengths up to length_max and tensions up to tension_max")
+                  "for lengths up to length_max and tensions within [tension_min, tension_max]")
+    for note in model.notes:
+        console.print(f"[yellow]{note}[/yellow]")
 
 
 def cmd_ik(args: argparse.Namespace) -> int:
@@ -203,7 +227,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
         raise InvalidArgumentError("--plot draws catenary cables: use it with --cable-model catenary or elastic")
     ik = robot.inverse_kinematics(pose)
     if args.json:
-        print(json.dumps({"pose": pose, "lengths": ik.lengths.tolist(), "chords": ik.chords.tolist(),
+        print(json_text({"pose": pose, "lengths": ik.lengths.tolist(), "chords": ik.chords.tolist(),
                           "unit_vectors": ik.unit_vectors.tolist(),
                           "attachment_points": ik.attachment_points.tolist()}, indent=2))
         return 0
@@ -239,7 +263,7 @@ def cmd_collide(args: argparse.Namespace) -> int:
     label = {1: "satisfied", 0: "violated", 2: "undetermined"}[verdict]
     culprits = [f"{d['constraint']}: {d['culprit']}" for d in details if d["culprit"] and d["verdict"] != "inside"]
     if args.json:
-        print(json.dumps({"pose": pose, "verdict": label, "constraints": kinds, "details": details}))
+        print(json_text({"pose": pose, "verdict": label, "constraints": kinds, "details": details}))
     else:
         colour = {1: "green", 0: "red", 2: "yellow"}[verdict]
         proven = " (proven, with every tolerance)" if verdict != 2 else ""
@@ -257,9 +281,8 @@ def cmd_tensions(args: argparse.Namespace) -> int:
     wrench = _floats(args.wrench, 6, "--wrench") if args.wrench else None
     d = robot.tension_distribution(pose, method=args.method, wrench=wrench)
     if args.json:
-        print(json.dumps({"pose": pose, "method": d.method, "feasible": d.feasible, "tensions": d.tensions.tolist(),
-                          "residual": None if math.isnan(d.residual) else d.residual, "wrench": d.wrench.tolist(),
-                          "message": d.message}))
+        print(json_text({"pose": pose, "method": d.method, "feasible": d.feasible, "tensions": d.tensions,
+                         "residual": d.residual, "wrench": d.wrench, "message": d.message}))
         return 0 if d.feasible else 1
     console = Console()
     verdict = "[bold green]FEASIBLE[/bold green]" if d.feasible else "[bold red]INFEASIBLE[/bold red]"
@@ -312,18 +335,30 @@ def cmd_analyze(args: argparse.Namespace) -> int:
         eps_ori = math.radians(eps_deg)
     job = job.with_settings(eps_position=eps_pos, eps_orientation=eps_ori, max_boxes=args.max_boxes,
                             max_time_s=args.max_time, traversal=args.traversal, output_dir=args.out)
-    with progress_bar(job.name, enabled=not args.no_progress) as bar:
-        result = analyze(job, threads=args.threads, progress=bar, resume=args.resume or bool(args.refine_eps),
-                         refine=bool(args.refine_eps))
     result_file, boxes_file = job.output_dir / "result.json", job.output_dir / "boxes.npz"
-    result.save(result_file, boxes_file, robot=job.robot)
+    # One run at a time per output folder, from the checkpoint to the result files.
+    with output_lock(job.output_dir):
+        with progress_bar(job.name, enabled=not args.no_progress) as bar:
+            result = analyze(job, threads=args.threads, progress=bar, resume=args.resume or bool(args.refine_eps),
+                             refine=bool(args.refine_eps))
+        result.save(result_file, boxes_file, robot=job.robot)
     if args.json:
-        print(json.dumps({**result.summary(), "boxes_file": str(boxes_file), "result_file": str(result_file)}))
+        print(json_text({**result.summary(), "boxes_file": str(boxes_file), "result_file": str(result_file)}))
     else:
         _report(job.name, result, [result_file, boxes_file], Console())
         if result.status == "interrupted":
-            Console(stderr=True).print(f"interrupted: resume with  funis analyze {args.job} --resume")
+            # Plain text: a command to copy must not be wrapped.
+            print(f"interrupted: resume with  {_resume_command(args)}", file=sys.stderr)
     return 0 if result.verdict == "valid" else 1
+
+
+def _resume_command(args: argparse.Namespace) -> str:
+    """The command that continues an interrupted ``analyze``: the same job, output folder and ε."""
+    words = ["funis", "analyze", shlex.quote(str(args.job))]
+    if args.out:
+        words += ["--out", shlex.quote(str(args.out))]
+    words += ["--refine-eps", shlex.quote(args.refine_eps)] if args.refine_eps else ["--resume"]
+    return " ".join(words)
 
 
 def cmd_pave(args: argparse.Namespace) -> int:
@@ -341,7 +376,7 @@ def cmd_pave(args: argparse.Namespace) -> int:
     result_file = out.with_suffix(".json")
     result.save(result_file, out, robot=robot)
     if args.json:
-        print(json.dumps({**result.summary(), "boxes_file": str(out), "result_file": str(result_file)}))
+        print(json_text({**result.summary(), "boxes_file": str(out), "result_file": str(result_file)}))
     else:
         _report(f"pave {robot.name}", result, [result_file, out], Console())
     return 0

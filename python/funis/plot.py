@@ -171,19 +171,19 @@ def plot_cables(equilibrium: "CatenaryEquilibrium", out: str | PathLike[str], ti
         line, = ax3.plot(p[:, 0], p[:, 1], p[:, 2], linewidth=1.2, label=f"cable {i + 1}")
         ax3.scatter(*p[0], marker="^", color="black", s=20)
         chord = p[-1] - p[0]
-        # Distance of each point to the chord line.
+        # Distance of each point to the chord segment A_iB_i.
         rel = p - p[0]
-        along = rel @ chord / (chord @ chord)
+        along = np.clip(rel @ chord / (chord @ chord), 0.0, 1.0)
         distance = np.linalg.norm(rel - np.outer(along, chord), axis=1)
         ax2.plot(s, 1e3 * distance, color=line.get_color(),
-                 label=f"{i + 1}: max {1e3 * equilibrium.max_sag[i]:.1f} mm, {equilibrium.status[i]}")
+                 label=f"{i + 1}: at most {1e3 * equilibrium.max_distance_to_chord[i]:.1f} mm, {equilibrium.status[i]}")
     platform = np.array([p[-1] for p in profiles])
     ax3.scatter(platform[:, 0], platform[:, 1], platform[:, 2], marker="o", color="black", s=12)
     ax3.set_xlabel("x (m)")
     ax3.set_ylabel("y (m)")
     ax3.set_zlabel("z (m)")
     ax2.set_xlabel("unstretched arc length from A, fraction of L0")
-    ax2.set_ylabel("distance to the chord (mm)")
+    ax2.set_ylabel("distance to the chord segment AB (mm)")
     ax2.grid(True, linewidth=0.3, alpha=0.5)
     ax2.legend(fontsize=7, loc="upper right")
     pose = equilibrium.pose

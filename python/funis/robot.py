@@ -53,7 +53,11 @@ class CatenaryEquilibrium:
     force_on_platform, force_on_frame : numpy.ndarray
         ``(m, 3)`` force of each cable on the platform at B and on the frame at A (N).
     max_sag : numpy.ndarray
-        ``(m,)`` largest distance between each cable and its chord (m).
+        ``(m,)`` the thesis's maximal sag MS (eq. 3.11): the largest distance between each cable
+        and its chord's line (m).
+    max_distance_to_chord : numpy.ndarray
+        ``(m,)`` the largest distance between each cable and its chord segment A_iB_i (m): the
+        clearance to read (larger than ``max_sag`` where a slack cable dips behind an end).
     status : list of str
         ``"taut"`` (horizontal force per unit horizontal span above the weight per
         unit length, thesis eq. 3.42) or ``"slack"``.
@@ -61,6 +65,16 @@ class CatenaryEquilibrium:
         Norm of the platform's equilibrium residual (N and N·m).
     iterations : int
         Newton iterations.
+    stability : str
+        ``"stable"`` (every small displacement raises the potential energy: the platform returns),
+        ``"unstable"`` (Newton found a balance the platform would leave: another equilibrium is
+        the one it reaches) or ``"marginal"`` (a flat direction, within the finite differences'
+        accuracy). A floating-point diagnosis from the stiffness matrix (gravity and cables).
+    smallest_scaled_stiffness : float
+        The smallest eigenvalue of that stiffness matrix scaled by its diagonal (dimensionless).
+    moved_from_start : tuple of float or None
+        For :meth:`Robot.catenary_forward`: the distance from the start (m) and the angle of the
+        rotation between the start's orientation and the solution's (rad).
     """
 
     pose: list[float]
@@ -70,9 +84,13 @@ class CatenaryEquilibrium:
     force_on_platform: np.ndarray
     force_on_frame: np.ndarray
     max_sag: np.ndarray
+    max_distance_to_chord: np.ndarray
     status: list[str]
     residual: float
     iterations: int
+    stability: str
+    smallest_scaled_stiffness: float
+    moved_from_start: tuple[float, float] | None
     _planes: dict[str, np.ndarray]
 
     @classmethod
@@ -81,8 +99,12 @@ class CatenaryEquilibrium:
                                     "horizontal_directions", "exit_points")}
         return cls(pose=list(d["pose"]), unstretched_lengths=d["unstretched_lengths"], tension_a=d["tension_a"],
                    tension_b=d["tension_b"], force_on_platform=d["force_on_platform"],
-                   force_on_frame=d["force_on_frame"], max_sag=d["max_sag"], status=list(d["status"]),
-                   residual=float(d["residual"]), iterations=int(d["iterations"]), _planes=planes)
+                   force_on_frame=d["force_on_frame"], max_sag=d["max_sag"],
+                   max_distance_to_chord=d["max_distance_to_chord"], status=list(d["status"]),
+                   residual=float(d["residual"]), iterations=int(d["iterations"]), stability=d["stability"],
+                   smallest_scaled_stiffness=float(d["smallest_scaled_stiffness"]),
+                   moved_from_start=None if d["moved_from_start"] is None else tuple(d["moved_from_start"]),
+                   _planes=planes)
 
     def profiles(self, n: int = 50) -> list[np.ndarray]:
         """Each cable's shape as an ``(n, 3)`` array of world points (m), from A_i to B_i."""
@@ -244,7 +266,9 @@ class Robot:
                            wrench: Sequence[Sequence[float]] | Sequence[float] | None = None) -> BoxInverseModel:
         """The weak cable configurations of elastic catenary cables over the pose box ``region``
         (6 ``(lo, hi)`` pairs: m and rad), with enclosures of forces, tensions, lengths to
-        command and sags valid for every pose and every parameter value within the tolerances.
+        command and sags valid for every pose and every parameter value within the tolerances,
+        for the robot operated within every limit its file gives (``length_max``, ``tension_min``,
+        ``tension_max`` or ``breaking_load``); ``notes`` says what a missing limit leaves unbounded.
 
         ``wrench`` is the applied wrench beyond the platform's weight (N, N·m about its
         origin, world frame): 6 values, or 6 ``(lo, hi)`` pairs for an uncertain one.
@@ -272,7 +296,8 @@ class Robot:
                               **{k: np.array([c[k] for c in cfg["cables"]], dtype=float) for k in _ENCLOSURES})
             for cfg in d["configurations"]
         ]
-        return BoxInverseModel(region=box, roles=d["roles"], configurations=configurations, excluded=d["excluded"])
+        return BoxInverseModel(region=box, roles=d["roles"], configurations=configurations, excluded=d["excluded"],
+                               notes=d["notes"])
 
     def tension_distribution(
         self, pose: Sequence[float], *, method: str = "closed-form", wrench: Sequence[float] | None = None
@@ -375,12 +400,16 @@ class BoxInverseModel:
         The configurations not proven impossible (empty: no equilibrium in the box).
     excluded : int
         How many candidate configurations were proven impossible.
+    notes : list of str
+        The limits the robot file does not give (e.g. ``tension_max``) and the enclosures left
+        unbounded (``inf``) for want of them.
     """
 
     region: np.ndarray
     roles: list[str]
     configurations: list[WeakConfiguration]
     excluded: int
+    notes: list[str]
 
 
 def _pose(pose: Sequence[float]) -> list[float]:

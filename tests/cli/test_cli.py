@@ -280,7 +280,8 @@ def test_catenary_ik_over_a_pose_box() -> None:
     region = "-0.05:0.05,-0.05:0.05,1.95:2.05,-0.5:0.5,-0.5:0.5,-0.5:0.5"
     d = json.loads(run("ik", "examples/cogiro/robot.toml", f"--region={region}", "--deg", "--cable-model",
                        "catenary", "--json", check_code=0).stdout)
-    assert len(d["roles"]) == 8 and d["configurations"] and d["excluded"] > 0
+    # CoGiRo's tension_min (100 N) leaves every cable taut: one configuration (issue 12: every limit).
+    assert d["roles"] == ["taut"] * 8 and len(d["configurations"]) == 1 and not d["notes"]
     for c in d["configurations"]:
         assert all(lo <= hi for lo, hi in c["unstretched_length"])
     text = run("ik", "examples/cogiro/robot.toml", f"--region={region}", "--deg", "--cable-model", "catenary",

@@ -254,6 +254,10 @@ fn static_state_dict<'py>(
     )?;
     d.set_item("max_sag", column(&|c| c.catenary.max_sag(0.0, 1.0)))?;
     d.set_item(
+        "max_distance_to_chord",
+        column(&|c| c.catenary.max_distance_to_chord()),
+    )?;
+    d.set_item(
         "weight_per_length",
         column(&|c| c.catenary.properties.weight_per_length),
     )?;
@@ -288,6 +292,17 @@ fn static_state_dict<'py>(
         })
         .collect();
     d.set_item("status", status)?;
+    let stability = match state.stability.stability {
+        funis::cable::Stability::Stable => "stable",
+        funis::cable::Stability::Unstable => "unstable",
+        funis::cable::Stability::Marginal => "marginal",
+    };
+    d.set_item("stability", stability)?;
+    d.set_item(
+        "smallest_scaled_stiffness",
+        state.stability.smallest_scaled_stiffness,
+    )?;
+    d.set_item("moved_from_start", state.moved_from_start)?;
     Ok(d)
 }
 
@@ -323,7 +338,7 @@ impl PyJob {
     /// The checkpoint file written during the run.
     #[getter]
     fn checkpoint(&self) -> Option<PathBuf> {
-        self.0.settings.checkpoint.clone()
+        self.0.checkpoint.clone()
     }
 
     /// The job as JSON.
@@ -482,9 +497,7 @@ fn run_analysis(
     threads: usize,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<PyAnalysis> {
-    let start = resume
-        .map(|p| core(read_checkpoint(&p)).map(|c| c.paving))
-        .transpose()?;
+    let start = resume.map(|p| core(read_checkpoint(&p))).transpose()?;
     let job = &job.0;
     let out = run_parallel(py, threads, progress, |cb| analyze(job, start, refine, cb))?;
     core(out).map(PyAnalysis)
@@ -517,8 +530,8 @@ fn pave(
     settings.traversal = parse_traversal(traversal)?;
     settings.max_boxes = max_boxes;
     settings.max_time_s = max_time_s;
-    settings.checkpoint = checkpoint;
-    let job = Job::for_region(robot.0.clone(), specs, region, settings);
+    let mut job = Job::for_region(robot.0.clone(), specs, region, settings);
+    job.checkpoint = checkpoint;
     let out = run_parallel(py, threads, progress, |cb| analyze(&job, None, false, cb))?;
     core(out).map(PyAnalysis)
 }
@@ -617,13 +630,15 @@ type CatenaryArrays<'py> = (
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<bool>>,
 );
 
 /// Elastic catenaries, one per entry of the equal-length arrays (chord
 /// `dx ≥ 0`, `dz`, unstretched length, axial stiffness, weight per length):
-/// the force on each cable at B `(H, V)`, its maximum sag, and whether the
-/// solve succeeded. With `strict`, the first failure raises instead
+/// the force on each cable at B `(H, V)`, its maximum sag (to the chord's
+/// line), its largest distance to the chord segment, and whether the solve
+/// succeeded. With `strict`, the first failure raises instead
 /// (NaN otherwise).
 #[pyfunction]
 #[pyo3(signature = (dx, dz, unstretched_length, axial_stiffness, weight_per_length, strict))]
@@ -651,7 +666,8 @@ fn catenary_end_forces<'py>(
             "catenary inputs must have the same length".into(),
         )));
     }
-    let (mut h, mut v, mut sag, mut ok) = (
+    let (mut h, mut v, mut sag, mut distance, mut ok) = (
+        vec![f64::NAN; n],
         vec![f64::NAN; n],
         vec![f64::NAN; n],
         vec![f64::NAN; n],
@@ -667,6 +683,7 @@ fn catenary_end_forces<'py>(
                 h[k] = c.force.horizontal;
                 v[k] = c.force.vertical;
                 sag[k] = c.max_sag(0.0, 1.0);
+                distance[k] = c.max_distance_to_chord();
                 ok[k] = true;
             }
             Err(e) if strict => return Err(to_py_err(e)),
@@ -677,6 +694,7 @@ fn catenary_end_forces<'py>(
         PyArray1::from_vec(py, h),
         PyArray1::from_vec(py, v),
         PyArray1::from_vec(py, sag),
+        PyArray1::from_vec(py, distance),
         PyArray1::from_vec(py, ok),
     ))
 }

@@ -106,7 +106,6 @@ fn gw_constraint(c: &mut Criterion) {
                 thesis6_region(),
                 &mut |_| true,
             )
-            .unwrap()
             .evaluated
         })
     });

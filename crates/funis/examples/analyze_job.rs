@@ -11,7 +11,7 @@ fn main() {
         eprintln!("{e}");
         std::process::exit(2)
     });
-    job.settings.checkpoint = None;
+    job.checkpoint = None;
     let a = analyze(&job, None, false, &mut |_| true).expect("analysis");
     let v = a.paving.volumes();
     println!(

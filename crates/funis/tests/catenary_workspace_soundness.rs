@@ -61,8 +61,7 @@ fn check_region(
         &PaveSettings::new(vec![0.02; 6]),
         region,
         &mut |_| true,
-    )
-    .unwrap();
+    );
     println!("{}: {:?}", constraint.name(), paving.counts());
     let mut rng = Rng(seed);
     let kinds: [(&[IntervalBox], bool); 2] = [

@@ -83,7 +83,9 @@ fn check_box(robot: &Robot, region: [Interval; 6], seed: u64) -> (BoxInverseMode
         let within = state.cables.iter().zip(&r.cables).all(|(s, c)| {
             let l0 = s.catenary.unstretched_length;
             let tb = s.catenary.tension(l0);
-            l0 <= c.length_max.hi() && c.tension_max.is_none_or(|t| tb <= t.hi())
+            l0 <= c.length_max.hi()
+                && c.tension_max.is_none_or(|t| tb <= t.hi())
+                && c.tension_min.is_none_or(|t| tb >= t.lo())
         });
         if !within {
             seen.beyond_limits += 1;
@@ -160,7 +162,7 @@ fn check_box(robot: &Robot, region: [Interval; 6], seed: u64) -> (BoxInverseMode
                 ("Fz", e.vertical_force, cat.force.vertical),
                 ("T_B", e.end_tension, cat.tension(l0)),
                 ("L0", e.unstretched_length, l0),
-                ("sag", e.max_sag, cat.max_sag(0.0, 1.0)),
+                ("sag", e.max_sag, cat.max_distance_to_chord()),
             ];
             for (name, enclosure, value) in checks {
                 assert!(
@@ -236,4 +238,32 @@ fn cogiro_boxes_with_uncertain_stiffness_enclose_the_exact_solutions() {
         [1.5, -1.0, 3.0, 0.0, 0.0, 0.0],
     ];
     check_boxes(&robot, "cogiro", &centres, [0.05, 0.05, 0.05, d, d, d], 11);
+}
+
+/// Issue 12, item 4: the model uses every limit the robot gives — a
+/// tension_min above the cables' weight leaves no slack cable in CoGiRo's
+/// home box — and says which enclosures a missing tension_max leaves
+/// unbounded: none where the equilibrium bounds the tensions (thesis6's
+/// home box), those of the cables that may go slack without a floor.
+#[test]
+fn every_limit_is_used_and_missing_ones_are_named() {
+    let cogiro = read_robot(&example("cogiro/robot.toml")).unwrap();
+    let d = 0.5f64.to_radians();
+    let home = pose_box([0.0, 0.0, 2.0, 0.0, 0.0, 0.0], [0.05, 0.05, 0.05, d, d, d]);
+    let model = inverse_model_over_box(&cogiro, &home, &[Interval::ZERO; 6]).unwrap();
+    assert!(model.notes.is_empty(), "{:?}", model.notes);
+    assert_eq!(model.roles, vec![CableRole::Taut; 8]);
+    let mut unlimited = cogiro.clone();
+    for c in &mut unlimited.cables {
+        (c.tension_min, c.tension_max) = (None, None);
+    }
+    let without = inverse_model_over_box(&unlimited, &home, &[Interval::ZERO; 6]).unwrap();
+    assert!(without.configurations.len() > model.configurations.len());
+    println!("{:?}", without.notes);
+    let unbounded = without
+        .configurations
+        .iter()
+        .any(|c| c.cables.iter().any(|e| e.end_tension.hi() == f64::INFINITY));
+    assert_eq!(unbounded, !without.notes.is_empty());
+    assert!(without.notes.iter().all(|n| n.contains("no tension_max")));
 }

@@ -9,8 +9,8 @@ use common::example;
 use funis::interval::{Interval, IntervalBox};
 use funis::io::read_robot;
 use funis::solver::{
-    pave, pave_resume, read_checkpoint, refine, Bisection, PaveSettings, Paving, Problem, Status,
-    Traversal,
+    pave, pave_resume, read_checkpoint, refine, write_checkpoint, Bisection, PaveSettings, Paving,
+    Problem, Status, Traversal,
 };
 use funis::workspace::{CableLength, Inclination};
 
@@ -70,8 +70,7 @@ fn one_and_two_threads_give_identical_pavings() {
             let mut s = settings(0.1);
             s.bisection = bisection;
             s.traversal = traversal;
-            let run =
-                || pave(&Problem::new(vec![&gw, &incl]), &s, region(), &mut |_| true).unwrap();
+            let run = || pave(&Problem::new(vec![&gw, &incl]), &s, region(), &mut |_| true);
             let one = with_threads(1, run);
             let two = with_threads(2, run);
             same_boxes(&one, &two);
@@ -84,15 +83,16 @@ fn budget_then_resume_from_checkpoint_equals_one_run() {
     let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
     let gw = CableLength::new(&robot);
     let problem = Problem::new(vec![&gw]);
-    let full = pave(&problem, &settings(0.1), region(), &mut |_| true).unwrap();
+    let full = pave(&problem, &settings(0.1), region(), &mut |_| true);
     assert_eq!(full.status, Status::Complete);
 
     let dir = std::env::temp_dir().join(format!("funis-test-{}", std::process::id()));
     let path = dir.join("checkpoint.json");
     let mut s = settings(0.1);
     s.max_boxes = Some(500);
-    s.checkpoint = Some(path.clone());
-    let partial = pave(&problem, &s, region(), &mut |_| true).unwrap();
+    let partial = pave(&problem, &s, region(), &mut |_| true);
+    let inputs = serde_json::json!({"job": "point mass"});
+    write_checkpoint(&path, &inputs, &s, &partial).unwrap();
     assert_eq!(partial.status, Status::BoxBudgetExhausted);
     assert!(
         partial.evaluated >= 500 && partial.evaluated < 564,
@@ -102,8 +102,9 @@ fn budget_then_resume_from_checkpoint_equals_one_run() {
     assert!(!partial.pending.is_empty());
 
     let cp = read_checkpoint(&path).unwrap();
+    assert_eq!(cp.inputs, inputs);
     // A resumed run gets its budget afresh.
-    let again = pave_resume(&problem, &s, cp.paving.clone(), &mut |_| true).unwrap();
+    let again = pave_resume(&problem, &s, cp.paving.clone(), &mut |_| true);
     assert!(
         again.evaluated >= partial.evaluated + 500,
         "{} then {}",
@@ -114,11 +115,45 @@ fn budget_then_resume_from_checkpoint_equals_one_run() {
         cp.paving == partial,
         "the checkpoint holds the paving exactly (floats round-trip)"
     );
-    let mut s2 = settings(0.1);
-    s2.checkpoint = None;
-    let resumed = pave_resume(&problem, &s2, cp.paving, &mut |_| true).unwrap();
+    let s2 = settings(0.1);
+    let resumed = pave_resume(&problem, &s2, cp.paving.clone(), &mut |_| true);
     same_boxes(&full, &resumed);
+    tampered_checkpoints_are_refused(&path, &inputs, &s, &cp.paving);
     std::fs::remove_dir_all(dir).ok();
+}
+
+/// Issue 12: a checkpoint edited by hand (its digest no longer matches), or
+/// written with a pending box dropped, duplicated or moved outside the
+/// workspace, or with a proven bit of no constraint, is refused.
+fn tampered_checkpoints_are_refused(
+    path: &std::path::Path,
+    inputs: &serde_json::Value,
+    s: &PaveSettings,
+    paving: &Paving,
+) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let edited = text.replacen("\"evaluated\":", "\"evaluated\":1", 1);
+    std::fs::write(path, edited).unwrap();
+    let e = read_checkpoint(path).unwrap_err().to_string();
+    assert!(e.contains("modified or damaged"), "{e}");
+    let mut dropped = paving.clone();
+    dropped.pending.pop();
+    let mut twice = paving.clone();
+    twice.pending.push(twice.pending[0].clone());
+    let mut moved = paving.clone();
+    moved.pending[0].region.0[0] = Interval::new(10.0, 11.0);
+    let mut bits = paving.clone();
+    bits.pending[0].proven = 0b10;
+    for (bad, expected) in [
+        (dropped, "covered by no box"),
+        (twice, "overlap"),
+        (moved, "not inside"),
+        (bits, "do not exist"),
+    ] {
+        write_checkpoint(path, inputs, s, &bad).unwrap();
+        let e = read_checkpoint(path).unwrap_err().to_string();
+        assert!(e.contains(expected), "{expected}: {e}");
+    }
 }
 
 #[test]
@@ -130,8 +165,7 @@ fn interruption_by_the_progress_callback_keeps_pending_boxes() {
     let p = pave(&problem, &settings(0.1), region(), &mut |_| {
         calls += 1;
         calls < 3
-    })
-    .unwrap();
+    });
     assert_eq!(p.status, Status::Interrupted);
     assert!(!p.pending.is_empty());
     let v = p.volumes();
@@ -151,7 +185,7 @@ fn time_budget_stops_with_status() {
     s.max_time_s = Some(0.2);
     let big = IntervalBox::new(vec![Interval::new(-20.0, 20.0); 6]);
     let t = std::time::Instant::now();
-    let p = pave(&problem, &s, big, &mut |_| true).unwrap();
+    let p = pave(&problem, &s, big, &mut |_| true);
     assert_eq!(p.status, Status::TimedOut);
     assert!(t.elapsed().as_secs_f64() < 5.0);
 }
@@ -161,15 +195,14 @@ fn refinement_keeps_every_decided_box() {
     let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
     let gw = CableLength::new(&robot);
     let problem = Problem::new(vec![&gw]);
-    let coarse = pave(&problem, &settings(0.4), region(), &mut |_| true).unwrap();
+    let coarse = pave(&problem, &settings(0.4), region(), &mut |_| true);
     assert!(!coarse.undetermined.is_empty());
     let refined = pave_resume(
         &problem,
         &settings(0.1),
         refine(coarse.clone()),
         &mut |_| true,
-    )
-    .unwrap();
+    );
     assert_eq!(refined.status, Status::Complete);
     assert!(
         refined.inside[..coarse.inside.len()] == coarse.inside[..],
@@ -184,7 +217,7 @@ fn refinement_keeps_every_decided_box() {
     assert!((vr.inside + vr.outside + vr.undetermined - vr.total).abs() < 1e-9 * vr.total);
     // Refining at ε/4 directly from scratch decides the same volume up to the
     // order of bisections: the refined paving is as complete.
-    let direct = pave(&problem, &settings(0.1), region(), &mut |_| true).unwrap();
+    let direct = pave(&problem, &settings(0.1), region(), &mut |_| true);
     assert!((direct.volumes().undetermined - vr.undetermined).abs() <= 0.5 * vc.undetermined);
 }
 
@@ -195,11 +228,11 @@ fn certify_stops_at_the_first_outside_box() {
     let problem = Problem::new(vec![&gw]);
     let mut s = settings(0.1);
     s.traversal = Traversal::Certify;
-    let p = pave(&problem, &s, region(), &mut |_| true).unwrap();
+    let p = pave(&problem, &s, region(), &mut |_| true);
     assert_eq!(p.status, Status::WitnessFound);
     let w = p.witness.expect("a witness");
     assert_eq!(w.constraint, 0);
-    let full = pave(&problem, &settings(0.1), region(), &mut |_| true).unwrap();
+    let full = pave(&problem, &settings(0.1), region(), &mut |_| true);
     assert!(
         full.evaluated > p.evaluated,
         "certify does less work than an exhaustive run"

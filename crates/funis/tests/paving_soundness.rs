@@ -51,7 +51,7 @@ fn check(
 
 fn run(constraint: &dyn Constraint, region: IntervalBox, eps: Vec<f64>) -> Paving {
     let problem = Problem::new(vec![constraint]);
-    let paving = pave(&problem, &PaveSettings::new(eps), region, &mut |_| true).unwrap();
+    let paving = pave(&problem, &PaveSettings::new(eps), region, &mut |_| true);
     assert_eq!(paving.status, Status::Complete);
     let v = paving.volumes();
     assert!(
@@ -134,8 +134,7 @@ fn conjunction_paving_is_sound() {
         &PaveSettings::new(eps),
         thesis6_region(),
         &mut |_| true,
-    )
-    .unwrap();
+    );
     let mut rng = Rng(4);
     for _ in 0..SAMPLES / 2 {
         let r = sample_robot(&robot, &mut rng);
@@ -168,7 +167,7 @@ fn shaving_and_minimal_measure_pavings_are_sound() {
         s.shaving_slices = slices;
         s.measure = measure;
         let problem = Problem::new(vec![&incl]);
-        let paving = pave(&problem, &s, region.clone(), &mut |_| true).unwrap();
+        let paving = pave(&problem, &s, region.clone(), &mut |_| true);
         assert_eq!(paving.status, Status::Complete);
         let v = paving.volumes();
         assert!(

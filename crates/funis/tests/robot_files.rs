@@ -138,3 +138,23 @@ fn job_errors_name_the_key() {
         "{e}"
     );
 }
+
+/// Issue 12: a job file where a robot file is expected, and the reverse,
+/// are named for what they are.
+#[test]
+fn a_job_is_not_a_robot_and_a_robot_is_not_a_job() {
+    let job = std::fs::read_to_string(example("thesis6/analysis.toml")).unwrap();
+    let doc = Document::from_text(Path::new("analysis.toml"), &job);
+    let e = parse_robot(&doc).unwrap_err().to_string();
+    assert!(
+        e.contains("this is a job file") && e.contains("a robot file is expected"),
+        "{e}"
+    );
+    let robot = std::fs::read_to_string(example("thesis6/robot.toml")).unwrap();
+    let doc = Document::from_text(Path::new("robot.toml"), &robot);
+    let e = parse_job(&doc).unwrap_err().to_string();
+    assert!(
+        e.contains("this is a robot file") && e.contains("a job file is expected"),
+        "{e}"
+    );
+}

@@ -28,7 +28,12 @@
 //!   finite-difference Jacobian.
 //!
 //! Both backtrack on `‖r‖`, stop when `‖r‖ ≤ 1e-9·(weight + ‖w_ext‖)` and
-//! report non-convergence as [`Error::NoConvergence`]. The nominal values
+//! report non-convergence as [`Error::NoConvergence`]. Both report whether
+//! the equilibrium found is stable (module `stability`: Newton converges to
+//! unstable equilibria as readily as to stable ones); the forward problem
+//! also reports its pose with principal angles and how far it lies from the
+//! start (several equilibria may exist: the one found need not be the one
+//! the robot reaches). The nominal values
 //! (midpoints) of every parameter are used; a cable without an axial
 //! stiffness is inextensible, one without a linear mass (or of a robot
 //! whose `cable_model` is `elastic`) massless (a segment). Each cable's role: *taut* when its horizontal force per unit
@@ -36,6 +41,7 @@
 //! otherwise (thesis eq. 3.42, the definition of the weak cable
 //! configurations, [`super::inverse_model_over_box`]).
 
+use super::stability::{pose_distance, principal_angles, stability, StabilityReport};
 use super::{solve_end_force, CableProperties, CableRole, Catenary};
 use crate::robot::{inverse_kinematics, CableModel, Geometry, Pose, Robot};
 use crate::statics::{nominal_weight_wrench, tension_distribution, TensionMethod};
@@ -82,6 +88,11 @@ pub struct StaticState {
     pub residual: f64,
     /// Newton iterations.
     pub iterations: u32,
+    /// Whether the equilibrium is stable.
+    pub stability: StabilityReport,
+    /// The forward problem's distance from its start: position (m) and
+    /// rotation angle (rad); `None` for the inverse problem.
+    pub moved_from_start: Option<[f64; 2]>,
 }
 
 impl StaticState {
@@ -268,11 +279,16 @@ pub fn inverse_geometrico_static(
             ))
         },
     )?;
+    let l0 = solved.unknowns;
     Ok(StaticState {
         pose,
         cables: solved.cables,
         residual: solved.residual,
         iterations: solved.iterations,
+        stability: stability(pose, &|x| {
+            Ok(equilibrium(robot, &props, &geometry, x, &l0, applied)?.1)
+        })?,
+        moved_from_start: None,
     })
 }
 
@@ -407,11 +423,14 @@ pub fn forward_geometrico_static(
             ))
         },
     )?;
+    let pose = principal_angles(as_pose(&solved.unknowns));
     Ok(StaticState {
-        pose: as_pose(&solved.unknowns),
+        pose,
         cables: solved.cables,
         residual: solved.residual,
         iterations: solved.iterations,
+        stability: stability(pose, &|x| Ok(at(&x)?.1))?,
+        moved_from_start: Some(pose_distance(start, pose)),
     })
 }
 
@@ -493,6 +512,11 @@ mod tests {
                 forward.pose
             );
         }
+        // A hanging platform: stable (issue 12), about 7 cm from the start.
+        assert_eq!(inverse.stability.stability, super::super::Stability::Stable);
+        assert_eq!(forward.stability.stability, super::super::Stability::Stable);
+        let [moved, turned] = forward.moved_from_start.unwrap();
+        assert!((moved - 0.0866).abs() < 1e-3 && (turned - 0.0245).abs() < 1e-3);
     }
 
     #[test]

@@ -12,6 +12,7 @@ mod geometrico_static;
 mod sag;
 mod slack;
 mod slenderness;
+mod stability;
 mod weak_configurations;
 
 pub use attack_angle::{attack_angle_bounds, cos_attack_angle};
@@ -26,7 +27,8 @@ pub use geometrico_static::{
 };
 pub use slack::{akb_delta, akb_end_force, extreme_height, longest_slack_length};
 pub use slenderness::{level_span_sag_ratio, max_sag_ratio, shortest_length_ratio};
+pub use stability::{pose_distance, principal_angles, Stability, StabilityReport};
 pub use weak_configurations::{
-    inverse_model_over_box, operated_model_over_box, slack_weight_wrench, BoxInverseModel,
-    CableEnclosure, CableRole, WeakConfiguration,
+    inverse_model_over_box, slack_weight_wrench, BoxInverseModel, CableEnclosure, CableRole,
+    WeakConfiguration,
 };

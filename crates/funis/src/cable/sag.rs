@@ -18,6 +18,12 @@
 //!
 //! clamped to `[u, v]`, and the maximum sag is `MS_[u,v] = sg(x_uv)·sag(s_ms)`
 //! (eq. 3.11). (The thesis writes `ΔF_z(0)` for `V(0)`.)
+//!
+//! MS is a distance to the chord's *line*. A slack cable whose tangent at an
+//! end points back behind that end (a cable that first dips below A before
+//! rising to B above it) comes farther from the *segment* AB than that:
+//! [`Catenary::max_distance_to_chord`] gives the distance to the segment,
+//! the one a clearance is read from (issue 12).
 
 use super::Catenary;
 
@@ -61,6 +67,53 @@ impl Catenary {
     }
 }
 
+impl Catenary {
+    /// The largest distance (m) between the cable and its chord *segment*
+    /// AB: [`Catenary::max_sag`] of the whole cable where every point
+    /// projects onto the segment (the tangents at both ends point forward
+    /// along the chord: the projection then grows monotonically, the tangent
+    /// turning by less than π), else the maximum over the cable of the
+    /// distance to the segment, by sampling and a golden-section refinement
+    /// (floats: a report, not a bound).
+    #[must_use]
+    pub fn max_distance_to_chord(&self) -> f64 {
+        let b = self.end_point();
+        let h = self.force.horizontal;
+        let forward = |v: f64| h * b[0] + v * b[1] >= 0.0;
+        if forward(self.vertical_tension(0.0)) && forward(self.force.vertical) {
+            return self.max_sag(0.0, 1.0);
+        }
+        let length2 = b[0] * b[0] + b[1] * b[1];
+        let distance = |s: f64| {
+            let p = self.at(s);
+            let t = if length2 > 0.0 {
+                ((p[0] * b[0] + p[1] * b[1]) / length2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            (p[0] - t * b[0]).hypot(p[1] - t * b[1])
+        };
+        const SAMPLES: usize = 256;
+        let step = 1.0 / SAMPLES as f64;
+        let best = (0..=SAMPLES)
+            .map(|k| k as f64 * step)
+            .max_by(|&x, &y| distance(x).total_cmp(&distance(y)))
+            .unwrap_or(0.0);
+        // Golden sections on the two steps around the best sample.
+        let (mut lo, mut hi) = ((best - step).max(0.0), (best + step).min(1.0));
+        let ratio = 0.5 * (5f64.sqrt() - 1.0);
+        for _ in 0..60 {
+            let (m1, m2) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
+            if distance(m1) < distance(m2) {
+                lo = m1;
+            } else {
+                hi = m2;
+            }
+        }
+        distance(0.5 * (lo + hi)).max(distance(best))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use crate::cable::{solve_end_force, CableProperties};
@@ -87,6 +140,33 @@ mod tests {
                 prop_assert!(ms >= -1e-12 * l0, "MS must be ≥ 0: {ms}");
             }
         }
+    }
+
+    /// Issue 12: a slack cable under a nearly vertical chord dips 0.24 m
+    /// below A, where its distance to the chord's line is 8 mm; the
+    /// distance to the segment says so, and equals MS for a taut cable.
+    #[test]
+    fn a_cable_dipping_below_its_end_is_far_from_its_segment() {
+        let props = CableProperties {
+            weight_per_length: 1.0,
+            axial_stiffness: 1e6,
+        };
+        let (c, _) = solve_end_force(props, [0.01, 10.0], 10.5).unwrap();
+        assert!((c.max_sag(0.0, 1.0) - 0.008).abs() < 5e-4);
+        // The direct model: 10⁵ points and their distance to the segment.
+        let b = c.end_point();
+        let brute = (0..=100_000)
+            .map(|k| {
+                let p = c.point(c.unstretched_length * f64::from(k) / 1e5);
+                let t = ((p[0] * b[0] + p[1] * b[1]) / (b[0] * b[0] + b[1] * b[1])).clamp(0.0, 1.0);
+                (p[0] - t * b[0]).hypot(p[1] - t * b[1])
+            })
+            .fold(0.0f64, f64::max);
+        let d = c.max_distance_to_chord();
+        assert!(d >= brute && d < brute + 1e-5, "{d} vs {brute}");
+        assert!(d > 0.2, "{d}");
+        let (taut, _) = solve_end_force(props, [10.0, -3.0], 10.5).unwrap();
+        assert_eq!(taut.max_distance_to_chord(), taut.max_sag(0.0, 1.0));
     }
 
     #[test]

@@ -74,8 +74,9 @@
 //!
 //! Gravity along −z (a robot whose `cable_model` is `elastic` has massless
 //! cables here); every cable's unstretched length at most its
-//! `length_max` (which bounds its weight) and its tension at B at most its
-//! `tension_max` (or `breaking_load`; unbounded if neither is given).
+//! `length_max` (which bounds its weight) and its tension at B within
+//! `[tension_min, tension_max]` (`tension_max` or `breaking_load`;
+//! unbounded if neither is given, which the model's notes say).
 //! Equilibria beyond these limits are not commandable and not enclosed.
 
 use crate::interval::Interval;
@@ -145,6 +146,9 @@ pub struct BoxInverseModel {
     pub configurations: Vec<WeakConfiguration>,
     /// How many candidate configurations were proven impossible.
     pub excluded: usize,
+    /// The limits the robot does not give and the enclosures left unbounded
+    /// for want of them.
+    pub notes: Vec<String>,
 }
 
 /// One cable's data over the box.
@@ -305,7 +309,11 @@ impl BoxSystem {
 /// The weak cable configurations possible over the pose box `region` under
 /// the platform's weight and the applied wrench `applied` (N, N·m about Q,
 /// world frame; an interval each), with enclosures for each (see the module
-/// documentation).
+/// documentation), for the robot operated within every limit it gives:
+/// `length_max`, `tension_min` (so that slack and barely taut cables are
+/// left out where it is above their weight) and `tension_max` (or
+/// `breaking_load`). Where a limit is missing, [`BoxInverseModel::notes`]
+/// says which enclosures it leaves unbounded.
 ///
 /// # Errors
 ///
@@ -316,39 +324,45 @@ pub fn inverse_model_over_box(
     region: &[Interval],
     applied: &[Interval; 6],
 ) -> Result<BoxInverseModel, Error> {
-    box_model(robot, region, applied, false)
+    box_model(robot, region, applied)
 }
 
-/// The same restricted to equilibria where every tension at B is at least
-/// the cable's `tension_min`: the robot operated within its limits, so that
-/// slack cables (and cables barely taut) are left out.
-///
-/// # Errors
-///
-/// As [`inverse_model_over_box`].
-pub fn operated_model_over_box(
-    robot: &Robot,
-    region: &[Interval],
-    applied: &[Interval; 6],
-) -> Result<BoxInverseModel, Error> {
-    box_model(robot, region, applied, true)
+/// What a missing limit leaves unbounded, per cable (1-based in the text):
+/// the cables without `tension_max` (nor `breaking_load`) whose tension the
+/// equilibrium alone does not bound in some configuration.
+fn missing_limits(cables: &[BoxCable], configurations: &[WeakConfiguration]) -> Vec<String> {
+    (0..cables.len())
+        .filter(|&i| {
+            cables[i].max_tension.is_infinite()
+                && configurations.iter().any(|c| {
+                    let e = &c.cables[i];
+                    !(e.end_tension.hi().is_finite() && e.unstretched_length.lo() > 0.0)
+                })
+        })
+        .map(|i| {
+            format!(
+                "cable {}: no tension_max (nor breaking_load), and the equilibrium alone does not bound its tension: its tension and forces are unbounded above and its unstretched length is not bounded away from 0; give a tension_max to bound them",
+                i + 1
+            )
+        })
+        .collect()
 }
 
 fn box_model(
     robot: &Robot,
     region: &[Interval],
     applied: &[Interval; 6],
-    tension_floor: bool,
 ) -> Result<BoxInverseModel, Error> {
     let system = BoxSystem::new(robot, region, applied)?;
     let (cables, polytope) = (&system.cables, &system.polytope);
     let m = cables.len();
     let roles_open: Vec<CableRole> = vec![CableRole::Undetermined; m];
-    let Some(open) = refine(polytope, cables, &roles_open, tension_floor, PASSES) else {
+    let Some(open) = refine(polytope, cables, &roles_open, true, PASSES) else {
         return Ok(BoxInverseModel {
             roles: roles_open,
             configurations: Vec::new(),
             excluded: 1,
+            notes: Vec::new(),
         });
     };
     let roles: Vec<CableRole> = cables
@@ -379,16 +393,17 @@ fn box_model(
             };
         }
         // One LP first: most impossible candidates end there.
-        if proven_empty(polytope, cables, &chosen, tension_floor) {
+        if proven_empty(polytope, cables, &chosen, true) {
             excluded += 1;
             continue;
         }
-        match refine(polytope, cables, &chosen, tension_floor, PASSES) {
+        match refine(polytope, cables, &chosen, true, PASSES) {
             Some(cables) => configurations.push(WeakConfiguration { cables }),
             None => excluded += 1,
         }
     }
     Ok(BoxInverseModel {
+        notes: missing_limits(cables, &configurations),
         roles,
         configurations,
         excluded,
@@ -662,7 +677,7 @@ mod tests {
             prop_assert!(new_weight.contains(weight));
             prop_assert!(e.unstretched_length.contains(l0), "L0 = {l0} outside {:?}", e.unstretched_length);
             prop_assert!(e.end_tension.contains(cat.tension(l0)));
-            let sag = cat.max_sag(0.0, 1.0);
+            let sag = cat.max_distance_to_chord();
             prop_assert!(e.max_sag.contains(sag), "sag {sag} outside {:?}", e.max_sag);
         }
     }

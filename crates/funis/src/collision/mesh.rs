@@ -63,12 +63,16 @@ impl Default for Placement {
     }
 }
 
-/// A mesh of a job: its STL file, placement and profile error (m), loaded
-/// once (and again after deserialisation, e.g. when a run resumes).
+/// A mesh of a job: its STL file (and the SHA-256 of its contents),
+/// placement and profile error (m), loaded once (and again after
+/// deserialisation, checked against the digest).
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct MeshSource {
     /// The STL file.
     pub file: PathBuf,
+    /// SHA-256 (hex) of the file's contents when it was read: what a result
+    /// or a checkpoint depends on, wherever the file lies.
+    pub sha256: String,
     /// Its placement.
     pub placement: Placement,
     /// Largest distance between the real surface and the mesh, either side (m).
@@ -79,10 +83,21 @@ pub struct MeshSource {
 
 impl PartialEq for MeshSource {
     fn eq(&self, other: &Self) -> bool {
-        self.file == other.file
+        self.sha256 == other.sha256
             && self.placement == other.placement
             && self.profile_error == other.profile_error
     }
+}
+
+/// The file's bytes and their SHA-256 (hex).
+fn read_with_digest(file: &Path) -> Result<(Vec<u8>, String), MeshError> {
+    use sha2::Digest;
+    let bytes = std::fs::read(file).map_err(|e| MeshError::Read {
+        file: file.display().to_string(),
+        message: e.to_string(),
+    })?;
+    let digest = crate::solver::hex(&sha2::Sha256::digest(&bytes));
+    Ok((bytes, digest))
 }
 
 impl MeshSource {
@@ -96,12 +111,14 @@ impl MeshSource {
         placement: Placement,
         profile_error: f64,
     ) -> Result<MeshSource, MeshError> {
-        let mesh = Arc::new(Mesh::from_stl(&file, placement, profile_error)?);
+        let (bytes, sha256) = read_with_digest(&file)?;
+        let mesh = Mesh::from_stl_bytes(&file, &bytes, placement, profile_error)?;
         Ok(MeshSource {
             file,
+            sha256,
             placement,
             profile_error,
-            mesh: Some(mesh),
+            mesh: Some(Arc::new(mesh)),
         })
     }
 
@@ -109,16 +126,24 @@ impl MeshSource {
     ///
     /// # Errors
     ///
-    /// [`MeshError`] if the file no longer reads.
+    /// [`MeshError`] if the file no longer reads or its contents changed.
     pub fn mesh(&self) -> Result<Arc<Mesh>, MeshError> {
-        match &self.mesh {
-            Some(m) => Ok(Arc::clone(m)),
-            None => Ok(Arc::new(Mesh::from_stl(
-                &self.file,
-                self.placement,
-                self.profile_error,
-            )?)),
+        if let Some(m) = &self.mesh {
+            return Ok(Arc::clone(m));
         }
+        let (bytes, sha256) = read_with_digest(&self.file)?;
+        if sha256 != self.sha256 {
+            return Err(MeshError::Read {
+                file: self.file.display().to_string(),
+                message: "the file changed since the job was read (read the job again)".into(),
+            });
+        }
+        Ok(Arc::new(Mesh::from_stl_bytes(
+            &self.file,
+            &bytes,
+            self.placement,
+            self.profile_error,
+        )?))
     }
 }
 
@@ -158,13 +183,29 @@ impl Mesh {
         placement: Placement,
         profile_error: f64,
     ) -> Result<Mesh, MeshError> {
+        let (bytes, _) = read_with_digest(path)?;
+        Mesh::from_stl_bytes(path, &bytes, placement, profile_error)
+    }
+
+    /// The mesh of the STL contents `bytes` of the file `path` (named in
+    /// errors); see [`Mesh::from_stl`].
+    ///
+    /// # Errors
+    ///
+    /// [`MeshError`] naming the file and the first problem.
+    pub fn from_stl_bytes(
+        path: &Path,
+        bytes: &[u8],
+        placement: Placement,
+        profile_error: f64,
+    ) -> Result<Mesh, MeshError> {
         let file = path.display().to_string();
         let read = |message: String| MeshError::Read {
             file: file.clone(),
             message,
         };
-        let mut f = std::fs::File::open(path).map_err(|e| read(e.to_string()))?;
-        let stl = stl_io::read_stl(&mut f).map_err(|e| read(e.to_string()))?;
+        let stl =
+            stl_io::read_stl(&mut std::io::Cursor::new(bytes)).map_err(|e| read(e.to_string()))?;
         let vertices = stl.vertices.iter().map(|v| v.0.map(f64::from)).collect();
         let triangles = stl
             .faces

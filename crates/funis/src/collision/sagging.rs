@@ -31,7 +31,7 @@
 //! its assumptions (each L0 ≤ length_max, each tension ≤ tension_max), and
 //! the robot is taken as operated within its tension limits: only
 //! equilibria with every tension at B of at least its `tension_min` are
-//! considered ([`crate::cable::operated_model_over_box`]; slack and barely
+//! considered ([`crate::cable::inverse_model_over_box`]; slack and barely
 //! taut cables, which may hang metres below their chords, are left out). A box where no
 //! configuration is left (no static equilibrium there) is left
 //! undetermined. Its cost (an LP per bound, tenths of a second per box)
@@ -466,7 +466,7 @@ fn every_pair(
 /// not finite.
 #[must_use]
 fn shapes(robot: &Robot, region: &[Interval]) -> Option<Shapes> {
-    let model = crate::cable::operated_model_over_box(robot, region, &[Interval::ZERO; 6]).ok()?;
+    let model = crate::cable::inverse_model_over_box(robot, region, &[Interval::ZERO; 6]).ok()?;
     if model.configurations.is_empty() {
         return None;
     }

@@ -23,6 +23,14 @@ pub fn read_job(path: &Path) -> Result<Job, FileError> {
 /// job file's folder).
 pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
     doc.with_root(|root| {
+        if let Some(v) = ["platform", "cable", "cable_defaults"]
+            .iter()
+            .find_map(|k| root.get(k))
+        {
+            return Err(v.error(
+                "this is a robot file (it has [platform] and [[cable]]); a job file is expected here (with robot = \"…\", [workspace] and [[constraint]])",
+            ));
+        }
         root.deny_unknown(&[
             "name",
             "robot",
@@ -64,7 +72,8 @@ pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
         let solver = solver_value.as_ref().map(|v| v.as_table()).transpose()?;
         let output_value = root.get("output");
         let output = output_value.as_ref().map(|v| v.as_table()).transpose()?;
-        let (settings, output_dir) = parse_settings(solver.as_ref(), output.as_ref(), &name)?;
+        let (settings, output_dir, checkpoint_every_s) =
+            parse_settings(solver.as_ref(), output.as_ref(), &name)?;
         Ok(Job {
             name,
             robot_file,
@@ -72,6 +81,8 @@ pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
             workspace,
             constraints,
             settings,
+            checkpoint: Some(output_dir.join("checkpoint.json")),
+            checkpoint_every_s,
             output_dir,
         })
     })
@@ -271,7 +282,7 @@ fn parse_settings(
     solver: Option<&Table<'_>>,
     output: Option<&Table<'_>>,
     name: &str,
-) -> Result<(PaveSettings, PathBuf), FileError> {
+) -> Result<(PaveSettings, PathBuf, f64), FileError> {
     let mut eps_position = 0.05;
     let mut eps_orientation = 2.0f64.to_radians();
     let mut s = PaveSettings::new(Vec::new());
@@ -331,17 +342,17 @@ fn parse_settings(
         eps_orientation,
     ];
     let mut dir = PathBuf::from("funis-out").join(name);
+    let mut checkpoint_every_s = crate::workspace::DEFAULT_CHECKPOINT_EVERY_S;
     if let Some(t) = output {
         t.deny_unknown(&["dir", "checkpoint_every_s"])?;
         if let Some(v) = t.get("dir") {
             dir = PathBuf::from(v.as_str()?);
         }
         if let Some(v) = t.get("checkpoint_every_s") {
-            s.checkpoint_every_s = positive(&v)?;
+            checkpoint_every_s = positive(&v)?;
         }
     }
-    s.checkpoint = Some(dir.join("checkpoint.json"));
-    Ok((s, dir))
+    Ok((s, dir, checkpoint_every_s))
 }
 
 /// Length of cable from its attachment point that `cable_platform` does not

@@ -29,6 +29,15 @@ pub fn read_robot(path: &Path) -> Result<Robot, FileError> {
 /// Validates the robot described by `doc`.
 pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
     doc.with_root(|root| {
+        // Issue 12: a job file given where a robot file is expected.
+        if let Some(v) = ["robot", "workspace", "constraint"]
+            .iter()
+            .find_map(|k| root.get(k))
+        {
+            return Err(v.error(
+                "this is a job file (it has robot, [workspace] and [[constraint]]); a robot file is expected here (with [platform] and [[cable]]): give the robot file the job names",
+            ));
+        }
         root.deny_unknown(&[
             "name",
             "gravity",

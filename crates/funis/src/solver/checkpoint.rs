@@ -1,7 +1,17 @@
 //! Checkpoints of paver runs, written atomically, and their loading.
+//!
+//! A checkpoint records what its paving depends on (`inputs`: the caller's
+//! description of the robot, the constraints, the workspace and the
+//! settings that change decisions) and a SHA-256 digest of its contents'
+//! JSON text, written once and hashed as written. Reading it back checks the digest (a file modified or damaged
+//! after it was written is refused) and that its boxes partition the
+//! paving's initial box ([`super::check_partition`]); whether its inputs are
+//! the caller's is for the caller to check (issue 12: a resume trusted a
+//! checkpoint that no longer matched its job).
 
 use super::{PaveSettings, Paving};
 use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -16,8 +26,8 @@ pub enum CheckpointError {
         /// The error.
         source: std::io::Error,
     },
-    /// The file is not a funis checkpoint.
-    #[error("checkpoint {path} is not a valid funis checkpoint: {message}")]
+    /// The file is not a funis checkpoint, or not one that can be trusted.
+    #[error("checkpoint {path} is not a valid funis checkpoint: {message} (run without --resume to start over)")]
     Format {
         /// The file.
         path: PathBuf,
@@ -26,18 +36,39 @@ pub enum CheckpointError {
     },
 }
 
-/// What a checkpoint file holds: the settings and the paving so far.
+/// What a checkpoint file holds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Checkpoint {
-    /// Format marker and version.
-    pub format: String,
+    /// What the paving depends on, as the caller described it.
+    pub inputs: serde_json::Value,
     /// Settings of the run.
     pub settings: PaveSettings,
     /// The paving, with its pending boxes.
     pub paving: Paving,
 }
 
-const FORMAT: &str = "funis-checkpoint-1";
+/// The file: a format marker, the SHA-256 (hex) of the body's JSON text, and
+/// the body (a [`Checkpoint`]) as that very text.
+#[derive(Serialize, Deserialize)]
+struct File<'a> {
+    format: String,
+    digest: String,
+    #[serde(borrow)]
+    body: &'a serde_json::value::RawValue,
+}
+
+const FORMAT: &str = "funis-checkpoint-2";
+
+/// The digest of a body's JSON text.
+fn digest(body: &str) -> String {
+    hex(&Sha256::digest(body.as_bytes()))
+}
+
+/// Lower-case hexadecimal of `bytes`.
+#[must_use]
+pub fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
 
 /// Writes `contents` to `path` atomically: a temporary file in the same
 /// folder, flushed to disk, then renamed over the target.
@@ -60,42 +91,73 @@ pub fn write_atomically(path: &Path, contents: &[u8]) -> std::io::Result<()> {
     std::fs::rename(&tmp, path)
 }
 
-/// Writes a checkpoint of `paving` (JSON; floats round-trip exactly).
+/// Writes a checkpoint of `paving` with the `inputs` it depends on (JSON;
+/// floats round-trip exactly).
 pub fn write_checkpoint(
     path: &Path,
+    inputs: &serde_json::Value,
     settings: &PaveSettings,
     paving: &Paving,
 ) -> Result<(), CheckpointError> {
-    let cp = Checkpoint {
-        format: FORMAT.into(),
-        settings: settings.clone(),
-        paving: paving.clone(),
-    };
-    let json = serde_json::to_vec(&cp).map_err(|e| CheckpointError::Format {
+    let format_error = |e: serde_json::Error| CheckpointError::Format {
         path: path.into(),
         message: e.to_string(),
-    })?;
+    };
+    #[derive(Serialize)]
+    struct Body<'b> {
+        inputs: &'b serde_json::Value,
+        settings: &'b PaveSettings,
+        paving: &'b Paving,
+    }
+    let body = serde_json::to_string(&Body {
+        inputs,
+        settings,
+        paving,
+    })
+    .map_err(format_error)?;
+    let raw = serde_json::value::RawValue::from_string(body).map_err(format_error)?;
+    let file = File {
+        format: FORMAT.into(),
+        digest: digest(raw.get()),
+        body: &raw,
+    };
+    let json = serde_json::to_vec(&file).map_err(format_error)?;
     write_atomically(path, &json).map_err(|source| CheckpointError::Io {
         path: path.into(),
         source,
     })
 }
 
-/// Reads a checkpoint written by [`write_checkpoint`].
+/// Reads a checkpoint written by [`write_checkpoint`], with its digest and
+/// its partition of the initial box checked.
 pub fn read_checkpoint(path: &Path) -> Result<Checkpoint, CheckpointError> {
     let bytes = std::fs::read(path).map_err(|source| CheckpointError::Io {
         path: path.into(),
         source,
     })?;
-    let cp: Checkpoint = serde_json::from_slice(&bytes).map_err(|e| CheckpointError::Format {
+    let invalid = |message: String| CheckpointError::Format {
         path: path.into(),
-        message: e.to_string(),
-    })?;
-    if cp.format != FORMAT {
-        return Err(CheckpointError::Format {
-            path: path.into(),
-            message: format!("format {:?}, expected {FORMAT:?}", cp.format),
-        });
+        message,
+    };
+    #[derive(Deserialize)]
+    struct Marker {
+        format: Option<String>,
     }
+    let marker: Marker = serde_json::from_slice(&bytes).map_err(|e| invalid(e.to_string()))?;
+    if marker.format.as_deref() != Some(FORMAT) {
+        return Err(invalid(format!(
+            "format {:?}, expected {FORMAT:?} (written by another version of funis)",
+            marker.format
+        )));
+    }
+    let file: File = serde_json::from_slice(&bytes).map_err(|e| invalid(e.to_string()))?;
+    if digest(file.body.get()) != file.digest {
+        return Err(invalid(
+            "its contents do not match their digest: the file was modified or damaged after funis wrote it".into(),
+        ));
+    }
+    let cp: Checkpoint =
+        serde_json::from_str(file.body.get()).map_err(|e| invalid(e.to_string()))?;
+    cp.paving.check_consistency().map_err(invalid)?;
     Ok(cp)
 }

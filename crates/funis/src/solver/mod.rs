@@ -4,16 +4,18 @@ mod bisection;
 mod checkpoint;
 mod constraint;
 mod hc4;
+mod partition;
 mod pave;
 mod paving;
 mod shaving;
 
 pub use bisection::{choose_dimension, is_small, Bisection, Measure};
 pub use checkpoint::{
-    read_checkpoint, write_atomically, write_checkpoint, Checkpoint, CheckpointError,
+    hex, read_checkpoint, write_atomically, write_checkpoint, Checkpoint, CheckpointError,
 };
 pub use constraint::{Constraint, Verdict};
 pub use hc4::{Expr, ExprBuilder, NodeId, Revision, MAX_NODES};
+pub use partition::check_partition;
 pub use pave::{pave, pave_resume, refine, PaveSettings, Problem, Progress, Traversal};
 pub use paving::{BoxTable, Counts, OutsideBox, Paving, PendingBox, Status, Volumes};
 pub use shaving::shave;

@@ -5,6 +5,10 @@
 //! batch order. Because the batch size does not depend on the number of
 //! threads, the paving, the witness and every count are the same with one
 //! thread or many.
+//!
+//! The paver computes; it stores nothing. Its caller sees the paving after
+//! every batch ([`Progress::paving`]) and writes checkpoints if it wants
+//! to (the job layer does, `workspace::analysis`).
 
 use super::{
     bisection::{choose_dimension, is_small},
@@ -14,8 +18,7 @@ use super::{
 use crate::interval::IntervalBox;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::path::PathBuf;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 /// Goal of the traversal (thesis 2.1.6).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -65,10 +68,6 @@ pub struct PaveSettings {
     /// Boxes evaluated in parallel per step; fixed so that results do not
     /// depend on the number of threads.
     pub batch_size: usize,
-    /// Where to write checkpoints during the run (atomically), if anywhere.
-    pub checkpoint: Option<PathBuf>,
-    /// Seconds between checkpoints.
-    pub checkpoint_every_s: f64,
 }
 
 impl PaveSettings {
@@ -84,15 +83,13 @@ impl PaveSettings {
             max_boxes: None,
             max_time_s: None,
             batch_size: 256,
-            checkpoint: None,
-            checkpoint_every_s: 30.0,
         }
     }
 }
 
 /// What a progress callback sees after every batch.
 #[derive(Clone, Copy, Debug)]
-pub struct Progress {
+pub struct Progress<'a> {
     /// Boxes evaluated so far.
     pub evaluated: u64,
     /// Fraction of the initial volume decided or below ε (0 to 1).
@@ -103,6 +100,8 @@ pub struct Progress {
     pub outside: u64,
     /// Undetermined boxes so far.
     pub undetermined: u64,
+    /// The paving as it stands (e.g. to write a checkpoint of it).
+    pub paving: &'a Paving,
 }
 
 /// A problem for the paver: the conjunction of constraints, cheapest first.
@@ -250,11 +249,9 @@ pub fn pave_resume(
     settings: &PaveSettings,
     mut paving: Paving,
     progress: &mut dyn FnMut(&Progress) -> bool,
-) -> Result<Paving, super::CheckpointError> {
+) -> Paving {
     let start = Instant::now();
     let elapsed_before = paving.elapsed_s;
-    let mut last_checkpoint = Instant::now();
-    let mut last_write_s = 0.0f64;
     let active = paving.active_dimensions();
     let volumes = paving.volumes();
     let total = volumes.total;
@@ -340,28 +337,15 @@ pub fn pave_resume(
             inside: paving.inside.len() as u64,
             outside: paving.outside.len() as u64,
             undetermined: paving.undetermined.len() as u64,
+            paving: &paving,
         };
         if !progress(&report) {
             paving.status = Status::Interrupted;
             break;
         }
-        if let Some(path) = &settings.checkpoint {
-            // At most every `checkpoint_every_s`, and never more than a tenth
-            // of the time in writing (large pavings make large files).
-            let every = settings.checkpoint_every_s.max(10.0 * last_write_s);
-            if last_checkpoint.elapsed() >= Duration::from_secs_f64(every) {
-                let t = Instant::now();
-                super::write_checkpoint(path, settings, &paving)?;
-                last_write_s = t.elapsed().as_secs_f64();
-                last_checkpoint = Instant::now();
-            }
-        }
     }
     paving.elapsed_s = elapsed_before + start.elapsed().as_secs_f64();
-    if let Some(path) = &settings.checkpoint {
-        super::write_checkpoint(path, settings, &paving)?;
-    }
-    Ok(paving)
+    paving
 }
 
 /// Paves `initial` from scratch; see [`pave_resume`].
@@ -381,7 +365,7 @@ pub fn pave_resume(
 ///     }
 /// }
 /// let square = IntervalBox::new(vec![Interval::new(-2.0, 2.0); 2]);
-/// let paving = pave(&Problem::new(vec![&Disc]), &PaveSettings::new(vec![0.05, 0.05]), square, &mut |_| true).unwrap();
+/// let paving = pave(&Problem::new(vec![&Disc]), &PaveSettings::new(vec![0.05, 0.05]), square, &mut |_| true);
 /// let v = paving.volumes();
 /// assert_eq!(paving.status, Status::Complete);
 /// assert!(v.inside < std::f64::consts::PI && v.inside + v.undetermined > std::f64::consts::PI);
@@ -391,7 +375,7 @@ pub fn pave(
     settings: &PaveSettings,
     initial: IntervalBox,
     progress: &mut dyn FnMut(&Progress) -> bool,
-) -> Result<Paving, super::CheckpointError> {
+) -> Paving {
     let paving = Paving::start(initial, problem.names().to_vec());
     pave_resume(problem, settings, paving, progress)
 }

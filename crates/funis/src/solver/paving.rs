@@ -132,6 +132,51 @@ impl Paving {
         }
     }
 
+    /// Whether the paving is one the paver could have made: its boxes of
+    /// every kind partition the initial box exactly
+    /// ([`super::check_partition`]), every constraint index and every
+    /// proven bit refers to one of its constraints, and the witness is one
+    /// of its outside boxes.
+    ///
+    /// # Errors
+    ///
+    /// The first inconsistency, in words.
+    pub fn check_consistency(&self) -> Result<(), String> {
+        let n = self.constraint_names.len();
+        let mask = if n >= 64 { u64::MAX } else { (1u64 << n) - 1 };
+        let open = self.undetermined.iter().chain(&self.pending);
+        if let Some(b) = open.clone().find(|b| b.proven & !mask != 0) {
+            return Err(format!(
+                "box {:?} claims constraints proven that do not exist (bits {:#x}, {n} constraints)",
+                b.region, b.proven
+            ));
+        }
+        if let Some(b) = open.clone().find(|b| n > 0 && b.proven == mask) {
+            return Err(format!(
+                "box {:?} is left open with every constraint proven on it",
+                b.region
+            ));
+        }
+        if let Some(b) = self.outside.iter().find(|b| b.constraint >= n) {
+            return Err(format!(
+                "box {:?} is outside constraint {}, of {n}",
+                b.region, b.constraint
+            ));
+        }
+        if let Some(w) = &self.witness {
+            if !self.outside.contains(w) {
+                return Err("the witness is not one of the outside boxes".into());
+            }
+        }
+        let boxes: Vec<&IntervalBox> = self
+            .inside
+            .iter()
+            .chain(self.outside.iter().map(|b| &b.region))
+            .chain(open.map(|b| &b.region))
+            .collect();
+        super::check_partition(&self.initial, &boxes)
+    }
+
     /// The dimensions of non-zero width in the initial box: volumes are
     /// measured in these.
     #[must_use]

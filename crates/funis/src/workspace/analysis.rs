@@ -2,13 +2,14 @@
 //! required workspace, decide every constraint on every box (inheriting what
 //! is proven), and conclude valid / invalid / undetermined.
 
+use super::resume::Checkpointer;
 use super::{CableLength, Inclination, POSE_DIM};
 use crate::cable::CatenaryWorkspace;
 use crate::interval::{Interval, IntervalBox};
 use crate::robot::{CableModel, Robot};
 use crate::solver::{
-    pave_resume, CheckpointError, Constraint, OutsideBox, PaveSettings, Paving, Problem, Progress,
-    Status,
+    pave_resume, Checkpoint, CheckpointError, Constraint, OutsideBox, PaveSettings, Paving,
+    Problem, Progress, Status,
 };
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
@@ -260,10 +261,14 @@ pub struct Job {
     pub workspace: IntervalBox,
     /// The constraints to prove over the workspace.
     pub constraints: Vec<ConstraintSpec>,
-    /// Paver settings (ε, bisection, traversal, budgets, checkpoint).
+    /// Paver settings (ε, bisection, traversal, budgets).
     pub settings: PaveSettings,
     /// Folder for results and checkpoints.
     pub output_dir: PathBuf,
+    /// Where to write checkpoints during the run (atomically), if anywhere.
+    pub checkpoint: Option<PathBuf>,
+    /// Seconds between checkpoints.
+    pub checkpoint_every_s: f64,
 }
 
 impl Job {
@@ -311,6 +316,8 @@ impl Job {
             constraints,
             settings,
             output_dir: PathBuf::from("."),
+            checkpoint: None,
+            checkpoint_every_s: super::DEFAULT_CHECKPOINT_EVERY_S,
         }
     }
 
@@ -337,7 +344,7 @@ impl Job {
         job.settings.max_time_s = max_time_s.or(job.settings.max_time_s);
         job.settings.traversal = traversal.unwrap_or(job.settings.traversal);
         if let Some(dir) = output_dir {
-            job.settings.checkpoint = Some(dir.join("checkpoint.json"));
+            job.checkpoint = Some(dir.join("checkpoint.json"));
             job.output_dir = dir;
         }
         job
@@ -560,13 +567,14 @@ pub enum AnalysisError {
     Mismatch(String),
 }
 
-/// Runs the analysis of `job` from scratch, or continues `resume` (a paving
-/// of the same job read from a checkpoint; with `refine`, its undetermined
-/// boxes are bisected further at the job's ε, which may be smaller than the
-/// checkpoint's).
+/// Runs the analysis of `job` from scratch, or continues `resume` (a
+/// checkpoint of the same job, checked by [`super::resumed_paving`]; with
+/// `refine`, its undetermined boxes are bisected further at the job's ε,
+/// which may be smaller than the checkpoint's). Checkpoints are written to
+/// the job's checkpoint file during the run and at its end.
 pub fn analyze(
     job: &Job,
-    resume: Option<Paving>,
+    resume: Option<Checkpoint>,
     refine: bool,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Result<Analysis, AnalysisError> {
@@ -589,23 +597,23 @@ pub fn analyze(
         .collect::<Result<_, _>>()?;
     let problem = Problem::new(built.iter().map(|b| b.as_ref()).collect());
     let paving = match resume {
-        Some(p) => {
-            if p.initial != job.workspace || p.constraint_names != problem.names() {
-                return Err(AnalysisError::Mismatch(
-                    "different workspace or constraints (run without --resume to start over)"
-                        .into(),
-                ));
-            }
-            if refine {
-                crate::solver::refine(p)
-            } else {
-                p
-            }
-        }
+        Some(checkpoint) => super::resumed_paving(job, checkpoint, refine)?,
         None => Paving::start(job.workspace.clone(), problem.names().to_vec()),
     };
     let design = job.design_clashes()?;
-    let paving = pave_resume(&problem, &job.settings, paving, progress)?;
+    let mut checkpointer = Checkpointer::new(job);
+    let mut failure = None;
+    let paving = pave_resume(&problem, &job.settings, paving, &mut |p| {
+        if let Err(e) = checkpointer.maybe_save(p.paving) {
+            failure = Some(e);
+            return false;
+        }
+        progress(p)
+    });
+    if let Some(e) = failure {
+        return Err(e.into());
+    }
+    checkpointer.save(&paving)?;
     let mut analysis = conclude(paving, design);
     analysis.culprit = analysis
         .witness

@@ -4,6 +4,7 @@ mod analysis;
 mod cable_length;
 mod inclination;
 mod pose_box;
+mod resume;
 
 pub use analysis::{
     analyze, conclude, evaluate_poses, explain_pose, Analysis, AnalysisError, AnalysisVerdict,
@@ -12,3 +13,4 @@ pub use analysis::{
 pub use cable_length::CableLength;
 pub use inclination::Inclination;
 pub use pose_box::{chord_offset, orientation, position, POSE_DIM, POSE_NAMES};
+pub use resume::{resumed_paving, DEFAULT_CHECKPOINT_EVERY_S};

@@ -122,8 +122,7 @@ pub fn complete_paving(constraint: &dyn Constraint, region: IntervalBox, eps: Ve
         &PaveSettings::new(eps),
         region,
         &mut |_| true,
-    )
-    .unwrap();
+    );
     assert_eq!(paving.status, Status::Complete);
     assert!(
         !paving.inside.is_empty() && !paving.outside.is_empty(),
