@@ -319,12 +319,14 @@ pub fn solve_end_force(
     let mut cat = make(h, v);
     let mut r = residual_vector(&cat, chord);
     let mut norm = r[0].hypot(r[1]);
-    // Newton runs until the force itself has converged (a full step that
-    // changes it by less than a few ulps) or no step improves the closure:
-    // a closure tolerance alone stops too early for stiff or near-taut
-    // cables, whose stretch is comparable to it (issue 12). The tolerance
-    // only accepts the result.
+    // Newton runs until the force itself has converged, not only until the
+    // closure is within the tolerance, which is comparable to the stretch of
+    // stiff or near-taut cables (issue 12): once within it, full steps go on
+    // while they shrink quadratically, and stop when they no longer do (the
+    // rounding floor of the end point) or change the force by less than
+    // 1e-13 of it.
     let mut iterations = 0;
+    let mut previous_step = f64::INFINITY;
     while iterations < 60 {
         iterations += 1;
         let [[a, b], [cc, d]] = cat.flexibility();
@@ -334,15 +336,22 @@ pub fn solve_end_force(
         }
         let dh = -(d * r[0] - b * r[1]) / det;
         let dv = -(-cc * r[0] + a * r[1]) / det;
+        let size = dh.abs().max(dv.abs());
+        let polishing = norm <= tol;
+        if polishing && (size <= 1e-13 * h.hypot(v) || size >= 0.5 * previous_step) {
+            break;
+        }
+        previous_step = size;
         // Damping: H may shrink by at most a factor 10 per step (it stays
-        // positive), then backtracking on the residual.
+        // positive), then backtracking on the residual — but for the full
+        // steps of the polish, whose residuals are rounding noise.
         let mut step = if h + dh < 0.1 * h { 0.9 * h / -dh } else { 1.0 };
         let mut improved = false;
-        for _ in 0..40 {
+        for _ in 0..if polishing { 1 } else { 40 } {
             let trial = make(h + step * dh, v + step * dv);
             let rt = residual_vector(&trial, chord);
             let nt = rt[0].hypot(rt[1]);
-            if nt.is_finite() && nt < norm {
+            if nt.is_finite() && (nt < norm || (polishing && nt <= tol)) {
                 h += step * dh;
                 v += step * dv;
                 cat = trial;
@@ -353,8 +362,7 @@ pub fn solve_end_force(
             }
             step *= 0.5;
         }
-        let settled = step == 1.0 && dh.abs().max(dv.abs()) <= 4.0 * f64::EPSILON * h.hypot(v);
-        if !improved || settled || norm == 0.0 {
+        if !improved {
             break;
         }
     }
