@@ -80,14 +80,7 @@ fn check_box(robot: &Robot, region: [Interval; 6], seed: u64) -> (BoxInverseMode
             seen.no_convergence += 1;
             continue;
         };
-        let within = state.cables.iter().zip(&r.cables).all(|(s, c)| {
-            let l0 = s.catenary.unstretched_length;
-            let tb = s.catenary.tension(l0);
-            l0 <= c.length_max.hi()
-                && c.tension_max.is_none_or(|t| tb <= t.hi())
-                && c.tension_min.is_none_or(|t| tb >= t.lo())
-        });
-        if !within {
+        if !common::within_limits(&state, &r) {
             seen.beyond_limits += 1;
             continue;
         }

@@ -67,14 +67,7 @@ fn operated_equilibria(
             skipped += 1;
             continue;
         };
-        let operated = state.cables.iter().zip(&r.cables).all(|(s, c)| {
-            let l0 = s.catenary.unstretched_length;
-            let tb = s.catenary.tension(l0);
-            l0 <= c.length_max.hi()
-                && c.tension_max.is_none_or(|t| tb <= t.hi())
-                && c.tension_min.is_none_or(|t| tb >= t.lo())
-        });
-        if !operated {
+        if !common::within_limits(&state, &r) {
             skipped += 1;
             continue;
         }

@@ -181,3 +181,16 @@ pub fn position_box(x: (f64, f64), y: (f64, f64), z: (f64, f64)) -> IntervalBox 
         Interval::ZERO,
     ])
 }
+
+/// Whether the exact equilibrium `state` of `robot` is operated within the
+/// robot's limits (each L0 ≤ length_max, each tension at B within
+/// [tension_min, tension_max]): what the enclosures over boxes assume.
+pub fn within_limits(state: &funis::cable::StaticState, robot: &Robot) -> bool {
+    state.cables.iter().zip(&robot.cables).all(|(s, c)| {
+        let l0 = s.catenary.unstretched_length;
+        let tb = s.catenary.tension(l0);
+        l0 <= c.length_max.hi()
+            && c.tension_max.is_none_or(|t| tb <= t.hi())
+            && c.tension_min.is_none_or(|t| tb >= t.lo())
+    })
+}
