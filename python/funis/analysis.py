@@ -292,7 +292,32 @@ def analyze(
     return Analysis._from_native(native)
 
 
-def _constraint_list(constraints: str | Sequence[Any]) -> list[tuple[str, list[tuple[str, float]]]]:
+class TomlText(str):
+    """A parameter value already in TOML syntax (the command line's ``key=value`` text), passed to
+    the core as written so that its decimals are enclosed as in job files."""
+
+
+def _toml_value(v: Any) -> str:
+    """A Python parameter value in TOML syntax (floats by their shortest repr, which the core
+    encloses as the decimal it reads, like a job file's)."""
+    if isinstance(v, TomlText):
+        return str(v)
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float, np.integer, np.floating)):
+        x = float(v) if isinstance(v, (float, np.floating)) else int(v)
+        if isinstance(x, float) and not math.isfinite(x):
+            return "nan" if x != x else ("inf" if x > 0 else "-inf")
+        return repr(x)
+    if isinstance(v, (str, PathLike)):
+        return json.dumps(str(v), ensure_ascii=False)
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    raise InvalidArgumentError(f"a constraint parameter is a number, a string or a list of them, got {v!r}")
+
+
+def _constraint_list(constraints: str | Sequence[Any]) -> list[tuple[str, list[tuple[str, str]]]]:
+    """Constraints as ``(kind, [(key, value in TOML syntax)])`` for the core's registry."""
     if isinstance(constraints, str) or (
         isinstance(constraints, tuple) and len(constraints) == 2 and isinstance(constraints[1], dict)
     ):
@@ -303,7 +328,7 @@ def _constraint_list(constraints: str | Sequence[Any]) -> list[tuple[str, list[t
             out.append((c, []))
         else:
             name, params = c
-            out.append((name, [(k, float(v)) for k, v in dict(params).items()]))
+            out.append((name, [(str(k), _toml_value(v)) for k, v in dict(params).items()]))
     return out
 
 

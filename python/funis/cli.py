@@ -23,7 +23,7 @@ from rich.table import Table
 
 from . import __version__
 from ._files import json_text, output_lock
-from .analysis import POSE_NAMES, Analysis, Job, analyze, pave
+from .analysis import POSE_NAMES, Analysis, Job, TomlText, analyze, pave
 from .errors import FunisError, InvalidArgumentError
 from .progress import progress_bar
 from .robot import BoxInverseModel, CatenaryEquilibrium, Robot
@@ -65,17 +65,30 @@ def _parse_region(text: str, degrees: bool) -> list[tuple[float, float]]:
     return region
 
 
-def _parse_constraint(text: str) -> tuple[str, dict[str, float]]:
+def _parse_constraint(text: str) -> tuple[str, dict[str, TomlText]]:
+    """``NAME[:KEY=VALUE,...]``, each value in TOML syntax (commas inside brackets or quotes do not
+    split): ``inclination:max_deg=38``, ``wfw:wrench=["0 ± 10",0,0,0,0,0]``."""
     name, _, params = text.partition(":")
-    values: dict[str, float] = {}
-    for item in filter(None, params.split(",")):
+    values: dict[str, TomlText] = {}
+    items, depth, quote, start = [], 0, "", 0
+    for i, ch in enumerate(params):
+        if quote:
+            quote = "" if ch == quote and params[i - 1] != "\\" else quote
+        elif ch in "\"'":
+            quote = ch
+        elif ch in "[{":
+            depth += 1
+        elif ch in "]}":
+            depth -= 1
+        elif ch == "," and depth == 0:
+            items.append(params[start:i])
+            start = i + 1
+    items.append(params[start:])
+    for item in filter(str.strip, items):
         key, eq, value = item.partition("=")
-        try:
-            values[key.strip()] = float(value)
-        except ValueError:
-            raise InvalidArgumentError(f"--constraint {text!r}: parameters are key=number, e.g. inclination:max_deg=45") from None
-        if not eq:
-            raise InvalidArgumentError(f"--constraint {text!r}: parameters are key=number")
+        if not eq or not key.strip() or not value.strip():
+            raise InvalidArgumentError(f"--constraint {text!r}: parameters are key=value, e.g. inclination:max_deg=45")
+        values[key.strip()] = TomlText(value.strip())
     return name.strip(), values
 
 

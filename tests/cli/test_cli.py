@@ -207,16 +207,16 @@ def test_cable_cable_job_pave_and_collide(tmp_path) -> None:
     assert d["details"] == [{"constraint": "cable_cable", "verdict": "outside", "culprit": "cables 6 and 8 meet"}]
     run("collide", job, "--deg", pose.format(-29.2), check_code=0)
     # From the command line, with a radius (m): thicker cables, a wider undetermined band.
-    d = json.loads(run("pave", "examples/cogiro/robot.toml", "--constraint", "cable_cable:radius=0.01",
+    d = json.loads(run("pave", "examples/cogiro/robot.toml", "--constraint", "cable_cable:cable_radius=0.01",
                        "--region=-1:1,-1:1,2:3,0:0,0:0,0:0", "--eps", "0.5,1", "--json", "--out", str(tmp_path / "b.npz"),
                        check_code=0).stdout)
     assert d["counts"]["inside"] > 0 and d["counts"]["undetermined"] == 0
     p = run("pave", "examples/cogiro/robot.toml", "--constraint", "cable_cable:width=1", "--region",
             "0:1,0:1,1:2,0:0,0:0,0:0", "--eps", "0.5,1", "--out", str(tmp_path / "x.npz"), check_code=2)
-    assert "no parameter width" in p.stderr and "Traceback" not in p.stderr
-    p = run("pave", "examples/cogiro/robot.toml", "--constraint", "cable_cable:radius=-0.01", "--region",
+    assert "`width`: unknown key" in p.stderr and "Traceback" not in p.stderr
+    p = run("pave", "examples/cogiro/robot.toml", "--constraint", "cable_cable:cable_radius=-0.01", "--region",
             "0:1,0:1,1:2,0:0,0:0,0:0", "--eps", "0.5,1", "--out", str(tmp_path / "n.npz"), check_code=2)
-    assert "radius must be a length" in p.stderr and "Traceback" not in p.stderr
+    assert "expected a cable radius ≥ 0 (m)" in p.stderr and "Traceback" not in p.stderr
     # Sagging cables: each in a cylinder around its chord of the radius the inverse model bounds; the
     # pose just clear of the straight cables is no longer proven so.
     catenary = tmp_path / "catenary.toml"

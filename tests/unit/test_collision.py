@@ -35,5 +35,5 @@ def test_sagging_cables_from_python(tmp_path) -> None:
 
 def test_pave_cable_cable() -> None:
     region = [(-1, 1), (-1, 1), (2, 3), (0, 0), (0, 0), (0, 0)]
-    paving = funis.pave("examples/cogiro/robot.toml", [("cable_cable", {"radius": 0.01})], region, [0.5, 0.02])
+    paving = funis.pave("examples/cogiro/robot.toml", [("cable_cable", {"cable_radius": 0.01})], region, [0.5, 0.02])
     assert paving.verdict == "valid" and paving.constraints == ["cable_cable"]

@@ -2,10 +2,12 @@
 //! the error mapping and the module; no logic (each function converts its
 //! arguments and calls one core function).
 
+use funis::analysis::Analysis;
+use funis::constraints::ConstraintSpec;
 use funis::interval::{apply_named, Interval, IntervalBox};
+use funis::job::{read_checkpoint, Job};
 use funis::robot::{inverse_kinematics, Geometry, Robot};
-use funis::solver::{read_checkpoint, BoxTable, PaveSettings, Progress};
-use funis::workspace::{analyze, Analysis, ConstraintSpec, Job};
+use funis::solver::{BoxTable, PaveSettings, Progress};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -25,6 +27,7 @@ fn to_py_err(e: funis::Error) -> PyErr {
                     ("line", line.to_string()),
                 ],
             ),
+            funis::io::FileError::Parameter { .. } => ("InvalidArgumentError", vec![]),
             funis::io::FileError::Invalid {
                 file, line, key, ..
             } => (
@@ -36,12 +39,16 @@ fn to_py_err(e: funis::Error) -> PyErr {
                 ],
             ),
         },
-        funis::Error::Analysis(funis::workspace::AnalysisError::Mesh(
+        funis::Error::Analysis(funis::analysis::AnalysisError::Mesh(
             funis::collision::MeshError::Read { file, .. }
             | funis::collision::MeshError::Invalid { file, .. },
-        )) => ("InputFileError", vec![("file", file.clone())]),
+        ))
+        | funis::Error::Mesh(
+            funis::collision::MeshError::Read { file, .. }
+            | funis::collision::MeshError::Invalid { file, .. },
+        ) => ("InputFileError", vec![("file", file.clone())]),
         funis::Error::Analysis(_) => ("AnalysisError", vec![]),
-        funis::Error::Checkpoint(_) => ("CheckpointError", vec![]),
+        funis::Error::Checkpoint(_) | funis::Error::Mismatch(_) => ("CheckpointError", vec![]),
         funis::Error::InvalidArgument(_) => ("InvalidArgumentError", vec![]),
         funis::Error::NoConvergence(_) => ("ConvergenceError", vec![]),
     };
@@ -326,7 +333,7 @@ impl PyJob {
     /// The robot.
     #[getter]
     fn robot(&self) -> PyRobot {
-        PyRobot(self.0.robot.clone())
+        PyRobot(self.0.task.robot.clone())
     }
 
     /// The output folder.
@@ -359,7 +366,7 @@ impl PyJob {
         output_dir: Option<PathBuf>,
     ) -> PyResult<PyJob> {
         let traversal = traversal.map(parse_traversal).transpose()?;
-        Ok(PyJob(funis::workspace::Job::with_settings(
+        Ok(PyJob(Job::with_settings(
             &self.0,
             eps_position,
             eps_orientation,
@@ -482,7 +489,7 @@ fn read_robot(path: PathBuf) -> PyResult<PyRobot> {
 /// Reads and validates a job file (and its robot file).
 #[pyfunction]
 fn read_job(path: PathBuf) -> PyResult<PyJob> {
-    core(funis::io::read_job(&path)).map(PyJob)
+    core(funis::job::read_job(&path)).map(PyJob)
 }
 
 /// Runs a job's analysis; `resume` names a checkpoint to continue, `refine`
@@ -499,7 +506,7 @@ fn run_analysis(
 ) -> PyResult<PyAnalysis> {
     let start = resume.map(|p| core(read_checkpoint(&p))).transpose()?;
     let job = &job.0;
-    let out = run_parallel(py, threads, progress, |cb| analyze(job, start, refine, cb))?;
+    let out = run_parallel(py, threads, progress, |cb| job.run(start, refine, cb))?;
     core(out).map(PyAnalysis)
 }
 
@@ -511,7 +518,7 @@ fn run_analysis(
 fn pave(
     py: Python<'_>,
     robot: &PyRobot,
-    constraints: Vec<(String, Vec<(String, f64)>)>,
+    constraints: Vec<(String, Vec<(String, String)>)>,
     lo: Vec<f64>,
     hi: Vec<f64>,
     eps: Vec<f64>,
@@ -532,16 +539,22 @@ fn pave(
     settings.max_time_s = max_time_s;
     let mut job = Job::for_region(robot.0.clone(), specs, region, settings);
     job.checkpoint = checkpoint;
-    let out = run_parallel(py, threads, progress, |cb| analyze(&job, None, false, cb))?;
+    let out = run_parallel(py, threads, progress, |cb| job.run(None, false, cb))?;
     core(out).map(PyAnalysis)
 }
 
 /// Constraints given from Python as `(name, [(parameter, value)])`.
-fn constraint_specs(constraints: &[(String, Vec<(String, f64)>)]) -> PyResult<Vec<ConstraintSpec>> {
+/// Constraints given as `(kind, [(parameter, value in TOML syntax)])`,
+/// read by the registry as job files are (mesh files relative to the
+/// current folder).
+fn constraint_specs(
+    constraints: &[(String, Vec<(String, String)>)],
+) -> PyResult<Vec<ConstraintSpec>> {
+    let here = std::path::Path::new(".");
     core(
         constraints
             .iter()
-            .map(|(n, p)| ConstraintSpec::from_name(n, p))
+            .map(|(kind, p)| ConstraintSpec::from_pairs(kind, p, here))
             .collect::<Result<Vec<_>, _>>(),
     )
 }
@@ -553,7 +566,7 @@ fn constraint_specs(constraints: &[(String, Vec<(String, f64)>)]) -> PyResult<Ve
 fn evaluate_poses<'py>(
     py: Python<'py>,
     robot: &PyRobot,
-    constraints: Vec<(String, Vec<(String, f64)>)>,
+    constraints: Vec<(String, Vec<(String, String)>)>,
     poses: numpy::PyReadonlyArray2<'py, f64>,
     threads: usize,
 ) -> PyResult<Bound<'py, PyArray1<i8>>> {
@@ -565,13 +578,13 @@ fn evaluate_poses<'py>(
 /// it fails or is undecided: `[(name, code, culprit or None)]`.
 #[pyfunction]
 fn explain_job_pose(job: &PyJob, pose: [f64; 6]) -> PyResult<Vec<(String, i8, Option<String>)>> {
-    let explained = core(funis::workspace::explain_pose(
-        &job.0.robot,
-        &job.0.constraints,
+    let task = &job.0.task;
+    let explained = core(funis::analysis::explain_pose(
+        &task.robot,
+        &task.constraints,
         pose,
     ))?;
-    Ok(job
-        .0
+    Ok(task
         .constraints
         .iter()
         .zip(explained)
@@ -596,7 +609,13 @@ fn evaluate_job_poses<'py>(
     poses: numpy::PyReadonlyArray2<'py, f64>,
     threads: usize,
 ) -> PyResult<Bound<'py, PyArray1<i8>>> {
-    verdict_codes(py, &job.0.robot, &job.0.constraints, &poses, threads)
+    verdict_codes(
+        py,
+        &job.0.task.robot,
+        &job.0.task.constraints,
+        &poses,
+        threads,
+    )
 }
 
 fn verdict_codes<'py>(
@@ -619,7 +638,7 @@ fn verdict_codes<'py>(
         .map(|r| std::array::from_fn(|k| r[k]))
         .collect();
     let verdicts = run_parallel(py, threads, None, |_| {
-        funis::workspace::evaluate_poses(robot, specs, &rows)
+        funis::analysis::evaluate_poses(robot, specs, &rows)
     })?
     .map_err(|e| to_py_err(e.into()))?;
     let codes = verdicts.into_iter().map(verdict_code).collect();

@@ -11,7 +11,8 @@
 //! on the thesis's 6-cable robot around its U0 with the same offsets.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use funis::collision::{Mesh, Placement, PlatformObstacle};
+use funis::collision::{Mesh, Placement};
+use funis::constraints::PlatformObstacle;
 use funis::interval::Interval;
 use funis::solver::{Constraint, Verdict};
 use std::hint::black_box;
@@ -145,7 +146,7 @@ fn cable_obstacle(
     dog_file: &std::path::Path,
     decisive: &mut serde_json::Map<String, serde_json::Value>,
 ) {
-    use funis::collision::CableObstacle;
+    use funis::constraints::CableObstacle;
     let (robot, u0) = thesis_robot();
     let probe = Mesh::from_stl(dog_file, Placement::default(), 0.001).unwrap();
     let root = probe.tree().root_aabb();
@@ -230,7 +231,7 @@ impl Constraint for DesignChecks {
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
-        let positions = funis::workspace::position(region);
+        let positions = funis::robot::position(region);
         let obstacles: Vec<(usize, &Mesh)> =
             self.obstacle.iter().map(|m| (0, m.as_ref())).collect();
         let clashes = funis::collision::design_clashes(&self.robot, &positions, &obstacles);
@@ -267,7 +268,7 @@ fn cable_cable(c: &mut Criterion, decisive: &mut serde_json::Map<String, serde_j
             decisive,
         );
     }
-    let constraint = funis::collision::CableCable::new(&robot, None);
+    let constraint = funis::constraints::CableCable::new(&robot, None);
     for (domain, half) in DOMAINS {
         let cases = boxes_around(u0, half);
         decisive.insert(
@@ -291,7 +292,7 @@ fn cable_cable(c: &mut Criterion, decisive: &mut serde_json::Map<String, serde_j
 /// `l_j` (as shares of their initial domains): min, mean, standard
 /// deviation, max.
 fn contraction_statistics(
-    constraint: &funis::collision::CableCable,
+    constraint: &funis::constraints::CableCable,
     cases: &[Vec<Interval>],
 ) -> serde_json::Value {
     let all: Vec<Option<[f64; 2]>> = cases
@@ -324,7 +325,7 @@ fn cable_platform(
     decisive: &mut serde_json::Map<String, serde_json::Value>,
 ) {
     let (robot, u0) = thesis_robot();
-    let constraint = funis::collision::CablePlatform::new(&robot, Arc::clone(solo), None, 0.02);
+    let constraint = funis::constraints::CablePlatform::new(&robot, Arc::clone(solo), None, 0.02);
     for (domain, half) in DOMAINS {
         let cases = boxes_around(u0, half);
         let bench = format!("collision/cable_platform_{domain}_3375");

@@ -3,10 +3,10 @@
 //! `cargo bench -p funis --bench geometric_workspace` (or `make bench`).
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use funis::constraints::CableLength;
 use funis::interval::{Interval, IntervalBox, RotationBox};
 use funis::io::read_robot;
 use funis::solver::{pave, Constraint, PaveSettings, Problem};
-use funis::workspace::CableLength;
 use std::hint::black_box;
 use std::path::PathBuf;
 

@@ -1,18 +1,17 @@
 //! Runs the analysis of a job file and prints a summary (a development aid;
 //! the user-facing command is `funis analyze`).
-use funis::io::read_job;
-use funis::workspace::analyze;
+use funis::analysis::analyze;
+use funis::job::read_job;
 
 fn main() {
     let path = std::env::args()
         .nth(1)
         .expect("usage: analyze_job JOB.toml");
-    let mut job = read_job(std::path::Path::new(&path)).unwrap_or_else(|e| {
+    let job = read_job(std::path::Path::new(&path)).unwrap_or_else(|e| {
         eprintln!("{e}");
         std::process::exit(2)
     });
-    job.checkpoint = None;
-    let a = analyze(&job, None, false, &mut |_| true).expect("analysis");
+    let a = analyze(&job.task, &job.settings, None, &mut |_| true).expect("analysis");
     let v = a.paving.volumes();
     println!(
         "{:?} status {:?} counts {:?} inside {:.4} outside {:.4} undetermined {:.4} total {:.4} time {:.2}s",

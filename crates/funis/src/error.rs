@@ -1,9 +1,10 @@
-//! The errors the library returns to its callers (one enum over every area,
-//! mapped one to one onto Python exceptions by the binding).
+//! The errors the library returns to its callers: one enum over every
+//! layer's, mapped one to one onto Python exceptions by the binding.
 
+use crate::analysis::AnalysisError;
+use crate::collision::MeshError;
 use crate::io::FileError;
-use crate::solver::CheckpointError;
-use crate::workspace::AnalysisError;
+use crate::job::{CheckpointError, JobError};
 
 /// Any error of funis.
 #[derive(Debug, thiserror::Error)]
@@ -11,12 +12,18 @@ pub enum Error {
     /// A robot or job file is missing, malformed or invalid.
     #[error(transparent)]
     File(#[from] FileError),
+    /// A mesh cannot be read or is invalid.
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
     /// An analysis could not run with these inputs.
     #[error(transparent)]
     Analysis(#[from] AnalysisError),
     /// A checkpoint could not be written or read.
     #[error(transparent)]
     Checkpoint(#[from] CheckpointError),
+    /// A checkpoint does not belong to the job resumed.
+    #[error("the checkpoint does not match this job: {0}")]
+    Mismatch(String),
     /// An argument of an API call is invalid (the message says which and why).
     #[error("{0}")]
     InvalidArgument(String),
@@ -24,4 +31,14 @@ pub enum Error {
     /// problem and why: no equilibrium exists, or the iterations failed).
     #[error("{0}")]
     NoConvergence(String),
+}
+
+impl From<JobError> for Error {
+    fn from(e: JobError) -> Error {
+        match e {
+            JobError::Analysis(e) => Error::Analysis(e),
+            JobError::Checkpoint(e) => Error::Checkpoint(e),
+            JobError::Mismatch(m) => Error::Mismatch(m),
+        }
+    }
 }

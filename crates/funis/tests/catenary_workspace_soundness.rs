@@ -7,7 +7,8 @@
 mod common;
 
 use common::{example, point_robot, Rng};
-use funis::cable::{inverse_geometrico_static, CatenaryWorkspace};
+use funis::cable::inverse_geometrico_static;
+use funis::constraints::CatenaryWorkspace;
 use funis::interval::{IVec3, Interval, IntervalBox};
 use funis::io::read_robot;
 use funis::robot::{CableModel, Robot};

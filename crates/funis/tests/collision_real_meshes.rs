@@ -10,7 +10,8 @@
 mod common;
 
 use common::{complete_paving, paving_sample, Rng};
-use funis::collision::{Mesh, Placement, PlatformObstacle};
+use funis::collision::{Mesh, Placement};
+use funis::constraints::PlatformObstacle;
 use funis::interval::{Interval, IntervalBox};
 use parry3d_f64::math::{Pose, Rotation, Vector};
 use parry3d_f64::query::{intersection_test, PointQuery};

@@ -9,7 +9,8 @@ mod common;
 
 use common::meshes::{bumpy_sphere, shells_mesh, shifted, Part, Solid};
 use common::{complete_paving, paving_sample, to_world, Rng};
-use funis::collision::{box_mesh, PlatformObstacle};
+use funis::collision::box_mesh;
+use funis::constraints::PlatformObstacle;
 use funis::interval::{Interval, IntervalBox};
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::shape::Segment;
@@ -82,7 +83,7 @@ fn platform_obstacle_paving_is_sound() {
 /// outside them; in boxes declared colliding, a cable touches or ends inside.
 #[test]
 fn cable_obstacle_paving_is_sound() {
-    use funis::collision::CableObstacle;
+    use funis::constraints::CableObstacle;
     use funis::io::read_robot;
     use funis::robot::{inverse_kinematics, Geometry};
 
@@ -164,7 +165,7 @@ platform_point = [0.0, -0.3, 0.2]
 
 #[test]
 fn cable_cable_paving_is_sound() {
-    use funis::collision::CableCable;
+    use funis::constraints::CableCable;
     use funis::io::{parse_robot, Document};
     use parry3d_f64::query::details::distance_segment_segment;
 
@@ -244,7 +245,7 @@ platform_point = [-0.1, 0.1, 0.2]
 /// shell, listed first) between the cables.
 #[test]
 fn cable_platform_paving_is_sound() {
-    use funis::collision::CablePlatform;
+    use funis::constraints::CablePlatform;
     use funis::interval::rotation_matrix_f64;
     use funis::io::{parse_robot, Document};
 

@@ -6,13 +6,13 @@
 mod common;
 
 use common::example;
+use funis::constraints::{CableLength, Inclination};
 use funis::interval::{Interval, IntervalBox};
 use funis::io::read_robot;
+use funis::job::{read_checkpoint, write_checkpoint};
 use funis::solver::{
-    pave, pave_resume, read_checkpoint, refine, write_checkpoint, Bisection, PaveSettings, Paving,
-    Problem, Status, Traversal,
+    pave, pave_resume, refine, Bisection, PaveSettings, Paving, Problem, Status, Traversal,
 };
-use funis::workspace::{CableLength, Inclination};
 
 fn region() -> IntervalBox {
     common::position_box((-1.0, 5.0), (-1.0, 4.0), (-2.0, 3.0))
@@ -237,4 +237,33 @@ fn certify_stops_at_the_first_outside_box() {
         full.evaluated > p.evaluated,
         "certify does less work than an exhaustive run"
     );
+}
+
+/// Issue 13: a paving stopped at several points, its pending boxes split
+/// into 1 to 7 parts continued apart and merged back, holds exactly the
+/// boxes of one run (in canonical order), the same count of evaluations and
+/// the same status.
+#[test]
+fn split_and_merged_pavings_equal_one_run() {
+    let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
+    let gw = CableLength::new(&robot);
+    let incl = Inclination::new(&robot, Interval::ZERO, Interval::point(1.0));
+    let problem = Problem::new(vec![&gw, &incl]);
+    let full = pave(&problem, &settings(0.1), region(), &mut |_| true).canonical();
+    assert_eq!(full.status, Status::Complete);
+    for stop_after in [1, 64, 500, 2000] {
+        for parts in [1, 2, 3, 7] {
+            let mut s = settings(0.1);
+            s.max_boxes = Some(stop_after);
+            let mut base = pave(&problem, &s, region(), &mut |_| true);
+            let continued: Vec<Paving> = base
+                .split(parts)
+                .into_iter()
+                .map(|p| pave_resume(&problem, &settings(0.1), p, &mut |_| true))
+                .collect();
+            base.merge(continued);
+            let merged = base.canonical();
+            same_boxes(&full, &merged);
+        }
+    }
 }

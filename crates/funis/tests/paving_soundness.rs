@@ -7,11 +7,11 @@ mod common;
 use common::{
     cable_length_holds, example, inclination_holds, paving_sample, position_box, sample_robot, Rng,
 };
+use funis::constraints::{CableLength, Inclination};
 use funis::interval::{Interval, IntervalBox};
 use funis::io::read_robot;
 use funis::robot::Robot;
 use funis::solver::{pave, Constraint, PaveSettings, Paving, Problem, Status};
-use funis::workspace::{CableLength, Inclination};
 
 const SAMPLES: usize = 10_000;
 

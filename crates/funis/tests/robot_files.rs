@@ -4,7 +4,8 @@
 mod common;
 
 use common::example;
-use funis::io::{parse_job, parse_robot, read_job, read_robot, Document, FileError};
+use funis::io::{parse_robot, read_robot, Document, FileError};
+use funis::job::{parse_job, read_job};
 use std::path::Path;
 
 fn robot_error(text: &str) -> String {

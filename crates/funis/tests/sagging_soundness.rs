@@ -99,7 +99,7 @@ fn operated_equilibria(
 /// radius and the profile error.
 #[test]
 fn sagging_cable_obstacle_is_sound() {
-    use funis::collision::CableObstacle;
+    use funis::constraints::CableObstacle;
     use funis::io::read_robot;
     use funis::robot::CableModel;
     use funis::solver::{Constraint, Verdict};
@@ -171,7 +171,7 @@ fn sagging_cable_obstacle_is_sound() {
 /// centimetres), which must not be declared free.
 #[test]
 fn sagging_cable_is_not_its_chord() {
-    use funis::collision::CableObstacle;
+    use funis::constraints::CableObstacle;
     use funis::io::read_robot;
     use funis::robot::{inverse_kinematics, CableModel, Geometry};
     use funis::solver::{Constraint, Verdict};
@@ -222,7 +222,7 @@ fn thesis6_as_designed() -> funis::robot::Robot {
 #[test]
 fn sagging_cable_sections_are_sound_and_useful() {
     use funis::cable::inverse_geometrico_static;
-    use funis::collision::CableObstacle;
+    use funis::constraints::CableObstacle;
     use funis::robot::{inverse_kinematics, Geometry};
     use funis::solver::{Constraint, Verdict};
 
@@ -354,7 +354,7 @@ fn polyline_distance(p: &[[f64; 3]], q: &[[f64; 3]]) -> f64 {
 /// farther apart than the sum of their radii.
 #[test]
 fn sagging_cable_cable_is_sound() {
-    use funis::collision::CableCable;
+    use funis::constraints::CableCable;
     use funis::io::read_robot;
     use funis::robot::CableModel;
     use funis::solver::Constraint;
@@ -406,7 +406,7 @@ fn sagging_cable_cable_is_sound() {
 /// cube by more than its radius and the margin.
 #[test]
 fn sagging_cable_platform_is_sound() {
-    use funis::collision::CablePlatform;
+    use funis::constraints::CablePlatform;
     use funis::interval::rotation_matrix_f64;
     use funis::solver::{Constraint, Verdict};
 

@@ -5,10 +5,11 @@
 mod common;
 
 use common::{complete_paving, example, paving_sample, point_robot, Rng};
+use funis::constraints::StaticEquilibrium;
 use funis::interval::{IVec3, Interval, IntervalBox};
 use funis::io::read_robot;
 use funis::robot::Robot;
-use funis::statics::{tension_distribution, StaticEquilibrium, TensionMethod};
+use funis::statics::{tension_distribution, TensionMethod};
 
 /// One robot drawn from the tolerance boxes, with tensions only bounded below
 /// by 0 (SEW).
@@ -81,10 +82,9 @@ fn sew_paving_of_cogiro_is_sound() {
 
 #[test]
 fn secw_paving_of_cogiro_is_sound() {
+    use funis::constraints::WrenchClosure;
     use funis::robot::Geometry;
-    use funis::statics::{
-        is_wrench_closure_f64, nominal_weight_wrench, wrench_matrix, WrenchClosure,
-    };
+    use funis::statics::{is_wrench_closure_f64, nominal_weight_wrench, wrench_matrix};
     let robot = cogiro_with_tolerances();
     let secw = WrenchClosure::static_equilibrium_closed(&robot);
     let paving = complete_paving(
@@ -110,8 +110,9 @@ fn secw_paving_of_cogiro_is_sound() {
 
 #[test]
 fn wcw_paving_of_ipanema2_is_sound() {
+    use funis::constraints::WrenchClosure;
     use funis::robot::Geometry;
-    use funis::statics::{is_wrench_closure_f64, wrench_matrix, WrenchClosure};
+    use funis::statics::{is_wrench_closure_f64, wrench_matrix};
     let robot = read_robot(&example("ipanema2/robot.toml")).unwrap();
     let region = common::position_box((-4.0, 4.0), (-3.0, 3.0), (2.0, 4.0));
     let wcw = WrenchClosure::new(&robot);
@@ -144,7 +145,7 @@ fn balances_every_vertex(robot: &Robot, pose: [f64; 6], half: [f64; 6]) -> bool 
 fn wfw_paving_of_ipanema2_with_a_full_wrench_box_is_sound() {
     // Every component uncertain: 64 vertices, decided by Rohn's vertex
     // systems. Each sample needs 64 LPs.
-    use funis::statics::WrenchFeasible;
+    use funis::constraints::WrenchFeasible;
     let robot = read_robot(&example("ipanema2/robot.toml")).unwrap();
     let half = [10.0, 10.0, 10.0, 1.0, 1.0, 1.0];
     let wrench = half.map(|h| Interval::new(-h, h));
@@ -165,7 +166,7 @@ fn wfw_paving_of_ipanema2_with_a_full_wrench_box_is_sound() {
 
 #[test]
 fn wfw_paving_of_ipanema2_is_sound() {
-    use funis::statics::WrenchFeasible;
+    use funis::constraints::WrenchFeasible;
     let robot = read_robot(&example("ipanema2/robot.toml")).unwrap();
     // Only f_z ∈ [−20, 20] N and m_x ∈ [−2, 2] N·m: four vertices.
     let mut wrench = [Interval::ZERO; 6];

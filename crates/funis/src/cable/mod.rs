@@ -2,11 +2,11 @@
 //! elastic catenary point-wise, the sag of its sections, its attack angle,
 //! interval enclosures over sets of cables, the exact geometrico-static
 //! problems of a robot with such cables, and its inverse model over pose
-//! boxes with the weak cable configurations.
+//! boxes with the weak cable configurations (the catenary SEW and WFW
+//! constraints built on it are in `crate::constraints`).
 
 mod attack_angle;
 mod catenary;
-mod catenary_workspaces;
 mod enclosure;
 mod geometrico_static;
 mod sag;
@@ -20,7 +20,6 @@ pub use catenary::{
     solve_end_force, solve_length_for_horizontal_force, solve_length_for_tension, CableProperties,
     Catenary, EndForce, SolveReport,
 };
-pub use catenary_workspaces::CatenaryWorkspace;
 pub use enclosure::CatenaryBox;
 pub use geometrico_static::{
     forward_geometrico_static, inverse_geometrico_static, CableState, StaticState,
@@ -28,6 +27,7 @@ pub use geometrico_static::{
 pub use slack::{akb_delta, akb_end_force, extreme_height, longest_slack_length};
 pub use slenderness::{level_span_sag_ratio, max_sag_ratio, shortest_length_ratio};
 pub use stability::{pose_distance, principal_angles, Stability, StabilityReport};
+pub(crate) use weak_configurations::{enclose_cable, proven_empty, BoxCable, BoxSystem};
 pub use weak_configurations::{
     inverse_model_over_box, slack_weight_wrench, BoxInverseModel, CableEnclosure, CableRole,
     WeakConfiguration,

@@ -80,9 +80,9 @@
 //! Equilibria beyond these limits are not commandable and not enclosed.
 
 use crate::interval::Interval;
+use crate::robot::{orientation, position};
 use crate::robot::{CableModel, Robot};
 use crate::statics::{star_wrench_matrix, verified_lower_bound, weight_wrench_enclosure};
-use crate::workspace::{orientation, position};
 use crate::Error;
 use nalgebra::DMatrix;
 
@@ -152,7 +152,7 @@ pub struct BoxInverseModel {
 }
 
 /// One cable's data over the box.
-pub(super) struct BoxCable {
+pub(crate) struct BoxCable {
     pub span: Interval,
     pub rise: Interval,
     pub chord: Interval,
@@ -165,7 +165,7 @@ pub(super) struct BoxCable {
 
 impl BoxCable {
     /// `[0, w·length_max]`: the cable's weight, and the first bound of `s`.
-    pub(super) fn weight_range(&self) -> Interval {
+    pub(crate) fn weight_range(&self) -> Interval {
         Interval::new(
             0.0,
             (self.weight_per_length * Interval::point(self.max_length)).hi(),
@@ -174,7 +174,7 @@ impl BoxCable {
 }
 
 /// The linear system of the module documentation, as `G·x ≤ h`.
-pub(super) struct Polytope {
+pub(crate) struct Polytope {
     g: DMatrix<f64>,
     h: Vec<f64>,
     m: usize,
@@ -183,7 +183,7 @@ pub(super) struct Polytope {
 impl Polytope {
     /// Rigorous bounds of every `T*_i` within `limits` (`T*` then `s`), or
     /// `None` when the polytope is proven empty.
-    pub(super) fn enclose(&self, limits: &[(f64, f64)]) -> Option<Vec<Interval>> {
+    pub(crate) fn enclose(&self, limits: &[(f64, f64)]) -> Option<Vec<Interval>> {
         if !consistent(limits) {
             return None;
         }
@@ -245,7 +245,7 @@ fn box_cables(robot: &Robot, region: &[Interval]) -> Result<Vec<BoxCable>, Error
 /// The equilibrium over a pose box as the linear system of the module
 /// documentation: `A·x = b` with `x = (T*, s)`, its interval columns, and
 /// the polytope of its solutions.
-pub(super) struct BoxSystem {
+pub(crate) struct BoxSystem {
     pub cables: Vec<BoxCable>,
     /// Columns of `A`: the `T*_i` ones, then the `s_i` ones.
     pub columns: Vec<[Interval; 6]>,
@@ -255,14 +255,14 @@ pub(super) struct BoxSystem {
 }
 
 impl BoxSystem {
-    pub(super) fn new(
+    pub(crate) fn new(
         robot: &Robot,
         region: &[Interval],
         applied: &[Interval; 6],
     ) -> Result<BoxSystem, Error> {
-        if region.len() != 6 {
+        if region.len() < 6 {
             return Err(Error::InvalidArgument(format!(
-                "a pose box has 6 sides, found {}",
+                "a pose box has 6 sides (x, y, z, roll, pitch, yaw), found {}",
                 region.len()
             )));
         }
@@ -413,7 +413,7 @@ fn box_model(
 /// Whether no equilibrium with the given roles exists in the box, proven by
 /// one verified LP (the dual bound of `min 0` above 0), with `s_i ∈ [0,
 /// w·length_max]`: the cheap test of [`refine`]'s first pass.
-pub(super) fn proven_empty(
+pub(crate) fn proven_empty(
     polytope: &Polytope,
     cables: &[BoxCable],
     roles: &[CableRole],
@@ -441,7 +441,7 @@ const PASSES: usize = 4;
 /// vertical forces `s_i` with the previous one's enclosures. With
 /// `tension_floor`, only equilibria with tensions at B of at least
 /// `tension_min` are considered (`T_B ≤ T*·C + s`).
-pub(super) fn refine(
+pub(crate) fn refine(
     polytope: &Polytope,
     cables: &[BoxCable],
     roles: &[CableRole],
@@ -544,7 +544,7 @@ fn limits(
 /// weights in `[a, b]` the mean lies within `κ·L0` of either end, `κ =
 /// √ρ/(1 + √ρ)`, `ρ = a/b ≥ T_min/T_max` along the cable (the extreme weight
 /// functions are two-valued; the bound holds for any ES).
-pub(super) fn enclose_cable(
+pub(crate) fn enclose_cable(
     c: &BoxCable,
     role: CableRole,
     t: Interval,

@@ -11,7 +11,7 @@
 //! so every robot of the tolerances collides) or **undetermined**. The
 //! design is proven free of them only when every check is apart.
 
-use super::cable_obstacle::{box_inside, box_meets};
+use super::sheath::{box_inside, box_meets};
 use super::Mesh;
 use crate::interval::IVec3;
 use crate::robot::Robot;

@@ -91,12 +91,11 @@ impl PartialEq for MeshSource {
 
 /// The file's bytes and their SHA-256 (hex).
 fn read_with_digest(file: &Path) -> Result<(Vec<u8>, String), MeshError> {
-    use sha2::Digest;
     let bytes = std::fs::read(file).map_err(|e| MeshError::Read {
         file: file.display().to_string(),
         message: e.to_string(),
     })?;
-    let digest = crate::solver::hex(&sha2::Sha256::digest(&bytes));
+    let digest = crate::io::sha256_hex(&bytes);
     Ok((bytes, digest))
 }
 

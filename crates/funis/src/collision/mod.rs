@@ -1,19 +1,16 @@
-//! Interference (thesis chapter 4, SPEC 5): validated meshes with their
-//! bounding-volume trees, and guaranteed collision tests over pose boxes.
+//! Interference primitives (thesis chapter 4, SPEC 5): validated meshes of
+//! closed shells with their bounding-volume trees, and the queries the
+//! interference constraints (`crate::constraints`) and the design checks
+//! rest on — a cable's sheath against a mesh, two cables' distance, the
+//! sections of sagging cables.
 
-mod cable_cable;
-mod cable_obstacle;
-mod cable_platform;
 mod design;
 mod mesh;
-mod platform_obstacle;
-mod sagging;
+pub(crate) mod sections;
+pub(crate) mod segments;
+pub(crate) mod sheath;
 mod shells;
 
-pub use cable_cable::CableCable;
-pub use cable_obstacle::CableObstacle;
-pub use cable_platform::CablePlatform;
 pub use design::{design_clashes, Contact, DesignCheck, DesignClash};
 pub use mesh::{box_mesh, join_shells, Mesh, MeshError, MeshSource, Placement};
-pub use platform_obstacle::PlatformObstacle;
 pub use shells::Shell;

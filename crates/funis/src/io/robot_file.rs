@@ -108,7 +108,7 @@ pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
 }
 
 /// A `cable_model` value: `"segment"`, `"elastic"` or `"catenary"`.
-pub(super) fn parse_cable_model(v: &Value<'_>) -> Result<CableModel, FileError> {
+pub(crate) fn parse_cable_model(v: &Value<'_>) -> Result<CableModel, FileError> {
     match v.as_str()? {
         "segment" => Ok(CableModel::Segment),
         "elastic" => Ok(CableModel::Elastic),
@@ -122,7 +122,7 @@ pub(super) fn parse_cable_model(v: &Value<'_>) -> Result<CableModel, FileError> 
 /// What the robot lacks for its cable model, if anything: an axial
 /// stiffness on every cable for `elastic`, a linear mass and gravity along
 /// −z for `catenary`.
-pub(super) fn cable_model_problem(robot: &Robot) -> Option<String> {
+pub(crate) fn cable_model_problem(robot: &Robot) -> Option<String> {
     let (key, what) = match robot.cable_model {
         CableModel::Segment => return None,
         CableModel::Elastic => (

@@ -40,6 +40,16 @@ pub enum FileError {
         /// What is wrong and what is expected.
         message: String,
     },
+    /// A parameter given outside a file (command line, Python) is invalid.
+    #[error("{origin}: `{key}`: {message}")]
+    Parameter {
+        /// What gave it, e.g. `constraint inclination`.
+        origin: String,
+        /// The parameter.
+        key: String,
+        /// What is wrong and what is expected.
+        message: String,
+    },
 }
 
 /// A parsed TOML document and its source text (for line numbers).
@@ -120,7 +130,31 @@ pub struct Value<'a> {
     key: String,
 }
 
+/// π/180 as an interval.
+#[must_use]
+pub fn degree() -> Interval {
+    Interval::PI / Interval::point(180.0)
+}
+
 impl<'a> Table<'a> {
+    /// An angle in radians from `key` (rad) or `key_deg` (degrees); at most
+    /// one of them may be given.
+    ///
+    /// # Errors
+    ///
+    /// [`FileError`] if both are given or one is not an uncertain quantity.
+    pub fn angle(&self, key: &str) -> Result<Option<Interval>, FileError> {
+        let deg_key = format!("{key}_deg");
+        match (self.get(key), self.get(&deg_key)) {
+            (Some(_), Some(v)) => Err(v.error(format!(
+                "give either `{key}` (rad) or `{deg_key}` (degrees), not both"
+            ))),
+            (Some(v), None) => Ok(Some(v.as_interval()?)),
+            (None, Some(v)) => Ok(Some(v.as_interval()? * degree())),
+            (None, None) => Ok(None),
+        }
+    }
+
     fn child_key(&self, key: &str) -> String {
         if self.key.is_empty() {
             key.to_string()

@@ -1,7 +1,9 @@
-//! Robot models and point-wise kinematics.
+//! Robot models, point-wise kinematics and the layout of pose boxes.
 
 mod kinematics;
 mod model;
+mod pose_box;
 
 pub use kinematics::{inverse_kinematics, Geometry, InverseKinematics, Pose};
 pub use model::{Cable, CableModel, Platform, Robot};
+pub use pose_box::{chord_offset, orientation, position, POSE_DIM, POSE_NAMES};

@@ -15,6 +15,23 @@ pub enum Verdict {
     Undetermined,
 }
 
+impl Verdict {
+    /// The verdict of a conjunction from its parts': outside if one is,
+    /// inside if all are, undetermined otherwise (inside for none).
+    #[must_use]
+    pub fn all(verdicts: impl IntoIterator<Item = Verdict>) -> Verdict {
+        let mut out = Verdict::Inside;
+        for v in verdicts {
+            match v {
+                Verdict::Outside => return Verdict::Outside,
+                Verdict::Undetermined => out = Verdict::Undetermined,
+                Verdict::Inside => {}
+            }
+        }
+        out
+    }
+}
+
 /// A constraint on the points of a box, decided in interval arithmetic.
 ///
 /// # Contract

@@ -1,18 +1,15 @@
 //! Branch-and-prune pavers and contractors (SPEC 2.2–2.5).
 
 mod bisection;
-mod checkpoint;
 mod constraint;
 mod hc4;
 mod partition;
 mod pave;
 mod paving;
 mod shaving;
+mod split;
 
 pub use bisection::{choose_dimension, is_small, Bisection, Measure};
-pub use checkpoint::{
-    hex, read_checkpoint, write_atomically, write_checkpoint, Checkpoint, CheckpointError,
-};
 pub use constraint::{Constraint, Verdict};
 pub use hc4::{Expr, ExprBuilder, NodeId, Revision, MAX_NODES};
 pub use partition::check_partition;

@@ -1,22 +1,28 @@
-//! Statics of segment cables: wrench matrices and point-wise tension
-//! distributions.
+//! Statics of segment cables: wrench matrices (point-wise and enclosed over
+//! pose boxes), verified enclosures of interval linear systems, the guiding
+//! LPs and their interval checks, Rohn's vertex systems, and point-wise
+//! tension distributions. The SEW, WCW, SECW and WFW constraints built on
+//! them are in `crate::constraints`.
 
-mod equilibrium;
 mod linear_systems;
 mod strong_feasibility;
 mod tension_distribution;
 mod verified_lp;
-mod wrench_closure;
-mod wrench_feasibility;
 mod wrench_matrix;
 
-pub use equilibrium::{weight_wrench_enclosure, StaticEquilibrium};
 pub use linear_systems::{
     enclose_solutions, enclose_solutions_hbr, gauss_elimination, has_full_column_rank, IMatrix,
 };
+pub(crate) use strong_feasibility::first_unproven_vertex;
 pub use strong_feasibility::strongly_feasible;
 pub use tension_distribution::{tension_distribution, TensionDistribution, TensionMethod};
-pub(crate) use verified_lp::{centred_solution, pivoted_columns, verified_lower_bound};
-pub use wrench_closure::{is_wrench_closure_f64, WrenchClosure};
-pub use wrench_feasibility::WrenchFeasible;
-pub use wrench_matrix::{nominal_weight_wrench, star_wrench_matrix, weight_wrench, wrench_matrix};
+pub use verified_lp::is_wrench_closure_f64;
+pub(crate) use verified_lp::{
+    bounded_farkas, centred_solution, farkas_vector, interior_solution, pivoted_columns,
+    verified_lower_bound, verify_interior, verify_interior_within,
+};
+pub(crate) use wrench_matrix::{certificate_dot, icross, BoxStatics};
+pub use wrench_matrix::{
+    nominal_weight_wrench, star_wrench_matrix, weight_wrench, weight_wrench_enclosure,
+    wrench_matrix,
+};

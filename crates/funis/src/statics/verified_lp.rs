@@ -28,7 +28,7 @@ fn add_equalities(lp: &mut Problem, vars: &[minilp::Variable], w: &DMatrix<f64>,
 
 /// An interior solution `T̂` of `W·T = b, 0 ≤ T ≤ upper` (maximising its
 /// smallest entry, capped at `cap`), if one with all entries positive exists.
-pub(super) fn interior_solution(
+pub(crate) fn interior_solution(
     w: &DMatrix<f64>,
     b: &[f64],
     cap: f64,
@@ -51,7 +51,7 @@ pub(super) fn interior_solution(
 /// scaled to unit ∞-norm, which changes no sign), so that the interval check
 /// over a box has room to succeed; `None` if the float LP finds no positive
 /// margin.
-pub(super) fn farkas_vector(w: &DMatrix<f64>, b: &[f64], with_rhs: bool) -> Option<Vec<f64>> {
+pub(crate) fn farkas_vector(w: &DMatrix<f64>, b: &[f64], with_rhs: bool) -> Option<Vec<f64>> {
     let mut lp = Problem::new(OptimizationDirection::Maximize);
     let mu = lp.add_var(1.0, (f64::NEG_INFINITY, 1.0));
     let ys: Vec<_> = b.iter().map(|_| lp.add_var(0.0, (-1.0, 1.0))).collect();
@@ -114,7 +114,7 @@ pub(crate) fn centred_solution(
 /// only for `z_i ≤ 0`, which is then required; a second LP then keeps half
 /// the gap and maximises the margin μ of `z_i ≤ −μ·‖c_i‖∞`, so that the
 /// interval check of `z_i ≤ 0` over a box has room to succeed.
-pub(super) fn bounded_farkas(
+pub(crate) fn bounded_farkas(
     w: &DMatrix<f64>,
     b: &[f64],
     limits: &[(f64, f64)],
@@ -175,7 +175,7 @@ pub(super) fn bounded_farkas(
 /// The Jansson-style check of an interior solution over the whole box: for
 /// every matrix and right-hand side of the enclosures, the solution with the
 /// non-basic entries fixed at `T̂_N` has positive basic entries.
-pub(super) fn verify_interior(
+pub(crate) fn verify_interior(
     columns: &[[Interval; 6]],
     rhs: &[Interval],
     mid: &DMatrix<f64>,
@@ -187,7 +187,7 @@ pub(super) fn verify_interior(
 
 /// The same check with the basic entries required strictly within
 /// `limits[i] = (lo, hi)` (the non-basic `T̂_N` must already be within them).
-pub(super) fn verify_interior_within(
+pub(crate) fn verify_interior_within(
     columns: &[[Interval; 6]],
     rhs: &[Interval],
     mid: &DMatrix<f64>,
@@ -305,4 +305,16 @@ pub(crate) fn verified_lower_bound(
         bound += Interval::new(term.lo(), term.lo());
     }
     bound.lo()
+}
+
+/// Whether the float matrix `w` (6 × m) has rank 6 and a positive kernel
+/// vector, by SVD and LP (a plain float check, for tests and grids; it
+/// decides nothing about boxes).
+#[must_use]
+pub fn is_wrench_closure_f64(w: &DMatrix<f64>) -> bool {
+    let sv = w.clone().svd(false, false).singular_values;
+    let rank_ok = sv.iter().fold(f64::INFINITY, |a, &x| a.min(x)) > 1e-9 * sv.max();
+    rank_ok
+        && w.ncols() > 6
+        && interior_solution(w, &[0.0; 6], 1.0, 1.0).is_some_and(|t| t.iter().all(|&x| x > 1e-9))
 }

@@ -15,7 +15,7 @@
 
 use crate::interval::{IVec3, Interval};
 use crate::robot::{inverse_kinematics, Geometry, Pose, Robot};
-use crate::workspace::{orientation, position};
+use crate::robot::{orientation, position};
 use nalgebra::{DMatrix, Vector6};
 
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
@@ -27,7 +27,7 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 }
 
 /// Cross product of interval 3-vectors (natural evaluation).
-pub(super) fn icross(a: &IVec3, b: &IVec3) -> IVec3 {
+pub(crate) fn icross(a: &IVec3, b: &IVec3) -> IVec3 {
     IVec3([
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -37,7 +37,7 @@ pub(super) fn icross(a: &IVec3, b: &IVec3) -> IVec3 {
 
 /// `y · v` for a float 6-vector `y` (a certificate) and an interval 6-vector
 /// `v` (a column or right-hand side enclosure), in interval arithmetic.
-pub(super) fn certificate_dot(y: &[f64], v: &[Interval]) -> Interval {
+pub(crate) fn certificate_dot(y: &[f64], v: &[Interval]) -> Interval {
     y.iter().zip(v).fold(Interval::ZERO, |acc, (&yk, vk)| {
         acc + Interval::point(yk) * *vk
     })
@@ -128,6 +128,39 @@ pub fn star_wrench_matrix(robot: &Robot, region: &[Interval]) -> Vec<[Interval; 
         .collect()
 }
 
+/// Enclosure of the platform weight's wrench (N, N·m about Q, world frame)
+/// over a pose box and the uncertain mass, centre of mass and gravity.
+#[must_use]
+pub fn weight_wrench_enclosure(robot: &Robot, region: &[Interval]) -> [Interval; 6] {
+    let p = &robot.platform;
+    let f = IVec3([0, 1, 2].map(|k| p.mass * robot.gravity[k]));
+    let qg = orientation(region).rotate(&p.centre_of_mass);
+    let m = icross(&qg, &f);
+    [f[0], f[1], f[2], m[0], m[1], m[2]]
+}
+
+/// What the statics constraints compute first on a pose box: the star wrench
+/// matrix enclosure (one column per cable), the weight's wrench enclosure and
+/// the float matrix of the columns' midpoints (for the guiding LPs).
+pub(crate) struct BoxStatics {
+    pub columns: Vec<[Interval; 6]>,
+    pub weight: [Interval; 6],
+    pub mid: DMatrix<f64>,
+}
+
+impl BoxStatics {
+    pub(crate) fn new(robot: &Robot, region: &[Interval]) -> BoxStatics {
+        let columns = star_wrench_matrix(robot, region);
+        let weight = weight_wrench_enclosure(robot, region);
+        let mid = DMatrix::from_fn(6, columns.len(), |k, i| columns[i][k].mid());
+        BoxStatics {
+            columns,
+            weight,
+            mid,
+        }
+    }
+}
+
 #[cfg(test)]
 #[allow(clippy::needless_range_loop)]
 mod tests {
@@ -189,6 +222,29 @@ mod tests {
                     "cable {i} row {k}: {} vs {v}",
                     star[i][k]
                 );
+            }
+        }
+    }
+    proptest! {
+        /// The weight's wrench at sampled poses, masses and centres of mass
+        /// lies in the enclosure over the box.
+        #[test]
+        fn weight_wrench_encloses_sampled_points(c in prop::array::uniform6(-0.5f64..0.5), w in prop::array::uniform6(0.0f64..0.3),
+                                                 t in prop::array::uniform6(0.0f64..=1.0), s in prop::array::uniform4(0.0f64..=1.0)) {
+            let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/cogiro/robot.toml");
+            let mut robot = crate::io::read_robot(&path).unwrap();
+            robot.platform.mass = Interval::new(90.0, 92.0);
+            robot.platform.centre_of_mass = IVec3(robot.platform.centre_of_mass.0.map(|x| Interval::new(x.lo() - 0.01, x.hi() + 0.01)));
+            let region: Vec<Interval> = (0..6).map(|k| Interval::new(c[k] - w[k], c[k] + w[k])).collect();
+            let enclosure = weight_wrench_enclosure(&robot, &region);
+            let pick = |x: Interval, f: f64| (x.lo() + f * (x.hi() - x.lo())).clamp(x.lo(), x.hi());
+            let pose: [f64; 6] = std::array::from_fn(|k| pick(region[k], t[k]));
+            let com = [0, 1, 2].map(|k| pick(robot.platform.centre_of_mass[k], s[k]));
+            let mass = pick(robot.platform.mass, s[3]);
+            let exact = weight_wrench(mass, com, robot.gravity.mid(), pose);
+            for k in 0..6 {
+                let slack = 1e-9;
+                prop_assert!(enclosure[k].lo() - slack <= exact[k] && exact[k] <= enclosure[k].hi() + slack, "{k}: {} vs {}", enclosure[k], exact[k]);
             }
         }
     }

@@ -1,90 +1,33 @@
-//! Cable/obstacle interference over pose boxes (thesis 4.4, SPEC 5.1–5.2):
-//! segment cables of known radius against an obstacle mesh, guaranteed.
+//! A straight cable over a pose box against a mesh, in the mesh's frame
+//! (thesis 4.4, SPEC 5.1–5.2): the query behind the cable/obstacle and
+//! cable/platform constraints, the design checks and the sections of
+//! sagging cables.
 //!
-//! Over a pose box, cable i runs from a point of its exit-point box `[A]`
-//! to a point of `[B] = [Q] + R([angles])·[b]` (enclosed by
-//! [`crate::interval::RotationBox::rotate`]) with radius r: it lies in the
-//! *sheath* `K = hull([A] ∪ [B]) ⊕ ball(r)`, whose support function is
-//! `h_K(n) = max(h_[A](n), h_[B](n)) + r·‖n‖` — no hull is built. The box
-//! is:
-//!
-//! * **inside** (no cable meets the obstacle, at every pose and within the
-//!   margins) when, for every cable, (1) every obstacle facet whose grown box
-//!   meets K's box is separated from K along one of the axes {the facet's
-//!   normal, x, y, z, d × x, d × y, d × z, d × e_k, x × e_k, y × e_k,
-//!   z × e_k} (the normals of the hull's faces and of the edge pairs; d the chord at the
-//!   box's centre, e_k the facet's edges), or, failing them, the directions
-//!   between the closest points of the centre chord and each edge (found
-//!   in floats: any float axis is valid, the projections are enclosed in
-//!   interval arithmetic), with r grown by the
-//!   obstacle's margin; (2) the centre of `[A]` is outside the obstacle
-//!   (exact ray parity). K, a solid, then meets no point of the surface (the
-//!   facets outside its box are outside it), so it lies wholly outside the
-//!   obstacle — containment either way is excluded (a whole obstacle inside
-//!   K would put its surface in K);
-//! * **outside** (a cable meets the obstacle at every pose) when, for some
-//!   cable, a point set every segment of the box contains lies inside the
-//!   obstacle beyond its margin (it meets no grown facet and its centre is
-//!   inside, by exact ray parity): `[B]`, `[A]`, or the enclosure of
-//!   `a + λ·(b − a)` for a `λ` between two crossings of the mesh by the
-//!   centre segment (a crossing cable); or when (1) holds and the centre of
-//!   `[A]` is inside (the whole sheath then is);
-//! * **undetermined** otherwise; bisection settles it down to ε.
-//!
-//! Sagging (catenary) cables: each lies within a bound of its chord
-//! (module `sagging`), the radius grows by it, and only the ends prove a
-//! collision.
+//! Over a pose box a straight cable runs from a point of its exit-point box
+//! `[A]` to a point of its attachment-point box `[B]` with radius r: it lies
+//! in the *sheath* `K = hull([A] ∪ [B]) ⊕ ball(r)`, whose support function
+//! is `h_K(n) = max(h_[A](n), h_[B](n)) + r·‖n‖` — no hull is built. K
+//! meets no facet of the mesh when every facet whose grown box meets K's box
+//! is separated from K along one of the axes {the facet's normal, x, y, z,
+//! d × x, d × y, d × z, d × e_k, x × e_k, y × e_k, z × e_k} (the normals of
+//! the hull's faces and of the edge pairs; d the chord at the box's centre,
+//! e_k the facet's edges), or, failing them, the directions between the
+//! closest points of the centre chord and each edge (found in floats: any
+//! float axis is valid, the projections are enclosed in interval
+//! arithmetic). K, a solid, then meets no point of the surface, so it lies
+//! wholly outside or wholly inside the mesh's solid, which one point decides
+//! (exact winding number) — a whole shell inside K would put its surface in
+//! K. A point set every cable of the box holds, inside the solid beyond the
+//! margin, proves a collision: `[B]`, `[A]`, or the enclosure of
+//! `a + λ·(b − a)` for a `λ` between two crossings of the mesh by the centre
+//! segment.
 
-use super::cable_cable::{parameter, vector};
-use super::sagging::{sagging, Shapes};
+use super::segments::{parameter, vector};
 use super::Mesh;
 use crate::interval::{IVec3, Interval};
-use crate::robot::Robot;
-use crate::solver::{Constraint, Verdict};
-use crate::workspace::{orientation, position};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::Vector;
 use parry3d_f64::query::details::closest_points_segment_segment_with_locations_nD;
-use std::sync::Arc;
-
-/// The cable/obstacle constraint (see the module documentation).
-pub struct CableObstacle {
-    exit_points: Vec<IVec3>,
-    platform_points: Vec<IVec3>,
-    radii: Vec<f64>,
-    obstacle: Arc<Mesh>,
-    sagging: Option<Robot>,
-}
-
-impl CableObstacle {
-    /// The constraint for the cables of `robot` against an obstacle mesh
-    /// (world frame). Each cable's radius is `radius` (m) if given, else
-    /// half its largest diameter (0 without one).
-    #[must_use]
-    pub fn new(robot: &Robot, obstacle: Arc<Mesh>, radius: Option<f64>) -> CableObstacle {
-        CableObstacle {
-            exit_points: robot.cables.iter().map(|c| c.exit_point).collect(),
-            platform_points: robot.cables.iter().map(|c| c.platform_point).collect(),
-            radii: cable_radii(robot, radius).iter().map(|r| r.hi()).collect(),
-            obstacle,
-            sagging: sagging(robot),
-        }
-    }
-}
-
-/// Each cable's radius (m), `[smallest, largest]`: `radius` if given, else
-/// half its diameter (0 without one).
-pub(super) fn cable_radii(robot: &Robot, radius: Option<f64>) -> Vec<Interval> {
-    robot
-        .cables
-        .iter()
-        .map(|c| match (radius, c.diameter) {
-            (Some(r), _) => Interval::point(r),
-            (None, Some(d)) => d * Interval::point(0.5),
-            (None, None) => Interval::ZERO,
-        })
-        .collect()
-}
 
 /// A convex set given by the hull of two boxes thickened by a radius.
 struct Sheath {
@@ -232,7 +175,7 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 
 /// Whether the hull of the boxes `a` and `b` grown by `radius` meets no
 /// facet of `mesh` (margins included by the caller).
-pub(super) fn clear_of_surface(a: &IVec3, b: &IVec3, radius: f64, mesh: &Mesh) -> bool {
+pub(crate) fn clear_of_surface(a: &IVec3, b: &IVec3, radius: f64, mesh: &Mesh) -> bool {
     Sheath {
         a: *a,
         b: *b,
@@ -242,7 +185,7 @@ pub(super) fn clear_of_surface(a: &IVec3, b: &IVec3, radius: f64, mesh: &Mesh) -
 }
 
 /// Whether the box lies inside the obstacle beyond its margin.
-pub(super) fn box_inside(v: &IVec3, mesh: &Mesh) -> bool {
+pub(crate) fn box_inside(v: &IVec3, mesh: &Mesh) -> bool {
     let point = Sheath {
         a: *v,
         b: *v,
@@ -255,7 +198,7 @@ pub(super) fn box_inside(v: &IVec3, mesh: &Mesh) -> bool {
 /// to share a point (`Some(true)`: a point of the box inside the obstacle
 /// beyond its margin, or a mesh vertex inside the box shrunk by the margin —
 /// the real surface lies within the margin of the mesh), or neither.
-pub(super) fn box_meets(v: &IVec3, mesh: &Mesh) -> Option<bool> {
+pub(crate) fn box_meets(v: &IVec3, mesh: &Mesh) -> Option<bool> {
     let whole = Sheath {
         a: *v,
         b: *v,
@@ -344,7 +287,7 @@ fn segment_triangle(p: [f64; 3], q: [f64; 3], t: [[f64; 3]; 3]) -> Option<f64> {
 }
 
 /// What one cable's sheath does over the box.
-pub(super) enum CableVerdict {
+pub(crate) enum CableVerdict {
     Free,
     Colliding,
     Unknown,
@@ -355,7 +298,7 @@ pub(super) enum CableVerdict {
 /// `straight` false the cable is only known to lie within `radius` of the
 /// segment, so that the segment crossing the mesh proves nothing. `[A]`
 /// holds a point of the cable; `[B]` does when `b_on_cable`.
-pub(super) fn cable_verdict(
+pub(crate) fn cable_verdict(
     mesh: &Mesh,
     a: &IVec3,
     b: &IVec3,
@@ -387,89 +330,6 @@ pub(super) fn cable_verdict(
         Some(true) => CableVerdict::Colliding,
         Some(false) => CableVerdict::Free,
         None => CableVerdict::Unknown,
-    }
-}
-
-impl CableObstacle {
-    /// Each cable's verdict over `region`, lazily, in order.
-    fn cables<'a>(&'a self, region: &[Interval]) -> impl Iterator<Item = CableVerdict> + 'a {
-        let rotations = orientation(region);
-        let q = position(region);
-        let shapes = Shapes::over(self.sagging.as_ref(), region);
-        (0..self.radii.len()).map(move |i| {
-            let b = q + rotations.rotate(&self.platform_points[i]);
-            let a = &self.exit_points[i];
-            let radius = shapes.radius(i, self.radii[i]);
-            match cable_verdict(&self.obstacle, a, &b, radius, shapes.straight(), true) {
-                // A sagging cable whose cylinder meets the obstacle: by sections.
-                CableVerdict::Unknown
-                    if shapes.sections_clear(
-                        i,
-                        [a, &b],
-                        self.radii[i],
-                        &self.obstacle,
-                        None,
-                        0.0,
-                    ) =>
-                {
-                    CableVerdict::Free
-                }
-                v => v,
-            }
-        })
-    }
-}
-
-/// The verdict of a constraint on every cable: outside at the first
-/// colliding cable, inside when every cable is free.
-pub(super) fn all_cables(verdicts: impl Iterator<Item = CableVerdict>) -> Verdict {
-    let mut all_free = true;
-    for v in verdicts {
-        match v {
-            CableVerdict::Colliding => return Verdict::Outside,
-            CableVerdict::Unknown => all_free = false,
-            CableVerdict::Free => {}
-        }
-    }
-    if all_free {
-        Verdict::Inside
-    } else {
-        Verdict::Undetermined
-    }
-}
-
-/// The first colliding cable, else the first undecided one (1-based in the
-/// text), against `what`.
-pub(super) fn cable_culprit(
-    verdicts: impl Iterator<Item = CableVerdict>,
-    what: &str,
-) -> Option<String> {
-    let mut unknown = None;
-    for (i, v) in verdicts.enumerate() {
-        match v {
-            CableVerdict::Colliding => return Some(format!("cable {} meets the {what}", i + 1)),
-            CableVerdict::Unknown => unknown = unknown.or(Some(i)),
-            CableVerdict::Free => {}
-        }
-    }
-    unknown.map(|i| format!("cable {} not proven clear of the {what}", i + 1))
-}
-
-impl Constraint for CableObstacle {
-    fn name(&self) -> &str {
-        "cable_obstacle"
-    }
-
-    fn cost(&self) -> u32 {
-        20
-    }
-
-    fn evaluate(&self, region: &mut [Interval]) -> Verdict {
-        all_cables(self.cables(region))
-    }
-
-    fn culprit(&self, region: &[Interval]) -> Option<String> {
-        cable_culprit(self.cables(region), "obstacle")
     }
 }
 

@@ -4,17 +4,17 @@
 //! tolerances.
 //!
 //! Written with the star wrench matrix `W*` (columns `[A_i − B_i; QB_i × (A_i
-//! − Q)]`, [`star_wrench_matrix`]) and `T_i = τ_i / ‖A_iB_i‖`, which has the
+//! − Q)]`, [`crate::statics::star_wrench_matrix`]) and `T_i = τ_i / ‖A_iB_i‖`, which has the
 //! sign of τ_i. On a pose box:
 //!
 //! * **inside** — a float LP at the box's centre finds an interior solution
 //!   `T̂ > 0`; six columns `B` are chosen by a column-pivoted QR of `mid(W*)`,
 //!   the others are fixed at `T̂_N`, and the square interval system
 //!   `[W*_B]·T_B = −[w] − [W*_N]·T̂_N` is enclosed
-//!   ([`enclose_solutions`]): if the enclosure is positive, every pose and
+//!   (`crate::statics::enclose_solutions`): if the enclosure is positive, every pose and
 //!   parameter value of the box has a solution `T ≥ 0` (the Jansson approach).
 //!   If that enclosure is too wide, Rohn's vertex systems
-//!   ([`strongly_feasible`]) are tried;
+//!   ([`crate::statics::strongly_feasible`]) are tried;
 //! * **outside** — a float LP finds a Farkas vector `y` with `W*ᵀy ≥ 0` and
 //!   `y·(−w) < 0`; both inequalities are then checked over the box in interval
 //!   arithmetic, which proves that no pose of the box has a solution.
@@ -25,48 +25,13 @@
 //! (the platform is under-constrained; the geometrico-static problem is
 //! needed).
 
-use super::strong_feasibility::strongly_feasible;
-use super::verified_lp::{farkas_vector, interior_solution, verify_interior};
-use super::wrench_matrix::{certificate_dot, icross};
-use super::{has_full_column_rank, star_wrench_matrix, IMatrix};
-use crate::interval::{IVec3, Interval};
+use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
-use crate::workspace::orientation;
-use nalgebra::DMatrix;
-
-/// Enclosure of the platform weight's wrench (N, N·m about Q, world frame)
-/// over a pose box and the uncertain mass, centre of mass and gravity.
-#[must_use]
-pub fn weight_wrench_enclosure(robot: &Robot, region: &[Interval]) -> [Interval; 6] {
-    let p = &robot.platform;
-    let f = IVec3([0, 1, 2].map(|k| p.mass * robot.gravity[k]));
-    let qg = orientation(region).rotate(&p.centre_of_mass);
-    let m = icross(&qg, &f);
-    [f[0], f[1], f[2], m[0], m[1], m[2]]
-}
-
-/// What the statics constraints compute first on a pose box: the star wrench
-/// matrix enclosure (one column per cable), the weight's wrench enclosure and
-/// the float matrix of the columns' midpoints (for the guiding LPs).
-pub(super) struct BoxStatics {
-    pub columns: Vec<[Interval; 6]>,
-    pub weight: [Interval; 6],
-    pub mid: DMatrix<f64>,
-}
-
-impl BoxStatics {
-    pub(super) fn new(robot: &Robot, region: &[Interval]) -> BoxStatics {
-        let columns = star_wrench_matrix(robot, region);
-        let weight = weight_wrench_enclosure(robot, region);
-        let mid = DMatrix::from_fn(6, columns.len(), |k, i| columns[i][k].mid());
-        BoxStatics {
-            columns,
-            weight,
-            mid,
-        }
-    }
-}
+use crate::statics::{
+    certificate_dot, farkas_vector, has_full_column_rank, interior_solution, strongly_feasible,
+    verify_interior, BoxStatics, IMatrix,
+};
 
 /// SEW over pose boxes (see the module documentation).
 pub struct StaticEquilibrium {
@@ -136,30 +101,7 @@ impl Constraint for StaticEquilibrium {
 mod tests {
     use super::*;
     use crate::io::read_robot;
-    use proptest::prelude::*;
-
-    proptest! {
-        /// The weight's wrench at sampled poses, masses and centres of mass
-        /// lies in the enclosure over the box.
-        #[test]
-        fn weight_wrench_encloses_sampled_points(c in prop::array::uniform6(-0.5f64..0.5), w in prop::array::uniform6(0.0f64..0.3),
-                                                 t in prop::array::uniform6(0.0f64..=1.0), s in prop::array::uniform4(0.0f64..=1.0)) {
-            let mut robot = example("cogiro");
-            robot.platform.mass = Interval::new(90.0, 92.0);
-            robot.platform.centre_of_mass = IVec3(robot.platform.centre_of_mass.0.map(|x| Interval::new(x.lo() - 0.01, x.hi() + 0.01)));
-            let region: Vec<Interval> = (0..6).map(|k| Interval::new(c[k] - w[k], c[k] + w[k])).collect();
-            let enclosure = weight_wrench_enclosure(&robot, &region);
-            let pick = |x: Interval, f: f64| (x.lo() + f * (x.hi() - x.lo())).clamp(x.lo(), x.hi());
-            let pose: [f64; 6] = std::array::from_fn(|k| pick(region[k], t[k]));
-            let com = [0, 1, 2].map(|k| pick(robot.platform.centre_of_mass[k], s[k]));
-            let mass = pick(robot.platform.mass, s[3]);
-            let exact = super::super::weight_wrench(mass, com, robot.gravity.mid(), pose);
-            for k in 0..6 {
-                let slack = 1e-9;
-                prop_assert!(enclosure[k].lo() - slack <= exact[k] && exact[k] <= enclosure[k].hi() + slack, "{k}: {} vs {}", enclosure[k], exact[k]);
-            }
-        }
-    }
+    use crate::statics::{tension_distribution, TensionMethod};
 
     fn example(name: &str) -> Robot {
         let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -178,11 +120,11 @@ mod tests {
             .collect();
         assert_eq!(c.evaluate(&mut region), Verdict::Outside);
         // And a plain float LP agrees at the centre.
-        let d = super::super::tension_distribution(
+        let d = tension_distribution(
             &robot,
             [0.3, -0.2, 2.0, 0.01, 0.0, 0.02],
             [0.0; 6],
-            super::super::TensionMethod::LpSum,
+            TensionMethod::LpSum,
         );
         assert!(!d.feasible);
     }

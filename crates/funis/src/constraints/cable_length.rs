@@ -1,9 +1,9 @@
 //! The geometric workspace GW (thesis 5.2.1, eq. 5.7): every cable's chord
 //! length within its limits, `ρ_min ≤ ‖A_iB_i‖ ≤ ρ_max`.
 
-use super::pose_box::{chord_offset, orientation, POSE_DIM};
 use crate::interval::{IVec3, Interval};
 use crate::robot::Robot;
+use crate::robot::{chord_offset, orientation, POSE_DIM};
 use crate::solver::{Constraint, Expr, ExprBuilder, Revision, Verdict};
 
 /// GW over pose boxes, with every tolerance of A_i, B_i and the limits.
@@ -70,7 +70,7 @@ impl Constraint for CableLength {
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
-        debug_assert_eq!(region.len(), POSE_DIM);
+        debug_assert!(region.len() >= POSE_DIM);
         let angles = orientation(region);
         let mut all_inside = true;
         for cable in &self.cables {

@@ -1,7 +1,7 @@
 //! The static equilibrium and wrench-feasible workspaces of a robot with
 //! elastic catenary cables (SPEC 6.1 with SPEC 4.9; the robot's
 //! `cable_model = "catenary"`), through the inverse model over pose boxes
-//! ([`super::inverse_model_over_box`]).
+//! ([`crate::cable::inverse_model_over_box`]).
 //!
 //! A pose is in the catenary **WFW** when, for every applied wrench of the
 //! box `W` (plus the platform's weight), unstretched lengths of at most
@@ -32,8 +32,7 @@
 //!
 //! Both tests are sufficient only. Fewer than six cables are never inside.
 
-use super::weak_configurations::{enclose_cable, proven_empty, BoxCable, BoxSystem};
-use super::{CableEnclosure, CableRole};
+use crate::cable::{enclose_cable, proven_empty, BoxCable, BoxSystem, CableEnclosure, CableRole};
 use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};

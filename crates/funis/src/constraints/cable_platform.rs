@@ -19,15 +19,15 @@
 //! the cylinder around the chord grown by the sag starts `clearance·cos θ`
 //! along the chord from b, θ ≤ π/2 the largest turn of the cable's tangent
 //! (its first `clearance` metres project within that), then the sections
-//! (module `sagging`) are tested in the platform frame.
+//! (`crate::collision::sections`) are tested in the platform frame.
 
-use super::cable_obstacle::{all_cables, cable_culprit, cable_radii, cable_verdict, CableVerdict};
-use super::sagging::{sagging, Frame, Shapes};
-use super::Mesh;
+use super::cables::{all_cables, cable_culprit, cable_radii};
+use crate::collision::sections::{sagging, Frame, Shapes};
+use crate::collision::sheath::{cable_verdict, CableVerdict};
+use crate::collision::Mesh;
 use crate::interval::{IVec3, Interval};
-use crate::robot::Robot;
+use crate::robot::{orientation, position, Robot};
 use crate::solver::{Constraint, Verdict};
-use crate::workspace::{orientation, position};
 use std::sync::Arc;
 
 /// The cable/platform constraint (see the module documentation).

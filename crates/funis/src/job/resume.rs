@@ -11,8 +11,8 @@
 //! exhaustively after a certify run. A refinement (`refine`) may change ε
 //! and nothing else.
 
-use super::{AnalysisError, Job};
-use crate::solver::{write_checkpoint, Checkpoint, CheckpointError, Paving};
+use super::{write_checkpoint, Checkpoint, CheckpointError, Job, JobError};
+use crate::solver::Paving;
 use serde_json::{json, Value};
 use std::time::Instant;
 
@@ -27,12 +27,12 @@ impl Job {
     /// Never: the robot, the workspace and the constraints serialise.
     #[must_use]
     pub fn inputs(&self) -> Value {
-        let mut constraints = serde_json::to_value(&self.constraints).unwrap_or(Value::Null);
+        let mut constraints = serde_json::to_value(&self.task.constraints).unwrap_or(Value::Null);
         forget_files(&mut constraints);
         let s = &self.settings;
         json!({
-            "robot": self.robot,
-            "workspace": self.workspace,
+            "robot": self.task.robot,
+            "workspace": self.task.region,
             "constraints": constraints,
             "eps": s.eps,
             "measure": s.measure,
@@ -107,12 +107,8 @@ fn short(v: &Value) -> String {
 ///
 /// # Errors
 ///
-/// [`AnalysisError::Mismatch`] naming the first input that differs.
-pub fn resumed_paving(
-    job: &Job,
-    checkpoint: Checkpoint,
-    refine: bool,
-) -> Result<Paving, AnalysisError> {
+/// [`JobError::Mismatch`] naming the first input that differs.
+pub fn resumed_paving(job: &Job, checkpoint: Checkpoint, refine: bool) -> Result<Paving, JobError> {
     let (mut then, mut now) = (checkpoint.inputs, job.inputs());
     if refine {
         for v in [&mut then, &mut now] {
@@ -127,7 +123,7 @@ pub fn resumed_paving(
         } else {
             "run without --resume to start over"
         };
-        return Err(AnalysisError::Mismatch(format!("{difference} ({hint})")));
+        return Err(JobError::Mismatch(format!("{difference} ({hint})")));
     }
     Ok(if refine {
         crate::solver::refine(checkpoint.paving)

@@ -5,13 +5,12 @@
 //! settings that change decisions) and a SHA-256 digest of its contents'
 //! JSON text, written once and hashed as written. Reading it back checks the digest (a file modified or damaged
 //! after it was written is refused) and that its boxes partition the
-//! paving's initial box ([`super::check_partition`]); whether its inputs are
+//! paving's initial box ([`crate::solver::check_partition`]); whether its inputs are
 //! the caller's is for the caller to check (issue 12: a resume trusted a
 //! checkpoint that no longer matched its job).
 
-use super::{PaveSettings, Paving};
+use crate::solver::{PaveSettings, Paving};
 use serde::{Deserialize, Serialize};
-use sha2::{Digest, Sha256};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -61,13 +60,7 @@ const FORMAT: &str = "funis-checkpoint-2";
 
 /// The digest of a body's JSON text.
 fn digest(body: &str) -> String {
-    hex(&Sha256::digest(body.as_bytes()))
-}
-
-/// Lower-case hexadecimal of `bytes`.
-#[must_use]
-pub fn hex(bytes: &[u8]) -> String {
-    bytes.iter().map(|b| format!("{b:02x}")).collect()
+    crate::io::sha256_hex(body.as_bytes())
 }
 
 /// Writes `contents` to `path` atomically: a temporary file in the same
@@ -129,7 +122,7 @@ pub fn write_checkpoint(
 }
 
 /// Reads a checkpoint written by [`write_checkpoint`], with its digest and
-/// its partition of the initial box checked.
+/// its paving checked ([`Paving::check_consistency`]).
 pub fn read_checkpoint(path: &Path) -> Result<Checkpoint, CheckpointError> {
     let bytes = std::fs::read(path).map_err(|source| CheckpointError::Io {
         path: path.into(),

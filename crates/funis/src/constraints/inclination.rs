@@ -5,9 +5,9 @@
 //! +z. The constraint is `θ_min ≤ θ_i ≤ θ_max` for every cable, evaluated on
 //! `cos θ_i = (A_i − B_i)·z / ‖A_i − B_i‖`.
 
-use super::pose_box::{chord_offset, orientation, position};
 use crate::interval::{IVec3, Interval, RotationBox};
 use crate::robot::Robot;
+use crate::robot::{chord_offset, orientation, position};
 use crate::solver::{Constraint, Verdict};
 
 /// Inclination limits over pose boxes, with every tolerance of A_i and B_i.

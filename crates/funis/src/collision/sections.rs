@@ -37,8 +37,8 @@
 //! undetermined. Its cost (an LP per bound, tenths of a second per box)
 //! makes these tests suited to small boxes and single poses.
 
-use super::cable_cable::segments_apart;
-use super::cable_obstacle::clear_of_surface;
+use super::segments::segments_apart;
+use super::sheath::clear_of_surface;
 use super::Mesh;
 use crate::cable::{CableProperties, Catenary, CatenaryBox};
 use crate::interval::{IMat3, IVec3, Interval};
@@ -48,12 +48,12 @@ use std::f64::consts::FRAC_PI_2;
 /// Whether `robot`'s cables sag in the collision tests: the robot itself
 /// (for its inverse model) when its cable model is the catenary.
 #[must_use]
-pub(super) fn sagging(robot: &Robot) -> Option<Robot> {
+pub(crate) fn sagging(robot: &Robot) -> Option<Robot> {
     (robot.cable_model == CableModel::Catenary).then(|| robot.clone())
 }
 
 /// The cables' shapes over one pose box.
-pub(super) enum Shapes {
+pub(crate) enum Shapes {
     /// Straight: each cable is its chord.
     Straight,
     /// Sagging: each cable within `offsets[i]` (m) of its chord segment,
@@ -72,7 +72,7 @@ pub(super) enum Shapes {
 impl Shapes {
     /// The shapes over `region` for a robot whose cables sag (`sagging`,
     /// see [`sagging`]) or not.
-    pub(super) fn over(sagging: Option<&Robot>, region: &[Interval]) -> Shapes {
+    pub(crate) fn over(sagging: Option<&Robot>, region: &[Interval]) -> Shapes {
         match sagging {
             None => Shapes::Straight,
             Some(robot) => shapes(robot, region).unwrap_or(Shapes::Unknown),
@@ -81,7 +81,7 @@ impl Shapes {
 
     /// The radius (m) of a cylinder around cable i's chord holding cable i
     /// of radius `r`, if known.
-    pub(super) fn radius(&self, i: usize, r: f64) -> Option<f64> {
+    pub(crate) fn radius(&self, i: usize, r: f64) -> Option<f64> {
         match self {
             Shapes::Straight => Some(r),
             Shapes::Sagging { offsets, .. } => {
@@ -96,7 +96,7 @@ impl Shapes {
     /// largest angle between its tangent and its chord, which is at most its
     /// tangent's whole turn, times `clearance`): the cable beyond them lies
     /// in the cylinder around the rest of its chord. 0 when not known.
-    pub(super) fn chord_clearance(&self, i: usize, clearance: f64) -> f64 {
+    pub(crate) fn chord_clearance(&self, i: usize, clearance: f64) -> f64 {
         match self {
             Shapes::Straight => clearance,
             Shapes::Sagging { turns, .. } if turns[i] <= FRAC_PI_2 => (Interval::point(clearance)
@@ -109,7 +109,7 @@ impl Shapes {
 
     /// Whether each cable is its chord (so that a chord meeting an object
     /// proves a collision).
-    pub(super) fn straight(&self) -> bool {
+    pub(crate) fn straight(&self) -> bool {
         matches!(self, Shapes::Straight)
     }
 
@@ -136,7 +136,7 @@ impl Shapes {
     /// outside it, section by section (module documentation), but for its
     /// first `clearance` metres from B, in the mesh's `frame` (the world's
     /// when `None`). `false` when not proven.
-    pub(super) fn sections_clear(
+    pub(crate) fn sections_clear(
         &self,
         i: usize,
         [a, b]: [&IVec3; 2],
@@ -176,7 +176,7 @@ impl Shapes {
     /// against section (thesis Algo. 4.8a, the distance test: two sections
     /// are apart when their chords keep farther from each other than the
     /// sum of their radii and sags). `false` when not proven.
-    pub(super) fn sections_apart(
+    pub(crate) fn sections_apart(
         &self,
         (i, j): (usize, usize),
         ends: [[&IVec3; 2]; 2],
@@ -233,7 +233,7 @@ struct Section {
 /// A frame other than the world's that sections are expressed in: the
 /// platform's over a pose box, where a world vector `v` is `Rᵀv`.
 #[derive(Clone, Copy)]
-pub(super) struct Frame<'a> {
+pub(crate) struct Frame<'a> {
     /// The enclosure of the rotation matrices R.
     pub rotations: &'a IMat3,
     /// The cable's exit and attachment points in this frame.

@@ -36,13 +36,13 @@
 //! when the task asks for more than the cables can ever produce. The entries of `[W*]` are enclosed as if
 //! independent: both tests are sufficient only.
 
-use super::equilibrium::BoxStatics;
-use super::strong_feasibility::first_unproven_vertex;
-use super::verified_lp::{bounded_farkas, centred_solution, verify_interior_within};
-use super::wrench_matrix::certificate_dot;
 use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
+use crate::statics::{
+    bounded_farkas, centred_solution, certificate_dot, first_unproven_vertex,
+    verify_interior_within, BoxStatics,
+};
 
 /// `(lo, hi)` limits of each `T_i`.
 type Limits = Vec<(f64, f64)>;

@@ -29,14 +29,13 @@
 //! As for SEW, the entries of `[W*]` are enclosed as if independent: both
 //! tests are sufficient only.
 
-use super::strong_feasibility::strongly_feasible;
-use super::verified_lp::{farkas_vector, interior_solution, verify_interior};
-use super::wrench_matrix::{certificate_dot, icross};
-use super::{has_full_column_rank, star_wrench_matrix, IMatrix};
 use crate::interval::{IVec3, Interval};
-use crate::robot::Robot;
+use crate::robot::{orientation, Robot};
 use crate::solver::{Constraint, Verdict};
-use crate::workspace::orientation;
+use crate::statics::{
+    certificate_dot, farkas_vector, has_full_column_rank, icross, interior_solution,
+    star_wrench_matrix, strongly_feasible, verify_interior, IMatrix,
+};
 use nalgebra::DMatrix;
 
 /// WCW, or SECW with the weight's column, over pose boxes (see the module
@@ -121,16 +120,4 @@ impl Constraint for WrenchClosure {
         }
         Verdict::Undetermined
     }
-}
-
-/// Whether the float matrix `w` (6 × m) has rank 6 and a positive kernel
-/// vector, by SVD and LP (a plain float check, for tests and grids; it
-/// decides nothing about boxes).
-#[must_use]
-pub fn is_wrench_closure_f64(w: &DMatrix<f64>) -> bool {
-    let sv = w.clone().svd(false, false).singular_values;
-    let rank_ok = sv.iter().fold(f64::INFINITY, |a, &x| a.min(x)) > 1e-9 * sv.max();
-    rank_ok
-        && w.ncols() > 6
-        && interior_solution(w, &[0.0; 6], 1.0, 1.0).is_some_and(|t| t.iter().all(|&x| x > 1e-9))
 }

@@ -40,10 +40,10 @@
 //! tested against the obstacle node's grown box; parry's own (round-to-
 //! nearest, surface-only) queries decide nothing.
 
-use super::Mesh;
+use crate::collision::Mesh;
 use crate::interval::{IMat3, IVec3, Interval, RotationBox};
+use crate::robot::{orientation, position};
 use crate::solver::{Constraint, Verdict};
-use crate::workspace::{orientation, position};
 use parry3d_f64::bounding_volume::Aabb;
 use std::sync::Arc;
 

@@ -1,0 +1,43 @@
+//! The analysis process v1 (thesis 5.6, fig. 5.1; SPEC 6.2): bisect the
+//! task's box, decide every constraint on every box (inheriting what is
+//! proven), and conclude valid / invalid / undetermined. It computes and
+//! stores nothing: the caller (`crate::job`) writes checkpoints and results.
+
+use super::{conclude, Analysis, AnalysisError, Task};
+use crate::solver::{pave_resume, PaveSettings, Paving, Problem, Progress};
+
+/// Decides `task` with `settings` (ε one per dimension of its box), from
+/// scratch or continuing `start` (a paving of the same task: the caller
+/// checks that it is).
+///
+/// # Errors
+///
+/// [`AnalysisError`] for a mesh that no longer reads, a box without the
+/// pose's dimensions or ε of the wrong length or not positive.
+pub fn analyze(
+    task: &Task,
+    settings: &PaveSettings,
+    start: Option<Paving>,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Result<Analysis, AnalysisError> {
+    let built = task.build()?;
+    if settings.eps.len() != task.region.dim()
+        || settings.eps.iter().any(|e| !e.is_finite() || *e <= 0.0)
+    {
+        return Err(AnalysisError::Eps {
+            found: settings.eps.clone(),
+            dim: task.region.dim(),
+        });
+    }
+    let problem = Problem::new(built.iter().map(|b| b.as_ref()).collect());
+    let paving =
+        start.unwrap_or_else(|| Paving::start(task.region.clone(), problem.names().to_vec()));
+    let design = task.design_clashes()?;
+    let paving = pave_resume(&problem, settings, paving, progress);
+    let mut analysis = conclude(paving, design);
+    analysis.culprit = analysis
+        .witness
+        .as_ref()
+        .and_then(|w| built[w.constraint].culprit(&w.region.0));
+    Ok(analysis)
+}

@@ -1,0 +1,38 @@
+//! The analysis of a task (a robot, a box, constraints): the paving of the
+//! box and its verdict, and point-wise decisions of single poses.
+
+mod analyze;
+mod grid;
+mod task;
+mod verdict;
+
+pub use analyze::analyze;
+pub use grid::{evaluate_poses, explain_pose};
+pub use task::Task;
+pub use verdict::{conclude, Analysis, AnalysisVerdict, Summary, WitnessSummary};
+
+use crate::robot::POSE_DIM;
+
+/// Errors of the analysis process.
+#[derive(Debug, thiserror::Error)]
+pub enum AnalysisError {
+    /// A constraint's mesh does not read.
+    #[error(transparent)]
+    Mesh(#[from] crate::collision::MeshError),
+    /// The box lacks the pose's dimensions.
+    #[error(
+        "the box has {found} dimensions; its first {POSE_DIM} are the pose (x, y, z, roll, pitch, yaw)"
+    )]
+    WorkspaceDimension {
+        /// Dimensions found.
+        found: usize,
+    },
+    /// ε has the wrong dimension or a non-positive entry.
+    #[error("eps must have {dim} positive entries, one per dimension of the box, found {found:?}")]
+    Eps {
+        /// The ε given.
+        found: Vec<f64>,
+        /// The box's dimension.
+        dim: usize,
+    },
+}

@@ -1,0 +1,124 @@
+//! The conclusion of an analysis: its verdict, witness and summary.
+
+use crate::interval::IntervalBox;
+use crate::solver::{OutsideBox, Paving, Status};
+use serde::{Deserialize, Serialize};
+
+/// The conclusion of an analysis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AnalysisVerdict {
+    /// Every box of the workspace is proven inside every constraint.
+    Valid,
+    /// Some box is proven outside a constraint (the witness).
+    Invalid,
+    /// Neither: some boxes are undetermined or were not processed.
+    Undetermined,
+}
+
+/// The result of an analysis: verdict, witness and the whole paving.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Analysis {
+    /// The verdict.
+    pub verdict: AnalysisVerdict,
+    /// A box of the workspace outside a constraint, if the verdict is invalid.
+    pub witness: Option<OutsideBox>,
+    /// Which part of the witness's constraint fails there (e.g. `"cables 6
+    /// and 8 meet"`), if the constraint says.
+    #[serde(default)]
+    pub culprit: Option<String>,
+    /// The design checks not proven apart (obstacles against the required
+    /// workspace and the exit points, exit points in the workspace).
+    #[serde(default)]
+    pub design: Vec<crate::collision::DesignClash>,
+    /// Every box with its status.
+    pub paving: Paving,
+}
+
+/// What an analysis reports besides its boxes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    /// The verdict.
+    pub verdict: AnalysisVerdict,
+    /// The witness box (`[lo, hi]` per dimension) and the constraint it
+    /// violates, if invalid.
+    pub witness: Option<WitnessSummary>,
+    /// Why the run stopped.
+    pub status: Status,
+    /// Box counts.
+    pub counts: crate::solver::Counts,
+    /// Volumes (in the workspace's non-degenerate dimensions, m³·rad³ for a
+    /// full pose box).
+    pub volumes: crate::solver::Volumes,
+    /// Wall time (s).
+    pub time_s: f64,
+    /// Constraint names, in index order.
+    pub constraints: Vec<String>,
+    /// The design checks not proven apart.
+    #[serde(default)]
+    pub design: Vec<crate::collision::DesignClash>,
+}
+
+/// A witness box and the name of the constraint it violates.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WitnessSummary {
+    /// The box.
+    pub region: IntervalBox,
+    /// The violated constraint's name.
+    pub constraint: String,
+    /// Which part of it fails (e.g. `"cable 3 meets the obstacle"`).
+    pub culprit: Option<String>,
+}
+
+impl Analysis {
+    /// The summary of the analysis.
+    #[must_use]
+    pub fn summary(&self) -> Summary {
+        Summary {
+            verdict: self.verdict,
+            witness: self.witness.as_ref().map(|w| WitnessSummary {
+                region: w.region.clone(),
+                constraint: self.paving.constraint_names[w.constraint].clone(),
+                culprit: self.culprit.clone(),
+            }),
+            status: self.paving.status,
+            counts: self.paving.counts(),
+            volumes: self.paving.volumes(),
+            time_s: self.paving.elapsed_s,
+            constraints: self.paving.constraint_names.clone(),
+            design: self.design.clone(),
+        }
+    }
+}
+
+/// The verdict a paving and the design checks support: invalid with a
+/// witness box or a design check proven to meet, valid when every box is
+/// inside and every design check apart.
+#[must_use]
+pub fn conclude(paving: Paving, design: Vec<crate::collision::DesignClash>) -> Analysis {
+    let witness = paving
+        .witness
+        .clone()
+        .or_else(|| paving.outside.first().cloned());
+    let verdict = if witness.is_some()
+        || design
+            .iter()
+            .any(|c| c.contact == crate::collision::Contact::Meets)
+    {
+        AnalysisVerdict::Invalid
+    } else if paving.status == Status::Complete
+        && paving.undetermined.is_empty()
+        && design.is_empty()
+    {
+        AnalysisVerdict::Valid
+    } else {
+        AnalysisVerdict::Undetermined
+    };
+    Analysis {
+        verdict,
+        witness,
+        culprit: None,
+        design,
+        paving,
+    }
+}

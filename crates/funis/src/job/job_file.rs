@@ -1,0 +1,207 @@
+//! Job files (TOML): a robot, the required workspace, constraints, solver
+//! settings and outputs. See `docs/FORMAT.md`.
+
+use super::Job;
+use crate::analysis::Task;
+use crate::constraints::ConstraintSpec;
+use crate::interval::{Interval, IntervalBox};
+use crate::io::{
+    cable_model_problem, degree, parse_cable_model, read_robot, Document, FileError, Table, Value,
+};
+use crate::solver::{Bisection, Measure, PaveSettings, Traversal};
+use std::path::{Path, PathBuf};
+
+/// Reads and validates a job file and the robot file it names.
+pub fn read_job(path: &Path) -> Result<Job, FileError> {
+    let doc = Document::read(path)?;
+    parse_job(&doc)
+}
+
+/// Validates the job described by `doc` (the robot path is relative to the
+/// job file's folder).
+pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
+    doc.with_root(|root| {
+        if let Some(v) = ["platform", "cable", "cable_defaults"]
+            .iter()
+            .find_map(|k| root.get(k))
+        {
+            return Err(v.error(
+                "this is a robot file (it has [platform] and [[cable]]); a job file is expected here (with robot = \"…\", [workspace] and [[constraint]])",
+            ));
+        }
+        root.deny_unknown(&[
+            "name",
+            "robot",
+            "cable_model",
+            "workspace",
+            "constraint",
+            "solver",
+            "output",
+        ])?;
+        let robot_value =
+            root.required("robot", "the path of the robot file, relative to this file")?;
+        let base = doc.path().parent().unwrap_or(Path::new("."));
+        let robot_file = base.join(robot_value.as_str()?);
+        if !robot_file.is_file() {
+            return Err(robot_value.error(format!("robot file {} not found", robot_file.display())));
+        }
+        let mut robot = read_robot(&robot_file)?;
+        if let Some(v) = root.get("cable_model") {
+            robot.cable_model = parse_cable_model(&v)?;
+            if let Some(problem) = cable_model_problem(&robot) {
+                return Err(v.error(format!("{problem} (robot file {})", robot_file.display())));
+            }
+        }
+        let name = root.name_or_file_stem()?;
+        let ws_value = root.required(
+            "workspace",
+            "a [workspace] table with position and orientation boxes",
+        )?;
+        let workspace = parse_workspace(&ws_value.as_table()?)?;
+        let constraints_value = root.required("constraint", "one or more [[constraint]] tables")?;
+        let mut constraints = Vec::new();
+        for item in constraints_value.as_array()? {
+            constraints.push(ConstraintSpec::from_table(&item.as_table()?, base)?);
+        }
+        if constraints.is_empty() {
+            return Err(constraints_value.error("at least one [[constraint]] is needed"));
+        }
+        let solver_value = root.get("solver");
+        let solver = solver_value.as_ref().map(|v| v.as_table()).transpose()?;
+        let output_value = root.get("output");
+        let output = output_value.as_ref().map(|v| v.as_table()).transpose()?;
+        let (settings, output_dir, checkpoint_every_s) =
+            parse_settings(solver.as_ref(), output.as_ref(), &name)?;
+        Ok(Job {
+            name,
+            robot_file,
+            task: Task {
+                robot,
+                region: workspace,
+                constraints,
+            },
+            settings,
+            checkpoint: Some(output_dir.join("checkpoint.json")),
+            checkpoint_every_s,
+            output_dir,
+        })
+    })
+}
+
+fn three_intervals(v: &Value<'_>, what: &str) -> Result<[Interval; 3], FileError> {
+    let items = v.as_array()?;
+    if items.len() != 3 {
+        return Err(v.error(format!(
+            "expected three intervals for {what}, found {}",
+            items.len()
+        )));
+    }
+    Ok([
+        items[0].as_interval()?,
+        items[1].as_interval()?,
+        items[2].as_interval()?,
+    ])
+}
+
+fn parse_workspace(t: &Table<'_>) -> Result<IntervalBox, FileError> {
+    t.deny_unknown(&["position", "orientation", "orientation_deg"])?;
+    let p = three_intervals(
+        &t.required("position", "[[x_lo, x_hi], [y_lo, y_hi], [z_lo, z_hi]] (m)")?,
+        "x, y, z (m)",
+    )?;
+    let o = match (t.get("orientation"), t.get("orientation_deg")) {
+        (Some(_), Some(v)) => {
+            return Err(v.error("give either `orientation` (rad) or `orientation_deg`, not both"))
+        }
+        (Some(v), None) => three_intervals(&v, "roll, pitch, yaw (rad)")?,
+        (None, Some(v)) => three_intervals(&v, "roll, pitch, yaw (degrees)")?.map(|a| a * degree()),
+        (None, None) => [Interval::ZERO; 3],
+    };
+    Ok(IntervalBox::new(vec![p[0], p[1], p[2], o[0], o[1], o[2]]))
+}
+
+fn parse_settings(
+    solver: Option<&Table<'_>>,
+    output: Option<&Table<'_>>,
+    name: &str,
+) -> Result<(PaveSettings, PathBuf, f64), FileError> {
+    let mut eps_position = 0.05;
+    let mut eps_orientation = 2.0f64.to_radians();
+    let mut s = PaveSettings::new(Vec::new());
+    s.traversal = Traversal::Certify;
+    if let Some(t) = solver {
+        t.deny_unknown(&[
+            "eps_position",
+            "eps_orientation",
+            "eps_orientation_deg",
+            "bisection",
+            "measure",
+            "traversal",
+            "shaving_slices",
+            "max_boxes",
+            "max_time_s",
+            "batch_size",
+        ])?;
+        if let Some(v) = t.get("eps_position") {
+            eps_position = positive(&v)?;
+        }
+        if let Some(a) = t.angle("eps_orientation")? {
+            eps_orientation = a.mid();
+            if !eps_orientation.is_finite() || eps_orientation <= 0.0 {
+                return Err(t.error("eps_orientation must be positive"));
+            }
+        }
+        if let Some(v) = t.get("bisection") {
+            s.bisection = Bisection::from_name(v.as_str()?).map_err(|e| v.error(e.to_string()))?;
+        }
+        if let Some(v) = t.get("measure") {
+            s.measure = Measure::from_name(v.as_str()?).map_err(|e| v.error(e.to_string()))?;
+        }
+        if let Some(v) = t.get("traversal") {
+            s.traversal = Traversal::from_name(v.as_str()?).map_err(|e| v.error(e.to_string()))?;
+        }
+        if let Some(v) = t.get("shaving_slices") {
+            s.shaving_slices = u32::try_from(v.as_u64()?).map_err(|_| v.error("too large"))?;
+        }
+        if let Some(v) = t.get("max_boxes") {
+            s.max_boxes = Some(v.as_u64()?);
+        }
+        if let Some(v) = t.get("max_time_s") {
+            s.max_time_s = Some(positive(&v)?);
+        }
+        if let Some(v) = t.get("batch_size") {
+            s.batch_size = usize::try_from(v.as_u64()?)
+                .map_err(|_| v.error("too large"))?
+                .max(1);
+        }
+    }
+    s.eps = vec![
+        eps_position,
+        eps_position,
+        eps_position,
+        eps_orientation,
+        eps_orientation,
+        eps_orientation,
+    ];
+    let mut dir = PathBuf::from("funis-out").join(name);
+    let mut checkpoint_every_s = super::DEFAULT_CHECKPOINT_EVERY_S;
+    if let Some(t) = output {
+        t.deny_unknown(&["dir", "checkpoint_every_s"])?;
+        if let Some(v) = t.get("dir") {
+            dir = PathBuf::from(v.as_str()?);
+        }
+        if let Some(v) = t.get("checkpoint_every_s") {
+            checkpoint_every_s = positive(&v)?;
+        }
+    }
+    Ok((s, dir, checkpoint_every_s))
+}
+
+fn positive(v: &Value<'_>) -> Result<f64, FileError> {
+    let x = v.as_f64()?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(v.error(format!("expected a positive number, found {x}")))
+    }
+}

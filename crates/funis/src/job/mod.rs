@@ -1,0 +1,146 @@
+//! Jobs (issue 13): a task with its files, output folder and paver settings
+//! — job files, checkpoints and the run that writes them. The analysis
+//! below knows nothing of files.
+
+mod checkpoint;
+mod job_file;
+mod resume;
+
+pub use checkpoint::{
+    read_checkpoint, write_atomically, write_checkpoint, Checkpoint, CheckpointError,
+};
+pub use job_file::{parse_job, read_job};
+pub use resume::{resumed_paving, DEFAULT_CHECKPOINT_EVERY_S};
+
+use crate::analysis::{analyze, Analysis, AnalysisError, Task};
+use crate::constraints::ConstraintSpec;
+use crate::interval::IntervalBox;
+use crate::robot::Robot;
+use crate::solver::{PaveSettings, Progress, Traversal};
+use resume::Checkpointer;
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+/// An analysis job: a task, where it came from, its settings and outputs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Job {
+    /// A name for reports.
+    pub name: String,
+    /// Where the robot was read from.
+    pub robot_file: PathBuf,
+    /// The robot, the required workspace (a pose box `[x, y, z, roll,
+    /// pitch, yaw]`, m and rad) and the constraints.
+    pub task: Task,
+    /// Paver settings (ε, bisection, traversal, budgets).
+    pub settings: PaveSettings,
+    /// Folder for results and checkpoints.
+    pub output_dir: PathBuf,
+    /// Where to write checkpoints during the run (atomically), if anywhere.
+    pub checkpoint: Option<PathBuf>,
+    /// Seconds between checkpoints.
+    pub checkpoint_every_s: f64,
+}
+
+/// Errors of a job's run.
+#[derive(Debug, thiserror::Error)]
+pub enum JobError {
+    /// The analysis could not run.
+    #[error(transparent)]
+    Analysis(#[from] AnalysisError),
+    /// A checkpoint could not be read or written.
+    #[error(transparent)]
+    Checkpoint(#[from] CheckpointError),
+    /// A checkpoint does not belong to this job.
+    #[error("the checkpoint does not match this job: {0}")]
+    Mismatch(String),
+}
+
+impl Job {
+    /// A job paving `region` for `robot` (no file, results in memory).
+    #[must_use]
+    pub fn for_region(
+        robot: Robot,
+        constraints: Vec<ConstraintSpec>,
+        region: IntervalBox,
+        settings: PaveSettings,
+    ) -> Job {
+        Job {
+            name: robot.name.clone(),
+            robot_file: PathBuf::new(),
+            task: Task {
+                robot,
+                region,
+                constraints,
+            },
+            settings,
+            output_dir: PathBuf::from("."),
+            checkpoint: None,
+            checkpoint_every_s: DEFAULT_CHECKPOINT_EVERY_S,
+        }
+    }
+
+    /// A copy with some settings replaced (ε in m and rad for the position
+    /// and orientation dimensions; the checkpoint follows the output
+    /// folder).
+    #[must_use]
+    pub fn with_settings(
+        &self,
+        eps_position: Option<f64>,
+        eps_orientation: Option<f64>,
+        max_boxes: Option<u64>,
+        max_time_s: Option<f64>,
+        traversal: Option<Traversal>,
+        output_dir: Option<PathBuf>,
+    ) -> Job {
+        let mut job = self.clone();
+        if let Some(e) = eps_position {
+            job.settings.eps[..3].fill(e);
+        }
+        if let Some(e) = eps_orientation {
+            job.settings.eps[3..6].fill(e);
+        }
+        job.settings.max_boxes = max_boxes.or(job.settings.max_boxes);
+        job.settings.max_time_s = max_time_s.or(job.settings.max_time_s);
+        job.settings.traversal = traversal.unwrap_or(job.settings.traversal);
+        if let Some(dir) = output_dir {
+            job.checkpoint = Some(dir.join("checkpoint.json"));
+            job.output_dir = dir;
+        }
+        job
+    }
+
+    /// Runs the job's analysis from scratch, or continues `resume` (a
+    /// checkpoint of the same job, checked by [`resumed_paving`]; with
+    /// `refine`, its undetermined boxes are bisected further at the job's ε,
+    /// which may be smaller than the checkpoint's). Checkpoints are written
+    /// to the job's checkpoint file during the run and at its end.
+    ///
+    /// # Errors
+    ///
+    /// [`JobError`]: the analysis's errors, a checkpoint that does not match
+    /// or cannot be written.
+    pub fn run(
+        &self,
+        resume: Option<Checkpoint>,
+        refine: bool,
+        progress: &mut dyn FnMut(&Progress) -> bool,
+    ) -> Result<Analysis, JobError> {
+        let start = resume
+            .map(|checkpoint| resumed_paving(self, checkpoint, refine))
+            .transpose()?;
+        let mut checkpointer = Checkpointer::new(self);
+        let mut failure = None;
+        let analysis = analyze(&self.task, &self.settings, start, &mut |p| {
+            if let Err(e) = checkpointer.maybe_save(p.paving) {
+                failure = Some(e);
+                return false;
+            }
+            progress(p)
+        })?;
+        if let Some(e) = failure {
+            return Err(e.into());
+        }
+        checkpointer.save(&analysis.paving)?;
+        Ok(analysis)
+    }
+}
