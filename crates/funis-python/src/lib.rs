@@ -49,8 +49,13 @@ fn to_py_err(e: funis::Error) -> PyErr {
         ) => ("InputFileError", vec![("file", file.clone())]),
         funis::Error::Analysis(_) => ("AnalysisError", vec![]),
         funis::Error::Checkpoint(_) | funis::Error::Mismatch(_) => ("CheckpointError", vec![]),
-        funis::Error::InvalidArgument(_) => ("InvalidArgumentError", vec![]),
-        funis::Error::NoConvergence(_) => ("ConvergenceError", vec![]),
+        funis::Error::Cable(funis::cable::CableError::NoConvergence(_)) => {
+            ("ConvergenceError", vec![])
+        }
+        funis::Error::Cable(funis::cable::CableError::InvalidArgument(_))
+        | funis::Error::Box(_)
+        | funis::Error::UnknownName(_)
+        | funis::Error::InvalidArgument(_) => ("InvalidArgumentError", vec![]),
     };
     let message = e.to_string();
     Python::attach(|py| {
@@ -705,7 +710,7 @@ fn catenary_end_forces<'py>(
                 distance[k] = c.max_distance_to_chord();
                 ok[k] = true;
             }
-            Err(e) if strict => return Err(to_py_err(e)),
+            Err(e) if strict => return Err(to_py_err(e.into())),
             Err(_) => {}
         }
     }

@@ -2,9 +2,12 @@
 //! layer's, mapped one to one onto Python exceptions by the binding.
 
 use crate::analysis::AnalysisError;
+use crate::cable::CableError;
 use crate::collision::MeshError;
+use crate::interval::BoxError;
 use crate::io::FileError;
 use crate::job::{CheckpointError, JobError};
+use crate::solver::UnknownName;
 
 /// Any error of funis.
 #[derive(Debug, thiserror::Error)]
@@ -24,13 +27,19 @@ pub enum Error {
     /// A checkpoint does not belong to the job resumed.
     #[error("the checkpoint does not match this job: {0}")]
     Mismatch(String),
+    /// A cable computation has no answer (invalid inputs, or no
+    /// equilibrium found).
+    #[error(transparent)]
+    Cable(#[from] CableError),
+    /// Bounds that make no box.
+    #[error(transparent)]
+    Box(#[from] BoxError),
+    /// An option's name is unknown.
+    #[error(transparent)]
+    UnknownName(#[from] UnknownName),
     /// An argument of an API call is invalid (the message says which and why).
     #[error("{0}")]
     InvalidArgument(String),
-    /// A point-wise solver found no solution (the message says which
-    /// problem and why: no equilibrium exists, or the iterations failed).
-    #[error("{0}")]
-    NoConvergence(String),
 }
 
 impl From<JobError> for Error {

@@ -37,7 +37,7 @@
 //! root finding on `L0` over the first solver. Every answer is checked
 //! against the chord before it is returned; non-convergence is an error.
 
-use crate::Error;
+use super::CableError;
 
 /// Mechanical properties of one cable (SI).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -53,12 +53,12 @@ impl CableProperties {
         1.0 / self.axial_stiffness
     }
 
-    fn check(&self) -> Result<(), Error> {
+    fn check(&self) -> Result<(), CableError> {
         let w = self.weight_per_length;
         let ea = self.axial_stiffness;
         let valid = (0.0..f64::INFINITY).contains(&w) && ea > 0.0 && !ea.is_nan();
         if !valid {
-            return Err(Error::InvalidArgument(format!(
+            return Err(CableError::InvalidArgument(format!(
                 "cable properties: weight per length must be finite and ≥ 0 N/m and axial stiffness > 0 N, found {w} and {ea}"
             )));
         }
@@ -241,15 +241,15 @@ fn tolerance(chord: [f64; 2], l0: f64) -> f64 {
     1e-10 * (chord[0].hypot(chord[1]) + l0)
 }
 
-fn check_inputs(properties: &CableProperties, chord: [f64; 2], l0: f64) -> Result<(), Error> {
+fn check_inputs(properties: &CableProperties, chord: [f64; 2], l0: f64) -> Result<(), CableError> {
     properties.check()?;
     if !(chord[0] >= 0.0 && chord[0].is_finite() && chord[1].is_finite()) {
-        return Err(Error::InvalidArgument(format!(
+        return Err(CableError::InvalidArgument(format!(
             "chord: expected finite x_B ≥ 0 m (horizontal, away from A) and z_B (m), found {chord:?}"
         )));
     }
     if !(l0 > 0.0 && l0.is_finite()) {
-        return Err(Error::InvalidArgument(format!(
+        return Err(CableError::InvalidArgument(format!(
             "unstretched length must be finite and > 0 m, found {l0}"
         )));
     }
@@ -261,8 +261,8 @@ fn check_inputs(properties: &CableProperties, chord: [f64; 2], l0: f64) -> Resul
 ///
 /// # Errors
 ///
-/// [`Error::InvalidArgument`] for invalid inputs, and
-/// [`Error::NoConvergence`] when no equilibrium exists (an inextensible
+/// [`CableError::InvalidArgument`] for invalid inputs, and
+/// [`CableError::NoConvergence`] when no equilibrium exists (an inextensible
 /// cable shorter than its chord, a slack massless cable, whose shape is
 /// undetermined, a vertical chord with a slack cable) or the solvers fail.
 ///
@@ -279,12 +279,12 @@ pub fn solve_end_force(
     properties: CableProperties,
     chord: [f64; 2],
     l0: f64,
-) -> Result<(Catenary, SolveReport), Error> {
+) -> Result<(Catenary, SolveReport), CableError> {
     check_inputs(&properties, chord, l0)?;
     let [xb, zb] = chord;
     let (w, ea) = (properties.weight_per_length, properties.axial_stiffness);
     let c = xb.hypot(zb);
-    let fail = |why: String| Err(Error::NoConvergence(why));
+    let fail = |why: String| Err(CableError::NoConvergence(why));
     if c >= l0 && ea.is_infinite() {
         return fail(format!(
             "an inextensible cable of length {l0} m cannot span a chord of {c} m"
@@ -456,7 +456,7 @@ fn nested_bisection(
     properties: CableProperties,
     chord: [f64; 2],
     l0: f64,
-) -> Result<(Catenary, SolveReport), Error> {
+) -> Result<(Catenary, SolveReport), CableError> {
     let w = properties.weight_per_length;
     let scale = w * l0 + 1.0;
     let make = |h: f64, v: f64| Catenary::with_force(properties, l0, h, v);
@@ -470,7 +470,7 @@ fn nested_bisection(
         v_of(h).map_or(f64::NAN, |v| make(h, v).end_point()[0] - chord[0])
     };
     let no = || {
-        Error::NoConvergence(format!(
+        CableError::NoConvergence(format!(
             "no equilibrium found for a cable of length {l0} m over the chord {chord:?} m"
         ))
     };
@@ -500,11 +500,11 @@ fn solve_vertical(
     properties: CableProperties,
     zb: f64,
     l0: f64,
-) -> Result<(Catenary, SolveReport), Error> {
+) -> Result<(Catenary, SolveReport), CableError> {
     let w = properties.weight_per_length;
     let make = |v: f64| Catenary::with_force(properties, l0, 0.0, v);
     let no = || {
-        Error::NoConvergence(format!(
+        CableError::NoConvergence(format!(
             "a vertical cable of length {l0} m over a vertical chord of {zb} m is slack (it would fold on itself)"
         ))
     };
@@ -530,11 +530,11 @@ fn solve_vertical(
 /// the branch searched (`l_lo` where it is above the target, doubling `l_hi`
 /// until it is below).
 fn solve_length(
-    f: &dyn Fn(f64) -> Result<f64, Error>,
+    f: &dyn Fn(f64) -> Result<f64, CableError>,
     target: f64,
     l_lo: f64,
     what: &str,
-) -> Result<f64, Error> {
+) -> Result<f64, CableError> {
     let g = |l: f64| f(l).map(|v| v - target);
     let mut lo = l_lo;
     let mut hi = 2.0 * l_lo;
@@ -548,7 +548,7 @@ fn solve_length(
         hi *= 2.0;
     }
     if !found || g(lo)? < 0.0 {
-        return Err(Error::NoConvergence(format!(
+        return Err(CableError::NoConvergence(format!(
             "no unstretched length gives {what} = {target} N over this chord"
         )));
     }
@@ -583,13 +583,13 @@ fn shortest_length(properties: CableProperties, chord: [f64; 2]) -> f64 {
 ///
 /// # Errors
 ///
-/// As [`solve_end_force`], and [`Error::NoConvergence`] if no length gives
+/// As [`solve_end_force`], and [`CableError::NoConvergence`] if no length gives
 /// that force.
 pub fn solve_length_for_horizontal_force(
     properties: CableProperties,
     chord: [f64; 2],
     horizontal: f64,
-) -> Result<Catenary, Error> {
+) -> Result<Catenary, CableError> {
     check_inputs(&properties, chord, 1.0)?;
     let h_of = |l: f64| solve_end_force(properties, chord, l).map(|(c, _)| c.force.horizontal);
     let l = solve_length(
@@ -608,13 +608,13 @@ pub fn solve_length_for_horizontal_force(
 ///
 /// # Errors
 ///
-/// As [`solve_end_force`], and [`Error::NoConvergence`] if no length on the
+/// As [`solve_end_force`], and [`CableError::NoConvergence`] if no length on the
 /// taut branch gives that tension.
 pub fn solve_length_for_tension(
     properties: CableProperties,
     chord: [f64; 2],
     tension: f64,
-) -> Result<Catenary, Error> {
+) -> Result<Catenary, CableError> {
     check_inputs(&properties, chord, 1.0)?;
     let t_of = |l: f64| solve_end_force(properties, chord, l).map(|(c, _)| c.tension(l));
     // The taut branch ends where the tension at B is smallest: search it by
@@ -635,7 +635,7 @@ pub fn solve_length_for_tension(
     }
     let l_min_tension = 0.5 * (a + b);
     let l_lo = shortest_length(properties, chord);
-    let g = |l: f64| -> Result<f64, Error> {
+    let g = |l: f64| -> Result<f64, CableError> {
         if l >= l_min_tension {
             Ok(f64::NEG_INFINITY)
         } else {
@@ -787,7 +787,7 @@ mod tests {
         };
         assert!(matches!(
             solve_end_force(rigid, [3.0, -4.0], 4.9),
-            Err(Error::NoConvergence(_))
+            Err(CableError::NoConvergence(_))
         ));
         let massless = CableProperties {
             weight_per_length: 0.0,
@@ -795,15 +795,15 @@ mod tests {
         };
         assert!(matches!(
             solve_end_force(massless, [3.0, -4.0], 5.5),
-            Err(Error::NoConvergence(_))
+            Err(CableError::NoConvergence(_))
         ));
         assert!(matches!(
             solve_end_force(STEEL, [0.0, -4.0], 5.5),
-            Err(Error::NoConvergence(_))
+            Err(CableError::NoConvergence(_))
         ));
         assert!(matches!(
             solve_end_force(STEEL, [-1.0, -4.0], 5.5),
-            Err(Error::InvalidArgument(_))
+            Err(CableError::InvalidArgument(_))
         ));
         // A vertical taut cable is fine: V carries the weight below B.
         let (c, _) = solve_end_force(STEEL, [0.0, -4.0], 3.9999).unwrap();

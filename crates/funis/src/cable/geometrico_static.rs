@@ -28,7 +28,7 @@
 //!   finite-difference Jacobian.
 //!
 //! Both backtrack on `‖r‖`, stop when `‖r‖ ≤ 1e-9·(weight + ‖w_ext‖)` and
-//! report non-convergence as [`Error::NoConvergence`]. Both report whether
+//! report non-convergence as [`CableError::NoConvergence`]. Both report whether
 //! the equilibrium found is stable (module `stability`: Newton converges to
 //! unstable equilibria as readily as to stable ones); the forward problem
 //! also reports its pose with principal angles and how far it lies from the
@@ -42,10 +42,10 @@
 //! configurations, [`super::inverse_model_over_box`]).
 
 use super::stability::{pose_distance, principal_angles, stability, StabilityReport};
+use super::CableError;
 use super::{solve_end_force, CableProperties, CableRole, Catenary};
 use crate::robot::{inverse_kinematics, CableModel, Geometry, Pose, Robot};
 use crate::statics::{nominal_weight_wrench, tension_distribution, TensionMethod};
-use crate::Error;
 use nalgebra::{DMatrix, DVector};
 
 /// One cable of an equilibrium.
@@ -107,10 +107,10 @@ impl StaticState {
 }
 
 /// The nominal cable properties of `robot` (gravity must be along −z).
-fn properties(robot: &Robot) -> Result<Vec<CableProperties>, Error> {
+fn properties(robot: &Robot) -> Result<Vec<CableProperties>, CableError> {
     let g = robot.gravity.mid();
     if g[0] != 0.0 || g[1] != 0.0 || g[2] >= 0.0 {
-        return Err(Error::InvalidArgument(format!(
+        return Err(CableError::InvalidArgument(format!(
             "the catenary model needs gravity along −z, found {g:?}"
         )));
     }
@@ -135,7 +135,7 @@ fn equilibrium(
     pose: Pose,
     l0: &[f64],
     applied: [f64; 6],
-) -> Result<(Vec<CableState>, [f64; 6]), Error> {
+) -> Result<(Vec<CableState>, [f64; 6]), CableError> {
     let ik = inverse_kinematics(geometry, pose);
     let mut r: [f64; 6] =
         std::array::from_fn(|k| nominal_weight_wrench(robot, pose)[k] + applied[k]);
@@ -212,19 +212,19 @@ fn length_derivative(state: &CableState, qb: [f64; 3]) -> [f64; 6] {
 ///
 /// # Errors
 ///
-/// [`Error::InvalidArgument`] for gravity not along −z, and
-/// [`Error::NoConvergence`] if Newton fails (e.g. a pose where the cables
+/// [`CableError::InvalidArgument`] for gravity not along −z, and
+/// [`CableError::NoConvergence`] if Newton fails (e.g. a pose where the cables
 /// cannot hold the platform).
 pub fn inverse_geometrico_static(
     robot: &Robot,
     pose: Pose,
     applied: [f64; 6],
-) -> Result<StaticState, Error> {
+) -> Result<StaticState, CableError> {
     let props = properties(robot)?;
     let geometry = Geometry::nominal(robot);
     let m = props.len();
     if m < 6 {
-        return Err(Error::InvalidArgument(format!(
+        return Err(CableError::InvalidArgument(format!(
             "the inverse geometrico-static problem is solved for 6 cables or more; this robot has {m}"
         )));
     }
@@ -234,7 +234,7 @@ pub fn inverse_geometrico_static(
         seg = tension_distribution(robot, pose, applied, TensionMethod::MinNorm);
     }
     if seg.tensions.len() != m {
-        return Err(Error::NoConvergence(format!(
+        return Err(CableError::NoConvergence(format!(
             "no segment-model tension distribution at {pose:?} to start from"
         )));
     }
@@ -248,7 +248,7 @@ pub fn inverse_geometrico_static(
         })
         .collect();
     let lengths = |x: &[f64]| equilibrium(robot, &props, &geometry, pose, x, applied);
-    let step = |_: &[f64], cables: &[CableState], r: &[f64; 6]| -> Result<Vec<f64>, Error> {
+    let step = |_: &[f64], cables: &[CableState], r: &[f64; 6]| -> Result<Vec<f64>, CableError> {
         let mut j = DMatrix::zeros(6, m);
         for (i, state) in cables.iter().enumerate() {
             let qb = [0, 1, 2].map(|k| ik.attachment_points[i][k] - pose[k]);
@@ -264,7 +264,7 @@ pub fn inverse_geometrico_static(
             j.pseudo_inverse(1e-14).ok().map(|p| p * &rv)
         };
         step.map(|s| s.iter().copied().collect()).ok_or_else(|| {
-            Error::NoConvergence(format!("singular equilibrium Jacobian at {pose:?}"))
+            CableError::NoConvergence(format!("singular equilibrium Jacobian at {pose:?}"))
         })
     };
     let solved = damped_newton(
@@ -274,7 +274,7 @@ pub fn inverse_geometrico_static(
         &step,
         &|x| x.iter().all(|&l| l > 0.0),
         &|residual| {
-            Error::NoConvergence(format!(
+            CableError::NoConvergence(format!(
                 "the inverse geometrico-static problem at {pose:?} did not converge (‖r‖ = {residual:.3e} N)"
             ))
         },
@@ -299,7 +299,7 @@ type Residual = [f64; 6];
 type Evaluated = (Vec<CableState>, Residual);
 
 /// The Newton step at a point, from the cables and the residual there.
-type NewtonStep<'a> = dyn Fn(&[f64], &[CableState], &Residual) -> Result<Vec<f64>, Error> + 'a;
+type NewtonStep<'a> = dyn Fn(&[f64], &[CableState], &Residual) -> Result<Vec<f64>, CableError> + 'a;
 
 /// A solution of [`damped_newton`].
 struct Solved {
@@ -318,11 +318,11 @@ struct Solved {
 fn damped_newton(
     x0: Vec<f64>,
     tol: f64,
-    evaluate: &dyn Fn(&[f64]) -> Result<Evaluated, Error>,
+    evaluate: &dyn Fn(&[f64]) -> Result<Evaluated, CableError>,
     step: &NewtonStep<'_>,
     admissible: &dyn Fn(&[f64]) -> bool,
-    failure: &dyn Fn(f64) -> Error,
-) -> Result<Solved, Error> {
+    failure: &dyn Fn(f64) -> CableError,
+) -> Result<Solved, CableError> {
     let mut x = x0;
     let (mut cables, mut r) = evaluate(&x)?;
     let (mut polish, mut previous) = (0, f64::INFINITY);
@@ -373,17 +373,17 @@ fn damped_newton(
 ///
 /// # Errors
 ///
-/// [`Error::InvalidArgument`] for wrong inputs, [`Error::NoConvergence`] if
+/// [`CableError::InvalidArgument`] for wrong inputs, [`CableError::NoConvergence`] if
 /// Newton fails from `start`.
 pub fn forward_geometrico_static(
     robot: &Robot,
     l0: &[f64],
     start: Pose,
     applied: [f64; 6],
-) -> Result<StaticState, Error> {
+) -> Result<StaticState, CableError> {
     let props = properties(robot)?;
     if l0.len() != props.len() {
-        return Err(Error::InvalidArgument(format!(
+        return Err(CableError::InvalidArgument(format!(
             "expected {} unstretched lengths, found {}",
             props.len(),
             l0.len()
@@ -392,7 +392,7 @@ pub fn forward_geometrico_static(
     let geometry = Geometry::nominal(robot);
     let as_pose = |x: &[f64]| -> Pose { std::array::from_fn(|k| x[k]) };
     let at = |x: &[f64]| equilibrium(robot, &props, &geometry, as_pose(x), l0, applied);
-    let step = |x: &[f64], _: &[CableState], r: &[f64; 6]| -> Result<Vec<f64>, Error> {
+    let step = |x: &[f64], _: &[CableState], r: &[f64; 6]| -> Result<Vec<f64>, CableError> {
         let mut j = DMatrix::zeros(6, 6);
         for d in 0..6 {
             let h = if d < 3 { 1e-6 } else { 1e-7 };
@@ -409,7 +409,9 @@ pub fn forward_geometrico_static(
         j.lu()
             .solve(&DVector::from_column_slice(r))
             .map(|s| s.iter().copied().collect())
-            .ok_or_else(|| Error::NoConvergence(format!("singular stiffness at {:?}", as_pose(x))))
+            .ok_or_else(|| {
+                CableError::NoConvergence(format!("singular stiffness at {:?}", as_pose(x)))
+            })
     };
     let solved = damped_newton(
         start.to_vec(),
@@ -418,7 +420,7 @@ pub fn forward_geometrico_static(
         &step,
         &|_| true,
         &|residual| {
-            Error::NoConvergence(format!(
+            CableError::NoConvergence(format!(
                 "the forward geometrico-static problem did not converge from {start:?} (‖r‖ = {residual:.3e} N)"
             ))
         },

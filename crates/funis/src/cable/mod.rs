@@ -5,6 +5,18 @@
 //! boxes with the weak cable configurations (the catenary SEW and WFW
 //! constraints built on it are in `crate::constraints`).
 
+/// Why a cable computation has no answer.
+#[derive(Debug, thiserror::Error)]
+pub enum CableError {
+    /// An argument is invalid (the message says which and why).
+    #[error("{0}")]
+    InvalidArgument(String),
+    /// A point-wise solver found no solution (the message says which
+    /// problem and why: no equilibrium exists, or the iterations failed).
+    #[error("{0}")]
+    NoConvergence(String),
+}
+
 mod attack_angle;
 mod catenary;
 mod enclosure;

@@ -15,9 +15,9 @@
 //! eigenvalues does not change) so that the smallest eigenvalue compares
 //! stiffnesses of different units. A floating-point diagnosis, not a proof.
 
+use super::CableError;
 use crate::interval::rotation_matrix_f64;
 use crate::robot::Pose;
-use crate::Error;
 use nalgebra::{Matrix3, Matrix6, SymmetricEigen};
 
 /// How an equilibrium responds to a small displacement.
@@ -53,8 +53,8 @@ const MARGIN: f64 = 1e-6;
 /// The residual's own errors (a cable that cannot be solved near the pose).
 pub fn stability(
     pose: Pose,
-    residual: &dyn Fn(Pose) -> Result<[f64; 6], Error>,
-) -> Result<StabilityReport, Error> {
+    residual: &dyn Fn(Pose) -> Result<[f64; 6], CableError>,
+) -> Result<StabilityReport, CableError> {
     let mut jacobian = Matrix6::<f64>::zeros();
     for d in 0..6 {
         let h = if d < 3 { 1e-6 } else { 1e-7 };
@@ -173,7 +173,7 @@ mod tests {
     #[test]
     fn a_pendulum_and_an_inverted_one() {
         let residual = |up: bool| {
-            move |x: Pose| -> Result<[f64; 6], Error> {
+            move |x: Pose| -> Result<[f64; 6], CableError> {
                 let (anchor, rest) = if up { (-1.0, 1.1) } else { (1.0, 0.9) };
                 // Spring from the platform origin to (0, 0, anchor).
                 let d = [-x[0], -x[1], anchor - x[2]];

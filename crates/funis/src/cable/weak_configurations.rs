@@ -79,11 +79,11 @@
 //! unbounded if neither is given, which the model's notes say).
 //! Equilibria beyond these limits are not commandable and not enclosed.
 
+use super::CableError;
 use crate::interval::Interval;
 use crate::robot::{orientation, position};
 use crate::robot::{CableModel, Robot};
 use crate::statics::{star_wrench_matrix, verified_lower_bound, weight_wrench_enclosure};
-use crate::Error;
 use nalgebra::DMatrix;
 
 /// A cable's role over a pose box or in a configuration.
@@ -204,11 +204,11 @@ impl Polytope {
     }
 }
 
-fn box_cables(robot: &Robot, region: &[Interval]) -> Result<Vec<BoxCable>, Error> {
+fn box_cables(robot: &Robot, region: &[Interval]) -> Result<Vec<BoxCable>, CableError> {
     let gv = robot.gravity;
     let along_z = gv[0].lo() == 0.0 && gv[0].hi() == 0.0 && gv[1].lo() == 0.0 && gv[1].hi() == 0.0;
     if !along_z || gv[2].hi() >= 0.0 {
-        return Err(Error::InvalidArgument(format!(
+        return Err(CableError::InvalidArgument(format!(
             "the catenary model needs gravity along −z, found {gv:?}"
         )));
     }
@@ -259,9 +259,9 @@ impl BoxSystem {
         robot: &Robot,
         region: &[Interval],
         applied: &[Interval; 6],
-    ) -> Result<BoxSystem, Error> {
+    ) -> Result<BoxSystem, CableError> {
         if region.len() < 6 {
-            return Err(Error::InvalidArgument(format!(
+            return Err(CableError::InvalidArgument(format!(
                 "a pose box has 6 sides (x, y, z, roll, pitch, yaw), found {}",
                 region.len()
             )));
@@ -317,13 +317,13 @@ impl BoxSystem {
 ///
 /// # Errors
 ///
-/// [`Error::InvalidArgument`] for gravity not along −z or a region that is
+/// [`CableError::InvalidArgument`] for gravity not along −z or a region that is
 /// not a 6-dimensional pose box.
 pub fn inverse_model_over_box(
     robot: &Robot,
     region: &[Interval],
     applied: &[Interval; 6],
-) -> Result<BoxInverseModel, Error> {
+) -> Result<BoxInverseModel, CableError> {
     box_model(robot, region, applied)
 }
 
@@ -352,7 +352,7 @@ fn box_model(
     robot: &Robot,
     region: &[Interval],
     applied: &[Interval; 6],
-) -> Result<BoxInverseModel, Error> {
+) -> Result<BoxInverseModel, CableError> {
     let system = BoxSystem::new(robot, region, applied)?;
     let (cables, polytope) = (&system.cables, &system.polytope);
     let m = cables.len();
@@ -475,19 +475,19 @@ pub(crate) fn refine(
 ///
 /// # Errors
 ///
-/// As [`inverse_model_over_box`]; [`Error::InvalidArgument`] for an index
+/// As [`inverse_model_over_box`]; [`CableError::InvalidArgument`] for an index
 /// out of range.
 pub fn slack_weight_wrench(
     robot: &Robot,
     region: &[Interval],
     slack: &[usize],
-) -> Result<[Interval; 6], Error> {
+) -> Result<[Interval; 6], CableError> {
     let system = BoxSystem::new(robot, region, &[Interval::ZERO; 6])?;
     let m = system.cables.len();
     let mut out = [Interval::ZERO; 6];
     for &i in slack {
         let c = system.cables.get(i).ok_or_else(|| {
-            Error::InvalidArgument(format!("cable index {i} out of range (the robot has {m})"))
+            CableError::InvalidArgument(format!("cable index {i} out of range (the robot has {m})"))
         })?;
         let t = Interval::new(0.0, c.weight_per_length.hi());
         let s = c.weight_range();

@@ -4,6 +4,12 @@
 use super::Interval;
 use serde::{Deserialize, Serialize};
 
+/// Bounds that make no box: lengths that differ, or a side with `lo > hi`
+/// or a NaN.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct BoxError(String);
+
 /// A box `[lo₀, hi₀] × … × [lo_{n−1}, hi_{n−1}]` of any dimension.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(transparent)]
@@ -17,9 +23,13 @@ impl IntervalBox {
     }
 
     /// The box of the given bounds (same lengths, `lo ≤ hi`).
-    pub fn from_bounds(lo: &[f64], hi: &[f64]) -> Result<IntervalBox, crate::Error> {
+    ///
+    /// # Errors
+    ///
+    /// [`BoxError`] naming the problem.
+    pub fn from_bounds(lo: &[f64], hi: &[f64]) -> Result<IntervalBox, BoxError> {
         if lo.len() != hi.len() {
-            return Err(crate::Error::InvalidArgument(format!(
+            return Err(BoxError(format!(
                 "{} lower bounds for {} upper bounds",
                 lo.len(),
                 hi.len()
@@ -29,11 +39,8 @@ impl IntervalBox {
             .zip(hi)
             .enumerate()
             .map(|(d, (&a, &b))| {
-                Interval::try_new(a, b).ok_or_else(|| {
-                    crate::Error::InvalidArgument(format!(
-                        "dimension {d}: invalid interval [{a}, {b}]"
-                    ))
-                })
+                Interval::try_new(a, b)
+                    .ok_or_else(|| BoxError(format!("dimension {d}: invalid interval [{a}, {b}]")))
             })
             .collect::<Result<Vec<_>, _>>()
             .map(IntervalBox)

@@ -8,7 +8,7 @@ mod rotation;
 mod vector;
 
 pub use arithmetic::{down, up, Interval};
-pub use boxes::IntervalBox;
+pub use boxes::{BoxError, IntervalBox};
 pub use named::{apply_named, OPERATIONS};
 pub use rotation::{rotate_box, rotation_matrix, rotation_matrix_f64, RotationBox};
 pub use vector::{IMat3, IVec3};

@@ -2,6 +2,7 @@
 //! (def. 2.1, 2.2).
 
 use super::Constraint;
+use super::UnknownName;
 use crate::interval::{Interval, IntervalBox};
 use serde::{Deserialize, Serialize};
 
@@ -36,27 +37,39 @@ pub enum Measure {
 
 impl Bisection {
     /// The rule named `round-robin`, `largest-first` or `smear`.
-    pub fn from_name(name: &str) -> Result<Bisection, crate::Error> {
+    ///
+    /// # Errors
+    ///
+    /// [`UnknownName`] for another name.
+    pub fn from_name(name: &str) -> Result<Bisection, UnknownName> {
         match name {
             "round-robin" => Ok(Bisection::RoundRobin),
             "largest-first" => Ok(Bisection::LargestFirst),
             "smear" => Ok(Bisection::Smear),
-            other => Err(crate::Error::InvalidArgument(format!(
-                "unknown bisection \"{other}\"; use round-robin, largest-first or smear"
-            ))),
+            other => Err(UnknownName {
+                what: "bisection",
+                name: other.into(),
+                known: "round-robin, largest-first or smear",
+            }),
         }
     }
 }
 
 impl Measure {
     /// The measure named `normal` or `minimal`.
-    pub fn from_name(name: &str) -> Result<Measure, crate::Error> {
+    ///
+    /// # Errors
+    ///
+    /// [`UnknownName`] for another name.
+    pub fn from_name(name: &str) -> Result<Measure, UnknownName> {
         match name {
             "normal" => Ok(Measure::Normal),
             "minimal" => Ok(Measure::Minimal),
-            other => Err(crate::Error::InvalidArgument(format!(
-                "unknown measure \"{other}\"; use normal or minimal"
-            ))),
+            other => Err(UnknownName {
+                what: "measure",
+                name: other.into(),
+                known: "normal or minimal",
+            }),
         }
     }
 }

@@ -32,6 +32,19 @@ impl Verdict {
     }
 }
 
+/// A name that names none of the options of its kind (a bisection rule, a
+/// measure, a traversal, a method).
+#[derive(Debug, thiserror::Error)]
+#[error("unknown {what} \"{name}\"; use {known}")]
+pub struct UnknownName {
+    /// What kind of option.
+    pub what: &'static str,
+    /// The name given.
+    pub name: String,
+    /// The names known.
+    pub known: &'static str,
+}
+
 /// A constraint on the points of a box, decided in interval arithmetic.
 ///
 /// # Contract

@@ -13,7 +13,7 @@
 use super::{
     bisection::{choose_dimension, is_small},
     shaving::shave,
-    Bisection, Constraint, Measure, OutsideBox, Paving, PendingBox, Status, Verdict,
+    Bisection, Constraint, Measure, OutsideBox, Paving, PendingBox, Status, UnknownName, Verdict,
 };
 use crate::interval::IntervalBox;
 use rayon::prelude::*;
@@ -35,13 +35,19 @@ pub enum Traversal {
 
 impl Traversal {
     /// The traversal named `certify` or `exhaustive`.
-    pub fn from_name(name: &str) -> Result<Traversal, crate::Error> {
+    ///
+    /// # Errors
+    ///
+    /// [`UnknownName`] for another name.
+    pub fn from_name(name: &str) -> Result<Traversal, UnknownName> {
         match name {
             "certify" => Ok(Traversal::Certify),
             "exhaustive" => Ok(Traversal::Exhaustive),
-            other => Err(crate::Error::InvalidArgument(format!(
-                "unknown traversal \"{other}\"; use certify or exhaustive"
-            ))),
+            other => Err(UnknownName {
+                what: "traversal",
+                name: other.into(),
+                known: "certify or exhaustive",
+            }),
         }
     }
 }

@@ -7,6 +7,7 @@
 
 use super::{nominal_weight_wrench, wrench_matrix};
 use crate::robot::{Geometry, Pose, Robot};
+use crate::solver::UnknownName;
 use nalgebra::{DMatrix, DVector, Vector6};
 use serde::Serialize;
 
@@ -28,15 +29,21 @@ pub enum TensionMethod {
 
 impl TensionMethod {
     /// The method named `min-norm`, `closed-form`, `lp-sum` or `lp-max`.
-    pub fn from_name(name: &str) -> Result<TensionMethod, crate::Error> {
+    ///
+    /// # Errors
+    ///
+    /// [`UnknownName`] for another name.
+    pub fn from_name(name: &str) -> Result<TensionMethod, UnknownName> {
         match name {
             "min-norm" => Ok(TensionMethod::MinNorm),
             "closed-form" => Ok(TensionMethod::ClosedForm),
             "lp-sum" => Ok(TensionMethod::LpSum),
             "lp-max" => Ok(TensionMethod::LpMax),
-            other => Err(crate::Error::InvalidArgument(format!(
-                "unknown tension method \"{other}\"; use min-norm, closed-form, lp-sum or lp-max"
-            ))),
+            other => Err(UnknownName {
+                what: "tension method",
+                name: other.into(),
+                known: "min-norm, closed-form, lp-sum or lp-max",
+            }),
         }
     }
 }
