@@ -18,28 +18,31 @@ pub enum CableError {
 }
 
 mod attack_angle;
+mod box_system;
 mod catenary;
 mod enclosure;
 mod geometrico_static;
 mod sag;
 mod slack;
 mod slenderness;
+mod solve;
 mod stability;
 mod weak_configurations;
 
 pub use attack_angle::{attack_angle_bounds, cos_attack_angle};
-pub use catenary::{
-    solve_end_force, solve_length_for_horizontal_force, solve_length_for_tension, CableProperties,
-    Catenary, EndForce, SolveReport,
-};
+pub(crate) use box_system::{BoxCable, BoxSystem};
+pub use catenary::{CableProperties, Catenary, EndForce};
 pub use enclosure::CatenaryBox;
 pub use geometrico_static::{
     forward_geometrico_static, inverse_geometrico_static, CableState, StaticState,
 };
 pub use slack::{akb_delta, akb_end_force, extreme_height, longest_slack_length};
 pub use slenderness::{level_span_sag_ratio, max_sag_ratio, shortest_length_ratio};
+pub use solve::{
+    solve_end_force, solve_length_for_horizontal_force, solve_length_for_tension, SolveReport,
+};
 pub use stability::{pose_distance, principal_angles, Stability, StabilityReport};
-pub(crate) use weak_configurations::{enclose_cable, proven_empty, BoxCable, BoxSystem};
+pub(crate) use weak_configurations::{enclose_cable, proven_empty};
 pub use weak_configurations::{
     inverse_model_over_box, slack_weight_wrench, BoxInverseModel, CableEnclosure, CableRole,
     WeakConfiguration,

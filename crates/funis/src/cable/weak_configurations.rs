@@ -79,12 +79,11 @@
 //! unbounded if neither is given, which the model's notes say).
 //! Equilibria beyond these limits are not commandable and not enclosed.
 
+use super::box_system::{consistent, BoxCable, BoxSystem, Polytope};
 use super::CableError;
 use crate::interval::Interval;
-use crate::robot::{orientation, position};
-use crate::robot::{CableModel, Robot};
-use crate::statics::{star_wrench_matrix, verified_lower_bound, weight_wrench_enclosure};
-use nalgebra::DMatrix;
+use crate::robot::Robot;
+use crate::statics::verified_lower_bound;
 
 /// A cable's role over a pose box or in a configuration.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -149,161 +148,6 @@ pub struct BoxInverseModel {
     /// The limits the robot does not give and the enclosures left unbounded
     /// for want of them.
     pub notes: Vec<String>,
-}
-
-/// One cable's data over the box.
-pub(crate) struct BoxCable {
-    pub span: Interval,
-    pub rise: Interval,
-    pub chord: Interval,
-    pub weight_per_length: Interval,
-    pub stiffness: Option<Interval>,
-    pub max_length: f64,
-    pub min_tension: f64,
-    pub max_tension: f64,
-}
-
-impl BoxCable {
-    /// `[0, w·length_max]`: the cable's weight, and the first bound of `s`.
-    pub(crate) fn weight_range(&self) -> Interval {
-        Interval::new(
-            0.0,
-            (self.weight_per_length * Interval::point(self.max_length)).hi(),
-        )
-    }
-}
-
-/// The linear system of the module documentation, as `G·x ≤ h`.
-pub(crate) struct Polytope {
-    g: DMatrix<f64>,
-    h: Vec<f64>,
-    m: usize,
-}
-
-impl Polytope {
-    /// Rigorous bounds of every `T*_i` within `limits` (`T*` then `s`), or
-    /// `None` when the polytope is proven empty.
-    pub(crate) fn enclose(&self, limits: &[(f64, f64)]) -> Option<Vec<Interval>> {
-        if !consistent(limits) {
-            return None;
-        }
-        let n = limits.len();
-        let mut out = Vec::with_capacity(self.m);
-        for i in 0..self.m {
-            let mut c = vec![0.0; n];
-            c[i] = 1.0;
-            let lo = verified_lower_bound(&self.g, &self.h, limits, &c).max(limits[i].0);
-            c[i] = -1.0;
-            let hi = (-verified_lower_bound(&self.g, &self.h, limits, &c)).min(limits[i].1);
-            if lo > hi {
-                return None;
-            }
-            out.push(Interval::new(lo, hi));
-        }
-        Some(out)
-    }
-}
-
-fn box_cables(robot: &Robot, region: &[Interval]) -> Result<Vec<BoxCable>, CableError> {
-    let gv = robot.gravity;
-    let along_z = gv[0].lo() == 0.0 && gv[0].hi() == 0.0 && gv[1].lo() == 0.0 && gv[1].hi() == 0.0;
-    if !along_z || gv[2].hi() >= 0.0 {
-        return Err(CableError::InvalidArgument(format!(
-            "the catenary model needs gravity along −z, found {gv:?}"
-        )));
-    }
-    let g = -gv[2];
-    let rotations = orientation(region);
-    let q = position(region);
-    Ok(robot
-        .cables
-        .iter()
-        .map(|c| {
-            let d = q + rotations.rotate(&c.platform_point) - c.exit_point;
-            let span = (d[0].sqr() + d[1].sqr()).sqrt();
-            let max_tension = c
-                .tension_max
-                .or(c.breaking_load)
-                .map_or(f64::INFINITY, Interval::hi);
-            BoxCable {
-                span,
-                rise: d[2],
-                chord: d.norm_squared().sqrt(),
-                weight_per_length: match robot.cable_model {
-                    CableModel::Elastic => Interval::ZERO,
-                    _ => c.linear_mass.map_or(Interval::ZERO, |mu| mu * g),
-                },
-                stiffness: c.axial_stiffness,
-                max_length: c.length_max.hi(),
-                min_tension: c.tension_min.map_or(0.0, |t| t.lo().max(0.0)),
-                max_tension,
-            }
-        })
-        .collect())
-}
-
-/// The equilibrium over a pose box as the linear system of the module
-/// documentation: `A·x = b` with `x = (T*, s)`, its interval columns, and
-/// the polytope of its solutions.
-pub(crate) struct BoxSystem {
-    pub cables: Vec<BoxCable>,
-    /// Columns of `A`: the `T*_i` ones, then the `s_i` ones.
-    pub columns: Vec<[Interval; 6]>,
-    /// `b = −(w_weight + w_applied)`.
-    pub rhs: Vec<Interval>,
-    pub polytope: Polytope,
-}
-
-impl BoxSystem {
-    pub(crate) fn new(
-        robot: &Robot,
-        region: &[Interval],
-        applied: &[Interval; 6],
-    ) -> Result<BoxSystem, CableError> {
-        if region.len() < 6 {
-            return Err(CableError::InvalidArgument(format!(
-                "a pose box has 6 sides (x, y, z, roll, pitch, yaw), found {}",
-                region.len()
-            )));
-        }
-        let cables = box_cables(robot, region)?;
-        let m = cables.len();
-        let star = star_wrench_matrix(robot, region);
-        let rotations = orientation(region);
-        let weight = weight_wrench_enclosure(robot, region);
-        let mut columns = star;
-        for c in &robot.cables {
-            let qb = rotations.rotate(&c.platform_point);
-            columns.push([
-                Interval::ZERO,
-                Interval::ZERO,
-                -Interval::ONE,
-                -qb[1],
-                qb[0],
-                Interval::ZERO,
-            ]);
-        }
-        let rhs: Vec<Interval> = (0..6).map(|k| -(weight[k] + applied[k])).collect();
-        let polytope = Polytope {
-            g: DMatrix::from_fn(12, 2 * m, |r, j| {
-                if r < 6 {
-                    columns[j][r].lo()
-                } else {
-                    -columns[j][r - 6].hi()
-                }
-            }),
-            h: (0..12)
-                .map(|r| if r < 6 { rhs[r].hi() } else { -rhs[r - 6].lo() })
-                .collect(),
-            m,
-        };
-        Ok(BoxSystem {
-            cables,
-            columns,
-            rhs,
-            polytope,
-        })
-    }
 }
 
 /// The weak cable configurations possible over the pose box `region` under
@@ -425,11 +269,6 @@ pub(crate) fn proven_empty(
         return true;
     }
     verified_lower_bound(&polytope.g, &polytope.h, &limits, &vec![0.0; limits.len()]) > 0.0
-}
-
-/// Whether every limit has `lo ≤ hi`.
-fn consistent(limits: &[(f64, f64)]) -> bool {
-    limits.iter().all(|l| l.0 <= l.1)
 }
 
 /// Passes of [`refine`] in the inverse model: each bounds `s` with the

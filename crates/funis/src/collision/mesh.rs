@@ -17,8 +17,7 @@ use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::Vector;
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
-use std::sync::Arc;
+use std::path::Path;
 
 /// Why a mesh is rejected.
 #[derive(Debug, thiserror::Error)]
@@ -63,89 +62,6 @@ impl Default for Placement {
     }
 }
 
-/// A mesh of a job: its STL file (and the SHA-256 of its contents),
-/// placement and profile error (m), loaded once (and again after
-/// deserialisation, checked against the digest).
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
-pub struct MeshSource {
-    /// The STL file.
-    pub file: PathBuf,
-    /// SHA-256 (hex) of the file's contents when it was read: what a result
-    /// or a checkpoint depends on, wherever the file lies.
-    pub sha256: String,
-    /// Its placement.
-    pub placement: Placement,
-    /// Largest distance between the real surface and the mesh, either side (m).
-    pub profile_error: f64,
-    #[serde(skip)]
-    mesh: Option<Arc<Mesh>>,
-}
-
-impl PartialEq for MeshSource {
-    fn eq(&self, other: &Self) -> bool {
-        self.sha256 == other.sha256
-            && self.placement == other.placement
-            && self.profile_error == other.profile_error
-    }
-}
-
-/// The file's bytes and their SHA-256 (hex).
-fn read_with_digest(file: &Path) -> Result<(Vec<u8>, String), MeshError> {
-    let bytes = std::fs::read(file).map_err(|e| MeshError::Read {
-        file: file.display().to_string(),
-        message: e.to_string(),
-    })?;
-    let digest = crate::io::sha256_hex(&bytes);
-    Ok((bytes, digest))
-}
-
-impl MeshSource {
-    /// Reads and validates the mesh.
-    ///
-    /// # Errors
-    ///
-    /// [`MeshError`] naming the file and the problem.
-    pub fn load(
-        file: PathBuf,
-        placement: Placement,
-        profile_error: f64,
-    ) -> Result<MeshSource, MeshError> {
-        let (bytes, sha256) = read_with_digest(&file)?;
-        let mesh = Mesh::from_stl_bytes(&file, &bytes, placement, profile_error)?;
-        Ok(MeshSource {
-            file,
-            sha256,
-            placement,
-            profile_error,
-            mesh: Some(Arc::new(mesh)),
-        })
-    }
-
-    /// The mesh (read again if this source was deserialised).
-    ///
-    /// # Errors
-    ///
-    /// [`MeshError`] if the file no longer reads or its contents changed.
-    pub fn mesh(&self) -> Result<Arc<Mesh>, MeshError> {
-        if let Some(m) = &self.mesh {
-            return Ok(Arc::clone(m));
-        }
-        let (bytes, sha256) = read_with_digest(&self.file)?;
-        if sha256 != self.sha256 {
-            return Err(MeshError::Read {
-                file: self.file.display().to_string(),
-                message: "the file changed since the job was read (read the job again)".into(),
-            });
-        }
-        Ok(Arc::new(Mesh::from_stl_bytes(
-            &self.file,
-            &bytes,
-            self.placement,
-            self.profile_error,
-        )?))
-    }
-}
-
 /// A closed, consistently oriented triangle mesh with its tree.
 #[derive(Clone, Debug)]
 pub struct Mesh {
@@ -182,7 +98,7 @@ impl Mesh {
         placement: Placement,
         profile_error: f64,
     ) -> Result<Mesh, MeshError> {
-        let (bytes, _) = read_with_digest(path)?;
+        let (bytes, _) = super::mesh_source::read_with_digest(path)?;
         Mesh::from_stl_bytes(path, &bytes, placement, profile_error)
     }
 
@@ -346,112 +262,6 @@ impl Mesh {
     pub fn facet(&self, k: usize) -> [[f64; 3]; 3] {
         self.triangles[k].map(|i| self.vertices[i as usize])
     }
-
-    /// Whether the float point `q` is inside the solid (the union of the
-    /// shells' solids), by the winding number along a segment from `q` to a
-    /// point outside the mesh's box — the signed count of the facets it
-    /// crosses, with exact orientation predicates (every shell faces
-    /// outward, so it counts the shells holding `q`); `None` if every
-    /// segment tried passes through an edge or vertex (degenerate), or `q`
-    /// is on the surface.
-    #[must_use]
-    pub fn contains(&self, q: [f64; 3]) -> Option<bool> {
-        let root = self.tree.root_aabb();
-        if (0..3).any(|i| q[i] < root.mins[i] || q[i] > root.maxs[i]) {
-            return Some(false);
-        }
-        let reach = (root.maxs - root.mins).length()
-            + (Vector::new(q[0], q[1], q[2]) - root.mins).length()
-            + 1.0;
-        // A few fixed, irrational-looking directions.
-        let directions = [
-            [0.577_215_7, 0.267_949_2, 0.771_642_9],
-            [-0.318_309_3, 0.618_034_1, 0.422_784_7],
-            [0.141_421_7, -0.732_050_3, 0.301_029_1],
-            [-0.693_147_7, -0.434_294_9, -0.182_321_3],
-        ];
-        // Tree nodes are kept when the segment meets them grown by this much
-        // (far beyond the slab test's rounding), so that no facet it crosses
-        // is missed.
-        let slack = 1e-9 * reach;
-        'direction: for d in directions {
-            let far = [0, 1, 2].map(|i| q[i] + reach * d[i]);
-            let mut winding = 0i64;
-            for k in self
-                .tree
-                .leaves(|node| segment_meets_box(q, far, &node.aabb(), slack))
-            {
-                match segment_crosses(q, far, self.facet(k as usize)) {
-                    Some(c) => winding += i64::from(c),
-                    None => continue 'direction,
-                }
-            }
-            return Some(winding != 0);
-        }
-        None
-    }
-}
-
-/// Whether the segment `[q, f]` meets the box grown by `slack` (the slab
-/// test, in floats: `slack` must dominate its rounding).
-fn segment_meets_box(q: [f64; 3], f: [f64; 3], b: &Aabb, slack: f64) -> bool {
-    let (mut enter, mut leave) = (0.0f64, 1.0f64);
-    for i in 0..3 {
-        let (lo, hi) = (b.mins[i] - slack, b.maxs[i] + slack);
-        let d = f[i] - q[i];
-        if d == 0.0 {
-            if q[i] < lo || q[i] > hi {
-                return false;
-            }
-            continue;
-        }
-        let (a, c) = ((lo - q[i]) / d, (hi - q[i]) / d);
-        enter = enter.max(a.min(c));
-        leave = leave.min(a.max(c));
-        if enter > leave {
-            return false;
-        }
-    }
-    true
-}
-
-fn coord(p: [f64; 3]) -> robust::Coord3D<f64> {
-    robust::Coord3D {
-        x: p[0],
-        y: p[1],
-        z: p[2],
-    }
-}
-
-/// How the segment `[q, f]` crosses the triangle, exactly: `1` from its
-/// back (the inside of an outward facet) to its front, `-1` the other way,
-/// `0` not at all; `None` in degenerate cases (an end on the triangle's
-/// plane, the segment through an edge or a vertex).
-fn segment_crosses(q: [f64; 3], f: [f64; 3], t: [[f64; 3]; 3]) -> Option<i8> {
-    let [a, b, c] = t.map(coord);
-    let (cq, cf) = (coord(q), coord(f));
-    // Shewchuk: positive when the point lies on the side from which a, b, c
-    // turn clockwise, i.e. behind the facet.
-    let sq = robust::orient3d(a, b, c, cq);
-    let sf = robust::orient3d(a, b, c, cf);
-    if sq == 0.0 || sf == 0.0 {
-        return None;
-    }
-    if (sq > 0.0) == (sf > 0.0) {
-        return Some(0);
-    }
-    let s1 = robust::orient3d(cq, cf, a, b);
-    let s2 = robust::orient3d(cq, cf, b, c);
-    let s3 = robust::orient3d(cq, cf, c, a);
-    if s1 == 0.0 || s2 == 0.0 || s3 == 0.0 {
-        return None;
-    }
-    let through = (s1 > 0.0) == (s2 > 0.0) && (s2 > 0.0) == (s3 > 0.0);
-    Some(match (through, sq > 0.0) {
-        (false, _) => 0,
-        (true, true) => 1,
-        (true, false) => -1,
-    })
 }
 
 /// A closed box mesh (12 facets, outward orientation), for tests and

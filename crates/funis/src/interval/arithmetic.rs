@@ -39,7 +39,6 @@
 //! including the extremum.
 
 use std::fmt;
-use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// A closed real interval `[lo, hi]` (possibly unbounded) or the empty set.
 ///
@@ -57,8 +56,8 @@ use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 /// ```
 #[derive(Clone, Copy, PartialEq)]
 pub struct Interval {
-    lo: f64,
-    hi: f64,
+    pub(super) lo: f64,
+    pub(super) hi: f64,
 }
 
 /// The largest float strictly below `x` (or `x` itself for `−∞`): a sound lower
@@ -403,217 +402,6 @@ impl Interval {
     }
 }
 
-impl Neg for Interval {
-    type Output = Interval;
-    /// Exact: `[−hi, −lo]`.
-    #[inline(always)]
-    fn neg(self) -> Interval {
-        Interval {
-            lo: -self.hi,
-            hi: -self.lo,
-        }
-    }
-}
-
-impl Add for Interval {
-    type Output = Interval;
-    /// `[lo₁ + lo₂, hi₁ + hi₂]`, each bound rounded to nearest then one ulp
-    /// outward.
-    #[inline(always)]
-    fn add(self, rhs: Interval) -> Interval {
-        if self.is_empty() || rhs.is_empty() {
-            return Interval::EMPTY;
-        }
-        Interval {
-            lo: down(self.lo + rhs.lo),
-            hi: up(self.hi + rhs.hi),
-        }
-    }
-}
-
-impl Sub for Interval {
-    type Output = Interval;
-    /// `[lo₁ − hi₂, hi₁ − lo₂]`, rounded outward.
-    #[inline(always)]
-    fn sub(self, rhs: Interval) -> Interval {
-        if self.is_empty() || rhs.is_empty() {
-            return Interval::EMPTY;
-        }
-        Interval {
-            lo: down(self.lo - rhs.hi),
-            hi: up(self.hi - rhs.lo),
-        }
-    }
-}
-
-impl Mul for Interval {
-    type Output = Interval;
-    /// The product by the sign cases of the bounds (bounded intervals) or the
-    /// hull of the four bound products with `0 × ∞ = 0` (unbounded ones),
-    /// rounded outward; a product with an exactly zero factor is not widened.
-    #[inline(always)]
-    fn mul(self, rhs: Interval) -> Interval {
-        if self.is_empty() || rhs.is_empty() {
-            return Interval::EMPTY;
-        }
-        let (a, b, c, d) = (self.lo, self.hi, rhs.lo, rhs.hi);
-        if !(a.is_finite() && b.is_finite() && c.is_finite() && d.is_finite()) {
-            return mul_unbounded(a, b, c, d);
-        }
-        let (lo, hi) = if a >= 0.0 {
-            if c >= 0.0 {
-                (prod_down(a, c).max(0.0), prod_up(b, d))
-            } else if d <= 0.0 {
-                (prod_down(b, c), prod_up(a, d).min(0.0))
-            } else {
-                (prod_down(b, c), prod_up(b, d))
-            }
-        } else if b <= 0.0 {
-            if c >= 0.0 {
-                (prod_down(a, d), prod_up(b, c).min(0.0))
-            } else if d <= 0.0 {
-                (prod_down(b, d).max(0.0), prod_up(a, c))
-            } else {
-                (prod_down(a, d), prod_up(a, c))
-            }
-        } else if c >= 0.0 {
-            (prod_down(a, d), prod_up(b, d))
-        } else if d <= 0.0 {
-            (prod_down(b, c), prod_up(a, c))
-        } else {
-            (
-                prod_down(a, d).min(prod_down(b, c)),
-                prod_up(a, c).max(prod_up(b, d)),
-            )
-        };
-        Interval { lo, hi }
-    }
-}
-
-/// Lower bound of the product of two finite bounds (exact when it is 0 by a
-/// zero factor).
-#[inline(always)]
-fn prod_down(x: f64, y: f64) -> f64 {
-    let p = x * y;
-    if p == 0.0 && (x == 0.0 || y == 0.0) {
-        0.0
-    } else {
-        down(p)
-    }
-}
-
-/// Upper bound of the product of two finite bounds (exact when it is 0 by a
-/// zero factor).
-#[inline(always)]
-fn prod_up(x: f64, y: f64) -> f64 {
-    let p = x * y;
-    if p == 0.0 && (x == 0.0 || y == 0.0) {
-        0.0
-    } else {
-        up(p)
-    }
-}
-
-/// The product when a bound is infinite: hull of the four corner products
-/// with `0 × ±∞ = 0`.
-#[cold]
-fn mul_unbounded(a: f64, b: f64, c: f64, d: f64) -> Interval {
-    let corners = [(a, c), (a, d), (b, c), (b, d)];
-    let mut lo = f64::INFINITY;
-    let mut hi = f64::NEG_INFINITY;
-    for (x, y) in corners {
-        let exact_zero = x == 0.0 || y == 0.0;
-        let p = if exact_zero { 0.0 } else { x * y };
-        lo = lo.min(if exact_zero { p } else { down(p) });
-        hi = hi.max(if exact_zero { p } else { up(p) });
-    }
-    Interval { lo, hi }
-}
-
-impl Div for Interval {
-    type Output = Interval;
-    /// Hull of `{x / y : x ∈ self, y ∈ rhs, y ≠ 0}`, rounded outward. Division
-    /// by an interval with 0 in its interior gives the entire line; by `[0, 0]`
-    /// the empty set.
-    #[inline]
-    fn div(self, rhs: Interval) -> Interval {
-        if self.is_empty() || rhs.is_empty() || (rhs.lo == 0.0 && rhs.hi == 0.0) {
-            return Interval::EMPTY;
-        }
-        let (a, b, c, d) = (self.lo, self.hi, rhs.lo, rhs.hi);
-        if c < 0.0 && d > 0.0 {
-            return Interval::ENTIRE;
-        }
-        if c == 0.0 || d == 0.0 {
-            // One-sided divisor [0, d] or [c, 0]: the quotient is a half-line.
-            if a == 0.0 && b == 0.0 {
-                return Interval::ZERO;
-            }
-            if a < 0.0 && b > 0.0 {
-                return Interval::ENTIRE;
-            }
-            let positive_divisor = c == 0.0;
-            let nonneg_numerator = a >= 0.0;
-            return match (positive_divisor, nonneg_numerator) {
-                (true, true) => Interval {
-                    lo: down(a / d).max(0.0),
-                    hi: f64::INFINITY,
-                },
-                (true, false) => Interval {
-                    lo: f64::NEG_INFINITY,
-                    hi: up(b / d).min(0.0),
-                },
-                (false, true) => Interval {
-                    lo: f64::NEG_INFINITY,
-                    hi: up(a / c).min(0.0),
-                },
-                (false, false) => Interval {
-                    lo: down(b / c).max(0.0),
-                    hi: f64::INFINITY,
-                },
-            };
-        }
-        // 0 ∉ rhs: the four corner quotients bound the range; ∞/∞ corners are
-        // NaN and ignored by min/max (the adjacent corners bound those limits).
-        let q1 = a / c;
-        let q2 = a / d;
-        let q3 = b / c;
-        let q4 = b / d;
-        Interval {
-            lo: down(q1.min(q2).min(q3.min(q4))),
-            hi: up(q1.max(q2).max(q3.max(q4))),
-        }
-    }
-}
-
-impl AddAssign for Interval {
-    #[inline(always)]
-    fn add_assign(&mut self, rhs: Interval) {
-        *self = *self + rhs;
-    }
-}
-
-impl SubAssign for Interval {
-    #[inline(always)]
-    fn sub_assign(&mut self, rhs: Interval) {
-        *self = *self - rhs;
-    }
-}
-
-impl MulAssign for Interval {
-    #[inline(always)]
-    fn mul_assign(&mut self, rhs: Interval) {
-        *self = *self * rhs;
-    }
-}
-
-impl From<f64> for Interval {
-    /// The degenerate interval of an exactly known float.
-    fn from(x: f64) -> Interval {
-        Interval::point(x)
-    }
-}
-
 impl fmt::Debug for Interval {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         fmt::Display::fmt(self, f)
@@ -629,73 +417,6 @@ impl fmt::Display for Interval {
         } else {
             write!(f, "[{:?}, {:?}]", self.lo, self.hi)
         }
-    }
-}
-
-/// One bound in JSON (issue 12): a number, or the string `"inf"` / `"-inf"`
-/// (JSON has no infinities; serde_json would write `null` and lose the sign).
-struct Bound(f64);
-
-impl serde::Serialize for Bound {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        match self.0 {
-            f64::INFINITY => s.serialize_str("inf"),
-            f64::NEG_INFINITY => s.serialize_str("-inf"),
-            x => s.serialize_f64(x),
-        }
-    }
-}
-
-impl<'de> serde::Deserialize<'de> for Bound {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct Visitor;
-        impl serde::de::Visitor<'_> for Visitor {
-            type Value = Bound;
-            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                f.write_str("a number, \"inf\" or \"-inf\"")
-            }
-            fn visit_f64<E>(self, x: f64) -> Result<Bound, E> {
-                Ok(Bound(x))
-            }
-            #[allow(clippy::cast_precision_loss)]
-            fn visit_i64<E>(self, x: i64) -> Result<Bound, E> {
-                Ok(Bound(x as f64))
-            }
-            #[allow(clippy::cast_precision_loss)]
-            fn visit_u64<E>(self, x: u64) -> Result<Bound, E> {
-                Ok(Bound(x as f64))
-            }
-            fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<Bound, E> {
-                match s {
-                    "inf" => Ok(Bound(f64::INFINITY)),
-                    "-inf" => Ok(Bound(f64::NEG_INFINITY)),
-                    _ => Err(E::invalid_value(serde::de::Unexpected::Str(s), &self)),
-                }
-            }
-        }
-        d.deserialize_any(Visitor)
-    }
-}
-
-/// `[lo, hi]`, each bound a number or `"inf"` / `"-inf"`; the empty set is
-/// `null`.
-impl serde::Serialize for Interval {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        if self.is_empty() {
-            return s.serialize_none();
-        }
-        [Bound(self.lo), Bound(self.hi)].serialize(s)
-    }
-}
-
-impl<'de> serde::Deserialize<'de> for Interval {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let Some([Bound(lo), Bound(hi)]) = Option::<[Bound; 2]>::deserialize(d)? else {
-            return Ok(Interval::EMPTY);
-        };
-        Interval::try_new(lo, hi).ok_or_else(|| {
-            serde::de::Error::custom(format!("invalid interval [{lo}, {hi}]: expected lo ≤ hi"))
-        })
     }
 }
 
@@ -748,24 +469,6 @@ mod tests {
         assert!(Interval::new(-2.0, -1.0).sqrt().is_empty());
         assert!(Interval::try_new(2.0, 1.0).is_none());
         assert!(Interval::try_new(f64::NAN, 1.0).is_none());
-    }
-
-    /// Issue 12: JSON has no infinities; unbounded ends are strings.
-    #[test]
-    fn json_keeps_unbounded_and_empty_intervals() {
-        let cases = [
-            Interval::new(1.0, f64::INFINITY),
-            Interval::ENTIRE,
-            Interval::new(-0.5, 0.25),
-            Interval::EMPTY,
-        ];
-        let text = serde_json::to_string(&cases).unwrap();
-        assert_eq!(text, r#"[[1.0,"inf"],["-inf","inf"],[-0.5,0.25],null]"#);
-        let back: Vec<Interval> = serde_json::from_str(&text).unwrap();
-        assert!(back[3].is_empty());
-        assert_eq!(&back[..3], &cases[..3]);
-        assert!(serde_json::from_str::<Interval>("[2.0, 1.0]").is_err());
-        assert!(serde_json::from_str::<Interval>(r#"[0.0, "big"]"#).is_err());
     }
 
     #[test]

@@ -3,7 +3,9 @@
 mod arithmetic;
 mod boxes;
 mod elementary;
+mod json;
 mod named;
+mod operators;
 mod rotation;
 mod vector;
 
