@@ -34,11 +34,13 @@ test-python: build
 bench: build
 	FUNIS_TEST_MESHES=$$($(PY) -c "import sysconfig; print(sysconfig.get_paths()['purelib'])") \
 		cargo bench -p funis --bench geometric_workspace --bench catenary --bench collision -- --noplot
-	$(PY) benchmarks/run.py
+	$(PY) -m benchmarks.run
 
-lint:
+lint: $(STAMP)
 	cargo clippy --workspace --all-targets -- -D warnings
 	cargo fmt --check
+	$(VENV)/bin/ruff check python tests benchmarks conftest.py
+	$(VENV)/bin/mypy
 
 clean:
 	rm -rf $(VENV) target out

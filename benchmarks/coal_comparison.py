@@ -16,9 +16,8 @@ import tempfile
 import time
 
 import coal
-import numpy as np
-
 import funis
+import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SITE = pathlib.Path(sysconfig.get_paths()["purelib"])

@@ -14,20 +14,19 @@ the example's tolerances.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import platform
-import subprocess
 import sys
 import time
 from datetime import datetime, timezone
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "python"))
+import funis
 
-import funis  # noqa: E402
+from .collision_tables import collision_section, criterion_results
+
+ROOT = Path(__file__).resolve().parent.parent
 
 A = [(-10, -7.5, 0), (-10, 7.5, 0), (0, 7.5, 0), (0, -7.5, 0), (10, -7.5, 0), (10, 7.5, 0)]
 B = [(-0.5, -0.5, 0), (-0.5, 0.5, 0), (0, 0.5, -1), (0, -0.5, -1), (0.5, -0.5, 0), (0.5, 0.5, 0)]
@@ -74,7 +73,7 @@ def run_codac(lmin: float, lmax: float, eps_pos: float, eps_deg: float) -> dict 
          [sw * cp, sw * sp * sr + cw * cr, sw * sp * cr - cw * sr],
          [-sp, cp * sr, cp * cr]]
     exprs = []
-    for a, b in zip(A, B):
+    for a, b in zip(A, B, strict=True):
         c = [x[i] + R[i][0] * b[0] + R[i][1] * b[1] + R[i][2] * b[2] - a[i] for i in range(3)]
         exprs.append(cd.sqr(c[0]) + cd.sqr(c[1]) + cd.sqr(c[2]))
     f = cd.AnalyticFunction([x], cd.vec(*exprs))
@@ -144,215 +143,6 @@ def caspr_wcw_benchmark() -> list[str]:
     ]
 
 
-def criterion_results() -> dict[str, float]:
-    """Mean times (ns) of the criterion benches, if they were run."""
-    out = {}
-    base = ROOT / "target" / "criterion"
-    for est in base.glob("**/new/estimates.json"):
-        name = str(est.parent.parent.relative_to(base))
-        out[name] = json.loads(est.read_text())["mean"]["point_estimate"]
-    return out
-
-
-#: The thesis's per-test figures (tables 4.5–4.8: mean time in µs, % decisive or None) per
-#: (test, domain, obstacle); one 2009 Xeon E5520 core. Its per-leg tests (A_i/X, A_i/Ob, Plf, Ob/S)
-#: are per cable, its large domain a paving of 6 m × 1.5 m × 6 m × 17° × 22° × 12° down to 50 mm × 2°.
-THESIS = {
-    ("A_i/X", "small", "far"): (1.81, 100), ("A_i/X", "small", "near"): (1.80, 100),
-    ("A_i/X", "large", "far"): (1.79, 100), ("A_i/X", "large", "near"): (1.80, 100),
-    ("A_i/Ob", "small", "far"): (1.26, 100), ("A_i/Ob", "small", "near"): (1.25, 100),
-    ("A_i/Ob", "large", "far"): (1.25, 100), ("A_i/Ob", "large", "near"): (1.25, 100),
-    ("Ob/X", "small", "far"): (1.29, 100), ("Ob/X", "small", "near"): (1.60, 100),
-    ("Ob/X", "large", "far"): (1.81, 100), ("Ob/X", "large", "near"): (1.89, 100),
-    ("Plf/{C_i+S_i}", "small", "far"): (260.1, 11.4), ("Plf/{C_i+S_i}", "small", "near"): (258.3, 44.0),
-    ("Plf/{C_i+S_i}", "large", "far"): (57.6, 16.6), ("Plf/{C_i+S_i}", "large", "near"): (58.3, 32.1),
-    ("Ob/{C_i}+Ob/{S_i}", "small", "far"): (23.4 + 14100, 94.6), ("Ob/{C_i}+Ob/{S_i}", "small", "near"): (11.3 + 13200, 56.3),
-    ("Ob/{C_i}+Ob/{S_i}", "large", "far"): (4.23 + 2980, 83.3), ("Ob/{C_i}+Ob/{S_i}", "large", "near"): (9.77 + 13000, 65.9),
-    ("Ob/Plf", "small", "far"): (30, None), ("Ob/Plf", "small", "near"): (30, None),
-    ("Ob/Plf", "large", "far"): (40, None), ("Ob/Plf", "large", "near"): (2510, None),
-    ("LLG (15 pairs)", "small", "far"): (5130, 100), ("LLG (15 pairs)", "small", "near"): (5100, 100),
-    ("LLG (15 pairs)", "large", "far"): (5560, 49.5), ("LLG (15 pairs)", "large", "near"): (5470, 49.0),
-}
-
-
-def _time(us: float) -> str:
-    if us >= 1e3:
-        return f"{us / 1e3:.2f} ms"
-    return f"{us:.1f} µs" if us >= 1 else f"{us * 1e3:.0f} ns"
-
-
-def thesis_tables(crit: dict[str, float], decisive: dict[str, float]) -> list[str]:
-    """Tables 4.5–4.8 of the thesis side by side with funis on the same kinds of tests."""
-    # (thesis test, funis criterion bench, decisive key, what funis times) per domain and obstacle.
-    tests = [
-        ("A_i/X", "exit_points_{d}", "exit_points_{d}", "the 6 exit-point boxes against the pose box's positions"),
-        ("A_i/Ob", "design_{d}_{w}", "design_{d}_{w}", "every design check: A_i/X, A_i/Ob and Ob/X together"),
-        ("Ob/X", None, None, "(in the row above)"),
-        ("Plf/{C_i+S_i}", "cable_platform_{d}", "cable_platform_{d}", "6 cables against the solo12 base"),
-        ("Ob/{C_i}+Ob/{S_i}", "cable_obstacle_{d}_{w}", "cable_{d}_{w}", "6 cables against the dog"),
-        ("Ob/Plf", "platform_obstacle_{d}_{w}", "{d}_{w}", "solo12 against the dog"),
-        ("LLG (15 pairs)", "cable_cable_{d}", "cable_cable_{d}", "15 pairs"),
-    ]
-    lines = ["", "### Side by side with the thesis's tables 4.5–4.8", "",
-             "The thesis's figures are its means (one 2009 Xeon E5520 core; per cable for its per-leg tests, "
-             "while funis's are for all cables together), its large domain a paving down to 50 mm × 2° where funis "
-             "uses fixed 0.5 m × 10° boxes: orders of magnitude, not ratios. Decisive: proven free or proven "
-             "colliding. Totals are per pose box for every test together; the thesis's goal was < 1 ms per "
-             "collision-free pose box.", "",
-             "| test | domain, obstacle | thesis | thesis decisive | funis | funis decisive | funis times |",
-             "|---|---|---|---|---|---|---|"]
-    for d in ("small", "large"):
-        for w in ("far", "near"):
-            total = 0.0
-            for name, bench, key, what in tests:
-                t_us, t_dec = THESIS[(name, d, w)]
-                cell, dec = "", ""
-                if bench is not None:
-                    ns = crit.get(f"collision_{bench.format(d=d, w=w)}_3375")
-                    k = key.format(d=d, w=w)
-                    if ns is None or k not in decisive:
-                        continue
-                    us = ns / 3375 / 1e3
-                    total += us
-                    cell, dec = _time(us), f"{100 * decisive[k]:.1f} %"
-                lines.append(f"| {name} | {d}, {w} | {_time(t_us)} | {'' if t_dec is None else f'{t_dec:g} %'} | "
-                             f"{cell} | {dec} | {what} |")
-            lines.append(f"| **all tests** | {d}, {w} | | | **{_time(total)}** | | |")
-    return lines
-
-
-def build_table(crit: dict[str, float]) -> list[str]:
-    """Thesis table 4.3 (static times) side by side with funis's mesh construction."""
-    dog, solo = crit.get("collision_mesh_build_dog"), crit.get("collision_mesh_build_solo12")
-    if dog is None or solo is None:
-        return []
-    return ["", "### Side by side with the thesis's table 4.3: static times", "",
-            "funis: reading the STL file, validating the mesh (closed, oriented, no degenerate facet) and "
-            "building parry's tree, per mesh. The thesis's obstacle tree (OBT) and overhead (OH) are for its "
-            "scene, its sheath tree build (STB) per cable; funis builds no sheath tree (a sheath is its support "
-            "function, evaluated per box, inside the cable tests' timings).", "",
-            "| step | thesis (mean) | funis |", "|---|---|---|",
-            f"| obstacle tree (OBT): the dog, 33 900 facets | 0.347 s | {dog / 1e9 * 1e3:.1f} ms |",
-            f"| platform mesh: solo12, 5 472 facets | (in OH, 0.348 s) | {solo / 1e9 * 1e3:.1f} ms |",
-            "| sheath tree build (STB), per cable | 19.8 µs | none built |"]
-
-
-# Thesis table 4.4 (%): per domain, for λ and l_j, (lowest, highest) non-empty width, mean, std, emptied.
-THESIS_CONTRACTION = {
-    ("lambda", "small"): (0.03, 9.35, 3.71, 2.65, 7.00),
-    ("lambda", "large"): (1.18, 13.1, 4.06, 1.54, 49.1),
-    ("l_j", "small"): (0.0, 29.0, 7.71, 8.73, 36.3),
-    ("l_j", "large"): (0.0, 31.3, 4.55, 7.78, 25.4),
-}
-
-
-def contraction_table(decisive: dict) -> list[str]:
-    """Thesis table 4.4 (the 2B contraction of the pair square, cable/cable) side by side with funis."""
-    if not all(f"contraction_{d}" in decisive for d in ("small", "large")):
-        return []
-    lines = ["", "### Side by side with the thesis's table 4.4: the 2B contraction of cable/cable", "",
-             "Over the 15 pairs × 3 375 boxes per domain, the whole square (l ∈ [0, 1], λ ∈ [−1, 1]) contracted "
-             "once: the share emptied (the pair proven apart by it alone), and for the others the final width of "
-             "λ (of 2) and of l_j = l + λ (of 1), in % of the initial domain (smaller is better). The thesis "
-             "contracts λ only (eq. 4.12–4.14) and reads l_j from its bisection of l_i and λ; funis contracts both "
-             "ways on every axis. The thesis's emptied share for l_j is its bisection's.", "",
-             "| parameter | domain | thesis: range | mean ± std | emptied | funis: range | mean ± std | emptied |",
-             "|---|---|---|---|---|---|---|---|"]
-    for name, label in (("lambda", "λ"), ("l_j", "l_j")):
-        for d in ("small", "large"):
-            lo, hi, mean, std, empty = THESIS_CONTRACTION[(name, d)]
-            f = decisive[f"contraction_{d}"]
-            st = f[name]
-            if st["min"] is None:  # every square emptied
-                funis = f"— | — | {100 * f['empty']:.1f} %"
-            else:
-                funis = (f"[{100 * st['min']:.2f} %, {100 * st['max']:.2f} %] | {100 * st['mean']:.2f} ± "
-                         f"{100 * st['std']:.2f} % | {100 * f['empty']:.1f} %")
-            lines.append(f"| {label} | {d} | [{lo:g} %, {hi:g} %] | {mean:g} ± {std:g} % | {empty:g} % | {funis} |")
-    return lines
-
-
-def collision_section(crit: dict[str, float]) -> list[str]:
-    """Platform/obstacle interference after the thesis's evaluation, from the `collision` criterion
-    bench and the decisive shares it writes."""
-    decisive_file = ROOT / "target" / "criterion" / "collision_decisive.json"
-    if not decisive_file.is_file():
-        return []
-    decisive = json.loads(decisive_file.read_text())
-    lines = [
-        "## Interference (issue 5, thesis evaluation of SPEC 5.5)",
-        "",
-        "Obstacle: the dog skin of dm-control 1.0.52 (33 900 facets); platform: the solo12 base of "
-        "example-robot-data 6.0.0 (5 472 facets); 1 mm profile error on each. 3 375 pose boxes per case "
-        "(centre offsets −1, −0.5, 0, 0.5, 1 m per axis × −10°, 0°, 10° per angle); small boxes 10 mm × 2°, "
-        "large 0.5 m × 10°; obstacle far (+10 m in x) or near (0.5 m from the platform at the central pose). "
-        "Decisive: proven free or proven colliding. The thesis measured 13–14 ms per pose box for its "
-        "obstacle/sheath test and set a goal of 1 ms per collision-free box for all tests together "
-        "(one 2009 Xeon core; not rerun here).",
-        "",
-        "| case | per pose box | decisive |",
-        "|---|---|---|",
-    ]
-    for domain in ("small", "large"):
-        for where in ("far", "near"):
-            ns = crit.get(f"collision_platform_obstacle_{domain}_{where}_3375")
-            if ns is None:
-                continue
-            lines.append(f"| {domain} boxes, obstacle {where} | {ns / 3375 / 1e3:.1f} µs | "
-                         f"{100 * decisive[f'{domain}_{where}']:.1f} % |")
-    lines += ["", "Cable/obstacle (straight cables of 2 mm radius, every tolerance of the thesis's robot: exit "
-              "points in 50 mm cubes, attachment points in 25 mm cubes) on the thesis's 6-cable robot, the same "
-              "3 375 offsets around its U0 = (0, −1.25, −21 m, 7.5°, 0°, 5°), the dog far (+10 m in x) or near "
-              "(its nearest face 0.5 m beyond the attachment points along x). The thesis's obstacle/sheath test: "
-              "13–14 ms per pose box.", "",
-              "| case | per pose box (all 6 cables) | decisive |", "|---|---|---|"]
-    for domain in ("small", "large"):
-        for where in ("far", "near"):
-            ns = crit.get(f"collision_cable_obstacle_{domain}_{where}_3375")
-            key = f"cable_{domain}_{where}"
-            if ns is None or key not in decisive:
-                continue
-            lines.append(f"| {domain} boxes, obstacle {where} | {ns / 3375 / 1e3:.1f} µs | "
-                         f"{100 * decisive[key]:.1f} % |")
-    for test, text, what in [
-        ("cable_cable", "Cable/cable (thesis 4.5; the 15 pairs of the thesis's robot, 2 mm cable radius, every "
-         "tolerance), the same 3 375 offsets around U0. The thesis measured 5.1 ms per pose box for its 15 pairs.",
-         "15 pairs"),
-        ("cable_platform", "Cable/platform (the thesis's platform/sheath test; its 6 cables against the solo12 base "
-         "as platform mesh, 1 mm profile error, the first 2 cm of each cable from its attachment point not tested), "
-         "the same 3 375 offsets around U0.", "all 6 cables"),
-    ]:
-        lines += ["", text, "", f"| case | per pose box ({what}) | decisive |", "|---|---|---|"]
-        for domain in ("small", "large"):
-            ns = crit.get(f"collision_{test}_{domain}_3375")
-            key = f"{test}_{domain}"
-            if ns is not None and key in decisive:
-                lines.append(f"| {domain} boxes | {ns / 3375 / 1e3:.1f} µs | {100 * decisive[key]:.1f} % |")
-    lines += build_table(crit)
-    lines += thesis_tables(crit, decisive)
-    lines += contraction_table(decisive)
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    from coal_comparison import compare
-
-    r = compare()
-    lines += [
-        "",
-        "Against coal 3.0.3 (FCL's successor, not guaranteed) on the same queries: the near case's 3 375 "
-        "poses as points, one thread each; funis evaluates them in one vectorised call (each a degenerate "
-        "box, every tolerance), coal is called once per pose from Python, so its figure includes Python's "
-        "call overhead (`benchmarks/coal_comparison.py`).",
-        "",
-        "| run | per pose | free | colliding | undetermined |",
-        "|---|---|---|---|---|",
-        f"| funis (guaranteed) | {r['funis_us']:.1f} µs | {r['free']:,} | {r['colliding']:,} | {r['undetermined']:,} |",
-        f"| coal (not guaranteed) | {r['coal_us']:.1f} µs | {r['poses'] - r['coal_hits']:,} | {r['coal_hits']:,} | — |",
-        "",
-        f"Ratio funis / coal: × {r['funis_us'] / r['coal_us']:.2f}. Disagreements: {r['wrong_free']} poses proven "
-        f"free that coal finds colliding, {r['wrong_colliding']} proven colliding that coal finds free.",
-    ]
-    return lines + [""]
-
-
 def cpu_name() -> str:
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -402,9 +192,8 @@ def catenary_benchmark() -> list[str]:
     """The inverse elastic catenary (chord and unstretched length → end force) by funis and by
     scipy's `fsolve` on the same equations, same cables, same run."""
     import numpy as np
-    from scipy.optimize import fsolve
-
     from funis.cable import catenary_end_forces
+    from scipy.optimize import fsolve
 
     rng = np.random.default_rng(7)
     n = 2000
@@ -432,7 +221,7 @@ def catenary_benchmark() -> list[str]:
     for k in range(n):
         tension = max(ea[k] * (c[k] / l0[k] - 1), 0.5 * w[k] * l0[k])  # elastic segment + weight
         guess = [tension * dx[k] / c[k], tension * dz[k] / c[k] + 0.5 * w[k] * l0[k]]
-        sol, info, ier, _ = fsolve(end_point, guess, args=(k,), full_output=True, xtol=1e-12)
+        sol, _info, ier, _ = fsolve(end_point, guess, args=(k,), full_output=True, xtol=1e-12)
         if ier == 1 and np.hypot(*end_point(sol, k)) < 1e-8 * (c[k] + l0[k]):
             ok += 1
             agree += abs(abs(sol[0]) - f["horizontal_b"][k]) < 1e-6 * (f["tension_b"][k] + 1)

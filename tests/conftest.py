@@ -11,12 +11,6 @@ ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
 
 
-@pytest.fixture(autouse=True)
-def _repository_root(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Examples and doctests name paths relative to the repository root."""
-    monkeypatch.chdir(ROOT)
-
-
 @pytest.fixture
 def examples() -> Path:
     return EXAMPLES

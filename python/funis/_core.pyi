@@ -1,33 +1,90 @@
-"""Type stub of the native module funis._core (checked against the built module by the tests)."""
+"""Type stub of the native module funis._core (its names and parameters are checked against the
+built module by tests/unit/test_stub.py). Conversions only: the logic is the core's."""
 
-from typing import Any, Callable, Sequence
+from collections.abc import Callable, Sequence
+from os import PathLike
+from typing import Any, Literal, final
 
 import numpy as np
 import numpy.typing as npt
 
+from funis._names import Bisection, CableModel, TensionMethod, Traversal
+
 __version__: str
+INSIDE: int
+OUTSIDE: int
+UNDETERMINED: int
+PENDING: int
 
 ProgressCallback = Callable[[int, float, int, int, int], bool]
+Floats = npt.NDArray[np.float64]
+# A constraint for the registry: its kind and (parameter, value in TOML syntax) pairs.
+ConstraintPairs = list[tuple[str, list[tuple[str, str]]]]
 
+@final
 class Robot:
+    """A robot with its tolerances."""
     @property
     def name(self) -> str: ...
     @property
     def n_cables(self) -> int: ...
-    def to_json(self) -> str: ...
-    def nominal_points(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
-    def inverse_kinematics(self, pose: list[float]) -> dict[str, npt.NDArray[np.float64]]: ...
-    def tension_distribution(self, pose: list[float], applied: list[float], method: str) -> str: ...
-    def catenary_inverse(self, pose: list[float], applied: list[float]) -> dict[str, Any]: ...
-    def catenary_forward(self, lengths: list[float], start: list[float], applied: list[float]) -> dict[str, Any]: ...
-    def catenary_box_model(
-        self, lo: list[float], hi: list[float], applied_lo: list[float], applied_hi: list[float]
-    ) -> str: ...
     @property
-    def cable_model(self) -> str: ...
-    def with_cable_model(self, name: str) -> Robot: ...
+    def cable_model(self) -> CableModel: ...
+    def with_cable_model(self, name: CableModel) -> Robot: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def nominal_points(self) -> tuple[Floats, Floats]: ...
+    def inverse_kinematics(self, pose: Sequence[float]) -> dict[str, Floats]: ...
+    def catenary_inverse(self, pose: Sequence[float], applied: Sequence[float]) -> Equilibrium: ...
+    def catenary_forward(
+        self, lengths: Sequence[float], start: Sequence[float], applied: Sequence[float]
+    ) -> Equilibrium: ...
+    def catenary_box_model(
+        self,
+        lo: Sequence[float],
+        hi: Sequence[float],
+        applied_lo: Sequence[float],
+        applied_hi: Sequence[float],
+    ) -> dict[str, Any]: ...
+    def tension_distribution(
+        self, pose: Sequence[float], applied: Sequence[float], method: TensionMethod
+    ) -> dict[str, Any]: ...
 
+@final
+class Equilibrium:
+    """An exact equilibrium of the platform with catenary cables."""
+    @property
+    def pose(self) -> list[float]: ...
+    @property
+    def residual(self) -> float: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def stability(self) -> Literal["stable", "unstable", "marginal"]: ...
+    @property
+    def smallest_scaled_stiffness(self) -> float: ...
+    @property
+    def moved_from_start(self) -> list[float] | None: ...
+    @property
+    def status(self) -> list[Literal["taut", "slack"]]: ...
+    @property
+    def unstretched_lengths(self) -> Floats: ...
+    @property
+    def tension_a(self) -> Floats: ...
+    @property
+    def tension_b(self) -> Floats: ...
+    @property
+    def max_sag(self) -> Floats: ...
+    @property
+    def max_distance_to_chord(self) -> Floats: ...
+    @property
+    def force_on_platform(self) -> Floats: ...
+    @property
+    def force_on_frame(self) -> Floats: ...
+    def profiles(self, n: int) -> Floats: ...
+
+@final
 class Job:
+    """An analysis job: a task, its files, settings and outputs."""
     @property
     def name(self) -> str: ...
     @property
@@ -36,25 +93,25 @@ class Job:
     def output_dir(self) -> str: ...
     @property
     def checkpoint(self) -> str | None: ...
-    def to_json(self) -> str: ...
+    def to_dict(self) -> dict[str, Any]: ...
     def with_settings(
         self,
         eps_position: float | None = None,
         eps_orientation: float | None = None,
         max_boxes: int | None = None,
         max_time_s: float | None = None,
-        traversal: str | None = None,
+        traversal: Traversal | None = None,
         output_dir: str | None = None,
     ) -> Job: ...
 
+@final
 class Analysis:
-    def summary_json(self) -> str: ...
-    def boxes(
-        self,
-    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.int8], npt.NDArray[np.int16]]: ...
+    """The result of an analysis or a paving."""
+    def summary(self) -> dict[str, Any]: ...
+    def boxes(self) -> tuple[Floats, Floats, npt.NDArray[np.int8], npt.NDArray[np.int16]]: ...
 
-def read_robot(path: str) -> Robot: ...
-def read_job(path: str) -> Job: ...
+def read_robot(path: str | PathLike[str]) -> Robot: ...
+def read_job(path: str | PathLike[str]) -> Job: ...
 def run_analysis(
     job: Job,
     resume: str | None = None,
@@ -64,12 +121,12 @@ def run_analysis(
 ) -> Analysis: ...
 def pave(
     robot: Robot,
-    constraints: list[tuple[str, list[tuple[str, float]]]],
-    lo: list[float],
-    hi: list[float],
-    eps: list[float],
-    bisection: str = "largest-first",
-    traversal: str = "exhaustive",
+    constraints: ConstraintPairs,
+    lo: Sequence[float],
+    hi: Sequence[float],
+    eps: Sequence[float],
+    bisection: Bisection = "largest-first",
+    traversal: Traversal = "exhaustive",
     max_boxes: int | None = None,
     max_time_s: float | None = None,
     checkpoint: str | None = None,
@@ -77,25 +134,18 @@ def pave(
     progress: ProgressCallback | None = None,
 ) -> Analysis: ...
 def evaluate_poses(
-    robot: Robot,
-    constraints: list[tuple[str, list[tuple[str, float]]]],
-    poses: npt.NDArray[np.float64],
-    threads: int = 0,
+    robot: Robot, constraints: ConstraintPairs, poses: Floats, threads: int = 0
 ) -> npt.NDArray[np.int8]: ...
+def evaluate_job_poses(job: Job, poses: Floats, threads: int = 0) -> npt.NDArray[np.int8]: ...
+def explain_job_pose(job: Job, pose: Sequence[float]) -> tuple[int, list[tuple[str, int, str | None]]]: ...
 def catenary_end_forces(
-    dx: npt.NDArray[np.float64],
-    dz: npt.NDArray[np.float64],
-    unstretched_length: npt.NDArray[np.float64],
-    axial_stiffness: npt.NDArray[np.float64],
-    weight_per_length: npt.NDArray[np.float64],
+    dx: Floats,
+    dz: Floats,
+    unstretched_length: Floats,
+    axial_stiffness: Floats,
+    weight_per_length: Floats,
     strict: bool,
-) -> tuple[
-    npt.NDArray[np.float64],
-    npt.NDArray[np.float64],
-    npt.NDArray[np.float64],
-    npt.NDArray[np.float64],
-    npt.NDArray[np.bool_],
-]: ...
+) -> tuple[Floats, Floats, Floats, Floats, Floats, npt.NDArray[np.bool_]]: ...
 def catenary_profile(
     horizontal: float,
     vertical: float,
@@ -103,7 +153,7 @@ def catenary_profile(
     axial_stiffness: float,
     weight_per_length: float,
     n: int,
-) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+) -> tuple[Floats, Floats]: ...
 def catenary_length(
     dx: float,
     dz: float,
@@ -112,6 +162,4 @@ def catenary_length(
     horizontal_force: float | None = None,
     tension: float | None = None,
 ) -> tuple[float, float, float]: ...
-def evaluate_job_poses(job: Job, poses: npt.NDArray[np.float64], threads: int = 0) -> npt.NDArray[np.int8]: ...
-def explain_job_pose(job: Job, pose: Sequence[float]) -> list[tuple[str, int, str | None]]: ...
 def interval_op(op: str, args: list[tuple[float, float]]) -> tuple[float, float] | None: ...

@@ -115,5 +115,5 @@ def write_json_atomically(path: Path, value: Any) -> None:
 def write_npz_atomically(path: Path, **arrays: np.ndarray) -> None:
     """Write NumPy arrays as a compressed ``.npz``, atomically."""
     buffer = io.BytesIO()
-    np.savez_compressed(buffer, **arrays)
+    np.savez_compressed(buffer, allow_pickle=False, **arrays)
     write_bytes_atomically(path, buffer.getvalue())

@@ -4,20 +4,22 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from os import PathLike
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 
 from . import _core
 from ._files import output_lock, write_json_atomically, write_npz_atomically
+from ._names import Bisection, Traversal
 from .errors import InvalidArgumentError, ResultFileError
 from .robot import Robot
 
 #: Status codes of boxes in :attr:`Boxes.status`.
-OUTSIDE, INSIDE, UNDETERMINED, PENDING = 0, 1, 2, 3
+OUTSIDE, INSIDE, UNDETERMINED, PENDING = _core.OUTSIDE, _core.INSIDE, _core.UNDETERMINED, _core.PENDING
 STATUS_NAMES = {OUTSIDE: "outside", INSIDE: "inside", UNDETERMINED: "undetermined", PENDING: "pending"}
 POSE_NAMES = ("x", "y", "z", "roll", "pitch", "yaw")
 
@@ -63,7 +65,7 @@ class Job:
         self._native = native
 
     @classmethod
-    def from_file(cls, path: str | PathLike[str]) -> "Job":
+    def from_file(cls, path: str | PathLike[str]) -> Job:
         """Read and validate a job file and its robot file (see ``docs/FORMAT.md``)."""
         return cls(_core.read_job(path))
 
@@ -90,7 +92,7 @@ class Job:
 
     def to_dict(self) -> dict[str, Any]:
         """The resolved job (robot, workspace, constraints, settings)."""
-        return json.loads(self._native.to_json())
+        return self._native.to_dict()
 
     def evaluate_poses(self, poses: Sequence[Sequence[float]] | np.ndarray, *, threads: int = 0) -> np.ndarray:
         """Point-wise verdicts of the job's constraints (meshes included) at float poses, each a
@@ -105,16 +107,17 @@ class Job:
         """
         return _core.evaluate_job_poses(self._native, _poses_array(poses), threads)
 
-    def explain_pose(self, pose: Sequence[float]) -> list[dict[str, Any]]:
-        """Each constraint's verdict at one float pose (m, rad; a degenerate box with every
-        tolerance) and which part of it fails or is undecided: ``[{"constraint": name, "verdict":
-        "inside" | "outside" | "undetermined", "culprit": text or None}]`` (e.g. ``"cables 6 and 8
-        meet"``)."""
+    def explain_pose(self, pose: Sequence[float]) -> tuple[str, list[dict[str, Any]]]:
+        """The verdict of the job's constraints together at one float pose (m, rad; a degenerate
+        box with every tolerance), ``"inside"``, ``"outside"`` or ``"undetermined"``, and each
+        constraint's with the part that fails or is undecided: ``[{"constraint": name, "verdict":
+        ..., "culprit": text or None}]`` (e.g. ``"cables 6 and 8 meet"``)."""
         p = [float(x) for x in pose]
         if len(p) != 6:
             raise InvalidArgumentError(f"a pose has 6 components (x, y, z, roll, pitch, yaw), got {len(p)}")
-        return [{"constraint": name, "verdict": STATUS_NAMES[code], "culprit": culprit}
-                for name, code, culprit in _core.explain_job_pose(self._native, p)]
+        code, details = _core.explain_job_pose(self._native, p)
+        return STATUS_NAMES[code], [{"constraint": name, "verdict": STATUS_NAMES[c], "culprit": culprit}
+                                    for name, c, culprit in details]
 
     def with_settings(
         self,
@@ -123,9 +126,9 @@ class Job:
         eps_orientation: float | None = None,
         max_boxes: int | None = None,
         max_time_s: float | None = None,
-        traversal: str | None = None,
+        traversal: Traversal | None = None,
         output_dir: str | PathLike[str] | None = None,
-    ) -> "Job":
+    ) -> Job:
         """A copy with other settings (ε in m and rad, budgets, ``"certify"``/``"exhaustive"``, output folder)."""
         return Job(
             self._native.with_settings(
@@ -175,8 +178,8 @@ class Analysis:
     extra: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
-    def _from_native(cls, native: _core.Analysis) -> "Analysis":
-        s = json.loads(native.summary_json())
+    def _from_native(cls, native: _core.Analysis) -> Analysis:
+        s = native.summary()
         lo, hi, status, constraint = native.boxes()
         return cls(
             verdict=s["verdict"], witness=s["witness"], status=s["status"], counts=s["counts"],
@@ -322,7 +325,7 @@ def _constraint_list(constraints: str | Sequence[Any]) -> list[tuple[str, list[t
         isinstance(constraints, tuple) and len(constraints) == 2 and isinstance(constraints[1], dict)
     ):
         constraints = [constraints]
-    out = []
+    out: list[tuple[str, list[tuple[str, str]]]] = []
     for c in constraints:
         if isinstance(c, str):
             out.append((c, []))
@@ -334,12 +337,12 @@ def _constraint_list(constraints: str | Sequence[Any]) -> list[tuple[str, list[t
 
 def pave(
     robot: Robot | str | PathLike[str],
-    constraints: str | Sequence[str | tuple[str, dict[str, float]]],
+    constraints: str | Sequence[str | tuple[str, dict[str, Any]]],
     region: Sequence[Sequence[float]],
     eps: Sequence[float],
     *,
-    bisection: str = "largest-first",
-    traversal: str = "exhaustive",
+    bisection: Bisection = "largest-first",
+    traversal: Traversal = "exhaustive",
     max_boxes: int | None = None,
     max_time_s: float | None = None,
     threads: int = 0,
@@ -387,7 +390,7 @@ def pave(
 
 def evaluate_poses(
     robot: Robot | str | PathLike[str],
-    constraints: str | Sequence[str | tuple[str, dict[str, float]]],
+    constraints: str | Sequence[str | tuple[str, dict[str, Any]]],
     poses: Sequence[Sequence[float]] | np.ndarray,
     *,
     threads: int = 0,

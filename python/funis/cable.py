@@ -56,8 +56,7 @@ def catenary_end_forces(dx: ArrayLike, dz: ArrayLike, unstretched_length: ArrayL
     scalar = arrays[0].ndim == 0
     shape = arrays[0].shape
     flat = [np.ascontiguousarray(a.ravel()) for a in arrays]
-    h, v, sag, distance, ok = _core.catenary_end_forces(*flat, strict=scalar)
-    v_a = -(v - flat[4] * flat[2])
+    h, v, v_a, sag, distance, ok = _core.catenary_end_forces(flat[0], flat[1], flat[2], flat[3], flat[4], strict=scalar)
     out = {
         "horizontal_b": h, "vertical_b": v, "horizontal_a": -h, "vertical_a": v_a,
         "tension_b": np.hypot(h, v), "tension_a": np.hypot(h, v_a), "max_sag": sag,

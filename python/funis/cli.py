@@ -15,8 +15,8 @@ import argparse
 import math
 import shlex
 import sys
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Sequence
 
 from rich.console import Console
 from rich.table import Table
@@ -51,7 +51,7 @@ def _parse_region(text: str, degrees: bool) -> list[tuple[float, float]]:
             f"--region: expected 6 comma-separated lo:hi (x,y,z in m; roll,pitch,yaw in rad, or degrees with --deg), got {text!r}"
         )
     region = []
-    for name, part in zip(POSE_NAMES, parts):
+    for name, part in zip(POSE_NAMES, parts, strict=True):
         bounds = part.split(":")
         try:
             lo, hi = (float(bounds[0]), float(bounds[-1])) if len(bounds) in (1, 2) else (math.nan, math.nan)
@@ -187,7 +187,7 @@ def _print_box_model(robot: Robot, model: BoxInverseModel, as_json: bool) -> Non
         }, indent=2))
         return
     console = Console()
-    box = ", ".join(f"{name} {_interval_text(b)}" for name, b in zip(POSE_NAMES, model.region.tolist()))
+    box = ", ".join(f"{name} {_interval_text(b)}" for name, b in zip(POSE_NAMES, model.region.tolist(), strict=True))
     console.print(f"{robot.name} over the pose box {box} (m, rad)")
     console.print("roles over the box: " + ", ".join(f"{i + 1} {r}" for i, r in enumerate(model.roles)))
     if not model.configurations:
@@ -267,12 +267,9 @@ def cmd_fk(args: argparse.Namespace) -> int:
 def cmd_collide(args: argparse.Namespace) -> int:
     job = Job.from_file(args.job)
     pose = _pose(args)
-    # One evaluation per constraint (a sagging cable's costs tenths of a second): the conjunction's
-    # verdict follows from theirs.
-    details = job.explain_pose(pose)
+    together, details = job.explain_pose(pose)
     kinds = [d["constraint"] for d in details]
-    states = [d["verdict"] for d in details]
-    verdict = 0 if "outside" in states else 1 if all(s == "inside" for s in states) else 2
+    verdict = {"outside": 0, "inside": 1, "undetermined": 2}[together]
     label = {1: "satisfied", 0: "violated", 2: "undetermined"}[verdict]
     culprits = [f"{d['constraint']}: {d['culprit']}" for d in details if d["culprit"] and d["verdict"] != "inside"]
     if args.json:
@@ -327,7 +324,7 @@ def _report(name: str, result: Analysis, files: list[Path], console: Console) ->
                       f"{pct(v['undetermined'] + v['pending']):.2f}% undetermined")
     if result.witness:
         w = result.witness
-        box = ", ".join(f"{n} ∈ [{lo:.6g}, {hi:.6g}]" for n, (lo, hi) in zip(POSE_NAMES, w["region"]))
+        box = ", ".join(f"{n} ∈ [{lo:.6g}, {hi:.6g}]" for n, (lo, hi) in zip(POSE_NAMES, w["region"], strict=True))
         console.print(f"  witness: [red]{w['constraint']}[/red] fails everywhere in {box} (angles in rad)"
                       + (f": {w['culprit']}" if w.get("culprit") else ""))
     for d in result.design:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from os import PathLike
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -89,14 +89,14 @@ def plot_paving(
     scale = [180.0 / math.pi if POSE_NAMES[d] in ANGLES else 1.0 for d in (a, b)]
 
     fig, ax = plt.subplots(figsize=(9.5, 6.5), dpi=120)
-    handles = []
+    handles: list[Any] = []
     for code in (OUTSIDE, UNDETERMINED, PENDING, INSIDE):
         sel = keep & (status == code)
         if not sel.any():
             continue
         rects = [
-            Rectangle((l[a] * scale[0], l[b] * scale[1]), (h[a] - l[a]) * scale[0], (h[b] - l[b]) * scale[1])
-            for l, h in zip(lo[sel], hi[sel])
+            Rectangle((low[a] * scale[0], low[b] * scale[1]), (h[a] - low[a]) * scale[0], (h[b] - low[b]) * scale[1])
+            for low, h in zip(lo[sel], hi[sel], strict=True)
         ]
         ax.add_collection(PatchCollection(rects, facecolor=COLOURS[code], edgecolor="black", linewidth=0.15, alpha=0.9))
         handles.append(Patch(facecolor=COLOURS[code], edgecolor="black", label=f"{LABELS[code]} ({int(sel.sum()):,})"))
@@ -131,7 +131,7 @@ def plot_paving(
     return _save(fig, out)
 
 
-def _save(fig: "matplotlib.figure.Figure", out: str | PathLike[str]) -> Path:
+def _save(fig: matplotlib.figure.Figure, out: str | PathLike[str]) -> Path:
     """Write the figure atomically (a temporary file renamed) and close it."""
     import matplotlib.pyplot as plt
 
@@ -145,7 +145,7 @@ def _save(fig: "matplotlib.figure.Figure", out: str | PathLike[str]) -> Path:
     return out
 
 
-def plot_cables(equilibrium: "CatenaryEquilibrium", out: str | PathLike[str], title: str = "") -> Path:
+def plot_cables(equilibrium: CatenaryEquilibrium, out: str | PathLike[str], title: str = "") -> Path:
     """Draw catenary cables: their shapes in 3-D (left) and, since a few centimetres of sag are
     invisible at the scale of the robot, each cable's distance to its chord along its length (right).
 

@@ -2,14 +2,15 @@
 
 from __future__ import annotations
 
-import json
+from collections.abc import Sequence
 from dataclasses import dataclass
 from os import PathLike
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 
 from . import _core
+from ._names import CableModel, TensionMethod
 from .errors import InvalidArgumentError
 
 
@@ -91,33 +92,21 @@ class CatenaryEquilibrium:
     stability: str
     smallest_scaled_stiffness: float
     moved_from_start: tuple[float, float] | None
-    _planes: dict[str, np.ndarray]
+    _native: _core.Equilibrium
 
     @classmethod
-    def _from_native(cls, d: dict) -> "CatenaryEquilibrium":
-        planes = {k: d[k] for k in ("horizontal_b", "vertical_b", "weight_per_length", "axial_stiffness",
-                                    "horizontal_directions", "exit_points")}
-        return cls(pose=list(d["pose"]), unstretched_lengths=d["unstretched_lengths"], tension_a=d["tension_a"],
-                   tension_b=d["tension_b"], force_on_platform=d["force_on_platform"],
-                   force_on_frame=d["force_on_frame"], max_sag=d["max_sag"],
-                   max_distance_to_chord=d["max_distance_to_chord"], status=list(d["status"]),
-                   residual=float(d["residual"]), iterations=int(d["iterations"]), stability=d["stability"],
-                   smallest_scaled_stiffness=float(d["smallest_scaled_stiffness"]),
-                   moved_from_start=None if d["moved_from_start"] is None else tuple(d["moved_from_start"]),
-                   _planes=planes)
+    def _from_native(cls, e: _core.Equilibrium) -> CatenaryEquilibrium:
+        moved = e.moved_from_start
+        return cls(pose=list(e.pose), unstretched_lengths=e.unstretched_lengths, tension_a=e.tension_a,
+                   tension_b=e.tension_b, force_on_platform=e.force_on_platform, force_on_frame=e.force_on_frame,
+                   max_sag=e.max_sag, max_distance_to_chord=e.max_distance_to_chord, status=list(e.status),
+                   residual=e.residual, iterations=e.iterations, stability=e.stability,
+                   smallest_scaled_stiffness=e.smallest_scaled_stiffness,
+                   moved_from_start=None if moved is None else (moved[0], moved[1]), _native=e)
 
     def profiles(self, n: int = 50) -> list[np.ndarray]:
         """Each cable's shape as an ``(n, 3)`` array of world points (m), from A_i to B_i."""
-        from .cable import catenary_profile
-
-        p = self._planes
-        out = []
-        for i, l0 in enumerate(self.unstretched_lengths):
-            x, z = catenary_profile(p["horizontal_b"][i], p["vertical_b"][i], l0, p["axial_stiffness"][i],
-                                    p["weight_per_length"][i], n)
-            e = p["horizontal_directions"][i]
-            out.append(p["exit_points"][i] + np.outer(x, e) + np.outer(z, [0.0, 0.0, 1.0]))
-        return out
+        return list(self._native.profiles(n))
 
 
 @dataclass(frozen=True)
@@ -172,7 +161,7 @@ class Robot:
         self._native = native
 
     @classmethod
-    def from_file(cls, path: str | PathLike[str]) -> "Robot":
+    def from_file(cls, path: str | PathLike[str]) -> Robot:
         """Read and validate a robot file (TOML, see ``docs/FORMAT.md``).
 
         Raises
@@ -193,11 +182,11 @@ class Robot:
         return self._native.n_cables
 
     @property
-    def cable_model(self) -> str:
+    def cable_model(self) -> CableModel:
         """The robot file's cable model: ``"segment"``, ``"elastic"`` or ``"catenary"``."""
         return self._native.cable_model
 
-    def with_cable_model(self, name: str) -> "Robot":
+    def with_cable_model(self, name: CableModel) -> Robot:
         """The same robot with the cable model ``name`` (``"segment"``, ``"elastic"``: massless
         and stretched by its tension, or ``"catenary"``: heavy and elastic).
 
@@ -211,7 +200,7 @@ class Robot:
 
     def to_dict(self) -> dict[str, Any]:
         """The resolved robot: every parameter as ``[lo, hi]`` in SI units."""
-        return json.loads(self._native.to_json())
+        return self._native.to_dict()
 
     def nominal_points(self) -> tuple[np.ndarray, np.ndarray]:
         """Nominal exit points (world frame) and platform points (platform frame), ``(m, 3)`` each, m."""
@@ -289,18 +278,19 @@ class Robot:
             w = np.stack([w, w], axis=1)
         if w.shape != (6, 2):
             raise InvalidArgumentError(f"a wrench is 6 values or 6 (lo, hi) pairs, got shape {w.shape}")
-        d = json.loads(self._native.catenary_box_model(box[:, 0].tolist(), box[:, 1].tolist(),
-                                                       w[:, 0].tolist(), w[:, 1].tolist()))
+        d = self._native.catenary_box_model(box[:, 0].tolist(), box[:, 1].tolist(), w[:, 0].tolist(),
+                                            w[:, 1].tolist())
         configurations = [
             WeakConfiguration(roles=[c["role"] for c in cfg["cables"]],
-                              **{k: np.array([c[k] for c in cfg["cables"]], dtype=float) for k in _ENCLOSURES})
+                              **{k: np.array([c[k] for c in cfg["cables"]], dtype=float)
+                                 for k in cfg["cables"][0] if k != "role"})
             for cfg in d["configurations"]
         ]
         return BoxInverseModel(region=box, roles=d["roles"], configurations=configurations, excluded=d["excluded"],
                                notes=d["notes"])
 
     def tension_distribution(
-        self, pose: Sequence[float], *, method: str = "closed-form", wrench: Sequence[float] | None = None
+        self, pose: Sequence[float], *, method: TensionMethod = "closed-form", wrench: Sequence[float] | None = None
     ) -> TensionDistribution:
         """Tensions (N) at ``pose`` (m, rad) balancing the platform's weight plus ``wrench``.
 
@@ -323,7 +313,7 @@ class Robot:
         (True, True)
         """
         pose = _pose(pose)
-        d = json.loads(self._native.tension_distribution(pose, _wrench(wrench), method))
+        d = self._native.tension_distribution(pose, _wrench(wrench), method)
         return TensionDistribution(
             method=d["method"], feasible=d["feasible"], tensions=np.array(d["tensions"], dtype=float),
             residual=float("nan") if d["residual"] is None else d["residual"], wrench=np.array(d["wrench"]),
@@ -333,9 +323,6 @@ class Robot:
     def __repr__(self) -> str:
         return f"Robot({self.name!r}, {self.n_cables} cables)"
 
-
-_ENCLOSURES = ("chord_length", "tension_per_span", "horizontal_force", "vertical_force", "end_tension",
-               "unstretched_length", "max_sag")
 
 
 @dataclass(frozen=True)
@@ -380,7 +367,7 @@ class WeakConfiguration:
 
     def to_dict(self) -> dict[str, Any]:
         """The roles and every enclosure as nested lists (JSON-ready)."""
-        return {"roles": self.roles, **{k: getattr(self, k).tolist() for k in _ENCLOSURES}}
+        return {"roles": self.roles, **{k: v.tolist() for k, v in vars(self).items() if k != "roles"}}
 
 
 @dataclass(frozen=True)

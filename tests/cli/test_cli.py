@@ -163,7 +163,7 @@ def test_catenary_ik_fk_and_plot(tmp_path) -> None:
     lengths = ",".join(repr(x) for x in d["unstretched_lengths"])
     f = json.loads(run("fk", "examples/cogiro/robot.toml", "--lengths", lengths, "--start", "0,0,2.1,0,0,0",
                        "--json", check_code=0).stdout)
-    assert max(abs(a - b) for a, b in zip(f["pose"], [0.2, -0.1, 2, 0, 0, 0])) < 1e-7
+    assert max(abs(a - b) for a, b in zip(f["pose"], [0.2, -0.1, 2, 0, 0, 0], strict=True)) < 1e-7
     p = run("fk", "examples/cogiro/robot.toml", "--lengths", "1,2", "--start", "0,0,2,0,0,0", check_code=2)
     assert "8 finite" in p.stderr and "Traceback" not in p.stderr
     p = run("ik", "examples/cogiro/robot.toml", "--pose", "0,0,8,0,0,0", "--cable-model", "catenary", check_code=2)

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import json
 
+import funis
 import numpy as np
 import pytest
-
-import funis
 
 
 def job_in(tmp_path, name: str = "point_mass/analysis.toml") -> funis.Job:
@@ -87,24 +86,7 @@ def test_pave_rejects_bad_arguments() -> None:
     robot = funis.Robot.from_file("examples/point_mass/robot.toml")
     with pytest.raises(funis.InvalidArgumentError, match="unknown constraint"):
         funis.pave(robot, "nonsense", [(0, 1)] * 3 + [(0, 0)] * 3, eps=[0.1, 0.1])
-    with pytest.raises(funis.InvalidArgumentError, match="6 .lo, hi. pairs"):
+    with pytest.raises(funis.InvalidArgumentError, match=r"6 .lo, hi. pairs"):
         funis.pave(robot, "cable_length", [(0, 1)] * 3, eps=[0.1, 0.1])
     with pytest.raises(funis.InvalidArgumentError, match="max_deg"):
         funis.pave(robot, ("inclination", {}), [(0, 1)] * 3 + [(0, 0)] * 3, eps=[0.1, 0.1])
-
-
-def test_native_stub_matches_the_module() -> None:
-    import ast
-    from pathlib import Path
-
-    from funis import _core
-
-    stub = ast.parse(Path(funis.__file__).with_name("_core.pyi").read_text())
-    declared = {n.name for n in stub.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
-    public = {n for n in dir(_core) if not n.startswith("_")}
-    assert declared == public
-    for node in stub.body:
-        if isinstance(node, ast.ClassDef):
-            methods = {m.name for m in node.body if isinstance(m, ast.FunctionDef)}
-            actual = {n for n in dir(getattr(_core, node.name)) if not n.startswith("_")}
-            assert methods == actual, node.name

@@ -3,15 +3,14 @@ eq. 3.6 integrated numerically) and against scipy's fsolve."""
 
 from __future__ import annotations
 
+import funis
 import numpy as np
 import pytest
+from funis.cable import catenary_end_forces, catenary_length, catenary_profile
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import quad
 from scipy.optimize import fsolve
-
-import funis
-from funis.cable import catenary_end_forces, catenary_length, catenary_profile
 
 
 def end_point_by_quadrature(h: float, v: float, l0: float, ea: float, w: float) -> tuple[float, float]:
@@ -63,7 +62,8 @@ def test_agrees_with_fsolve() -> None:
         l0 = np.hypot(dx, dz) * rng.uniform(1.0, 1.3)
         f = catenary_end_forces(dx, dz, l0, ea, w)
 
-        def residual(force: np.ndarray) -> list[float]:
+        def residual(force: np.ndarray, l0: float = l0, ea: float = ea, w: float = w, dx: float = dx,
+                     dz: float = dz) -> list[float]:
             x, z = end_point_by_quadrature(abs(force[0]) + 1e-12, force[1], l0, ea, w)
             return [x - dx, z - dz]
         sol = fsolve(residual, [f["horizontal_b"] * 1.05, f["vertical_b"] * 0.95], xtol=1e-13)

@@ -6,9 +6,9 @@ from __future__ import annotations
 
 import gmpy2
 import pytest
+from funis.cable import catenary_end_forces
 from gmpy2 import mpfr
 
-from funis.cable import catenary_end_forces
 
 def end_point(h, v, l0, ea, w):
     """B of the elastic catenary (Irvine's forms; at 256 bits their cancellation costs nothing)."""

@@ -12,11 +12,12 @@ def test_collision_jobs_and_poses(tmp_path) -> None:
     job = funis.Job.from_file("examples/obstacle/cable_platform.toml").with_settings(output_dir=tmp_path / "c")
     assert funis.analyze(job).verdict == "valid"
     # Upside down, the cables rise through the platform's body: proven colliding, cable named.
-    [upside_down] = job.explain_pose([0, 0, 2, math.pi, 0, 0])
+    together, [upside_down] = job.explain_pose([0, 0, 2, math.pi, 0, 0])
+    assert together == "outside"
     assert upside_down["verdict"] == "outside" and "meets the platform" in upside_down["culprit"]
     cables = funis.Job.from_file("examples/cogiro/cable_cable.toml")
     pose = [-0.96875, -0.59375, 2.84375, 0, math.radians(-9.0625), math.radians(-29.8)]
-    [meet] = cables.explain_pose(pose)
+    _, [meet] = cables.explain_pose(pose)
     assert meet == {"constraint": "cable_cable", "verdict": "outside", "culprit": "cables 6 and 8 meet"}
     assert cables.evaluate_poses([pose, [0, 0, 2.5, 0, 0, 0]]).tolist() == [0, 1]
 

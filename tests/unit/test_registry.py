@@ -6,9 +6,8 @@ from __future__ import annotations
 import subprocess
 from pathlib import Path
 
-import numpy as np
-
 import funis
+import numpy as np
 
 from ..conftest import funis_command
 
@@ -49,6 +48,6 @@ def test_job_file_command_line_and_python_agree(tmp_path: Path) -> None:
         from_python = funis.pave(str(robot), python, REGION, EPS)
         cli = boxes_of(out)
         for a, b, c in zip((from_file.boxes.lo, from_file.boxes.hi, from_file.boxes.status),
-                           (from_python.boxes.lo, from_python.boxes.hi, from_python.boxes.status), cli):
+                           (from_python.boxes.lo, from_python.boxes.hi, from_python.boxes.status), cli, strict=True):
             assert np.array_equal(a, b) and np.array_equal(a, c), python[0]
         assert from_file.counts == from_python.counts

@@ -4,12 +4,11 @@ from __future__ import annotations
 
 import math
 
+import funis
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-import funis
 
 
 def rotation(roll: float, pitch: float, yaw: float) -> np.ndarray:
@@ -82,7 +81,7 @@ def test_cable_models(tmp_path) -> None:
         funis.Robot.from_file(path)
     assert e.value.key == "cable_model"
     path.write_text(text.format("rope", ""))
-    with pytest.raises(funis.InputFileError, match="expected \"segment\", \"elastic\" or \"catenary\""):
+    with pytest.raises(funis.InputFileError, match="use \"segment\", \"elastic\" or \"catenary\""):
         funis.Robot.from_file(path)
     robot = funis.Robot.from_file("examples/cogiro/robot.toml")
     assert robot.cable_model == "segment" and robot.with_cable_model("elastic").cable_model == "elastic"

@@ -12,11 +12,9 @@ import math
 
 import gmpy2
 import pytest
+from funis import _core
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-from funis import _core
-
 
 UNARY = {
     "exp": (gmpy2.exp, (-30, 30)),
@@ -102,5 +100,9 @@ def test_atan2_contains_the_exact_value(y, x) -> None:
         assert gmpy2.mpfr(result[0]) <= v <= gmpy2.mpfr(result[1])
 
 
-def test_unknown_operation_is_none() -> None:
-    assert _core.interval_op("frobnicate", [(0.0, 1.0)]) is None
+def test_unknown_operation_is_refused_and_empty_results_are_none() -> None:
+    import funis
+
+    with pytest.raises(funis.InvalidArgumentError, match="frobnicate"):
+        _core.interval_op("frobnicate", [(0.0, 1.0)])
+    assert _core.interval_op("sqrt", [(-2.0, -1.0)]) is None

@@ -8,9 +8,8 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 import funis
+import numpy as np
 
 from ..test_robot import rotation
 
@@ -80,5 +79,5 @@ def test_threads_do_not_change_the_paving() -> None:
     two = funis.pave(robot, ["cable_length", ("inclination", {"max_deg": 50})], region, eps=[0.1, 0.1], threads=2)
     assert one.counts == two.counts
     for a, b in zip((one.boxes.lo, one.boxes.hi, one.boxes.status, one.boxes.constraint),
-                    (two.boxes.lo, two.boxes.hi, two.boxes.status, two.boxes.constraint)):
+                    (two.boxes.lo, two.boxes.hi, two.boxes.status, two.boxes.constraint), strict=True):
         np.testing.assert_array_equal(a, b)

@@ -96,6 +96,26 @@ pub struct StaticState {
 }
 
 impl StaticState {
+    /// Each cable's shape, `n ≥ 2` world points (m) at equal steps of
+    /// unstretched arc length from its exit point A_i (the nominal one of
+    /// `robot`, which the equilibrium was solved for) to B_i.
+    #[must_use]
+    pub fn profiles(&self, robot: &Robot, n: usize) -> Vec<Vec<[f64; 3]>> {
+        let exits = Geometry::nominal(robot).exit_points;
+        self.cables
+            .iter()
+            .zip(exits)
+            .map(|(c, a)| {
+                let e = c.horizontal_direction;
+                c.catenary
+                    .profile(n)
+                    .iter()
+                    .map(|[x, z]| [a[0] + x * e[0], a[1] + x * e[1], a[2] + z])
+                    .collect()
+            })
+            .collect()
+    }
+
     /// The unstretched lengths `L0_i` (m).
     #[must_use]
     pub fn unstretched_lengths(&self) -> Vec<f64> {

@@ -39,7 +39,8 @@ pub use geometrico_static::{
 pub use slack::{akb_delta, akb_end_force, extreme_height, longest_slack_length};
 pub use slenderness::{level_span_sag_ratio, max_sag_ratio, shortest_length_ratio};
 pub use solve::{
-    solve_end_force, solve_length_for_horizontal_force, solve_length_for_tension, SolveReport,
+    solve_end_force, solve_length, solve_length_for_horizontal_force, solve_length_for_tension,
+    ForceAtB, SolveReport,
 };
 pub use stability::{pose_distance, principal_angles, Stability, StabilityReport};
 pub(crate) use weak_configurations::{enclose_cable, proven_empty};

@@ -313,7 +313,7 @@ fn solve_vertical(
 /// Bracketed root finding on `L0` of `f(L0) = target`, `f` decreasing on
 /// the branch searched (`l_lo` where it is above the target, doubling `l_hi`
 /// until it is below).
-fn solve_length(
+fn root_of_length(
     f: &dyn Fn(f64) -> Result<f64, CableError>,
     target: f64,
     l_lo: f64,
@@ -376,7 +376,7 @@ pub fn solve_length_for_horizontal_force(
 ) -> Result<Catenary, CableError> {
     check_inputs(&properties, chord, 1.0)?;
     let h_of = |l: f64| solve_end_force(properties, chord, l).map(|(c, _)| c.force.horizontal);
-    let l = solve_length(
+    let l = root_of_length(
         &h_of,
         horizontal,
         shortest_length(properties, chord),
@@ -426,8 +426,53 @@ pub fn solve_length_for_tension(
             t_of(l)
         }
     };
-    let l = solve_length(&g, tension, l_lo, "a tension at B")?;
+    let l = root_of_length(&g, tension, l_lo, "a tension at B")?;
     Ok(solve_end_force(properties, chord, l.min(l_min_tension))?.0)
+}
+
+/// What the length to command must give at B: a horizontal force or a
+/// tension (N).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ForceAtB {
+    /// The horizontal force H.
+    Horizontal(f64),
+    /// The tension.
+    Tension(f64),
+}
+
+impl ForceAtB {
+    /// Exactly one of `horizontal` and `tension` (N).
+    ///
+    /// # Errors
+    ///
+    /// [`CableError::InvalidArgument`] for none or both.
+    pub fn one_of(horizontal: Option<f64>, tension: Option<f64>) -> Result<ForceAtB, CableError> {
+        match (horizontal, tension) {
+            (Some(h), None) => Ok(ForceAtB::Horizontal(h)),
+            (None, Some(t)) => Ok(ForceAtB::Tension(t)),
+            _ => Err(CableError::InvalidArgument(
+                "give exactly one of horizontal_force and tension (N)".into(),
+            )),
+        }
+    }
+}
+
+/// The unstretched length at which the cable spans `chord` with `force`
+/// at B, and that equilibrium ([`solve_length_for_horizontal_force`] or
+/// [`solve_length_for_tension`]).
+///
+/// # Errors
+///
+/// As those.
+pub fn solve_length(
+    properties: CableProperties,
+    chord: [f64; 2],
+    force: ForceAtB,
+) -> Result<Catenary, CableError> {
+    match force {
+        ForceAtB::Horizontal(h) => solve_length_for_horizontal_force(properties, chord, h),
+        ForceAtB::Tension(t) => solve_length_for_tension(properties, chord, t),
+    }
 }
 
 #[cfg(test)]

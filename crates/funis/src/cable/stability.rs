@@ -32,6 +32,18 @@ pub enum Stability {
     Marginal,
 }
 
+impl Stability {
+    /// `stable`, `unstable` or `marginal`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Stability::Stable => "stable",
+            Stability::Unstable => "unstable",
+            Stability::Marginal => "marginal",
+        }
+    }
+}
+
 /// The stability of an equilibrium and its softest direction.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StabilityReport {

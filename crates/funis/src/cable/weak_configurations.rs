@@ -98,6 +98,18 @@ pub enum CableRole {
     Undetermined,
 }
 
+impl CableRole {
+    /// `taut`, `slack` or `undetermined`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            CableRole::Taut => "taut",
+            CableRole::Slack => "slack",
+            CableRole::Undetermined => "undetermined",
+        }
+    }
+}
+
 /// Enclosures for one cable of a configuration, over the box.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct CableEnclosure {

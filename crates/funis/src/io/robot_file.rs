@@ -109,14 +109,7 @@ pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
 
 /// A `cable_model` value: `"segment"`, `"elastic"` or `"catenary"`.
 pub(crate) fn parse_cable_model(v: &Value<'_>) -> Result<CableModel, FileError> {
-    match v.as_str()? {
-        "segment" => Ok(CableModel::Segment),
-        "elastic" => Ok(CableModel::Elastic),
-        "catenary" => Ok(CableModel::Catenary),
-        other => Err(v.error(format!(
-            "unknown cable model \"{other}\": expected \"segment\", \"elastic\" or \"catenary\""
-        ))),
-    }
+    CableModel::from_name(v.as_str()?).map_err(|e| v.error(e.to_string()))
 }
 
 /// What the robot lacks for its cable model, if anything: an axial

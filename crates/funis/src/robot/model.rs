@@ -1,6 +1,7 @@
 //! The robot model: cables, platform and gravity, every parameter an interval.
 
 use crate::interval::{IVec3, Interval};
+use crate::solver::UnknownName;
 use serde::{Deserialize, Serialize};
 
 /// How cables are modelled.
@@ -20,6 +21,38 @@ pub enum CableModel {
     /// latter). The SEW and WFW constraints then use the inverse model over
     /// pose boxes.
     Catenary,
+}
+
+impl CableModel {
+    /// The model's name in files and options: `segment`, `elastic`, `catenary`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            CableModel::Segment => "segment",
+            CableModel::Elastic => "elastic",
+            CableModel::Catenary => "catenary",
+        }
+    }
+
+    /// The model named `name`.
+    ///
+    /// # Errors
+    ///
+    /// [`UnknownName`] for another name.
+    pub fn from_name(name: &str) -> Result<CableModel, UnknownName> {
+        [
+            CableModel::Segment,
+            CableModel::Elastic,
+            CableModel::Catenary,
+        ]
+        .into_iter()
+        .find(|m| m.name() == name)
+        .ok_or_else(|| UnknownName {
+            what: "cable model",
+            name: name.into(),
+            known: "\"segment\", \"elastic\" or \"catenary\"",
+        })
+    }
 }
 
 /// One cable, from its exit point on the base to its attachment point on the

@@ -93,6 +93,29 @@ impl PaveSettings {
     }
 }
 
+impl PaveSettings {
+    /// Default settings for thresholds `eps` with the bisection rule and
+    /// traversal named (as in job files) and budgets.
+    ///
+    /// # Errors
+    ///
+    /// [`UnknownName`] for a name that names no rule or traversal.
+    pub fn named(
+        eps: Vec<f64>,
+        bisection: &str,
+        traversal: &str,
+        max_boxes: Option<u64>,
+        max_time_s: Option<f64>,
+    ) -> Result<PaveSettings, UnknownName> {
+        let mut s = PaveSettings::new(eps);
+        s.bisection = Bisection::from_name(bisection)?;
+        s.traversal = Traversal::from_name(traversal)?;
+        s.max_boxes = max_boxes;
+        s.max_time_s = max_time_s;
+        Ok(s)
+    }
+}
+
 /// What a progress callback sees after every batch.
 #[derive(Clone, Copy, Debug)]
 pub struct Progress<'a> {

@@ -1,0 +1,1 @@
+"""Side-by-side benchmarks of funis (run with `python -m benchmarks.run`)."""

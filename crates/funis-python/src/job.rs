@@ -1,0 +1,280 @@
+//! `funis._core.Job`, `Analysis` and the runs: analyses, pavings, poses.
+
+use crate::errors::{core, invalid, to_py};
+use crate::parallel::run_parallel;
+use crate::robot::{pose_rows, PyRobot};
+use funis::analysis::Analysis;
+use funis::constraints::ConstraintSpec;
+use funis::interval::{apply_named, Interval, IntervalBox};
+use funis::job::{read_checkpoint, Job};
+use funis::robot::Robot;
+use funis::solver::{BoxTable, PaveSettings, Traversal, Verdict};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
+use pyo3::prelude::*;
+use std::path::PathBuf;
+
+/// An analysis job (see `funis.Job`).
+#[pyclass(name = "Job", module = "funis._core", frozen)]
+pub struct PyJob(Job);
+
+#[pymethods]
+impl PyJob {
+    /// The job's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.0.name.clone()
+    }
+
+    /// The robot.
+    #[getter]
+    fn robot(&self) -> PyRobot {
+        PyRobot(self.0.task.robot.clone())
+    }
+
+    /// The output folder.
+    #[getter]
+    fn output_dir(&self) -> PathBuf {
+        self.0.output_dir.clone()
+    }
+
+    /// The checkpoint file written during the run.
+    #[getter]
+    fn checkpoint(&self) -> Option<PathBuf> {
+        self.0.checkpoint.clone()
+    }
+
+    /// The job as Python objects (robot, task, settings, files).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, &self.0)
+    }
+
+    /// A copy with other settings: ε (`eps_position` m, `eps_orientation`
+    /// rad), box and time budgets, traversal, output folder.
+    #[pyo3(signature = (eps_position=None, eps_orientation=None, max_boxes=None, max_time_s=None, traversal=None, output_dir=None))]
+    fn with_settings(
+        &self,
+        eps_position: Option<f64>,
+        eps_orientation: Option<f64>,
+        max_boxes: Option<u64>,
+        max_time_s: Option<f64>,
+        traversal: Option<&str>,
+        output_dir: Option<PathBuf>,
+    ) -> PyResult<PyJob> {
+        let traversal = traversal
+            .map(|t| core(Traversal::from_name(t)))
+            .transpose()?;
+        Ok(PyJob(self.0.with_settings(
+            eps_position,
+            eps_orientation,
+            max_boxes,
+            max_time_s,
+            traversal,
+            output_dir,
+        )))
+    }
+}
+
+/// `lo`, `hi`, `status`, `constraint` of every box.
+type BoxArrays<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray1<i8>>,
+    Bound<'py, PyArray1<i16>>,
+);
+
+/// The result of an analysis or a paving (see `funis.Analysis`).
+#[pyclass(name = "Analysis", module = "funis._core", frozen)]
+pub struct PyAnalysis(Analysis);
+
+#[pymethods]
+impl PyAnalysis {
+    /// Verdict, witness, status, counts, volumes, time, constraint names and
+    /// design checks (not the boxes: see `boxes`).
+    fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, &self.0.summary())
+    }
+
+    /// Every box: `(lo, hi, status, constraint)`, with `lo`, `hi` of shape
+    /// `(n, dim)`; status `INSIDE`, `OUTSIDE`, `UNDETERMINED` or `PENDING`;
+    /// `constraint` the violated constraint of outside boxes (−1 otherwise).
+    fn boxes<'py>(&self, py: Python<'py>) -> PyResult<BoxArrays<'py>> {
+        let BoxTable {
+            dim,
+            lo,
+            hi,
+            status,
+            constraint,
+        } = self.0.paving.box_table();
+        let n = status.len();
+        Ok((
+            PyArray1::from_vec(py, lo).reshape([n, dim])?,
+            PyArray1::from_vec(py, hi).reshape([n, dim])?,
+            PyArray1::from_vec(py, status),
+            PyArray1::from_vec(py, constraint),
+        ))
+    }
+}
+
+/// Reads and validates a job file (and its robot file).
+#[pyfunction]
+pub fn read_job(path: PathBuf) -> PyResult<PyJob> {
+    core(funis::job::read_job(&path)).map(PyJob)
+}
+
+/// Runs a job's analysis; `resume` names a checkpoint to continue, `refine`
+/// re-opens its undetermined boxes at the job's (smaller) ε.
+#[pyfunction]
+#[pyo3(signature = (job, resume=None, refine=false, threads=0, progress=None))]
+pub fn run_analysis(
+    py: Python<'_>,
+    job: &PyJob,
+    resume: Option<PathBuf>,
+    refine: bool,
+    threads: usize,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<PyAnalysis> {
+    let start = resume.map(|p| core(read_checkpoint(&p))).transpose()?;
+    let job = &job.0;
+    let out = run_parallel(py, threads, progress, |cb| job.run(start, refine, cb))?;
+    core(out).map(PyAnalysis)
+}
+
+/// Constraints given as `(kind, [(parameter, value in TOML syntax)])`,
+/// read by the registry as job files are (mesh files relative to the
+/// current folder).
+fn constraint_specs(
+    constraints: &[(String, Vec<(String, String)>)],
+) -> PyResult<Vec<ConstraintSpec>> {
+    let here = std::path::Path::new(".");
+    constraints
+        .iter()
+        .map(|(kind, p)| core(ConstraintSpec::from_pairs(kind, p, here)))
+        .collect()
+}
+
+/// Paves `region` (`lo`, `hi` of the pose box, m and rad) for a robot and
+/// constraints given as `(kind, [(parameter, value in TOML syntax)])`.
+#[pyfunction]
+#[pyo3(signature = (robot, constraints, lo, hi, eps, bisection="largest-first", traversal="exhaustive", max_boxes=None, max_time_s=None, checkpoint=None, threads=0, progress=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn pave(
+    py: Python<'_>,
+    robot: &PyRobot,
+    constraints: Vec<(String, Vec<(String, String)>)>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    eps: Vec<f64>,
+    bisection: &str,
+    traversal: &str,
+    max_boxes: Option<u64>,
+    max_time_s: Option<f64>,
+    checkpoint: Option<PathBuf>,
+    threads: usize,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<PyAnalysis> {
+    let specs = constraint_specs(&constraints)?;
+    let region = core(IntervalBox::from_bounds(&lo, &hi))?;
+    let settings = core(PaveSettings::named(
+        eps, bisection, traversal, max_boxes, max_time_s,
+    ))?;
+    let mut job = Job::for_region(robot.0.clone(), specs, region, settings);
+    job.checkpoint = checkpoint;
+    let out = run_parallel(py, threads, progress, |cb| job.run(None, false, cb))?;
+    core(out).map(PyAnalysis)
+}
+
+fn verdict_code(v: Verdict) -> i8 {
+    match v {
+        Verdict::Inside => BoxTable::INSIDE,
+        Verdict::Outside => BoxTable::OUTSIDE,
+        Verdict::Undetermined => BoxTable::UNDETERMINED,
+    }
+}
+
+fn verdict_codes<'py>(
+    py: Python<'py>,
+    robot: &Robot,
+    specs: &[ConstraintSpec],
+    poses: &numpy::PyReadonlyArray2<'py, f64>,
+    threads: usize,
+) -> PyResult<Bound<'py, PyArray1<i8>>> {
+    let rows = pose_rows(poses)?;
+    let verdicts = run_parallel(py, threads, None, |_| {
+        funis::analysis::evaluate_poses(robot, specs, &rows)
+    })?;
+    let codes = core(verdicts)?.into_iter().map(verdict_code).collect();
+    Ok(PyArray1::from_vec(py, codes))
+}
+
+/// The verdict code at each pose of an `(n, 6)` array (m, rad) of the
+/// conjunction of `constraints`.
+#[pyfunction]
+#[pyo3(signature = (robot, constraints, poses, threads=0))]
+pub fn evaluate_poses<'py>(
+    py: Python<'py>,
+    robot: &PyRobot,
+    constraints: Vec<(String, Vec<(String, String)>)>,
+    poses: numpy::PyReadonlyArray2<'py, f64>,
+    threads: usize,
+) -> PyResult<Bound<'py, PyArray1<i8>>> {
+    let specs = constraint_specs(&constraints)?;
+    verdict_codes(py, &robot.0, &specs, &poses, threads)
+}
+
+/// The same with a job's robot and constraints (meshes included).
+#[pyfunction]
+#[pyo3(signature = (job, poses, threads=0))]
+pub fn evaluate_job_poses<'py>(
+    py: Python<'py>,
+    job: &PyJob,
+    poses: numpy::PyReadonlyArray2<'py, f64>,
+    threads: usize,
+) -> PyResult<Bound<'py, PyArray1<i8>>> {
+    verdict_codes(
+        py,
+        &job.0.task.robot,
+        &job.0.task.constraints,
+        &poses,
+        threads,
+    )
+}
+
+/// A constraint's name, verdict code and culprit at a pose.
+type Explained = (String, i8, Option<String>);
+
+/// The conjunction's verdict code at one pose of a job, and each
+/// constraint's with the part that fails or is undecided:
+/// `(code, [(name, code, culprit or None)])`.
+#[pyfunction]
+pub fn explain_job_pose(job: &PyJob, pose: [f64; 6]) -> PyResult<(i8, Vec<Explained>)> {
+    let task = &job.0.task;
+    let explained = core(funis::analysis::explain_pose(
+        &task.robot,
+        &task.constraints,
+        pose,
+    ))?;
+    let all = Verdict::all(explained.iter().map(|(v, _)| *v));
+    let details = task
+        .constraints
+        .iter()
+        .zip(explained)
+        .map(|(c, (v, culprit))| (c.name().to_string(), verdict_code(v), culprit))
+        .collect();
+    Ok((verdict_code(all), details))
+}
+
+/// An interval operation by name on `[lo, hi]` pairs (for cross-checks
+/// against other interval libraries): the result, None when empty.
+#[pyfunction]
+pub fn interval_op(op: &str, args: Vec<(f64, f64)>) -> PyResult<Option<(f64, f64)>> {
+    let args = args
+        .into_iter()
+        .map(|(lo, hi)| {
+            Interval::try_new(lo, hi)
+                .ok_or_else(|| invalid(format!("invalid interval [{lo}, {hi}]")))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let r = apply_named(op, &args)
+        .ok_or_else(|| invalid(format!("unknown interval operation \"{op}\"")))?;
+    Ok((!r.is_empty()).then(|| (r.lo(), r.hi())))
+}

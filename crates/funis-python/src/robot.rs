@@ -1,0 +1,280 @@
+//! `funis._core.Robot` and the equilibria of its catenary cables.
+
+use crate::errors::{core, invalid, to_py};
+use funis::cable::StaticState;
+use funis::interval::{Interval, IntervalBox};
+use funis::robot::{inverse_kinematics, CableModel, Geometry, Robot};
+use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+/// `(n, 3)` rows as a NumPy array.
+pub fn array2<'py>(py: Python<'py>, rows: &[[f64; 3]]) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let flat: Vec<f64> = rows.iter().flatten().copied().collect();
+    PyArray1::from_vec(py, flat).reshape([rows.len(), 3])
+}
+
+/// Two `(n, 3)` arrays.
+type PointArrays<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>);
+
+/// A robot with its tolerances (see `funis.Robot`).
+#[pyclass(name = "Robot", module = "funis._core", frozen)]
+pub struct PyRobot(pub Robot);
+
+#[pymethods]
+impl PyRobot {
+    /// The robot's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.0.name.clone()
+    }
+
+    /// Number of cables.
+    #[getter]
+    fn n_cables(&self) -> usize {
+        self.0.n_cables()
+    }
+
+    /// The cable model: `"segment"`, `"elastic"` or `"catenary"`.
+    #[getter]
+    fn cable_model(&self) -> &'static str {
+        self.0.cable_model.name()
+    }
+
+    /// The same robot with another cable model.
+    fn with_cable_model(&self, name: &str) -> PyResult<PyRobot> {
+        let mut robot = self.0.clone();
+        robot.cable_model = core(CableModel::from_name(name))?;
+        Ok(PyRobot(robot))
+    }
+
+    /// The resolved robot (every parameter `[lo, hi]`, SI units).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, &self.0)
+    }
+
+    /// Nominal exit points (world frame) and platform points (platform
+    /// frame), `(n_cables, 3)` arrays in m.
+    fn nominal_points<'py>(&self, py: Python<'py>) -> PyResult<PointArrays<'py>> {
+        let g = Geometry::nominal(&self.0);
+        Ok((array2(py, &g.exit_points)?, array2(py, &g.platform_points)?))
+    }
+
+    /// Point-wise inverse kinematics with the nominal geometry at
+    /// `pose = (x, y, z, roll, pitch, yaw)` (m, rad).
+    fn inverse_kinematics<'py>(
+        &self,
+        py: Python<'py>,
+        pose: [f64; 6],
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let ik = inverse_kinematics(&Geometry::nominal(&self.0), pose);
+        let d = PyDict::new(py);
+        d.set_item("attachment_points", array2(py, &ik.attachment_points)?)?;
+        d.set_item("chords", array2(py, &ik.chords)?)?;
+        d.set_item("lengths", PyArray1::from_vec(py, ik.lengths))?;
+        d.set_item("unit_vectors", array2(py, &ik.unit_vectors)?)?;
+        Ok(d)
+    }
+
+    /// The exact inverse geometrico-static problem with elastic catenary
+    /// cables at `pose` (m, rad) under the weight plus `applied`.
+    fn catenary_inverse(
+        &self,
+        py: Python<'_>,
+        pose: [f64; 6],
+        applied: [f64; 6],
+    ) -> PyResult<PyEquilibrium> {
+        let state = py.detach(|| funis::cable::inverse_geometrico_static(&self.0, pose, applied));
+        Ok(PyEquilibrium(core(state)?, self.0.clone()))
+    }
+
+    /// The exact forward geometrico-static problem: the equilibrium pose
+    /// with unstretched lengths `lengths` (m), by Newton from `start`.
+    fn catenary_forward(
+        &self,
+        py: Python<'_>,
+        lengths: Vec<f64>,
+        start: [f64; 6],
+        applied: [f64; 6],
+    ) -> PyResult<PyEquilibrium> {
+        let state = py
+            .detach(|| funis::cable::forward_geometrico_static(&self.0, &lengths, start, applied));
+        Ok(PyEquilibrium(core(state)?, self.0.clone()))
+    }
+
+    /// The inverse geometrico-static model over the pose box `[lo, hi]` (m,
+    /// rad) with elastic catenary cables under the weight plus an applied
+    /// wrench in `[applied_lo, applied_hi]`: the weak cable configurations
+    /// and their enclosures (intervals as `[lo, hi]`).
+    fn catenary_box_model<'py>(
+        &self,
+        py: Python<'py>,
+        lo: [f64; 6],
+        hi: [f64; 6],
+        applied_lo: [f64; 6],
+        applied_hi: [f64; 6],
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let region = core(IntervalBox::from_bounds(&lo, &hi))?;
+        let applied = core(IntervalBox::from_bounds(&applied_lo, &applied_hi))?;
+        let applied: [Interval; 6] = std::array::from_fn(|k| applied.0[k]);
+        let model =
+            py.detach(|| funis::cable::inverse_model_over_box(&self.0, &region.0, &applied));
+        to_py(py, &core(model)?)
+    }
+
+    /// Point-wise tension distribution at `pose` (m, rad) balancing the
+    /// platform's weight plus `applied` (N, N·m about Q).
+    fn tension_distribution<'py>(
+        &self,
+        py: Python<'py>,
+        pose: [f64; 6],
+        applied: [f64; 6],
+        method: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let method = core(funis::statics::TensionMethod::from_name(method))?;
+        to_py(
+            py,
+            &funis::statics::tension_distribution(&self.0, pose, applied, method),
+        )
+    }
+}
+
+/// An equilibrium of the platform with catenary cables (see
+/// `funis.CatenaryEquilibrium`), with the robot it was solved for.
+#[pyclass(name = "Equilibrium", module = "funis._core", frozen)]
+pub struct PyEquilibrium(StaticState, Robot);
+
+impl PyEquilibrium {
+    fn column<'py>(
+        &self,
+        py: Python<'py>,
+        f: impl Fn(&funis::cable::CableState) -> f64,
+    ) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(py, self.0.cables.iter().map(f).collect())
+    }
+
+    fn rows<'py>(
+        &self,
+        py: Python<'py>,
+        f: impl Fn(&funis::cable::CableState) -> [f64; 3],
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        array2(py, &self.0.cables.iter().map(f).collect::<Vec<_>>())
+    }
+}
+
+#[pymethods]
+impl PyEquilibrium {
+    /// The pose (m, rad).
+    #[getter]
+    fn pose(&self) -> [f64; 6] {
+        self.0.pose
+    }
+
+    /// ‖r‖ (N and N·m) at the solution.
+    #[getter]
+    fn residual(&self) -> f64 {
+        self.0.residual
+    }
+
+    /// Newton iterations.
+    #[getter]
+    fn iterations(&self) -> u32 {
+        self.0.iterations
+    }
+
+    /// `"stable"`, `"unstable"` or `"marginal"`.
+    #[getter]
+    fn stability(&self) -> &'static str {
+        self.0.stability.stability.name()
+    }
+
+    /// The smallest eigenvalue of the stiffness scaled by its diagonal.
+    #[getter]
+    fn smallest_scaled_stiffness(&self) -> f64 {
+        self.0.stability.smallest_scaled_stiffness
+    }
+
+    /// The forward problem's distance from its start (m, rad), or None.
+    #[getter]
+    fn moved_from_start(&self) -> Option<[f64; 2]> {
+        self.0.moved_from_start
+    }
+
+    /// Each cable's `"taut"` or `"slack"`.
+    #[getter]
+    fn status(&self) -> Vec<&'static str> {
+        self.0.cables.iter().map(|c| c.status.name()).collect()
+    }
+
+    /// Unstretched lengths L0 (m).
+    #[getter]
+    fn unstretched_lengths<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |c| c.catenary.unstretched_length)
+    }
+
+    /// Tensions at A (N).
+    #[getter]
+    fn tension_a<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |c| c.catenary.tension(0.0))
+    }
+
+    /// Tensions at B (N).
+    #[getter]
+    fn tension_b<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |c| c.catenary.tension(c.catenary.unstretched_length))
+    }
+
+    /// The thesis's maximal sag MS, to each chord's line (m).
+    #[getter]
+    fn max_sag<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |c| c.catenary.max_sag(0.0, 1.0))
+    }
+
+    /// The largest distance of each cable to its chord segment (m).
+    #[getter]
+    fn max_distance_to_chord<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |c| c.catenary.max_distance_to_chord())
+    }
+
+    /// Each cable's force on the platform at B (N, world frame), `(m, 3)`.
+    #[getter]
+    fn force_on_platform<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        self.rows(py, |c| c.force_on_platform())
+    }
+
+    /// Each cable's force on the frame at A (N, world frame), `(m, 3)`.
+    #[getter]
+    fn force_on_frame<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        self.rows(py, |c| c.force_on_frame())
+    }
+
+    /// Each cable's shape: `(m, n, 3)` world points (m), A first.
+    fn profiles<'py>(&self, py: Python<'py>, n: usize) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let profiles = self.0.profiles(&self.1, n.max(2));
+        let (m, k) = (profiles.len(), profiles.first().map_or(0, Vec::len));
+        let flat: Vec<f64> = profiles.iter().flatten().flatten().copied().collect();
+        PyArray1::from_vec(py, flat).reshape([m, k, 3])
+    }
+}
+
+/// A robot read from a file, or an error naming its line and key.
+#[pyfunction]
+pub fn read_robot(path: std::path::PathBuf) -> PyResult<PyRobot> {
+    core(funis::io::read_robot(&path)).map(PyRobot)
+}
+
+/// The poses of an `(n, 6)` array (m, rad).
+pub fn pose_rows(poses: &numpy::PyReadonlyArray2<'_, f64>) -> PyResult<Vec<[f64; 6]>> {
+    let array = poses.as_array();
+    if array.ncols() != 6 {
+        return Err(invalid(format!(
+            "poses must be an (n, 6) array, got {} columns",
+            array.ncols()
+        )));
+    }
+    Ok(array
+        .rows()
+        .into_iter()
+        .map(|r| std::array::from_fn(|k| r[k]))
+        .collect())
+}
