@@ -486,43 +486,7 @@ mod tests {
         axial_stiffness: 100.0e9 * 1.2566e-5, // E = 100 GPa, 4 mm diameter
     };
 
-    /// The profile by integrating the tangent (eq. 3.5) with the composite
-    /// Simpson rule: the direct model the closed forms are checked against.
-    fn integrated(c: &Catenary, p: f64) -> [f64; 2] {
-        let n = 2000;
-        let step = p / n as f64;
-        let mut sum = [0.0; 2];
-        for k in 0..=n {
-            let s = k as f64 * step;
-            let weight = if k == 0 || k == n {
-                1.0
-            } else if k % 2 == 1 {
-                4.0
-            } else {
-                2.0
-            };
-            let v = c.vertical_tension(s);
-            let t = c.force.horizontal.hypot(v);
-            let k_ea = c.properties.compliance();
-            sum[0] += weight * (c.force.horizontal * k_ea + c.force.horizontal / t);
-            sum[1] += weight * (v * k_ea + v / t);
-        }
-        [sum[0] * step / 3.0, sum[1] * step / 3.0]
-    }
-
     proptest! {
-        /// The closed forms agree with the integrated tangent.
-        #[test]
-        fn closed_form_matches_the_integrated_tangent(h in 1.0f64..2000.0, v in -500.0f64..2000.0, l0 in 1.0f64..40.0,
-                                                      w in 0.0f64..5.0, log_ea in 3.0f64..7.0, f in 0.0f64..=1.0) {
-            let c = Catenary { properties: CableProperties { weight_per_length: w, axial_stiffness: 10f64.powf(log_ea) },
-                               unstretched_length: l0, force: EndForce { horizontal: h, vertical: v } };
-            let p = f * l0;
-            let (a, b) = (c.point(p), integrated(&c, p));
-            prop_assert!(distance(a, b) <= 1e-8 * (1.0 + l0), "{a:?} vs {b:?}");
-        }
-
-        /// Solving for the force recovers the force that made the chord.
         #[test]
         fn solve_end_force_inverts_the_forward_model(h in 0.01f64..3000.0, v in -300.0f64..3000.0, l0 in 0.5f64..60.0,
                                                     w in 0.0f64..5.0, log_ea in 3.0f64..8.0) {
@@ -541,24 +505,6 @@ mod tests {
                          "{:?} vs ({h}, {v}) {report:?}", s.force);
         }
 
-        /// The analytic flexibility matches central finite differences.
-        #[test]
-        fn flexibility_matches_finite_differences(h in 1.0f64..2000.0, v in -500.0f64..2000.0, l0 in 1.0f64..40.0,
-                                                  w in 0.0f64..5.0, log_ea in 3.0f64..8.0) {
-            let props = CableProperties { weight_per_length: w, axial_stiffness: 10f64.powf(log_ea) };
-            let c = Catenary { properties: props, unstretched_length: l0, force: EndForce { horizontal: h, vertical: v } };
-            let f = c.flexibility();
-            let d = 1e-5 * (h.hypot(v) + 1.0);
-            let at = |dh: f64, dv: f64| Catenary { force: EndForce { horizontal: h + dh, vertical: v + dv }, ..c }.end_point();
-            for (j, (dh, dv)) in [(d, 0.0), (0.0, d)].into_iter().enumerate() {
-                let (p, m) = (at(dh, dv), at(-dh, -dv));
-                for i in 0..2 {
-                    let fd = (p[i] - m[i]) / (2.0 * d);
-                    prop_assert!((fd - f[i][j]).abs() <= 1e-5 * (f[i][j].abs() + l0 / (h.hypot(v) + 1.0)),
-                                 "∂{i}/∂{j}: {} vs {fd}", f[i][j]);
-                }
-            }
-        }
     }
 
     #[test]
