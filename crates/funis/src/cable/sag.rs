@@ -73,7 +73,7 @@ impl Catenary {
     /// projects onto the segment (the tangents at both ends point forward
     /// along the chord: the projection then grows monotonically, the tangent
     /// turning by less than π), else the maximum over the cable of the
-    /// distance to the segment, by sampling and a golden-section refinement
+    /// distance to the segment, by 32 samples and a golden-section refinement
     /// (floats: a report, not a bound).
     #[must_use]
     pub fn max_distance_to_chord(&self) -> f64 {
@@ -93,24 +93,33 @@ impl Catenary {
             };
             (p[0] - t * b[0]).hypot(p[1] - t * b[1])
         };
-        const SAMPLES: usize = 256;
+        // 32 samples, then golden sections on the two steps around the best
+        // (one evaluation per step, to 1e-9 of the length).
+        const SAMPLES: usize = 32;
         let step = 1.0 / SAMPLES as f64;
-        let best = (0..=SAMPLES)
-            .map(|k| k as f64 * step)
-            .max_by(|&x, &y| distance(x).total_cmp(&distance(y)))
-            .unwrap_or(0.0);
-        // Golden sections on the two steps around the best sample.
-        let (mut lo, mut hi) = ((best - step).max(0.0), (best + step).min(1.0));
+        let (best, mut top) = (0..=SAMPLES)
+            .map(|k| (k as f64 * step, distance(k as f64 * step)))
+            .fold(
+                (0.0, f64::NEG_INFINITY),
+                |b, c| if c.1 > b.1 { c } else { b },
+            );
         let ratio = 0.5 * (5f64.sqrt() - 1.0);
-        for _ in 0..60 {
-            let (m1, m2) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
-            if distance(m1) < distance(m2) {
-                lo = m1;
+        let (mut lo, mut hi) = ((best - step).max(0.0), (best + step).min(1.0));
+        let (mut m1, mut m2) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
+        let (mut f1, mut f2) = (distance(m1), distance(m2));
+        while hi - lo > 1e-9 {
+            if f1 < f2 {
+                (lo, m1, f1) = (m1, m2, f2);
+                m2 = lo + ratio * (hi - lo);
+                f2 = distance(m2);
             } else {
-                hi = m2;
+                (hi, m2, f2) = (m2, m1, f1);
+                m1 = hi - ratio * (hi - lo);
+                f1 = distance(m1);
             }
         }
-        distance(0.5 * (lo + hi)).max(distance(best))
+        top = top.max(f1).max(f2);
+        top
     }
 }
 
