@@ -8,7 +8,6 @@ from . import cable
 from ._core import __version__
 from .analysis import Analysis, Boxes, Job, analyze, evaluate_poses, load_boxes, pave
 from .errors import (
-    AnalysisError,
     CheckpointError,
     ConvergenceError,
     FunisError,
@@ -27,7 +26,6 @@ from .robot import (
 
 __all__ = [
     "Analysis",
-    "AnalysisError",
     "BoxInverseModel",
     "Boxes",
     "CatenaryEquilibrium",

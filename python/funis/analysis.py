@@ -376,10 +376,8 @@ def pave(
     if len(region) != 6 or any(len(r) != 2 for r in region):
         raise InvalidArgumentError("region needs 6 (lo, hi) pairs: x, y, z (m), roll, pitch, yaw (rad)")
     eps = [float(e) for e in eps]
-    if len(eps) == 2:
+    if len(eps) == 2:   # position (m) and orientation (rad): the core checks them
         eps = [eps[0]] * 3 + [eps[1]] * 3
-    if len(eps) != 6 or not all(e > 0 and math.isfinite(e) for e in eps):
-        raise InvalidArgumentError("eps needs 6 positive values (or 2: position m, orientation rad)")
     native = _core.pave(
         robot._native, _constraint_list(constraints), [r[0] for r in region], [r[1] for r in region], eps,
         bisection=bisection, traversal=traversal, max_boxes=max_boxes, max_time_s=max_time_s,

@@ -33,10 +33,6 @@ class InvalidArgumentError(FunisError, ValueError):
     """An argument of an API call or a command-line option is invalid."""
 
 
-class AnalysisError(FunisError, ValueError):
-    """An analysis cannot run with these inputs (e.g. a workspace of the wrong dimension)."""
-
-
 class ConvergenceError(FunisError, ArithmeticError):
     """A point-wise solver found no solution: none exists (e.g. an inextensible cable shorter than
     its chord) or its iterations failed. The message says which problem and why."""

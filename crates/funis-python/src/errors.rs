@@ -37,7 +37,10 @@ fn classify(e: &funis::Error) -> (&'static str, Vec<(&'static str, String)>) {
         funis::Error::Mesh(m) | funis::Error::Analysis(funis::analysis::AnalysisError::Mesh(m)) => {
             ("InputFileError", vec![("file", mesh_file(m))])
         }
-        funis::Error::Analysis(_) => ("AnalysisError", vec![]),
+        funis::Error::Analysis(
+            funis::analysis::AnalysisError::Eps { .. }
+            | funis::analysis::AnalysisError::WorkspaceDimension { .. },
+        ) => ("InvalidArgumentError", vec![]),
         funis::Error::Checkpoint(_) | funis::Error::Mismatch(_) => ("CheckpointError", vec![]),
         funis::Error::Cable(funis::cable::CableError::NoConvergence(_)) => {
             ("ConvergenceError", vec![])
