@@ -129,7 +129,7 @@ fn job_errors_name_the_key() {
         job("[workspace]\nposition = [[0, 1], [0, 1]]\n[[constraint]]\nkind = \"cable_length\"\n")
             .unwrap_err();
     assert!(
-        e.contains("`workspace.position`: expected three intervals"),
+        e.contains("`workspace.position`: expected three values for x, y, z (m)"),
         "{e}"
     );
     let doc = Document::from_text(Path::new("j.toml"), "robot = \"nowhere.toml\"\n");

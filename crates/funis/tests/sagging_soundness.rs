@@ -72,21 +72,7 @@ fn operated_equilibria(
             continue;
         }
         checked += 1;
-        let profiles: Vec<Vec<[f64; 3]>> = state
-            .cables
-            .iter()
-            .zip(&r.cables)
-            .map(|(s, cable)| {
-                let a = cable.exit_point.mid();
-                let e = s.horizontal_direction;
-                s.catenary
-                    .profile(points)
-                    .iter()
-                    .map(|[x, z]| [a[0] + x * e[0], a[1] + x * e[1], a[2] + z])
-                    .collect()
-            })
-            .collect();
-        check(region, pose, &profiles);
+        check(region, pose, &state.profiles(&r, points));
     }
     skipped
 }

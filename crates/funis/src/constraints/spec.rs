@@ -247,11 +247,12 @@ impl ConstraintSpec {
                         placement.scale = v.as_f64()?;
                     }
                     if let Some(v) = t.get(&format!("{who}_translation")) {
-                        placement.translation = three_floats(&v, "x, y, z (m)")?;
+                        placement.translation = v.as_three("x, y, z (m)", Value::as_f64)?;
                     }
                     if let Some(v) = t.get(&format!("{who}_rotation_deg")) {
-                        placement.rotation =
-                            three_floats(&v, "roll, pitch, yaw (degrees)")?.map(f64::to_radians);
+                        placement.rotation = v
+                            .as_three("roll, pitch, yaw (degrees)", Value::as_f64)?
+                            .map(f64::to_radians);
                     }
                     MeshSource::load(file, placement, profile_error)
                         .map_err(|e| file_value.error(e.to_string()))
@@ -342,17 +343,6 @@ impl ConstraintSpec {
             ConstraintSpec::CableCable { radius } => Box::new(CableCable::new(robot, *radius)),
         })
     }
-}
-
-fn three_floats(v: &Value<'_>, what: &str) -> Result<[f64; 3], FileError> {
-    let items = v.as_array()?;
-    if items.len() != 3 {
-        return Err(v.error(format!(
-            "expected three numbers for {what}, found {}",
-            items.len()
-        )));
-    }
-    Ok([items[0].as_f64()?, items[1].as_f64()?, items[2].as_f64()?])
 }
 
 /// Length of cable from its attachment point that `cable_platform` does not

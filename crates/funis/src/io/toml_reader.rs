@@ -223,6 +223,27 @@ impl<'a> Table<'a> {
 }
 
 impl<'a> Value<'a> {
+    /// Three items `[a, b, c]`, each read by `item`; `what` names them in
+    /// errors (e.g. `x, y, z (m)`).
+    ///
+    /// # Errors
+    ///
+    /// [`FileError`] if this is not an array of three such items.
+    pub fn as_three<T>(
+        &self,
+        what: &str,
+        item: impl Fn(&Value<'a>) -> Result<T, FileError>,
+    ) -> Result<[T; 3], FileError> {
+        let items = self.as_array()?;
+        if items.len() != 3 {
+            return Err(self.error(format!(
+                "expected three values for {what}, found {}",
+                items.len()
+            )));
+        }
+        Ok([item(&items[0])?, item(&items[1])?, item(&items[2])?])
+    }
+
     /// An error about this value.
     pub fn error(&self, message: impl Into<String>) -> FileError {
         FileError::Invalid {

@@ -88,33 +88,19 @@ pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
     })
 }
 
-fn three_intervals(v: &Value<'_>, what: &str) -> Result<[Interval; 3], FileError> {
-    let items = v.as_array()?;
-    if items.len() != 3 {
-        return Err(v.error(format!(
-            "expected three intervals for {what}, found {}",
-            items.len()
-        )));
-    }
-    Ok([
-        items[0].as_interval()?,
-        items[1].as_interval()?,
-        items[2].as_interval()?,
-    ])
-}
-
 fn parse_workspace(t: &Table<'_>) -> Result<IntervalBox, FileError> {
     t.deny_unknown(&["position", "orientation", "orientation_deg"])?;
-    let p = three_intervals(
-        &t.required("position", "[[x_lo, x_hi], [y_lo, y_hi], [z_lo, z_hi]] (m)")?,
-        "x, y, z (m)",
-    )?;
+    let p = t
+        .required("position", "[[x_lo, x_hi], [y_lo, y_hi], [z_lo, z_hi]] (m)")?
+        .as_three("x, y, z (m)", Value::as_interval)?;
     let o = match (t.get("orientation"), t.get("orientation_deg")) {
         (Some(_), Some(v)) => {
             return Err(v.error("give either `orientation` (rad) or `orientation_deg`, not both"))
         }
-        (Some(v), None) => three_intervals(&v, "roll, pitch, yaw (rad)")?,
-        (None, Some(v)) => three_intervals(&v, "roll, pitch, yaw (degrees)")?.map(|a| a * degree()),
+        (Some(v), None) => v.as_three("roll, pitch, yaw (rad)", Value::as_interval)?,
+        (None, Some(v)) => v
+            .as_three("roll, pitch, yaw (degrees)", Value::as_interval)?
+            .map(|a| a * degree()),
         (None, None) => [Interval::ZERO; 3],
     };
     Ok(IntervalBox::new(vec![p[0], p[1], p[2], o[0], o[1], o[2]]))
