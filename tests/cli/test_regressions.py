@@ -193,3 +193,10 @@ def test_one_run_per_output_folder_and_the_resume_hint_keeps_it(tmp_path: Path) 
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=120)
     assert f"--out {out} --refine-eps 0.2,4" in err, err
+
+
+def test_check_given_a_job_file_says_a_robot_file_is_expected() -> None:
+    """Issue 12 item 7: `funis check JOB` said "`constraint`: unknown key"."""
+    p = run("check", "examples/thesis6/analysis.toml", check_code=2)
+    assert "this is a job file" in p.stderr and "a robot file is expected" in p.stderr, p.stderr
+    assert "Traceback" not in p.stderr
