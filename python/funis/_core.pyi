@@ -101,6 +101,7 @@ class Job:
         max_boxes: int | None = None,
         max_time_s: float | None = None,
         traversal: Traversal | None = None,
+        counterexamples: int | None = None,
         output_dir: str | None = None,
     ) -> Job: ...
 

@@ -127,12 +127,14 @@ class Job:
         max_boxes: int | None = None,
         max_time_s: float | None = None,
         traversal: Traversal | None = None,
+        counterexamples: int | None = None,
         output_dir: str | PathLike[str] | None = None,
     ) -> Job:
-        """A copy with other settings (ε in m and rad, budgets, ``"certify"``/``"exhaustive"``, output folder)."""
+        """A copy with other settings (ε in m and rad, budgets, ``"certify"``/``"exhaustive"``, the
+        candidates of the counterexample search, output folder)."""
         return Job(
             self._native.with_settings(
-                eps_position, eps_orientation, max_boxes, max_time_s, traversal,
+                eps_position, eps_orientation, max_boxes, max_time_s, traversal, counterexamples,
                 None if output_dir is None else str(output_dir),
             )
         )
@@ -145,9 +147,16 @@ class Analysis:
     Attributes
     ----------
     verdict : str
-        ``"valid"``, ``"invalid"`` or ``"undetermined"``.
+        ``"valid"`` (every robot within the tolerances satisfies every constraint at every pose),
+        ``"invalid"`` (a box where every robot fails: the witness), ``"not_certifiable"`` (some
+        robot within the tolerances is proven to fail at some pose: the counterexample; the
+        tolerances or the task must change) or ``"undetermined"``.
     witness : dict or None
         For an invalid verdict: ``{"region": [[lo, hi], ...], "constraint": name}``.
+    counterexample : dict or None
+        For a verdict not certifiable: ``{"robot": the robot (every uncertain parameter a point
+        ``[v, v]``, as :meth:`Robot.to_dict`), "pose": [x, y, z, roll, pitch, yaw] (m, rad),
+        "constraint": name, "culprit": text or None}``, proven in interval arithmetic at that point.
     status : str
         Why the run stopped: ``complete``, ``witness_found``, ``box_budget_exhausted``,
         ``timed_out`` or ``interrupted``.
@@ -175,6 +184,7 @@ class Analysis:
     constraints: list[str]
     boxes: Boxes
     design: list[dict[str, Any]] = field(default_factory=list)
+    counterexample: dict[str, Any] | None = None
     extra: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
@@ -184,7 +194,7 @@ class Analysis:
         return cls(
             verdict=s["verdict"], witness=s["witness"], status=s["status"], counts=s["counts"],
             volumes=s["volumes"], time_s=s["time_s"], constraints=s["constraints"],
-            boxes=Boxes(lo, hi, status, constraint), design=s["design"],
+            boxes=Boxes(lo, hi, status, constraint), design=s["design"], counterexample=s["counterexample"],
         )
 
     @property
@@ -207,6 +217,7 @@ class Analysis:
             "time_s": self.time_s,
             "constraints": self.constraints,
             "design": self.design,
+            "counterexample": self.counterexample,
             **self.extra,
         }
 

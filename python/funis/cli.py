@@ -6,7 +6,8 @@ says so, e.g. ``--deg``), masses in kg, forces in N. Poses are
 roll–pitch–yaw about the fixed axes x, y, z; z points up.
 
 Exit codes: 0 success (for ``analyze``: the verdict is valid), 1 ``analyze``
-verdict invalid or undetermined (``tensions``: infeasible), 2 bad usage or bad input.
+verdict invalid, not certifiable or undetermined (``tensions``: infeasible), 2 bad
+usage or bad input.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import shlex
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from rich.console import Console
 from rich.table import Table
@@ -30,8 +32,8 @@ from .robot import BoxInverseModel, CatenaryEquilibrium, Robot
 
 EPILOG = """units: m, rad (degrees where an option says so), kg, N; z up.
 poses: x,y,z,roll,pitch,yaw with roll-pitch-yaw about the fixed axes x, y, z.
-exit codes: 0 success (analyze: valid), 1 analyze invalid or undetermined (tensions: infeasible),
-2 bad usage or input."""
+exit codes: 0 success (analyze: valid), 1 analyze invalid, not certifiable or undetermined
+(tensions: infeasible), 2 bad usage or input."""
 
 
 def _floats(text: str, n: int, what: str) -> list[float]:
@@ -42,6 +44,28 @@ def _floats(text: str, n: int, what: str) -> list[float]:
     if len(values) != n or not all(math.isfinite(v) for v in values):
         raise InvalidArgumentError(f"{what}: expected {n} finite comma-separated numbers, got {text!r}")
     return values
+
+
+def _count(text: str) -> int:
+    """An argparse type: a whole number ≥ 0."""
+    try:
+        n = int(text)
+    except ValueError:
+        n = -1
+    if n < 0:
+        raise argparse.ArgumentTypeError(f"expected a whole number ≥ 0, got {text!r}")
+    return n
+
+
+def _seconds(text: str) -> float:
+    """An argparse type: a duration > 0 (s)."""
+    try:
+        t = float(text)
+    except ValueError:
+        t = math.nan
+    if not (math.isfinite(t) and t > 0):
+        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
+    return t
 
 
 def _parse_region(text: str, degrees: bool) -> list[tuple[float, float]]:
@@ -310,9 +334,32 @@ def cmd_tensions(args: argparse.Namespace) -> int:
     return 0 if d.feasible else 1
 
 
-def _report(name: str, result: Analysis, files: list[Path], console: Console) -> None:
-    colour = {"valid": "green", "invalid": "red", "undetermined": "yellow"}[result.verdict]
-    console.print(f"[bold]{name}[/bold]: [bold {colour}]{result.verdict.upper()}[/bold {colour}] "
+def _report_counterexample(ce: dict[str, Any], robot: Robot | None, console: Console) -> None:
+    """The counterexample robot and pose, and how far its parameters lie from the nominal robot's."""
+    pose = ce["pose"]
+    where = ", ".join(f"{n} = {x:.6g}" for n, x in zip(POSE_NAMES[:3], pose[:3], strict=True))
+    angles = ", ".join(f"{n} = {math.degrees(x):.4g}°" for n, x in zip(POSE_NAMES[3:], pose[3:6], strict=True))
+    console.print(f"  counterexample: a robot within the tolerances fails [red]{ce['constraint']}[/red] at "
+                  f"{where} m, {angles}" + (f": {ce['culprit']}" if ce.get("culprit") else "") + " (proven)")
+    if robot is None:
+        return
+    nominal = robot.to_dict()["cables"]
+    shown = False
+    for i, (c, n) in enumerate(zip(ce["robot"]["cables"], nominal, strict=True)):
+        moved = [[1e3 * (float(p[j][0]) - 0.5 * (float(q[j][0]) + float(q[j][1]))) for j in range(3)]
+                 for p, q in ((c["exit_point"], n["exit_point"]), (c["platform_point"], n["platform_point"]))]
+        if any(abs(x) >= 0.05 for m in moved for x in m):  # mm, as printed
+            shown = True
+            console.print(f"    cable {i + 1}: A moved by ({', '.join(f'{x + 0.0:+.1f}' for x in moved[0])}) mm, "
+                          f"B by ({', '.join(f'{x + 0.0:+.1f}' for x in moved[1])}) mm from nominal")
+    if not shown:
+        console.print("    exit and platform points at their nominal values (to 0.05 mm)")
+    console.print("    the full robot is in the JSON result (counterexample.robot); shrink the tolerances or the task")
+
+
+def _report(name: str, result: Analysis, files: list[Path], console: Console, robot: Robot | None = None) -> None:
+    colour = {"valid": "green", "invalid": "red", "not_certifiable": "red", "undetermined": "yellow"}[result.verdict]
+    console.print(f"[bold]{name}[/bold]: [bold {colour}]{result.verdict.replace('_', ' ').upper()}[/bold {colour}] "
                   f"(constraints: {', '.join(result.constraints)}; run {result.status.replace('_', ' ')})")
     c, v = result.counts, result.volumes
     console.print(f"  boxes: {c['inside']:,} inside · {c['outside']:,} outside · {c['undetermined']:,} undetermined"
@@ -327,6 +374,8 @@ def _report(name: str, result: Analysis, files: list[Path], console: Console) ->
         box = ", ".join(f"{n} ∈ [{lo:.6g}, {hi:.6g}]" for n, (lo, hi) in zip(POSE_NAMES, w["region"], strict=True))
         console.print(f"  witness: [red]{w['constraint']}[/red] fails everywhere in {box} (angles in rad)"
                       + (f": {w['culprit']}" if w.get("culprit") else ""))
+    if result.counterexample:
+        _report_counterexample(result.counterexample, robot, console)
     for d in result.design:
         what = d["kind"].replace("workspace", "required workspace").replace("exit_point", "exit-point box")
         where = "".join([f" of cable {d['cable'] + 1}" if d["cable"] is not None else "",
@@ -344,7 +393,8 @@ def cmd_analyze(args: argparse.Namespace) -> int:
         eps_pos, eps_deg = _floats(args.refine_eps, 2, "--refine-eps")
         eps_ori = math.radians(eps_deg)
     job = job.with_settings(eps_position=eps_pos, eps_orientation=eps_ori, max_boxes=args.max_boxes,
-                            max_time_s=args.max_time, traversal=args.traversal, output_dir=args.out)
+                            max_time_s=args.max_time, traversal=args.traversal,
+                            counterexamples=args.counterexamples, output_dir=args.out)
     result_file, boxes_file = job.output_dir / "result.json", job.output_dir / "boxes.npz"
     # One run at a time per output folder, from the checkpoint to the result files.
     with output_lock(job.output_dir):
@@ -355,7 +405,7 @@ def cmd_analyze(args: argparse.Namespace) -> int:
     if args.json:
         print(json_text({**result.summary(), "boxes_file": str(boxes_file), "result_file": str(result_file)}))
     else:
-        _report(job.name, result, [result_file, boxes_file], Console())
+        _report(job.name, result, [result_file, boxes_file], Console(), robot=job.robot)
         if result.status == "interrupted":
             # Plain text: a command to copy must not be wrapped.
             print(f"interrupted: resume with  {_resume_command(args)}", file=sys.stderr)
@@ -388,7 +438,7 @@ def cmd_pave(args: argparse.Namespace) -> int:
     if args.json:
         print(json_text({**result.summary(), "boxes_file": str(out), "result_file": str(result_file)}))
     else:
-        _report(f"pave {robot.name}", result, [result_file, out], Console())
+        _report(f"pave {robot.name}", result, [result_file, out], Console(), robot=robot)
     return 0
 
 
@@ -471,9 +521,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=cmd_tensions)
 
     def run_options(p: argparse.ArgumentParser) -> None:
-        p.add_argument("--threads", type=int, default=0, help="worker threads (default: one per core); results do not depend on it")
-        p.add_argument("--max-boxes", type=int, help="stop after evaluating this many boxes in this run (resumable)")
-        p.add_argument("--max-time", type=float, help="stop after this many seconds in this run (resumable)")
+        p.add_argument("--threads", type=_count, default=0, help="worker threads (default: one per core); results do not depend on it")
+        p.add_argument("--max-boxes", type=_count, help="stop after evaluating this many boxes in this run (resumable)")
+        p.add_argument("--max-time", type=_seconds, help="stop after this many seconds in this run (resumable)")
         p.add_argument("--traversal", choices=["certify", "exhaustive"],
                        help="certify: stop at the first box proven outside (the witness); exhaustive: decide every box")
         p.add_argument("--json", action="store_true", help="print one JSON object on standard output")
@@ -485,6 +535,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--refine-eps", metavar="POS,ORI",
                    help="resume and bisect the undetermined boxes further down to ε = POS m, ORI degrees")
     p.add_argument("--out", help="output folder (default: the job's [output] dir)")
+    p.add_argument("--counterexamples", type=_count, metavar="N",
+                   help="when undetermined, try N robots within the tolerances and poses as proven counterexamples "
+                        "(verdict not certifiable); default 256, 0: none")
     run_options(p)
     p.set_defaults(run=cmd_analyze)
 

@@ -60,6 +60,9 @@ def test_analyze_json_and_exit_codes(tmp_path) -> None:
     d = json.loads(p.stdout)
     assert d["verdict"] == "invalid" and d["witness"]["constraint"]
     assert (tmp_path / "b" / "boxes.npz").is_file() and (tmp_path / "b" / "result.json").is_file()
+    p = run("analyze", "examples/thesis6/sew_tolerances.toml", "--out", str(tmp_path / "c"), "--no-progress", check_code=1)
+    assert "NOT CERTIFIABLE" in p.stdout and "counterexample: a robot within the tolerances fails sew" in p.stdout
+    assert json.loads((tmp_path / "c" / "result.json").read_text())["counterexample"]["constraint"] == "sew"
 
 
 def test_analyze_resume_and_refine(tmp_path) -> None:
@@ -99,6 +102,9 @@ def test_bad_input_exits_2_without_traceback(tmp_path) -> None:
     p = run("plot", str(tmp_path / "none.npz"), "--out", str(tmp_path / "x.png"), check_code=2)
     assert "Traceback" not in p.stderr
     run("analyze", "examples/point_mass/analysis.toml", "--resume", "--out", str(tmp_path / "empty"), check_code=2)
+    for option in ("--max-boxes=-1", "--threads=x", "--max-time=0", "--counterexamples=-1"):
+        p = run("analyze", "examples/point_mass/analysis.toml", option, "--out", str(tmp_path / "o"), check_code=2)
+        assert option.split("=")[0] in p.stderr and "Traceback" not in p.stderr
     run("frobnicate", check_code=2)
 
 
@@ -197,8 +203,11 @@ def test_cable_obstacle_job_and_collide(tmp_path) -> None:
 def test_cable_cable_job_pave_and_collide(tmp_path) -> None:
     job = "examples/cogiro/cable_cable.toml"
     d = json.loads(run("analyze", job, "--json", "--out", str(tmp_path / "c"), check_code=1).stdout)
-    assert d["verdict"] == "undetermined" and d["constraints"] == ["cable_cable"]
+    # No box where cables always meet, but a pose where they do: the task must change.
+    assert d["verdict"] == "not_certifiable" and d["constraints"] == ["cable_cable"]
     assert d["counts"]["inside"] > 0 and d["counts"]["outside"] == 0
+    assert d["counterexample"]["culprit"] == "cables 6 and 8 meet"
+    run("collide", job, "--pose=" + ",".join(map(repr, d["counterexample"]["pose"])), check_code=1)
     # Cable 8 through cable 6 near its attachment point, and a pose just clear of it.
     pose = "--pose=-0.96875,-0.59375,2.84375,0,-9.0625,{}"
     p = run("collide", job, "--deg", pose.format(-29.8), check_code=1)

@@ -6,7 +6,7 @@ use crate::robot::{pose_rows, PyRobot};
 use funis::analysis::Analysis;
 use funis::constraints::ConstraintSpec;
 use funis::interval::{apply_named, Interval, IntervalBox};
-use funis::job::{read_checkpoint, Job};
+use funis::job::{read_checkpoint, Job, SettingsChange};
 use funis::robot::Robot;
 use funis::solver::{BoxTable, PaveSettings, Traversal, Verdict};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
@@ -49,8 +49,10 @@ impl PyJob {
     }
 
     /// A copy with other settings: ε (`eps_position` m, `eps_orientation`
-    /// rad), box and time budgets, traversal, output folder.
-    #[pyo3(signature = (eps_position=None, eps_orientation=None, max_boxes=None, max_time_s=None, traversal=None, output_dir=None))]
+    /// rad), box and time budgets, traversal, candidates of the
+    /// counterexample search, output folder.
+    #[pyo3(signature = (eps_position=None, eps_orientation=None, max_boxes=None, max_time_s=None, traversal=None, counterexamples=None, output_dir=None))]
+    #[allow(clippy::too_many_arguments)] // Python's keyword arguments, one per setting
     fn with_settings(
         &self,
         eps_position: Option<f64>,
@@ -58,19 +60,21 @@ impl PyJob {
         max_boxes: Option<u64>,
         max_time_s: Option<f64>,
         traversal: Option<&str>,
+        counterexamples: Option<u32>,
         output_dir: Option<PathBuf>,
     ) -> PyResult<PyJob> {
         let traversal = traversal
             .map(|t| core(Traversal::from_name(t)))
             .transpose()?;
-        Ok(PyJob(self.0.with_settings(
+        Ok(PyJob(self.0.with_settings(SettingsChange {
             eps_position,
             eps_orientation,
             max_boxes,
             max_time_s,
             traversal,
+            counterexamples,
             output_dir,
-        )))
+        })))
     }
 }
 

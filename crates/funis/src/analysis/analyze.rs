@@ -1,10 +1,13 @@
 //! The analysis process v1 (thesis 5.6, fig. 5.1; SPEC 6.2): bisect the
 //! task's box, decide every constraint on every box (inheriting what is
-//! proven), and conclude valid / invalid / undetermined. It computes and
-//! stores nothing: the caller (`crate::job`) writes checkpoints and results.
+//! proven), and conclude valid / invalid / undetermined — or not
+//! certifiable, when the boxes left open hold a proven counterexample robot
+//! (`counterexample.rs`). It computes and stores nothing: the caller
+//! (`crate::job`) writes checkpoints and results.
 
-use super::{conclude, Analysis, AnalysisError, Task};
-use crate::solver::{pave_resume, PaveSettings, Paving, Problem, Progress};
+use super::{conclude, find_counterexample, Analysis, AnalysisError, AnalysisVerdict, Task};
+use crate::interval::IntervalBox;
+use crate::solver::{pave_resume, PaveSettings, Paving, Problem, Progress, Status};
 
 /// Decides `task` with `settings` (ε one per dimension of its box), from
 /// scratch or continuing `start` (a paving of the same task: the caller
@@ -39,5 +42,22 @@ pub fn analyze(
         .witness
         .as_ref()
         .and_then(|w| built[w.constraint].culprit(&w.region.0));
+    // Not proven either way for every robot: look for one that fails (not
+    // after a request to stop: the search may take seconds).
+    if analysis.verdict == AnalysisVerdict::Undetermined
+        && analysis.paving.status != Status::Interrupted
+    {
+        let p = &analysis.paving;
+        let open: Vec<&IntervalBox> = p
+            .undetermined
+            .iter()
+            .chain(&p.pending)
+            .map(|b| &b.region)
+            .collect();
+        analysis.counterexample = find_counterexample(task, &open, settings.counterexamples)?;
+        if analysis.counterexample.is_some() {
+            analysis.verdict = AnalysisVerdict::NotCertifiable;
+        }
+    }
     Ok(analysis)
 }

@@ -2,14 +2,18 @@
 //! box and its verdict, and point-wise decisions of single poses.
 
 mod analyze;
+mod counterexample;
 mod grid;
 mod task;
 mod verdict;
 
 pub use analyze::analyze;
+pub use counterexample::{find_counterexample, Counterexample};
 pub use grid::{evaluate_poses, explain_pose};
 pub use task::Task;
-pub use verdict::{conclude, Analysis, AnalysisVerdict, Summary, WitnessSummary};
+pub use verdict::{
+    conclude, Analysis, AnalysisVerdict, CounterexampleSummary, Summary, WitnessSummary,
+};
 
 use crate::robot::POSE_DIM;
 

@@ -1,18 +1,23 @@
 //! The conclusion of an analysis: its verdict, witness and summary.
 
+use super::Counterexample;
 use crate::interval::IntervalBox;
 use crate::solver::{OutsideBox, Paving, Status};
 use serde::{Deserialize, Serialize};
 
 /// The conclusion of an analysis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "snake_case")]
 pub enum AnalysisVerdict {
     /// Every box of the workspace is proven inside every constraint.
     Valid,
     /// Some box is proven outside a constraint (the witness).
     Invalid,
-    /// Neither: some boxes are undetermined or were not processed.
+    /// Not invalid, but a robot within the tolerances is proven to fail a
+    /// constraint at a pose of the workspace (the counterexample): the
+    /// tolerances or the task must change.
+    NotCertifiable,
+    /// None of these: some boxes are undetermined or were not processed.
     Undetermined,
 }
 
@@ -31,6 +36,10 @@ pub struct Analysis {
     /// workspace and the exit points, exit points in the workspace).
     #[serde(default)]
     pub design: Vec<crate::collision::DesignClash>,
+    /// A robot within the tolerances and a pose at which a constraint is
+    /// proven violated, if the verdict is not certifiable.
+    #[serde(default)]
+    pub counterexample: Option<Counterexample>,
     /// Every box with its status.
     pub paving: Paving,
 }
@@ -57,6 +66,21 @@ pub struct Summary {
     /// The design checks not proven apart.
     #[serde(default)]
     pub design: Vec<crate::collision::DesignClash>,
+    /// The counterexample, if not certifiable.
+    pub counterexample: Option<CounterexampleSummary>,
+}
+
+/// A counterexample and the name of the constraint it violates.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CounterexampleSummary {
+    /// The robot (every uncertain parameter a point, `[v, v]`).
+    pub robot: crate::robot::Robot,
+    /// The pose (m, rad), then any further coordinates of the box.
+    pub pose: Vec<f64>,
+    /// The violated constraint's name.
+    pub constraint: String,
+    /// Which part of it fails.
+    pub culprit: Option<String>,
 }
 
 /// A witness box and the name of the constraint it violates.
@@ -87,6 +111,12 @@ impl Analysis {
             time_s: self.paving.elapsed_s,
             constraints: self.paving.constraint_names.clone(),
             design: self.design.clone(),
+            counterexample: self.counterexample.as_ref().map(|c| CounterexampleSummary {
+                robot: c.robot.clone(),
+                pose: c.pose.clone(),
+                constraint: self.paving.constraint_names[c.constraint].clone(),
+                culprit: c.culprit.clone(),
+            }),
         }
     }
 }
@@ -119,6 +149,7 @@ pub fn conclude(paving: Paving, design: Vec<crate::collision::DesignClash>) -> A
         witness,
         culprit: None,
         design,
+        counterexample: None,
         paving,
     }
 }

@@ -58,12 +58,12 @@ impl Catenary {
     }
 
     /// `MS_[u,v]` (m, eq. 3.11): the largest distance between the section
-    /// and its chord.
+    /// and its chord (≥ 0: rounding may leave a massless cable's at −ε).
     #[must_use]
     pub fn max_sag(&self, u: f64, v: f64) -> f64 {
         let (a, b) = (self.at(u), self.at(v));
         let sign = if b[0] - a[0] >= 0.0 { 1.0 } else { -1.0 };
-        sign * self.sag(u, v, self.max_sag_abscissa(u, v))
+        (sign * self.sag(u, v, self.max_sag_abscissa(u, v))).max(0.0)
     }
 }
 

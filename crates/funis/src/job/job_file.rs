@@ -127,6 +127,7 @@ fn parse_settings(
             "max_boxes",
             "max_time_s",
             "batch_size",
+            "counterexamples",
         ])?;
         if let Some(v) = t.get("eps_position") {
             eps_position = positive(&v)?;
@@ -159,6 +160,9 @@ fn parse_settings(
             s.batch_size = usize::try_from(v.as_u64()?)
                 .map_err(|_| v.error("too large"))?
                 .max(1);
+        }
+        if let Some(v) = t.get("counterexamples") {
+            s.counterexamples = u32::try_from(v.as_u64()?).map_err(|_| v.error("too large"))?;
         }
     }
     s.eps = vec![

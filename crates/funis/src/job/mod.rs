@@ -21,6 +21,26 @@ use resume::Checkpointer;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
+/// Settings of a job to replace ([`Job::with_settings`]); `None` keeps the
+/// job's.
+#[derive(Clone, Debug, Default)]
+pub struct SettingsChange {
+    /// ε of the position dimensions (m).
+    pub eps_position: Option<f64>,
+    /// ε of the orientation dimensions (rad).
+    pub eps_orientation: Option<f64>,
+    /// The box budget of a run.
+    pub max_boxes: Option<u64>,
+    /// The time budget of a run (s).
+    pub max_time_s: Option<f64>,
+    /// Certify or exhaustive.
+    pub traversal: Option<Traversal>,
+    /// Candidates of the counterexample search.
+    pub counterexamples: Option<u32>,
+    /// The output folder (and the checkpoint in it).
+    pub output_dir: Option<PathBuf>,
+}
+
 /// An analysis job: a task, where it came from, its settings and outputs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Job {
@@ -79,30 +99,23 @@ impl Job {
         }
     }
 
-    /// A copy with some settings replaced (ε in m and rad for the position
-    /// and orientation dimensions; the checkpoint follows the output
-    /// folder).
+    /// A copy with the settings of `change` replaced (the checkpoint follows
+    /// the output folder).
     #[must_use]
-    pub fn with_settings(
-        &self,
-        eps_position: Option<f64>,
-        eps_orientation: Option<f64>,
-        max_boxes: Option<u64>,
-        max_time_s: Option<f64>,
-        traversal: Option<Traversal>,
-        output_dir: Option<PathBuf>,
-    ) -> Job {
+    pub fn with_settings(&self, change: SettingsChange) -> Job {
         let mut job = self.clone();
-        if let Some(e) = eps_position {
+        if let Some(e) = change.eps_position {
             job.settings.eps[..3].fill(e);
         }
-        if let Some(e) = eps_orientation {
+        if let Some(e) = change.eps_orientation {
             job.settings.eps[3..6].fill(e);
         }
-        job.settings.max_boxes = max_boxes.or(job.settings.max_boxes);
-        job.settings.max_time_s = max_time_s.or(job.settings.max_time_s);
-        job.settings.traversal = traversal.unwrap_or(job.settings.traversal);
-        if let Some(dir) = output_dir {
+        let s = &mut job.settings;
+        s.max_boxes = change.max_boxes.or(s.max_boxes);
+        s.max_time_s = change.max_time_s.or(s.max_time_s);
+        s.traversal = change.traversal.unwrap_or(s.traversal);
+        s.counterexamples = change.counterexamples.unwrap_or(s.counterexamples);
+        if let Some(dir) = change.output_dir {
             job.checkpoint = Some(dir.join("checkpoint.json"));
             job.output_dir = dir;
         }

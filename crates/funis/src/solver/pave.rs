@@ -74,6 +74,16 @@ pub struct PaveSettings {
     /// Boxes evaluated in parallel per step; fixed so that results do not
     /// depend on the number of threads.
     pub batch_size: usize,
+    /// Candidates (robot and pose) an analysis left undetermined tries as
+    /// counterexamples (`crate::analysis::find_counterexample`; 0: none).
+    #[serde(default = "default_counterexamples")]
+    pub counterexamples: u32,
+}
+
+/// Candidates of the counterexample search by default: 256 (a few
+/// milliseconds with segment cables, tenths of a second with catenary ones).
+fn default_counterexamples() -> u32 {
+    256
 }
 
 impl PaveSettings {
@@ -89,6 +99,7 @@ impl PaveSettings {
             max_boxes: None,
             max_time_s: None,
             batch_size: 256,
+            counterexamples: default_counterexamples(),
         }
     }
 }
