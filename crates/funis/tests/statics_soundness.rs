@@ -188,3 +188,143 @@ fn wfw_paving_of_ipanema2_is_sound() {
         assert_eq!(feasible, expected, "box {b:?} at pose {pose:?}");
     }
 }
+
+/// The unique tensions τ (N) of a six-cable point robot at a float pose
+/// under its weight and an applied wrench, by a plain float solve of the
+/// unit wrench matrix (None if singular).
+fn six_cable_tensions(robot: &Robot, pose: [f64; 6], applied: [f64; 6]) -> Option<Vec<f64>> {
+    use nalgebra::{Matrix6, Vector6};
+    let r = funis::interval::rotation_matrix_f64([pose[3], pose[4], pose[5]]);
+    let rot =
+        |v: [f64; 3]| -> [f64; 3] { std::array::from_fn(|i| (0..3).map(|j| r[i][j] * v[j]).sum()) };
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let mut w = Matrix6::zeros();
+    for (i, c) in robot.cables.iter().enumerate() {
+        let qb = rot(c.platform_point.mid());
+        let a = c.exit_point.mid();
+        let d: [f64; 3] = std::array::from_fn(|k| a[k] - pose[k] - qb[k]);
+        let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        let u = d.map(|x| x / n);
+        let m = cross(qb, u);
+        for k in 0..3 {
+            w[(k, i)] = u[k];
+            w[(k + 3, i)] = m[k];
+        }
+    }
+    let g = robot.gravity.mid();
+    let f = g.map(|x| robot.platform.mass.mid() * x);
+    let m = cross(rot(robot.platform.centre_of_mass.mid()), f);
+    let b = -Vector6::from_fn(|k, _| [f[0], f[1], f[2], m[0], m[1], m[2]][k] + applied[k]);
+    w.lu().solve(&b).map(|t| t.iter().copied().collect())
+}
+
+/// Six-cable SEW and WFW (the unique tensions, decided both ways by their
+/// centred enclosure): every box the constraint decides, drawn at random
+/// across the border of thesis6's workspaces (half-widths from 0.1 mm to
+/// 5 cm and 0.003° to 1.5°), holds its verdict at poses and robots drawn in
+/// it (half of them at vertices), by the plain float solve above with the
+/// cable-weight bound τ ≥ μ0·g·ρ for WFW.
+#[test]
+fn six_cable_statics_decisions_hold_at_sampled_points() {
+    use funis::constraints::WrenchFeasible;
+    use funis::solver::{Constraint, Verdict};
+    let wrench_half = [5.0, 5.0, 0.0, 0.0, 0.0, 0.0];
+    let mut decided = [[0usize; 2]; 2];
+    for (file, seed) in [
+        ("thesis6/robot_surveyed.toml", 51),
+        ("thesis6/robot.toml", 52),
+    ] {
+        let robot = read_robot(&example(file)).unwrap();
+        let sew = StaticEquilibrium::new(&robot);
+        let wfw = WrenchFeasible::new(&robot, wrench_half.map(|h| Interval::new(-h, h)));
+        let mut rng = Rng(seed);
+        for _ in 0..3_000 {
+            let scale = 10f64.powf(-3.0 * rng.next_f64());
+            let centre = [
+                -1.0 + 3.5 * rng.next_f64(),
+                -1.0 + 2.5 * rng.next_f64(),
+                -19.6 + 0.4 * rng.next_f64(),
+                (13.0 + 3.0 * rng.next_f64()).to_radians(),
+                (-5.0 + 2.0 * rng.next_f64()).to_radians(),
+                (-0.5 + 2.0 * rng.next_f64()).to_radians(),
+            ];
+            let half: [f64; 6] =
+                std::array::from_fn(|k| scale * if k < 3 { 0.05 } else { 1.5f64.to_radians() });
+            let region: Vec<Interval> = (0..6)
+                .map(|k| Interval::new(centre[k] - half[k], centre[k] + half[k]))
+                .collect();
+            for (index, constraint) in [&sew as &dyn Constraint, &wfw].into_iter().enumerate() {
+                let verdict = constraint.evaluate(&mut region.clone());
+                if verdict == Verdict::Undetermined {
+                    continue;
+                }
+                let inside = verdict == Verdict::Inside;
+                decided[index][usize::from(inside)] += 1;
+                for s in 0..8 {
+                    let r = point_robot(&robot, &mut rng);
+                    let pose: [f64; 6] = std::array::from_fn(|k| {
+                        if s % 2 == 0 {
+                            if rng.next_f64() < 0.5 {
+                                region[k].lo()
+                            } else {
+                                region[k].hi()
+                            }
+                        } else {
+                            rng.in_interval(region[k])
+                        }
+                    });
+                    let g = r.gravity.mid();
+                    let g = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
+                    let holds_for = |applied: [f64; 6], with_weight_bound: bool| {
+                        let Some(tau) = six_cable_tensions(&r, pose, applied) else {
+                            return false;
+                        };
+                        tau.iter().zip(&r.cables).all(|(t, c)| {
+                            let qb =
+                                funis::interval::rotation_matrix_f64([pose[3], pose[4], pose[5]]);
+                            let b = c.platform_point.mid();
+                            let a = c.exit_point.mid();
+                            let rho = (0..3)
+                                .map(|i| {
+                                    let x = a[i]
+                                        - pose[i]
+                                        - (0..3).map(|j| qb[i][j] * b[j]).sum::<f64>();
+                                    x * x
+                                })
+                                .sum::<f64>()
+                                .sqrt();
+                            let bound = if with_weight_bound {
+                                c.linear_mass.map_or(0.0, |m| m.mid() * g * rho)
+                            } else {
+                                0.0
+                            };
+                            *t >= bound
+                        })
+                    };
+                    let holds = if index == 0 {
+                        holds_for([0.0; 6], false)
+                    } else {
+                        [(-5.0, -5.0), (-5.0, 5.0), (5.0, -5.0), (5.0, 5.0)]
+                            .iter()
+                            .all(|&(fx, fy)| holds_for([fx, fy, 0.0, 0.0, 0.0, 0.0], true))
+                    };
+                    assert_eq!(
+                        holds, inside,
+                        "{file}, constraint {index}, box {region:?}, pose {pose:?}"
+                    );
+                }
+            }
+        }
+    }
+    // Both verdicts of both constraints were exercised.
+    assert!(
+        decided.iter().flatten().all(|&n| n >= 20),
+        "decided (outside, inside) per constraint: {decided:?}"
+    );
+}

@@ -7,20 +7,25 @@
 //! − Q)]`, [`crate::statics::star_wrench_matrix`]) and `T_i = τ_i / ‖A_iB_i‖`, which has the
 //! sign of τ_i. On a pose box:
 //!
+//! * **six cables** — the tensions are unique: from those at the centre,
+//!   their correction over the box is enclosed from the mean-value form of
+//!   the residual in the pose and every tolerance
+//!   (`crate::statics::centred_tensions`); all positive proves the box
+//!   inside, one negative proves it outside;
 //! * **inside** — a float LP at the box's centre finds an interior solution
 //!   `T̂ > 0`; six columns `B` are chosen by a column-pivoted QR of `mid(W*)`,
 //!   the others are fixed at `T̂_N`, and the square interval system
 //!   `[W*_B]·T_B = −[w] − [W*_N]·T̂_N` is enclosed
 //!   (`crate::statics::enclose_solutions`): if the enclosure is positive, every pose and
 //!   parameter value of the box has a solution `T ≥ 0` (the Jansson approach).
-//!   If that enclosure is too wide, Rohn's vertex systems
+//!   The centred form of that system (`crate::statics::verify_centred_within`)
+//!   is tried first. If those enclosures are too wide, Rohn's vertex systems
 //!   ([`crate::statics::strongly_feasible`]) are tried;
 //! * **outside** — a float LP finds a Farkas vector `y` with `W*ᵀy ≥ 0` and
 //!   `y·(−w) < 0`; both inequalities are then checked over the box in interval
 //!   arithmetic, which proves that no pose of the box has a solution.
 //!
-//! The entries of `[W*]` and `[w]` are enclosed separately, as if independent:
-//! both tests are sufficient only (a box may stay undetermined although it is
+//! Every test is sufficient only (a box may stay undetermined although it is
 //! inside or outside). With fewer than six cables the test is never decisive
 //! (the platform is under-constrained; the geometrico-static problem is
 //! needed).
@@ -29,8 +34,10 @@ use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
-    certificate_dot, farkas_vector, has_full_column_rank, interior_solution, strongly_feasible,
-    verify_interior, BoxStatics, IMatrix,
+    centred_tensions, certificate_dot, column_dot, farkas_vector, has_full_column_rank,
+    interior_solution, some_outside, square_solution, strictly_within, strongly_feasible,
+    verify_centred_within, verify_interior, weight_dot, BoxStatics, IMatrix, ResidualOf,
+    WeightTerm,
 };
 
 /// SEW over pose boxes (see the module documentation).
@@ -66,14 +73,38 @@ impl Constraint for StaticEquilibrium {
         } = BoxStatics::new(&self.robot, region);
         let rhs = weight.map(|w| -w);
         let rhs_mid = rhs.map(Interval::mid);
-        if m >= 6 {
+        let of = ResidualOf {
+            robot: &self.robot,
+            region,
+            weight: WeightTerm::Weight,
+            applied: [Interval::ZERO; 6],
+        };
+        let positive = vec![(0.0, f64::INFINITY); m];
+        if m == 6 {
+            // Unique tensions: their centred enclosure decides both ways.
+            if let Some(t) = square_solution(&mid, &rhs_mid)
+                .and_then(|t_hat| centred_tensions(&of, &columns, &rhs, &mid, &t_hat))
+            {
+                if strictly_within(&t, &positive) {
+                    return Verdict::Inside;
+                }
+                if some_outside(&t, &positive) {
+                    return Verdict::Outside;
+                }
+            }
+            // The tests below decided no further box on the thesis6 jobs and
+            // 0.2 % more volume on a 0.8 m × 6° box of it, at 3× the time.
+            return Verdict::Undetermined;
+        }
+        if m > 6 {
             let scale = rhs_mid.iter().fold(1.0f64, |a, x| a.max(x.abs())) / mid.amax().max(1e-300);
             if let Some(t_hat) = interior_solution(&mid, &rhs_mid, scale, f64::INFINITY) {
-                // The Jansson check of the centre's solution first; Rohn's
-                // 2⁶ vertex systems (exact for the interval system) when its
-                // enclosure is too wide.
-                if verify_interior(&columns, &rhs, &mid, &t_hat)
-                    || strongly_feasible(&columns, &rhs, &vec![(0.0, f64::INFINITY); m])
+                // The centred check of the centre's solution first, then the
+                // Jansson check and Rohn's 2⁶ vertex systems (exact for the
+                // interval system) when its enclosure is too wide.
+                if verify_centred_within(&of, &columns, &rhs, &mid, &t_hat, &positive)
+                    || verify_interior(&columns, &rhs, &mid, &t_hat)
+                    || strongly_feasible(&columns, &rhs, &positive)
                 {
                     return Verdict::Inside;
                 }
@@ -87,9 +118,14 @@ impl Constraint for StaticEquilibrium {
             }
         }
         if let Some(y) = farkas_vector(&mid, &rhs_mid, true) {
-            let dual_ok = columns.iter().all(|c| certificate_dot(&y, c).lo() >= 0.0);
-            let gap = certificate_dot(&y, &rhs);
-            if dual_ok && gap.hi() < 0.0 {
+            // Each dot product naturally, then by its centred form where
+            // that is not enough.
+            let dual_ok = columns.iter().enumerate().all(|(i, c)| {
+                certificate_dot(&y, c).lo() >= 0.0
+                    || column_dot(&self.robot, region, &y, c, i).lo() >= 0.0
+            });
+            // y·b with b = −w_weight.
+            if dual_ok && weight_dot(&self.robot, region, &y, &weight).lo() > 0.0 {
                 return Verdict::Outside;
             }
         }

@@ -13,7 +13,10 @@
 //! On a pose box:
 //!
 //! * **inside** — a float LP at the centre finds `T̂` with `W*·T̂ = 0` and
-//!   `0 < t ≤ T̂ ≤ 1`; the interval system of six pivoted columns with the
+//!   `0 < t ≤ T̂ ≤ 1`; the centred check of the correction of six pivoted
+//!   entries (`crate::statics::verify_centred_within`: the mean-value form of
+//!   the residual in the pose and every tolerance) proves a regular block and
+//!   a positive kernel vector over the box; else the interval system of six pivoted columns with the
 //!   others fixed at `T̂_N` is enclosed: a positive enclosure proves, for
 //!   every pose and parameter value, a regular 6 × 6 block (rank 6) and a
 //!   positive kernel vector. If that enclosure is too wide, Rohn's vertex
@@ -26,15 +29,15 @@
 //!   alternative). With six columns or fewer a positive kernel vector of a
 //!   rank-6 matrix cannot exist: every box is outside.
 //!
-//! As for SEW, the entries of `[W*]` are enclosed as if independent: both
-//! tests are sufficient only.
+//! Every test is sufficient only.
 
 use crate::interval::{IVec3, Interval};
 use crate::robot::{orientation, Robot};
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
-    certificate_dot, farkas_vector, has_full_column_rank, icross, interior_solution,
-    star_wrench_matrix, strongly_feasible, verify_interior, IMatrix,
+    certificate_dot, column_dot, farkas_vector, has_full_column_rank, icross, interior_solution,
+    star_wrench_matrix, strongly_feasible, verify_centred_within, verify_interior, IMatrix,
+    ResidualOf, WeightTerm,
 };
 use nalgebra::DMatrix;
 
@@ -100,7 +103,22 @@ impl Constraint for WrenchClosure {
         let mid = DMatrix::from_fn(6, m, |k, i| columns[i][k].mid());
         let zero = [0.0; 6];
         if let Some(t_hat) = interior_solution(&mid, &zero, 1.0, 1.0) {
-            if verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat) {
+            // The centred check first (it also proves a regular 6 × 6 block),
+            // then the Jansson check and Rohn's vertex systems with the rank.
+            let of = ResidualOf {
+                robot: &self.robot,
+                region,
+                weight: if self.with_weight {
+                    WeightTerm::Column
+                } else {
+                    WeightTerm::Absent
+                },
+                applied: [Interval::ZERO; 6],
+            };
+            let positive = vec![(0.0, f64::INFINITY); m];
+            if verify_centred_within(&of, &columns, &[Interval::ZERO; 6], &mid, &t_hat, &positive)
+                || verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat)
+            {
                 return Verdict::Inside;
             }
             let transposed = IMatrix::new(m, 6, columns.iter().flatten().copied().collect());
@@ -114,7 +132,12 @@ impl Constraint for WrenchClosure {
             }
         }
         if let Some(y) = farkas_vector(&mid, &zero, false) {
-            if columns.iter().all(|c| certificate_dot(&y, c).lo() > 0.0) {
+            // Each `y·c_i` naturally, then by its centred form where that
+            // is not enough.
+            if columns.iter().enumerate().all(|(i, c)| {
+                certificate_dot(&y, c).lo() > 0.0
+                    || column_dot(&self.robot, region, &y, c, i).lo() > 0.0
+            }) {
                 return Verdict::Outside;
             }
         }

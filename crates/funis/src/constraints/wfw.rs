@@ -9,9 +9,23 @@
 //! limits used are the narrowest ones (for proofs of *inside*) or the widest
 //! ones (for proofs of *outside*) over the box. For a fixed pose the balanced
 //! wrenches form a convex set, so it suffices to check the vertices of `W`.
-//! For each vertex:
 //!
-//! * **feasible everywhere** — with fewer than 2⁶ vertices, a float LP at the
+//! * **centred check of the whole wrench box** (first): from the tensions
+//!   `T̂` at the centre of the box (the unique ones with six cables, else a
+//!   float LP's with the largest margin), the correction `d` that balances
+//!   every pose, parameter value and wrench of the box is enclosed from the
+//!   mean-value form of the residual (`crate::statics::centred_residual`,
+//!   derivatives in the pose and every tolerance); `T̂ + [d]` within the
+//!   narrowest limits proves the box inside. Where it is too wide, the same
+//!   check runs per vertex of `W`;
+//! * **six cables**: the tensions are unique, so their centred enclosure
+//!   decides both ways: one tension beyond its widest limits, at the vertex of
+//!   `W` that pushes it furthest, proves the box outside. On the thesis6 jobs
+//!   (surveyed and with the thesis's tolerances, boxes of 0.05–0.8 m) the
+//!   older tests below decided no further box with six cables, at 2–3× the
+//!   time, so they run for redundant robots only;
+//! * **feasible everywhere** (more than six cables) — with fewer than 2⁶
+//!   vertices, a float LP at the
 //!   centre finds `T̂` with the largest margin inside the limits for each;
 //!   six pivoted columns are solved for with the others fixed at `T̂_N`
 //!   ([`enclose_solutions`]); enclosures within the narrowest limits prove a
@@ -33,16 +47,18 @@
 //! wrench, which proves nothing for every pose. The tolerance-solution test
 //! (eq. 5.19–5.20) is not implemented: it decides only when the whole box of
 //! admissible tensions maps inside the wrench box for every matrix, i.e.
-//! when the task asks for more than the cables can ever produce. The entries of `[W*]` are enclosed as if
-//! independent: both tests are sufficient only.
+//! when the task asks for more than the cables can ever produce. Every test is
+//! sufficient only.
 
 use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
-    bounded_farkas, centred_solution, certificate_dot, first_unproven_vertex,
-    verify_interior_within, BoxStatics,
+    bounded_farkas, centred_solution, centred_tensions, certificate_dot, column_dot,
+    first_unproven_vertex, square_solution, verify_centred_within, verify_interior_within,
+    weight_dot, BoxStatics, ResidualOf, WeightTerm,
 };
+use nalgebra::DMatrix;
 
 /// `(lo, hi)` limits of each `T_i`.
 type Limits = Vec<(f64, f64)>;
@@ -129,6 +145,59 @@ impl WrenchFeasible {
         })
     }
 
+    /// With six cables the tensions are unique: the box is outside if, for
+    /// one wrench vertex, the centred enclosure of one tension lies beyond
+    /// its widest limits. For each tension and bound, the vertex tried is the
+    /// one that pushes that tension furthest (`T = −W⁻¹·(w_weight + w)` is
+    /// linear in `w`), if the float tensions at the centre already cross it.
+    fn unique_tensions_outside(
+        &self,
+        region: &[Interval],
+        columns: &[[Interval; 6]],
+        weight: &[Interval; 6],
+        mid: &DMatrix<f64>,
+        wide: &[(f64, f64)],
+    ) -> bool {
+        let Some(inverse) = mid.clone().try_inverse() else {
+            return false;
+        };
+        for (k, &(lo, hi)) in wide.iter().enumerate() {
+            for low in [true, false] {
+                if !low && !hi.is_finite() {
+                    continue;
+                }
+                // T_k decreases with w_j where (W⁻¹)_kj > 0.
+                let vertex: [f64; 6] = std::array::from_fn(|j| {
+                    if (inverse[(k, j)] > 0.0) == low {
+                        self.wrench[j].hi()
+                    } else {
+                        self.wrench[j].lo()
+                    }
+                });
+                let rhs: [Interval; 6] =
+                    std::array::from_fn(|j| -(weight[j] + Interval::point(vertex[j])));
+                let Some(t) = square_solution(mid, &rhs.map(Interval::mid)) else {
+                    return false;
+                };
+                if (low && t[k] >= lo) || (!low && t[k] <= hi) {
+                    continue;
+                }
+                let of = ResidualOf {
+                    robot: &self.robot,
+                    region,
+                    weight: WeightTerm::Weight,
+                    applied: vertex.map(Interval::point),
+                };
+                if centred_tensions(&of, columns, &rhs, mid, &t)
+                    .is_some_and(|t| t[k].hi() < lo || t[k].lo() > hi)
+                {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
     /// The distinct vertices of the applied wrench box.
     fn vertices(&self) -> Vec<[f64; 6]> {
         let mut out: Vec<[f64; 6]> = vec![[0.0; 6]];
@@ -175,25 +244,77 @@ impl Constraint for WrenchFeasible {
         let rhs_of = |vertex: &[f64; 6]| -> [Interval; 6] {
             std::array::from_fn(|k| -(weight[k] + Interval::point(vertex[k])))
         };
+        let residual_of = |applied: [Interval; 6]| ResidualOf {
+            robot: &self.robot,
+            region,
+            weight: WeightTerm::Weight,
+            applied,
+        };
         // The wrench vertex where an infeasibility certificate is looked for
         // first: the one of the first vertex system Rohn's test could not
         // prove (lower bounds of b = −w_weight − w ⇔ upper bounds of w), else
         // the centre of the box.
         let mut vertex: [f64; 6] = std::array::from_fn(|k| self.wrench[k].mid());
         if m >= 6 && narrow.iter().all(|l| l.0 < l.1) {
-            // With few wrench vertices, the Jansson check of each at the
-            // centre's solution; with many (or if that fails), Rohn's vertex
-            // systems for the whole wrench box at once.
+            // The centred check of the whole wrench box at once, from the
+            // tensions at the centre (the unique ones with six cables).
+            let rhs_box: [Interval; 6] = std::array::from_fn(|k| -(weight[k] + self.wrench[k]));
+            let rhs_mid = rhs_box.map(Interval::mid);
+            let t_hat = if m == 6 {
+                square_solution(&mid, &rhs_mid)
+            } else {
+                centred_solution(&mid, &rhs_mid, &narrow)
+            };
+            if t_hat.is_some_and(|t| {
+                verify_centred_within(
+                    &residual_of(self.wrench),
+                    &columns,
+                    &rhs_box,
+                    &mid,
+                    &t,
+                    &narrow,
+                )
+            }) {
+                return Verdict::Inside;
+            }
+            if m == 6 {
+                // Unique tensions: the centred enclosure at each vertex, from
+                // its own centre's solution.
+                if vertices.len() < 1 << 6
+                    && vertices.iter().all(|v| {
+                        let rhs = rhs_of(v);
+                        square_solution(&mid, &rhs.map(Interval::mid)).is_some_and(|t| {
+                            let of = residual_of(v.map(Interval::point));
+                            verify_centred_within(&of, &columns, &rhs, &mid, &t, &narrow)
+                        })
+                    })
+                {
+                    return Verdict::Inside;
+                }
+                return if self.unique_tensions_outside(region, &columns, &weight, &mid, &wide) {
+                    Verdict::Outside
+                } else {
+                    Verdict::Undetermined
+                };
+            }
+            // With few wrench vertices, the centred and the Jansson checks of
+            // each at its own centre's solution; with many (or if that
+            // fails), Rohn's vertex systems for the whole wrench box at once.
+            // (With all 2⁶ vertices checked one by one where Rohn's systems
+            // do not decide, CoGiRo's wfw job is left 0.01 % undetermined
+            // instead of 0.05 %, at 2.2× the time: not done.)
             let per_vertex = vertices.len() < 1 << 6
                 && vertices.iter().all(|v| {
                     let rhs = rhs_of(v);
-                    centred_solution(&mid, &rhs.map(Interval::mid), &narrow)
-                        .is_some_and(|t| verify_interior_within(&columns, &rhs, &mid, &t, &narrow))
+                    centred_solution(&mid, &rhs.map(Interval::mid), &narrow).is_some_and(|t| {
+                        let of = residual_of(v.map(Interval::point));
+                        verify_centred_within(&of, &columns, &rhs, &mid, &t, &narrow)
+                            || verify_interior_within(&columns, &rhs, &mid, &t, &narrow)
+                    })
                 });
             if per_vertex {
                 return Verdict::Inside;
             }
-            let rhs_box: [Interval; 6] = std::array::from_fn(|k| -(weight[k] + self.wrench[k]));
             match first_unproven_vertex(&columns, &rhs_box, &narrow) {
                 None => return Verdict::Inside,
                 Some(choice) => {
@@ -206,6 +327,9 @@ impl Constraint for WrenchFeasible {
                     });
                 }
             }
+        }
+        if m == 6 && self.unique_tensions_outside(region, &columns, &weight, &mid, &wide) {
+            return Verdict::Outside;
         }
         // Outside: a bounded Farkas vector y for one vertex, checked over the
         // box. The infeasibility margin max_y(y·b − Σ max(lo·z, hi·z)) is
@@ -221,11 +345,18 @@ impl Constraint for WrenchFeasible {
                 let Some(y) = bounded_farkas(&mid, &rhs.map(Interval::mid), &wide) else {
                     break;
                 };
-                // y·b − Σ max over T_i ∈ [lo, hi] of z_i·T_i, over the box.
-                let gap_at = |rhs: &[Interval; 6]| {
-                    let mut gap = certificate_dot(&y, rhs);
-                    for (c, &(lo, hi)) in columns.iter().zip(&wide) {
-                        let z = certificate_dot(&y, c);
+                // y·b − Σ max over T_i ∈ [lo, hi] of z_i·T_i, over the box,
+                // with b = −w_weight − w and each dot product enclosed by
+                // the natural and the centred forms.
+                let zs: Vec<Interval> = columns
+                    .iter()
+                    .enumerate()
+                    .map(|(i, c)| column_dot(&self.robot, region, &y, c, i))
+                    .collect();
+                let y_weight = weight_dot(&self.robot, region, &y, &weight);
+                let gap_at = |vertex: &[f64; 6]| {
+                    let mut gap = -y_weight - certificate_dot(&y, &vertex.map(Interval::point));
+                    for (&z, &(lo, hi)) in zs.iter().zip(&wide) {
                         let term = if hi.is_finite() {
                             z * Interval::new(lo, hi)
                         } else if z.hi() <= 0.0 {
@@ -244,7 +375,7 @@ impl Constraint for WrenchFeasible {
                         self.wrench[k].hi()
                     }
                 });
-                if gap_at(&rhs) || gap_at(&rhs_of(&next)) {
+                if gap_at(&vertex) || gap_at(&next) {
                     return Verdict::Outside;
                 }
                 if next == vertex {

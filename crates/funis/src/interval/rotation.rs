@@ -236,6 +236,13 @@ impl RotationBox {
         IVec3([0, 1, 2].map(|i| rotated_coordinate(self, v, i, 0)))
     }
 
+    /// Natural enclosure of `(∂R/∂angle_k)·v` over the box (`k` = 0 roll, 1
+    /// pitch, 2 yaw): the derivative of a rotated vector, for centred forms.
+    #[must_use]
+    pub fn derivative_rotate(&self, k: usize, v: &IVec3) -> IVec3 {
+        IVec3([0, 1, 2].map(|i| dot(&self.derivative_rows[k][i], v)))
+    }
+
     /// The natural enclosure of the rotation matrices, entry by entry (from
     /// the sines and cosines of the whole box: cheap, wider than
     /// [`RotationBox::matrix`]).

@@ -4,12 +4,14 @@
 //! tension distributions. The SEW, WCW, SECW and WFW constraints built on
 //! them are in `crate::constraints`.
 
+mod centred;
 mod linear_systems;
 mod strong_feasibility;
 mod tension_distribution;
 mod verified_lp;
 mod wrench_matrix;
 
+pub(crate) use centred::{centred_residual, column_dot, weight_dot, WeightTerm};
 pub use linear_systems::{
     enclose_solutions, enclose_solutions_hbr, gauss_elimination, has_full_column_rank, IMatrix,
 };
@@ -18,8 +20,9 @@ pub use strong_feasibility::strongly_feasible;
 pub use tension_distribution::{tension_distribution, TensionDistribution, TensionMethod};
 pub use verified_lp::is_wrench_closure_f64;
 pub(crate) use verified_lp::{
-    bounded_farkas, centred_solution, farkas_vector, interior_solution, pivoted_columns,
-    verified_lower_bound, verify_interior, verify_interior_within,
+    bounded_farkas, centred_solution, centred_tensions, farkas_vector, interior_solution,
+    pivoted_columns, some_outside, square_solution, strictly_within, verified_lower_bound,
+    verify_centred_within, verify_interior, verify_interior_within, ResidualOf,
 };
 pub(crate) use wrench_matrix::{certificate_dot, icross, BoxStatics};
 pub use wrench_matrix::{

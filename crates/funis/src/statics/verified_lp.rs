@@ -9,8 +9,9 @@
 //! hold in interval arithmetic over the box (checked by the callers, whose
 //! inequalities differ).
 
-use super::{enclose_solutions, enclose_solutions_hbr, IMatrix};
+use super::{centred_residual, enclose_solutions, enclose_solutions_hbr, IMatrix, WeightTerm};
 use crate::interval::Interval;
+use crate::robot::Robot;
 use minilp::{ComparisonOp, OptimizationDirection, Problem};
 use nalgebra::DMatrix;
 
@@ -221,6 +222,117 @@ pub(crate) fn verify_interior_within(
     // The cheap enclosure first; the tighter Hansen–Bliek–Rohn one only when
     // it is not enough.
     within(enclose_solutions(&a_b, &b)) || within(enclose_solutions_hbr(&a_b, &b))
+}
+
+/// What a residual is made of, for [`centred_tensions`]: the robot and pose
+/// box, the weight term and the applied wrench box (`r = W·T + weight + w`,
+/// i.e. `rhs = −weight − w`).
+pub(crate) struct ResidualOf<'a> {
+    pub robot: &'a Robot,
+    pub region: &'a [Interval],
+    pub weight: WeightTerm,
+    pub applied: [Interval; 6],
+}
+
+/// The centred enclosure of tensions over the whole box: for every pose and
+/// parameter value `x` (and applied wrench `w`), `T = T̂ + d` with `d_N = 0`
+/// and `W_B(x)·d_B = −r(x)` balances the platform, `r(x) = W(x)·T̂ − b(x)`
+/// the residual. With the float `C ≈ mid(W_B)⁻¹`, `[C·r]` is the mean-value
+/// enclosure of [`centred_residual`] intersected with `C` times the natural
+/// `Σ_i T̂_i·[c_i] − [b]`, and `[d_B]` encloses the solutions of
+/// `(C·[W_B])·d_B = −[C·r]`. Returns `[T]` (one entry per column, `T̂_N` as
+/// points), or `None` if some `W_B` of the box may be singular. With six
+/// columns the solution is unique, so `[T]` encloses every solution: a
+/// component outside the limits then proves that none exists.
+pub(crate) fn centred_tensions(
+    of: &ResidualOf<'_>,
+    columns: &[[Interval; 6]],
+    rhs: &[Interval],
+    mid: &DMatrix<f64>,
+    t_hat: &[f64],
+) -> Option<Vec<Interval>> {
+    let order = pivoted_columns(mid);
+    let basic = &order[..6];
+    let inverse = DMatrix::from_fn(6, 6, |k, j| mid[(k, basic[j])]).try_inverse()?;
+    let c: [[f64; 6]; 6] = std::array::from_fn(|k| std::array::from_fn(|j| inverse[(k, j)]));
+    let times_c = |v: &[Interval]| -> [Interval; 6] {
+        std::array::from_fn(|k| {
+            c[k].iter().zip(v).fold(Interval::ZERO, |acc, (&ck, &x)| {
+                acc + Interval::point(ck) * x
+            })
+        })
+    };
+    let natural: Vec<Interval> = (0..6)
+        .map(|k| {
+            columns
+                .iter()
+                .zip(t_hat)
+                .fold(-rhs[k], |acc, (col, &t)| acc + col[k] * Interval::point(t))
+        })
+        .collect();
+    let centred = centred_residual(of.robot, of.region, t_hat, of.weight, &of.applied, &c);
+    let mut minus_r = [Interval::ZERO; 6];
+    for (out, (a, b)) in minus_r
+        .iter_mut()
+        .zip(times_c(&natural).iter().zip(&centred))
+    {
+        let r = a.intersect(*b);
+        if r.is_empty() {
+            return None;
+        }
+        *out = -r;
+    }
+    let preconditioned: Vec<[Interval; 6]> = basic.iter().map(|&i| times_c(&columns[i])).collect();
+    let a_b: Vec<&[Interval]> = preconditioned.iter().map(|col| &col[..]).collect();
+    let a_b = IMatrix::from_columns(6, &a_b);
+    let d = match enclose_solutions(&a_b, &minus_r) {
+        Some(d) => match enclose_solutions_hbr(&a_b, &minus_r) {
+            Some(e) => d.iter().zip(&e).map(|(x, y)| x.intersect(*y)).collect(),
+            None => d,
+        },
+        None => enclose_solutions_hbr(&a_b, &minus_r)?,
+    };
+    let mut t: Vec<Interval> = t_hat.iter().map(|&x| Interval::point(x)).collect();
+    for (di, &i) in d.iter().zip(basic) {
+        t[i] += *di;
+    }
+    Some(t)
+}
+
+/// Whether every entry of `t` lies strictly within its `limits`.
+pub(crate) fn strictly_within(t: &[Interval], limits: &[(f64, f64)]) -> bool {
+    t.iter()
+        .zip(limits)
+        .all(|(x, &(lo, hi))| x.lo() > lo && x.hi() < hi)
+}
+
+/// Whether some entry of `t` lies wholly outside its `limits`.
+pub(crate) fn some_outside(t: &[Interval], limits: &[(f64, f64)]) -> bool {
+    t.iter()
+        .zip(limits)
+        .any(|(x, &(lo, hi))| x.hi() < lo || x.lo() > hi)
+}
+
+/// The centred check ([`centred_tensions`]): `T̂_N` within `limits` and
+/// every `T` of the box strictly within them.
+pub(crate) fn verify_centred_within(
+    of: &ResidualOf<'_>,
+    columns: &[[Interval; 6]],
+    rhs: &[Interval],
+    mid: &DMatrix<f64>,
+    t_hat: &[f64],
+    limits: &[(f64, f64)],
+) -> bool {
+    centred_tensions(of, columns, rhs, mid, t_hat).is_some_and(|t| strictly_within(&t, limits))
+}
+
+/// The float solution of the square system `mid·T = b` (six columns).
+pub(crate) fn square_solution(mid: &DMatrix<f64>, b: &[f64]) -> Option<Vec<f64>> {
+    let x = mid
+        .clone()
+        .lu()
+        .solve(&nalgebra::DVector::from_column_slice(b))?;
+    Some(x.iter().copied().collect())
 }
 
 /// The columns of `mid` in the order of a column-pivoted QR: the first six

@@ -1,0 +1,502 @@
+//! Centred (mean-value) enclosures of the equilibrium residual over a pose
+//! box and every tolerance (issue 14, item 1).
+//!
+//! For float multipliers `T` (one per star column) the residual
+//! `r(x) = Σ_i T_i·c_i(x) + w(x) + w_applied` vanishes where `T` balances the
+//! platform (`w` the weight's wrench, or none). Enclosed naturally over a box,
+//! the sum adds the widths of every column times `T_i` and loses every
+//! cancellation between cables, which is what left most statics boxes
+//! undetermined (the wrench matrix's entries taken as independent). Here it is
+//! enclosed by the mean-value form
+//!
+//! `r(X) ⊂ r(x̂) + Σ_j [∂r/∂x_j](X)·(X_j − x̂_j)`
+//!
+//! in the pose *and* every uncertain parameter (exit and platform points,
+//! mass, centre of mass, gravity), `x̂` the centre: `r(x̂)` is evaluated in
+//! interval arithmetic at the point, and each derivative is summed over the
+//! cables *before* it is enclosed, so that a rotation of the platform, which
+//! moves every attachment point and the centre of mass together, is charged
+//! once with its cancellations. The derivatives of the star column `c_i =
+//! [A_i − Q − q_i; q_i × (A_i − Q)]`, `q_i = R·b_i`, are `[−e_k; −q_i × e_k]`
+//! in the position, `[−s; s × (A_i − Q)]` with `s = (∂R/∂θ_k)·b_i` in an
+//! angle, `[e_k; q_i × e_k]` in `A_i` and `[−R·e_k; (R·e_k) × (A_i − Q)]` in
+//! `b_i`; those of the weight `[M·g; (R·G) × M·g]` follow the same pattern.
+//!
+//! The verified check built on it ([`crate::statics::verify_centred_within`])
+//! solves `[W_B]·d = −[r]` for the correction `d` of the basic tensions: its
+//! width scales with the residual's, small where the naive system's scales
+//! with `|T|` times the columns' widths.
+
+use super::{certificate_dot, icross};
+use crate::interval::{IVec3, Interval};
+use crate::robot::{orientation, position, Robot};
+
+/// The weight term of a residual.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum WeightTerm {
+    /// No weight (WCW).
+    Absent,
+    /// The platform's weight `[M·g; QG × M·g]` (SEW, WFW).
+    Weight,
+    /// The weight's unit-mass column `[g; QG × g]` times the last
+    /// multiplier (SECW: the weight as one more cable).
+    Column,
+}
+
+fn scaled(v: IVec3, k: Interval) -> IVec3 {
+    IVec3(v.0.map(|x| x * k))
+}
+
+/// `X − x̂`, with `x̂` the float midpoint (an outward-rounded difference).
+fn offset(x: Interval) -> Interval {
+    x - Interval::point(x.mid())
+}
+
+/// `x̂`, the float midpoint, as a point interval.
+fn centre_of(x: Interval) -> Interval {
+    Interval::point(x.mid())
+}
+
+fn centre3(v: &IVec3) -> IVec3 {
+    IVec3(v.0.map(centre_of))
+}
+
+/// The residual's enclosure under construction: `C·r`, each term
+/// `C·g·Δx` added as it comes (`C` the preconditioner), so that the box of a
+/// sum of first-order terms is taken after `C`, not before (no wrapping of the
+/// terms' zonotope into a box that `C` would then inflate).
+struct Accumulator<'a> {
+    c: &'a [[f64; 6]; 6],
+    sum: [Interval; 6],
+}
+
+impl Accumulator<'_> {
+    /// Adds `C·[force; moment]·k`.
+    fn add(&mut self, force: IVec3, moment: IVec3, k: Interval) {
+        if k == Interval::ZERO {
+            return;
+        }
+        let g = [
+            force[0], force[1], force[2], moment[0], moment[1], moment[2],
+        ];
+        for (row, out) in self.c.iter().zip(&mut self.sum) {
+            if row.iter().all(|&x| x == 0.0) {
+                continue;
+            }
+            let cg = row.iter().zip(&g).fold(Interval::ZERO, |acc, (&cr, &gk)| {
+                acc + Interval::point(cr) * gk
+            });
+            *out += cg * k;
+        }
+    }
+}
+
+/// A derivative under construction (force and moment parts).
+#[derive(Clone, Copy)]
+struct Derivative {
+    force: IVec3,
+    moment: IVec3,
+}
+
+const ZERO3: IVec3 = IVec3([Interval::ZERO; 3]);
+
+fn unit(k: usize) -> IVec3 {
+    let mut e = ZERO3;
+    e[k] = Interval::ONE;
+    e
+}
+
+/// The mean-value enclosure of `C·(Σ_i t_i·c_i(x) + weight(x) + w)` over the
+/// pose box `region` (its first six entries), every tolerance of `robot` and
+/// every wrench `w` of the box `applied` (module documentation), for a float preconditioner `C` (rows).
+/// `t` has one multiplier per cable, plus one for the weight's column with
+/// [`WeightTerm::Column`].
+pub(crate) fn centred_residual(
+    robot: &Robot,
+    region: &[Interval],
+    t: &[f64],
+    weight: WeightTerm,
+    applied: &[Interval; 6],
+    c: &[[f64; 6]; 6],
+) -> [Interval; 6] {
+    let centre: [Interval; 6] = std::array::from_fn(|k| centre_of(region[k]));
+    let (rot_hat, q_hat) = (orientation(&centre), position(&centre));
+    let (rot, q) = (orientation(region), position(region));
+    let mut acc = Accumulator {
+        c,
+        sum: [Interval::ZERO; 6],
+    };
+    // The applied wrench (a box: every wrench of it), its centre and offset.
+    for part in [centre_of, offset] {
+        acc.add(
+            IVec3(std::array::from_fn(|k| part(applied[k]))),
+            IVec3(std::array::from_fn(|k| part(applied[k + 3]))),
+            Interval::ONE,
+        );
+    }
+    let mut angles = [Derivative {
+        force: ZERO3,
+        moment: ZERO3,
+    }; 3];
+    let (mut t_sum, mut qb_sum) = (Interval::ZERO, ZERO3);
+    for (cable, &ti) in robot.cables.iter().zip(t) {
+        if ti == 0.0 {
+            continue;
+        }
+        let ti = Interval::point(ti);
+        // At the centre.
+        let qb_hat = rot_hat.rotate(&centre3(&cable.platform_point));
+        let aq_hat = centre3(&cable.exit_point) - q_hat;
+        acc.add(aq_hat - qb_hat, icross(&qb_hat, &aq_hat), ti);
+        // First-order terms, derivatives over the box.
+        let qb = rot.rotate(&cable.platform_point);
+        let aq = cable.exit_point - q;
+        t_sum += ti;
+        qb_sum = qb_sum + scaled(qb, ti);
+        for (k, a) in angles.iter_mut().enumerate() {
+            let s = rot.derivative_rotate(k, &cable.platform_point);
+            a.force = a.force - scaled(s, ti);
+            a.moment = a.moment + scaled(icross(&s, &aq), ti);
+        }
+        for k in 0..3 {
+            let e = unit(k);
+            acc.add(
+                scaled(e, ti),
+                scaled(icross(&qb, &e), ti),
+                offset(cable.exit_point[k]),
+            );
+            let re = rot.rotate(&e);
+            acc.add(
+                -scaled(re, ti),
+                scaled(icross(&re, &aq), ti),
+                offset(cable.platform_point[k]),
+            );
+        }
+    }
+    for k in 0..3 {
+        let e = unit(k);
+        acc.add(-scaled(e, t_sum), -icross(&qb_sum, &e), offset(q[k]));
+    }
+    if weight != WeightTerm::Absent {
+        let p = &robot.platform;
+        let k = match weight {
+            WeightTerm::Column => Interval::point(t.get(robot.n_cables()).copied().unwrap_or(0.0)),
+            _ => p.mass,
+        };
+        let g_hat = centre3(&robot.gravity);
+        let f_hat = scaled(g_hat, Interval::point(k.mid()));
+        let qg_hat = rot_hat.rotate(&centre3(&p.centre_of_mass));
+        acc.add(f_hat, icross(&qg_hat, &f_hat), Interval::ONE);
+        let f = scaled(robot.gravity, k);
+        let qg = rot.rotate(&p.centre_of_mass);
+        for (j, a) in angles.iter_mut().enumerate() {
+            let s = rot.derivative_rotate(j, &p.centre_of_mass);
+            a.moment = a.moment + icross(&s, &f);
+        }
+        // d/dk of k·g, then d/dG_j and d/dg_j.
+        acc.add(robot.gravity, icross(&qg, &robot.gravity), offset(k));
+        for j in 0..3 {
+            let e = unit(j);
+            let re = rot.rotate(&e);
+            acc.add(ZERO3, icross(&re, &f), offset(p.centre_of_mass[j]));
+            let ke = scaled(e, k);
+            acc.add(ke, icross(&qg, &ke), offset(robot.gravity[j]));
+        }
+    }
+    for (a, &x) in angles.iter().zip(&region[3..6]) {
+        acc.add(a.force, a.moment, offset(x));
+    }
+    acc.sum
+}
+
+/// The enclosure of `y·c_i(x)` over the box and every tolerance, for
+/// column `i` of the star matrix (`i = n` the weight's unit-mass column of
+/// SECW), `natural` its natural enclosure: the natural `y·[c_i]`
+/// intersected with the mean-value form (for the interval checks of Farkas
+/// vectors).
+pub(crate) fn column_dot(
+    robot: &Robot,
+    region: &[Interval],
+    y: &[f64],
+    natural: &[Interval; 6],
+    i: usize,
+) -> Interval {
+    let n = robot.n_cables();
+    let mut t = [0.0; MAX_COLUMNS];
+    if i > n || n >= MAX_COLUMNS {
+        return certificate_dot(y, natural);
+    }
+    t[i] = 1.0;
+    let weight = if i == n {
+        WeightTerm::Column
+    } else {
+        WeightTerm::Absent
+    };
+    centred_dot(robot, region, y, natural, &t[..=n], weight)
+}
+
+/// The enclosure of `y·w(x)`, `w` the weight's wrench and `natural` its
+/// natural enclosure, by both forms intersected.
+pub(crate) fn weight_dot(
+    robot: &Robot,
+    region: &[Interval],
+    y: &[f64],
+    natural: &[Interval; 6],
+) -> Interval {
+    let t = [0.0; MAX_COLUMNS];
+    let n = robot.n_cables().min(MAX_COLUMNS);
+    centred_dot(robot, region, y, natural, &t[..n], WeightTerm::Weight)
+}
+
+/// Columns [`column_dot`] and [`weight_dot`] handle without allocating.
+const MAX_COLUMNS: usize = 32;
+
+fn centred_dot(
+    robot: &Robot,
+    region: &[Interval],
+    y: &[f64],
+    natural: &[Interval; 6],
+    t: &[f64],
+    weight: WeightTerm,
+) -> Interval {
+    let mut c = [[0.0; 6]; 6];
+    for (ck, &yk) in c[0].iter_mut().zip(y) {
+        *ck = yk;
+    }
+    let centred = centred_residual(robot, region, t, weight, &[Interval::ZERO; 6], &c)[0];
+    let natural = certificate_dot(y, natural);
+    let both = natural.intersect(centred);
+    if both.is_empty() {
+        natural
+    } else {
+        both
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::interval::rotation_matrix_f64;
+    use crate::statics::{centred_tensions, pivoted_columns, BoxStatics, ResidualOf};
+    use nalgebra::{DMatrix, DVector};
+    use proptest::prelude::*;
+
+    /// An example robot with tolerances on its exit points, platform points,
+    /// mass, centre of mass and gravity (`scale[k]` times the nominal ones below, each
+    /// 0, 1 % or 100 %: each term of an enclosure alone in some cases).
+    fn robot(name: &str, scale: [usize; 5]) -> Robot {
+        let scale = scale.map(|k| [0.0, 0.01, 1.0][k]);
+        let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join(format!("../../examples/{name}/robot.toml"));
+        let mut robot = crate::io::read_robot(&path).unwrap();
+        let widen = |v: &mut IVec3, r: f64| {
+            *v = IVec3(v.0.map(|x| Interval::new(x.lo() - r, x.hi() + r)));
+        };
+        for c in &mut robot.cables {
+            widen(&mut c.exit_point, 0.004 * scale[0]);
+            widen(&mut c.platform_point, 0.002 * scale[1]);
+        }
+        robot.platform.mass = Interval::new(100.0 - 2.0 * scale[2], 100.0 + scale[2]);
+        widen(&mut robot.platform.centre_of_mass, 0.01 * scale[3]);
+        widen(&mut robot.gravity, 0.01 * scale[4]);
+        robot
+    }
+
+    /// A float point of `x` at fraction `f` (clamped).
+    fn at(x: Interval, f: f64) -> f64 {
+        (x.lo() + f * (x.hi() - x.lo())).clamp(x.lo(), x.hi())
+    }
+
+    /// A deterministic sequence of fractions in [0, 1) (half of them 0 or 1:
+    /// the vertices of the boxes, where enclosures are most often wrong).
+    fn fractions(seed: &[f64]) -> impl FnMut() -> f64 {
+        let mut state = seed.iter().sum::<f64>().fract();
+        let mut n = 0u32;
+        move || {
+            state = (state * 997.0 + 0.123_456_7).fract();
+            n += 1;
+            if n % 2 == 0 {
+                state.round()
+            } else {
+                state
+            }
+        }
+    }
+
+    /// At a point of the pose box and of the tolerances drawn from `u`: the
+    /// float star matrix, the weight's wrench and its unit-mass column.
+    fn point_statics(
+        robot: &Robot,
+        region: &[Interval],
+        u: &mut impl FnMut() -> f64,
+    ) -> (DMatrix<f64>, [f64; 6], [f64; 6]) {
+        let pose: [f64; 6] = std::array::from_fn(|k| at(region[k], u()));
+        let r = rotation_matrix_f64([pose[3], pose[4], pose[5]]);
+        let rot = |v: [f64; 3]| -> [f64; 3] {
+            std::array::from_fn(|i| r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2])
+        };
+        let cross = |a: [f64; 3], b: [f64; 3]| {
+            [
+                a[1] * b[2] - a[2] * b[1],
+                a[2] * b[0] - a[0] * b[2],
+                a[0] * b[1] - a[1] * b[0],
+            ]
+        };
+        let mut w = DMatrix::zeros(6, robot.n_cables());
+        for (i, c) in robot.cables.iter().enumerate() {
+            let a: [f64; 3] = std::array::from_fn(|k| at(c.exit_point[k], u()));
+            let b: [f64; 3] = std::array::from_fn(|k| at(c.platform_point[k], u()));
+            let qb = rot(b);
+            let aq: [f64; 3] = std::array::from_fn(|k| a[k] - pose[k]);
+            let m = cross(qb, aq);
+            for k in 0..3 {
+                w[(k, i)] = aq[k] - qb[k];
+                w[(k + 3, i)] = m[k];
+            }
+        }
+        let p = &robot.platform;
+        let mass = at(p.mass, u());
+        let qg = rot(std::array::from_fn(|k| at(p.centre_of_mass[k], u())));
+        let g: [f64; 3] = std::array::from_fn(|k| at(robot.gravity[k], u()));
+        let f = g.map(|x| mass * x);
+        let (m, unit) = (cross(qg, f), cross(qg, g));
+        (
+            w,
+            [f[0], f[1], f[2], m[0], m[1], m[2]],
+            [g[0], g[1], g[2], unit[0], unit[1], unit[2]],
+        )
+    }
+
+    /// A pose box of `robot`'s example around a drawn centre, with half-widths
+    /// `0.1·10^(−4·h)` (m, and 0.3 of that in rad): widths of several orders
+    /// of magnitude, so that no term of an enclosure hides behind another.
+    fn region_of(name: &str, c: [f64; 6], h: [f64; 6]) -> Vec<Interval> {
+        let centre = if name == "thesis6" {
+            [
+                c[0] * 4.0,
+                -1.25 + c[1],
+                -21.0 + c[2] * 4.0,
+                c[3] * 0.4,
+                c[4] * 0.4,
+                c[5] * 0.4,
+            ]
+        } else {
+            [
+                c[0] * 4.0,
+                c[1] * 2.0,
+                2.0 + c[2],
+                c[3] * 0.4,
+                c[4] * 0.4,
+                c[5] * 0.4,
+            ]
+        };
+        let half: [f64; 6] =
+            std::array::from_fn(|k| 0.1 * 10f64.powf(-4.0 * h[k]) * if k < 3 { 1.0 } else { 0.3 });
+        (0..6)
+            .map(|k| Interval::new(centre[k] - half[k], centre[k] + half[k]))
+            .collect()
+    }
+
+    fn contains(x: Interval, v: f64) -> bool {
+        let slack = 1e-9 * (1.0 + v.abs());
+        x.lo() - slack <= v && v <= x.hi() + slack
+    }
+
+    const APPLIED: [Interval; 6] = [
+        Interval::ZERO,
+        Interval::ZERO,
+        Interval::ZERO,
+        Interval::ZERO,
+        Interval::ZERO,
+        Interval::ZERO,
+    ];
+
+    fn applied_box() -> [Interval; 6] {
+        std::array::from_fn(|k| Interval::new(-5.0 - k as f64, 5.0))
+    }
+
+    proptest! {
+        /// `C·r(x)` at sampled poses, tolerances and applied wrenches lies in
+        /// the centred enclosure (thesis6 and CoGiRo; the weight, no weight
+        /// and the weight's column).
+        #[test]
+        fn centred_residual_encloses_sampled_points(
+            c in prop::array::uniform6(-0.5f64..0.5), h in prop::array::uniform6(0.0f64..1.0),
+            t in prop::array::uniform9(0.0f64..20.0), s in prop::array::uniform3(0.0f64..1.0),
+            which in 0usize..6, tolerance in prop::array::uniform5(0usize..3), no_tension: bool,
+            point_pose: bool,
+        ) {
+            let name = if which % 2 == 0 { "thesis6" } else { "cogiro" };
+            let robot = robot(name, tolerance);
+            // A point pose leaves the tolerances' terms alone.
+            let h = if point_pose { [f64::INFINITY; 6] } else { h };
+            let t = t.map(|x| if no_tension { 0.0 } else { x });
+            let weight = [WeightTerm::Weight, WeightTerm::Absent, WeightTerm::Column][which / 2];
+            let region = region_of(name, c, h);
+            let applied = applied_box();
+            let m = robot.n_cables();
+            let t = &t[..m + 1];
+            let precondition: [[f64; 6]; 6] = std::array::from_fn(|i| {
+                std::array::from_fn(|j| ((i * 7 + j * 3) % 5) as f64 - 2.0 + if i == j { 3.0 } else { 0.0 })
+            });
+            let enclosure = centred_residual(&robot, &region, t, weight, &applied, &precondition);
+            let mut u = fractions(&s);
+            for _ in 0..20 {
+                let (w, weight_wrench, column) = point_statics(&robot, &region, &mut u);
+                let mut r = &w * DVector::from_column_slice(&t[..m]);
+                for k in 0..6 {
+                    r[k] += at(applied[k], u()) + match weight {
+                        WeightTerm::Weight => weight_wrench[k],
+                        WeightTerm::Absent => 0.0,
+                        WeightTerm::Column => t[m] * column[k],
+                    };
+                }
+                for (i, row) in precondition.iter().enumerate() {
+                    let cr: f64 = row.iter().zip(r.iter()).map(|(a, b)| a * b).sum();
+                    prop_assert!(contains(enclosure[i], cr), "row {i}: {} vs {cr}", enclosure[i]);
+                }
+            }
+        }
+
+        /// The tensions balancing sampled poses, tolerances and applied
+        /// wrenches (the basic ones solved for, the others at `T̂_N`) lie in
+        /// the centred enclosure, with six cables (thesis6) and eight (CoGiRo).
+        #[test]
+        fn centred_tensions_enclose_sampled_solutions(
+            c in prop::array::uniform6(-0.5f64..0.5), h in prop::array::uniform6(0.15f64..1.0),
+            s in prop::array::uniform3(0.0f64..1.0), cogiro: bool, with_wrench: bool,
+            tolerance in prop::array::uniform5(0usize..3),
+        ) {
+            let name = if cogiro { "cogiro" } else { "thesis6" };
+            let robot = robot(name, tolerance);
+            let region = region_of(name, c, h);
+            let applied = if with_wrench { applied_box() } else { APPLIED };
+            let statics = BoxStatics::new(&robot, &region);
+            let rhs: [Interval; 6] = std::array::from_fn(|k| -(statics.weight[k] + applied[k]));
+            let rhs_mid = DVector::from_iterator(6, rhs.iter().map(|x| x.mid()));
+            let t_hat: Vec<f64> = statics.mid.clone().svd(true, true).solve(&rhs_mid, 1e-12).unwrap().iter().copied().collect();
+            let of = ResidualOf { robot: &robot, region: &region, weight: WeightTerm::Weight, applied };
+            let Some(enclosure) = centred_tensions(&of, &statics.columns, &rhs, &statics.mid, &t_hat) else {
+                return Ok(());
+            };
+            let order = pivoted_columns(&statics.mid);
+            let (basic, nonbasic) = order.split_at(6);
+            let mut u = fractions(&s);
+            for _ in 0..20 {
+                let (w, weight_wrench, _) = point_statics(&robot, &region, &mut u);
+                let mut b = DVector::from_fn(6, |k, _| -(weight_wrench[k] + at(applied[k], u())));
+                for &i in nonbasic {
+                    b -= w.column(i) * t_hat[i];
+                }
+                let w_b = DMatrix::from_fn(6, 6, |k, j| w[(k, basic[j])]);
+                let t_b = w_b.lu().solve(&b).unwrap();
+                for (j, &i) in basic.iter().enumerate() {
+                    prop_assert!(contains(enclosure[i], t_b[j]), "cable {i}: {} vs {}", enclosure[i], t_b[j]);
+                }
+                for &i in nonbasic {
+                    prop_assert!(enclosure[i].contains(t_hat[i]));
+                }
+            }
+        }
+    }
+}
