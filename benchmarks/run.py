@@ -14,10 +14,13 @@ the example's tolerances.
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import os
 import platform
+import subprocess
 import sys
+import tempfile
 import time
 from datetime import datetime, timezone
 from pathlib import Path
@@ -163,28 +166,70 @@ def fmt_case(label: str, f: dict | None) -> str:
             f"{100 * f['outside']:.2f} % | {100 * f['undetermined']:.2f} % |")
 
 
-def statics_jobs_benchmark() -> list[str]:
-    """Every statics job of the examples, analysed as `funis analyze` does."""
+def baseline_analysis(python: str, job: Path) -> dict:
+    """Verdict, time and volumes of a job analysed by another funis install (its Python interpreter),
+    in a subprocess of this run."""
+    code = ("import json, sys, funis; a = funis.analyze(sys.argv[1]); v = a.volumes; "
+            "print(json.dumps({'verdict': a.verdict, 'time_s': a.time_s, 'inside': v['inside'] / (v['total'] or 1)}))")
+    with tempfile.TemporaryDirectory() as out:
+        text = job.read_text().replace('dir = "out/', f'dir = "{out}/')
+        copy = job.parent / f".baseline-{job.name}"
+        copy.write_text(text)
+        try:
+            p = subprocess.run([python, "-c", code, str(copy)], capture_output=True, text=True, check=True)
+        finally:
+            copy.unlink()
+    return json.loads(p.stdout.strip().splitlines()[-1])
+
+
+def statics_jobs_benchmark(baseline: str | None = None) -> list[str]:
+    """Every statics job of the examples, analysed as `funis analyze` does, beside the sampled truth
+    of an independent float model (`benchmarks/truth.py`), and with `baseline` (another install's
+    Python) the same jobs analysed by it in the same run."""
+    from benchmarks.truth import sampled_truth
     jobs = ["cogiro/sew", "cogiro/secw", "cogiro/wfw", "thesis6/sew", "thesis6/secw", "thesis6/wfw",
-            "ipanema2/wcw", "ipanema2/wfw"]
+            "thesis6/sew_tolerances", "ipanema2/wcw", "ipanema2/wfw"]
     lines = [
         "## Statics jobs of the examples (SEW, SECW, WCW, WFW)",
         "",
         "Each bundled job analysed as by `funis analyze` (both cores). Volumes are fractions of the job's "
-        "pose box. thesis6 uses its surveyed variant (`robot_surveyed.toml`, ±1 mm / ±0.5 mm): with the "
-        "thesis's ±25 mm / ±12.5 mm the same jobs leave every box undetermined.",
+        "pose box. thesis6 uses its surveyed variant (`robot_surveyed.toml`, ±1 mm / ±0.5 mm), except "
+        "`sew_tolerances.toml` (the thesis's ±25 mm / ±12.5 mm, where some robots within the tolerances "
+        "fail: the answer is *not certifiable*, with a witness robot). Truth: the share of poses drawn "
+        "uniformly in the box at which the *nominal* robot satisfies the job's constraints, by a float "
+        "model independent of funis's core (`benchmarks/truth.py`, scipy's HiGHS LPs): what a sampling "
+        "tool reports, with no guarantee and no tolerance. funis's inside volume holds for every robot "
+        "within the tolerances, so it may stay below the truth even with exact tests: boxes at the "
+        "job's ε that straddle the border, or where some robots fail, are undetermined.",
         "",
-        "| job | verdict | time | boxes evaluated | inside | outside | undetermined |",
-        "|---|---|---|---|---|---|---|",
+        "| job | verdict | time | boxes evaluated | inside | outside | undetermined | truth: nominal robot holds |",
+        "|---|---|---|---|---|---|---|---|",
     ]
+    compared = []
     for name in jobs:
         print(f"  job {name}", file=sys.stderr)
-        a = funis.analyze(ROOT / "examples" / f"{name}.toml")
+        job = funis.Job.from_file(ROOT / "examples" / f"{name}.toml")
+        a = funis.analyze(job)
+        task = job.to_dict()["task"]
+        vertices = max((2 ** sum(1 for x in c["wrench"] if x[0] != x[1]) for c in task["constraints"]
+                        if c["kind"] == "wfw"), default=1)
+        n = max(50, min(400, 6400 // vertices))
+        truth = sampled_truth(task, n)
         v = a.volumes
         total = v["total"] or 1.0
         lines.append(f"| `{name}.toml` | {a.verdict} | {a.time_s:.2f} s | {a.counts['evaluated']:,} | "
                      f"{100 * v['inside'] / total:.2f} % | {100 * v['outside'] / total:.2f} % | "
-                     f"{100 * a.undetermined_fraction:.2f} % |")
+                     f"{100 * a.undetermined_fraction:.2f} % | {100 * truth:.1f} % ({n} poses) |")
+        if baseline:
+            b = baseline_analysis(baseline, ROOT / "examples" / f"{name}.toml")
+            compared.append(f"| `{name}.toml` | {b['verdict']}, {100 * b['inside']:.2f} %, {b['time_s']:.2f} s | "
+                            f"{a.verdict}, {100 * v['inside'] / total:.2f} %, {a.time_s:.2f} s | "
+                            f"× {a.time_s / max(b['time_s'], 1e-9):.2f} |")
+    if compared:
+        lines += ["", f"The same jobs analysed in this run by a baseline install (`{baseline}`, "
+                  "`--baseline`):", "",
+                  "| job | baseline: verdict, inside, time | this build | time ratio |", "|---|---|---|---|",
+                  *compared]
     return lines + [""]
 
 
@@ -319,6 +364,8 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="coarser cases only (a smoke run)")
     parser.add_argument("--budget", type=float, default=300.0, help="time budget per funis case (s)")
     parser.add_argument("--out", default=str(ROOT / "docs" / "BENCHMARKS.md"))
+    parser.add_argument("--baseline", metavar="PYTHON",
+                        help="another funis install's Python interpreter: the statics jobs are also run with it")
     args = parser.parse_args()
 
     tmp = ROOT / "target" / "bench-inputs"
@@ -340,7 +387,7 @@ def main() -> None:
     print("case: CASPR's IPAnema 2 WCW benchmark", file=sys.stderr)
     caspr = caspr_wcw_benchmark()
     print("case: statics jobs", file=sys.stderr)
-    statics = statics_jobs_benchmark()
+    statics = statics_jobs_benchmark(args.baseline)
     print("case: catenary", file=sys.stderr)
     catenary = catenary_benchmark()
     print("case: inverse model over pose boxes", file=sys.stderr)

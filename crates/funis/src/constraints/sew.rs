@@ -18,8 +18,8 @@
 //!   `[W*_B]·T_B = −[w] − [W*_N]·T̂_N` is enclosed
 //!   (`crate::statics::enclose_solutions`): if the enclosure is positive, every pose and
 //!   parameter value of the box has a solution `T ≥ 0` (the Jansson approach).
-//!   The centred form of that system (`crate::statics::verify_centred_within`)
-//!   is tried first. If those enclosures are too wide, Rohn's vertex systems
+//!   Its centred form (`crate::statics::verify_centred_within`) comes next.
+//!   If those enclosures are too wide, Rohn's vertex systems
 //!   ([`crate::statics::strongly_feasible`]) are tried;
 //! * **outside** — a float LP finds a Farkas vector `y` with `W*ᵀy ≥ 0` and
 //!   `y·(−w) < 0`; both inequalities are then checked over the box in interval
@@ -82,9 +82,11 @@ impl Constraint for StaticEquilibrium {
         let positive = vec![(0.0, f64::INFINITY); m];
         if m == 6 {
             // Unique tensions: their centred enclosure decides both ways.
-            if let Some(t) = square_solution(&mid, &rhs_mid)
-                .and_then(|t_hat| centred_tensions(&of, &columns, &rhs, &mid, &t_hat))
-            {
+            if let Some(t) = square_solution(&mid, &rhs_mid).and_then(|t_hat| {
+                centred_tensions(&of, &columns, &rhs, &mid, &t_hat, |t| {
+                    strictly_within(t, &positive) || some_outside(t, &positive)
+                })
+            }) {
                 if strictly_within(&t, &positive) {
                     return Verdict::Inside;
                 }
@@ -99,11 +101,11 @@ impl Constraint for StaticEquilibrium {
         if m > 6 {
             let scale = rhs_mid.iter().fold(1.0f64, |a, x| a.max(x.abs())) / mid.amax().max(1e-300);
             if let Some(t_hat) = interior_solution(&mid, &rhs_mid, scale, f64::INFINITY) {
-                // The centred check of the centre's solution first, then the
-                // Jansson check and Rohn's 2⁶ vertex systems (exact for the
-                // interval system) when its enclosure is too wide.
-                if verify_centred_within(&of, &columns, &rhs, &mid, &t_hat, &positive)
-                    || verify_interior(&columns, &rhs, &mid, &t_hat)
+                // The Jansson check of the centre's solution (cheapest), its
+                // centred form, then Rohn's 2⁶ vertex systems (exact for the
+                // interval system) when those enclosures are too wide.
+                if verify_interior(&columns, &rhs, &mid, &t_hat)
+                    || verify_centred_within(&of, &columns, &rhs, &mid, &t_hat, &positive)
                     || strongly_feasible(&columns, &rhs, &positive)
                 {
                     return Verdict::Inside;

@@ -13,20 +13,21 @@
 //! On a pose box:
 //!
 //! * **inside** — a float LP at the centre finds `T̂` with `W*·T̂ = 0` and
-//!   `0 < t ≤ T̂ ≤ 1`; the centred check of the correction of six pivoted
-//!   entries (`crate::statics::verify_centred_within`: the mean-value form of
-//!   the residual in the pose and every tolerance) proves a regular block and
-//!   a positive kernel vector over the box; else the interval system of six pivoted columns with the
+//!   `0 < t ≤ T̂ ≤ 1`; the interval system of six pivoted columns with the
 //!   others fixed at `T̂_N` is enclosed: a positive enclosure proves, for
 //!   every pose and parameter value, a regular 6 × 6 block (rank 6) and a
-//!   positive kernel vector. If that enclosure is too wide, Rohn's vertex
+//!   positive kernel vector. Its centred form (the correction of the six
+//!   entries from the mean-value form of the residual in the pose and every
+//!   tolerance, `crate::statics::verify_centred_within`) comes next. If
+//!   those enclosures are too wide, Rohn's vertex
 //!   systems of `W*·T = 0, T ≥ 1` ([`strongly_feasible`]) prove the kernel
 //!   vector, and the rank condition of eq. 5.11 ([`has_full_column_rank`] on
 //!   `W*ᵀ`) the rank;
 //! * **outside** — a float LP finds `y` with `W*ᵀy > 0` (largest margin);
 //!   checked over the box in interval arithmetic, it puts every column in an
 //!   open half-space, so no positive kernel vector exists (Gordan's
-//!   alternative). With six columns or fewer a positive kernel vector of a
+//!   alternative); each `y·c_i` by its centred form where the natural one is
+//!   not enough. With six columns or fewer a positive kernel vector of a
 //!   rank-6 matrix cannot exist: every box is outside.
 //!
 //! Every test is sufficient only.
@@ -103,8 +104,8 @@ impl Constraint for WrenchClosure {
         let mid = DMatrix::from_fn(6, m, |k, i| columns[i][k].mid());
         let zero = [0.0; 6];
         if let Some(t_hat) = interior_solution(&mid, &zero, 1.0, 1.0) {
-            // The centred check first (it also proves a regular 6 × 6 block),
-            // then the Jansson check and Rohn's vertex systems with the rank.
+            // The Jansson check (cheapest), its centred form (both also prove
+            // a regular 6 × 6 block), then Rohn's vertex systems and the rank.
             let of = ResidualOf {
                 robot: &self.robot,
                 region,
@@ -116,8 +117,15 @@ impl Constraint for WrenchClosure {
                 applied: [Interval::ZERO; 6],
             };
             let positive = vec![(0.0, f64::INFINITY); m];
-            if verify_centred_within(&of, &columns, &[Interval::ZERO; 6], &mid, &t_hat, &positive)
-                || verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat)
+            if verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat)
+                || verify_centred_within(
+                    &of,
+                    &columns,
+                    &[Interval::ZERO; 6],
+                    &mid,
+                    &t_hat,
+                    &positive,
+                )
             {
                 return Verdict::Inside;
             }

@@ -188,8 +188,8 @@ impl WrenchFeasible {
                     weight: WeightTerm::Weight,
                     applied: vertex.map(Interval::point),
                 };
-                if centred_tensions(&of, columns, &rhs, mid, &t)
-                    .is_some_and(|t| t[k].hi() < lo || t[k].lo() > hi)
+                let beyond = |t: &[Interval]| t[k].hi() < lo || t[k].lo() > hi;
+                if centred_tensions(&of, columns, &rhs, mid, &t, beyond).is_some_and(|t| beyond(&t))
                 {
                     return true;
                 }
@@ -308,8 +308,8 @@ impl Constraint for WrenchFeasible {
                     let rhs = rhs_of(v);
                     centred_solution(&mid, &rhs.map(Interval::mid), &narrow).is_some_and(|t| {
                         let of = residual_of(v.map(Interval::point));
-                        verify_centred_within(&of, &columns, &rhs, &mid, &t, &narrow)
-                            || verify_interior_within(&columns, &rhs, &mid, &t, &narrow)
+                        verify_interior_within(&columns, &rhs, &mid, &t, &narrow)
+                            || verify_centred_within(&of, &columns, &rhs, &mid, &t, &narrow)
                     })
                 });
             if per_vertex {

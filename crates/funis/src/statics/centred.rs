@@ -120,8 +120,18 @@ pub(crate) fn centred_residual(
     c: &[[f64; 6]; 6],
 ) -> [Interval; 6] {
     let centre: [Interval; 6] = std::array::from_fn(|k| centre_of(region[k]));
-    let (rot_hat, q_hat) = (orientation(&centre), position(&centre));
     let (rot, q) = (orientation(region), position(region));
+    let q_hat = position(&centre);
+    // Whether the angles vary at all (a fixed orientation has no angle
+    // terms, and its rotations at the centre are those of the box).
+    let turns = region[3..6].iter().any(|x| offset(*x) != Interval::ZERO);
+    let at_centre;
+    let rot_hat = if turns {
+        at_centre = orientation(&centre);
+        &at_centre
+    } else {
+        &rot
+    };
     let mut acc = Accumulator {
         c,
         sum: [Interval::ZERO; 6],
@@ -139,40 +149,48 @@ pub(crate) fn centred_residual(
         moment: ZERO3,
     }; 3];
     let (mut t_sum, mut qb_sum) = (Interval::ZERO, ZERO3);
+    // Shared by every cable: R·e_k over the box.
+    let rotated_units = [0, 1, 2].map(|k| rot.rotate(&unit(k)));
+    let mut centre_sum = Derivative {
+        force: ZERO3,
+        moment: ZERO3,
+    };
     for (cable, &ti) in robot.cables.iter().zip(t) {
         if ti == 0.0 {
             continue;
         }
         let ti = Interval::point(ti);
-        // At the centre.
+        // At the centre (summed over the cables: point values, no
+        // wrapping to avoid).
         let qb_hat = rot_hat.rotate(&centre3(&cable.platform_point));
         let aq_hat = centre3(&cable.exit_point) - q_hat;
-        acc.add(aq_hat - qb_hat, icross(&qb_hat, &aq_hat), ti);
+        centre_sum.force = centre_sum.force + scaled(aq_hat - qb_hat, ti);
+        centre_sum.moment = centre_sum.moment + scaled(icross(&qb_hat, &aq_hat), ti);
         // First-order terms, derivatives over the box.
         let qb = rot.rotate(&cable.platform_point);
         let aq = cable.exit_point - q;
         t_sum += ti;
         qb_sum = qb_sum + scaled(qb, ti);
-        for (k, a) in angles.iter_mut().enumerate() {
-            let s = rot.derivative_rotate(k, &cable.platform_point);
-            a.force = a.force - scaled(s, ti);
-            a.moment = a.moment + scaled(icross(&s, &aq), ti);
+        if turns {
+            for (k, a) in angles.iter_mut().enumerate() {
+                let s = rot.derivative_rotate(k, &cable.platform_point);
+                a.force = a.force - scaled(s, ti);
+                a.moment = a.moment + scaled(icross(&s, &aq), ti);
+            }
         }
-        for k in 0..3 {
-            let e = unit(k);
-            acc.add(
-                scaled(e, ti),
-                scaled(icross(&qb, &e), ti),
-                offset(cable.exit_point[k]),
-            );
-            let re = rot.rotate(&e);
-            acc.add(
-                -scaled(re, ti),
-                scaled(icross(&re, &aq), ti),
-                offset(cable.platform_point[k]),
-            );
+        for (k, re) in rotated_units.iter().enumerate() {
+            let da = offset(cable.exit_point[k]);
+            if da != Interval::ZERO {
+                let e = unit(k);
+                acc.add(scaled(e, ti), scaled(icross(&qb, &e), ti), da);
+            }
+            let db = offset(cable.platform_point[k]);
+            if db != Interval::ZERO {
+                acc.add(-scaled(*re, ti), scaled(icross(re, &aq), ti), db);
+            }
         }
     }
+    acc.add(centre_sum.force, centre_sum.moment, Interval::ONE);
     for k in 0..3 {
         let e = unit(k);
         acc.add(-scaled(e, t_sum), -icross(&qb_sum, &e), offset(q[k]));
@@ -189,16 +207,17 @@ pub(crate) fn centred_residual(
         acc.add(f_hat, icross(&qg_hat, &f_hat), Interval::ONE);
         let f = scaled(robot.gravity, k);
         let qg = rot.rotate(&p.centre_of_mass);
-        for (j, a) in angles.iter_mut().enumerate() {
-            let s = rot.derivative_rotate(j, &p.centre_of_mass);
-            a.moment = a.moment + icross(&s, &f);
+        if turns {
+            for (j, a) in angles.iter_mut().enumerate() {
+                let s = rot.derivative_rotate(j, &p.centre_of_mass);
+                a.moment = a.moment + icross(&s, &f);
+            }
         }
         // d/dk of k·g, then d/dG_j and d/dg_j.
         acc.add(robot.gravity, icross(&qg, &robot.gravity), offset(k));
-        for j in 0..3 {
+        for (j, re) in rotated_units.iter().enumerate() {
             let e = unit(j);
-            let re = rot.rotate(&e);
-            acc.add(ZERO3, icross(&re, &f), offset(p.centre_of_mass[j]));
+            acc.add(ZERO3, icross(re, &f), offset(p.centre_of_mass[j]));
             let ke = scaled(e, k);
             acc.add(ke, icross(&qg, &ke), offset(robot.gravity[j]));
         }
@@ -476,7 +495,7 @@ mod tests {
             let rhs_mid = DVector::from_iterator(6, rhs.iter().map(|x| x.mid()));
             let t_hat: Vec<f64> = statics.mid.clone().svd(true, true).solve(&rhs_mid, 1e-12).unwrap().iter().copied().collect();
             let of = ResidualOf { robot: &robot, region: &region, weight: WeightTerm::Weight, applied };
-            let Some(enclosure) = centred_tensions(&of, &statics.columns, &rhs, &statics.mid, &t_hat) else {
+            let Some(enclosure) = centred_tensions(&of, &statics.columns, &rhs, &statics.mid, &t_hat, |_| false) else {
                 return Ok(());
             };
             let order = pivoted_columns(&statics.mid);

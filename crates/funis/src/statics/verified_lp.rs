@@ -241,7 +241,8 @@ pub(crate) struct ResidualOf<'a> {
 /// enclosure of [`centred_residual`] intersected with `C` times the natural
 /// `Σ_i T̂_i·[c_i] − [b]`, and `[d_B]` encloses the solutions of
 /// `(C·[W_B])·d_B = −[C·r]`. Returns `[T]` (one entry per column, `T̂_N` as
-/// points), or `None` if some `W_B` of the box may be singular. With six
+/// points), or `None` if some `W_B` of the box may be singular; the tighter
+/// enclosure is computed only if `decides` does not accept the cheap one. With six
 /// columns the solution is unique, so `[T]` encloses every solution: a
 /// component outside the limits then proves that none exists.
 pub(crate) fn centred_tensions(
@@ -250,6 +251,7 @@ pub(crate) fn centred_tensions(
     rhs: &[Interval],
     mid: &DMatrix<f64>,
     t_hat: &[f64],
+    decides: impl Fn(&[Interval]) -> bool,
 ) -> Option<Vec<Interval>> {
     let order = pivoted_columns(mid);
     let basic = &order[..6];
@@ -285,18 +287,27 @@ pub(crate) fn centred_tensions(
     let preconditioned: Vec<[Interval; 6]> = basic.iter().map(|&i| times_c(&columns[i])).collect();
     let a_b: Vec<&[Interval]> = preconditioned.iter().map(|col| &col[..]).collect();
     let a_b = IMatrix::from_columns(6, &a_b);
-    let d = match enclose_solutions(&a_b, &minus_r) {
-        Some(d) => match enclose_solutions_hbr(&a_b, &minus_r) {
-            Some(e) => d.iter().zip(&e).map(|(x, y)| x.intersect(*y)).collect(),
-            None => d,
-        },
-        None => enclose_solutions_hbr(&a_b, &minus_r)?,
+    let tensions = |d: &[Interval]| {
+        let mut t: Vec<Interval> = t_hat.iter().map(|&x| Interval::point(x)).collect();
+        for (di, &i) in d.iter().zip(basic) {
+            t[i] += *di;
+        }
+        t
     };
-    let mut t: Vec<Interval> = t_hat.iter().map(|&x| Interval::point(x)).collect();
-    for (di, &i) in d.iter().zip(basic) {
-        t[i] += *di;
+    // The cheap enclosure first; the Hansen–Bliek–Rohn one (intersected
+    // with it) only when it does not decide.
+    let cheap = enclose_solutions(&a_b, &minus_r);
+    if let Some(t) = cheap.as_deref().map(tensions) {
+        if decides(&t) {
+            return Some(t);
+        }
     }
-    Some(t)
+    let d = match (cheap, enclose_solutions_hbr(&a_b, &minus_r)) {
+        (Some(d), Some(e)) => d.iter().zip(&e).map(|(x, y)| x.intersect(*y)).collect(),
+        (Some(d), None) | (None, Some(d)) => d,
+        (None, None) => return None,
+    };
+    Some(tensions(&d))
 }
 
 /// Whether every entry of `t` lies strictly within its `limits`.
@@ -323,7 +334,8 @@ pub(crate) fn verify_centred_within(
     t_hat: &[f64],
     limits: &[(f64, f64)],
 ) -> bool {
-    centred_tensions(of, columns, rhs, mid, t_hat).is_some_and(|t| strictly_within(&t, limits))
+    let within = |t: &[Interval]| strictly_within(t, limits);
+    centred_tensions(of, columns, rhs, mid, t_hat, within).is_some_and(|t| within(&t))
 }
 
 /// The float solution of the square system `mid·T = b` (six columns).
