@@ -10,9 +10,8 @@
 //! ones (for proofs of *outside*) over the box. For a fixed pose the balanced
 //! wrenches form a convex set, so it suffices to check the vertices of `W`.
 //!
-//! * **centred check of the whole wrench box** (first): from the tensions
-//!   `T̂` at the centre of the box (the unique ones with six cables, else a
-//!   float LP's with the largest margin), the correction `d` that balances
+//! * **centred check of the whole wrench box** (first, six cables): from the
+//!   unique tensions `T̂` at the centre of the box, the correction `d` that balances
 //!   every pose, parameter value and wrench of the box is enclosed from the
 //!   mean-value form of the residual (`crate::statics::centred_residual`,
 //!   derivatives in the pose and every tolerance); `T̂ + [d]` within the
@@ -256,26 +255,18 @@ impl Constraint for WrenchFeasible {
         // the centre of the box.
         let mut vertex: [f64; 6] = std::array::from_fn(|k| self.wrench[k].mid());
         if m >= 6 && narrow.iter().all(|l| l.0 < l.1) {
-            // The centred check of the whole wrench box at once, from the
-            // tensions at the centre (the unique ones with six cables).
-            let rhs_box: [Interval; 6] = std::array::from_fn(|k| -(weight[k] + self.wrench[k]));
-            let rhs_mid = rhs_box.map(Interval::mid);
-            let t_hat = if m == 6 {
-                square_solution(&mid, &rhs_mid)
-            } else {
-                centred_solution(&mid, &rhs_mid, &narrow)
-            };
-            if t_hat.is_some_and(|t| {
-                verify_centred_within(
-                    &residual_of(self.wrench),
-                    &columns,
-                    &rhs_box,
-                    &mid,
-                    &t,
-                    &narrow,
-                )
-            }) {
-                return Verdict::Inside;
+            if m == 6 {
+                // The centred check of the whole wrench box at once, from
+                // the unique tensions at the centre. (With more cables it
+                // needs an LP per box and, on CoGiRo's wfw job, decided
+                // nothing the tests below do not, at 1.25× the time.)
+                let rhs_box: [Interval; 6] = std::array::from_fn(|k| -(weight[k] + self.wrench[k]));
+                if square_solution(&mid, &rhs_box.map(Interval::mid)).is_some_and(|t| {
+                    let of = residual_of(self.wrench);
+                    verify_centred_within(&of, &columns, &rhs_box, &mid, &t, &narrow)
+                }) {
+                    return Verdict::Inside;
+                }
             }
             if m == 6 {
                 // Unique tensions: the centred enclosure at each vertex, from
@@ -315,6 +306,7 @@ impl Constraint for WrenchFeasible {
             if per_vertex {
                 return Verdict::Inside;
             }
+            let rhs_box: [Interval; 6] = std::array::from_fn(|k| -(weight[k] + self.wrench[k]));
             match first_unproven_vertex(&columns, &rhs_box, &narrow) {
                 None => return Verdict::Inside,
                 Some(choice) => {
