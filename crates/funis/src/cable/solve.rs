@@ -21,6 +21,17 @@ pub struct SolveReport {
     pub residual: f64,
 }
 
+impl SolveReport {
+    /// The report of an answer found by the bracketing fallback alone.
+    fn from_fallback(residual: f64) -> SolveReport {
+        SolveReport {
+            iterations: 0,
+            fallback: true,
+            residual,
+        }
+    }
+}
+
 fn tolerance(chord: [f64; 2], l0: f64) -> f64 {
     1e-10 * (chord[0].hypot(chord[1]) + l0)
 }
@@ -268,14 +279,7 @@ fn nested_bisection(
     if residual > 1e3 * tolerance(chord, l0) || !residual.is_finite() {
         return Err(no());
     }
-    Ok((
-        cat,
-        SolveReport {
-            iterations: 0,
-            fallback: true,
-            residual,
-        },
-    ))
+    Ok((cat, SolveReport::from_fallback(residual)))
 }
 
 /// A vertical chord: H = 0 and `z_B = z(0, V)`, solved for V; the cable
@@ -300,14 +304,7 @@ fn solve_vertical(
     if vb * v0 < 0.0 || residual > 1e3 * tolerance([0.0, zb], l0) {
         return Err(no());
     }
-    Ok((
-        cat,
-        SolveReport {
-            iterations: 0,
-            fallback: true,
-            residual,
-        },
-    ))
+    Ok((cat, SolveReport::from_fallback(residual)))
 }
 
 /// Bracketed root finding on `L0` of `f(L0) = target`, `f` decreasing on
