@@ -267,3 +267,86 @@ fn split_and_merged_pavings_equal_one_run() {
         }
     }
 }
+
+/// The ring `0.9 ≤ x² + y² ≤ 1` in the plane, which only small boxes
+/// decide; counts its evaluations.
+struct Ring(std::sync::atomic::AtomicU64);
+
+impl funis::solver::Constraint for Ring {
+    fn name(&self) -> &str {
+        "ring"
+    }
+    fn evaluate(&self, b: &mut [Interval]) -> funis::solver::Verdict {
+        use funis::solver::Verdict;
+        self.0.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let r = b[0].sqr() + b[1].sqr();
+        if r.lo() >= 0.9 && r.hi() <= 1.0 {
+            Verdict::Inside
+        } else if r.hi() < 0.9 || r.lo() > 1.0 {
+            Verdict::Outside
+        } else {
+            Verdict::Undetermined
+        }
+    }
+}
+
+/// Inside everywhere.
+struct Everywhere;
+
+impl funis::solver::Constraint for Everywhere {
+    fn name(&self) -> &str {
+        "everywhere"
+    }
+    fn evaluate(&self, _: &mut [Interval]) -> funis::solver::Verdict {
+        funis::solver::Verdict::Inside
+    }
+}
+
+fn square() -> IntervalBox {
+    IntervalBox::new(vec![Interval::new(-2.0, 2.0); 2])
+}
+
+#[test]
+fn a_proof_sets_the_bits_of_what_it_implies() {
+    let ring = Ring(Default::default());
+    let problem = Problem::new(vec![&Everywhere, &ring]).with_implications(&[(0, 1)]);
+    let paving = pave(
+        &problem,
+        &PaveSettings::new(vec![0.01; 2]),
+        square(),
+        &mut |_| true,
+    );
+    assert_eq!(paving.inside, vec![square()]);
+    assert_eq!(ring.0.into_inner(), 0);
+    // Without the implication the ring is paved.
+    let ring = Ring(Default::default());
+    let paving = pave(
+        &Problem::new(vec![&Everywhere, &ring]),
+        &PaveSettings::new(vec![0.01; 2]),
+        square(),
+        &mut |_| true,
+    );
+    assert!(paving.inside.len() > 1 && ring.0.into_inner() > 1);
+}
+
+#[test]
+fn a_run_stopped_by_its_budget_has_decided_boxes_all_around() {
+    // 2 000 of the ~40 000 boxes of the ring: decided boxes in each quadrant.
+    let ring = Ring(Default::default());
+    let mut s = PaveSettings::new(vec![0.002; 2]);
+    s.max_boxes = Some(2_000);
+    let paving = pave(&Problem::new(vec![&ring]), &s, square(), &mut |_| true);
+    assert_eq!(paving.status, Status::BoxBudgetExhausted);
+    let decided: Vec<&IntervalBox> = paving
+        .inside
+        .iter()
+        .chain(paving.outside.iter().map(|o| &o.region))
+        .collect();
+    for (sx, sy) in [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)] {
+        let inside_ring = decided.iter().filter(|b| {
+            let (x, y) = (b.0[0].mid() * sx, b.0[1].mid() * sy);
+            x > 0.0 && y > 0.0 && paving.inside.contains(b)
+        });
+        assert!(inside_ring.count() > 10, "quadrant ({sx}, {sy})");
+    }
+}

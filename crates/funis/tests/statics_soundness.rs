@@ -328,3 +328,88 @@ fn six_cable_statics_decisions_hold_at_sampled_points() {
         "decided (outside, inside) per constraint: {decided:?}"
     );
 }
+
+/// A constraint evaluated before all others (cost 0), to test what its
+/// proofs imply for the others without their own evaluation.
+struct First<'a>(&'a dyn funis::solver::Constraint);
+
+impl funis::solver::Constraint for First<'_> {
+    fn name(&self) -> &str {
+        self.0.name()
+    }
+    fn cost(&self) -> u32 {
+        0
+    }
+    fn evaluate(&self, region: &mut [Interval]) -> funis::solver::Verdict {
+        self.0.evaluate(region)
+    }
+}
+
+#[test]
+fn what_wfw_implies_holds_at_sampled_points() {
+    // CoGiRo (100 N ≤ τ) with tolerances, ±50 N and ±10 N·m: WFW inside
+    // proves SEW and SECW (constraints::implications), which are then not
+    // evaluated where WFW decides first. Both checked at sampled robots and
+    // poses of every inside box by plain float models.
+    use funis::constraints::{implications, ConstraintSpec, WrenchClosure, WrenchFeasible};
+    use funis::robot::Geometry;
+    use funis::solver::{pave, PaveSettings, Problem};
+    use funis::statics::{is_wrench_closure_f64, nominal_weight_wrench, wrench_matrix};
+    let robot = cogiro_with_tolerances();
+    let wrench = [50.0, 50.0, 50.0, 10.0, 10.0, 10.0].map(|h| Interval::new(-h, h));
+    let specs = [
+        ConstraintSpec::Wfw { wrench },
+        ConstraintSpec::Sew,
+        ConstraintSpec::Secw,
+    ];
+    let pairs = implications(&specs, &robot);
+    assert_eq!(pairs, vec![(0, 1), (0, 2), (2, 1)]);
+    let wfw = WrenchFeasible::new(&robot, wrench);
+    let first = First(&wfw);
+    let sew = StaticEquilibrium::new(&robot);
+    let secw = WrenchClosure::static_equilibrium_closed(&robot);
+    let problem = Problem::new(vec![&first, &sew, &secw]).with_implications(&pairs);
+    let d = 0.5f64.to_radians();
+    let region = IntervalBox::new(
+        [
+            (-3.0, 3.0),
+            (-2.0, 2.0),
+            (1.0, 3.0),
+            (-d, d),
+            (-d, d),
+            (-d, d),
+        ]
+        .map(|(lo, hi)| Interval::new(lo, hi))
+        .to_vec(),
+    );
+    let settings = PaveSettings::new(vec![0.5, 0.5, 0.5, 0.02, 0.02, 0.02]);
+    let paving = pave(&problem, &settings, region, &mut |_| true);
+    assert!(!paving.inside.is_empty());
+    let mut rng = Rng(47);
+    for _ in 0..2_000 {
+        let r = sample(&robot, &mut rng);
+        let b = &paving.inside[rng.index(paving.inside.len())];
+        let p = rng.in_box(b);
+        let pose: [f64; 6] = std::array::from_fn(|i| p[i]);
+        let sew_holds = tension_distribution(&r, pose, [0.0; 6], TensionMethod::LpSum).feasible;
+        let w = wrench_matrix(&Geometry::nominal(&r), pose);
+        let m = w.ncols();
+        let mut augmented = w.insert_column(m, 0.0);
+        augmented.set_column(m, &nominal_weight_wrench(&r, pose));
+        assert!(sew_holds, "SEW fails in {b:?} at {pose:?}");
+        assert!(
+            is_wrench_closure_f64(&augmented),
+            "SECW fails in {b:?} at {pose:?}"
+        );
+    }
+}
+
+#[test]
+fn sew_paving_of_a_point_mass_is_sound() {
+    // Four cables on a point mass (±2 mm on the exit points): decided by
+    // its force rows (the moment rows freed by fictitious columns), checked
+    // by a plain float LP of the full wrench matrix.
+    let robot = read_robot(&example("point_mass/robot.toml")).unwrap();
+    let region = common::position_box((-1.0, 5.0), (-1.0, 4.0), (0.0, 4.0));
+    check(&robot, region, vec![0.2, 0.2, 0.2, 1.0, 1.0, 1.0], 53);
+}

@@ -6,6 +6,7 @@
 //! (`crate::job`) writes checkpoints and results.
 
 use super::{conclude, find_counterexample, Analysis, AnalysisError, AnalysisVerdict, Task};
+use crate::constraints::implications;
 use crate::interval::IntervalBox;
 use crate::solver::{pave_resume, PaveSettings, Paving, Problem, Progress, Status};
 
@@ -32,7 +33,8 @@ pub fn analyze(
             dim: task.region.dim(),
         });
     }
-    let problem = Problem::new(built.iter().map(|b| b.as_ref()).collect());
+    let problem = Problem::new(built.iter().map(|b| b.as_ref()).collect())
+        .with_implications(&implications(&task.constraints, &task.robot));
     let paving =
         start.unwrap_or_else(|| Paving::start(task.region.clone(), problem.names().to_vec()));
     let design = task.design_clashes()?;

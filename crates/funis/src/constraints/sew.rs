@@ -25,33 +25,96 @@
 //!   `y·(−w) < 0`; both inequalities are then checked over the box in interval
 //!   arithmetic, which proves that no pose of the box has a solution.
 //!
+//! A point mass (every platform point and the centre of mass exactly at the
+//! platform's origin) has zero moment rows and a zero weight moment for every
+//! pose, which the geometry proves: its equilibrium is the three force rows.
+//! The moment rows are then freed by six fictitious columns `±e_k` (`k` = 3,
+//! 4, 5) with non-negative tensions — a solution of the padded system is one
+//! of the force rows and conversely — for the Jansson and Rohn tests above,
+//! and the Farkas vector is one of the force rows: they decide it with any
+//! number of cables (three or more).
+//!
 //! Every test is sufficient only (a box may stay undetermined although it is
-//! inside or outside). With fewer than six cables the test is never decisive
-//! (the platform is under-constrained; the geometrico-static problem is
-//! needed).
+//! inside or outside). With fewer than six cables on a rigid body the test is
+//! never decisive (the platform is under-constrained; the geometrico-static
+//! problem is needed).
 
 use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
     centred_tensions, certificate_dot, column_dot, farkas_vector, has_full_column_rank,
-    interior_solution, some_outside, square_solution, strictly_within, strongly_feasible,
-    verify_centred_within, verify_interior, weight_dot, BoxStatics, IMatrix, ResidualOf,
-    WeightTerm,
+    interior_solution, is_point_mass, some_outside, square_solution, strictly_within,
+    strongly_feasible, verify_centred_within, verify_interior, weight_dot, BoxStatics, IMatrix,
+    ResidualOf, WeightTerm,
 };
+use nalgebra::DMatrix;
 
 /// SEW over pose boxes (see the module documentation).
 pub struct StaticEquilibrium {
     robot: Robot,
+    point_mass: bool,
 }
 
 impl StaticEquilibrium {
     /// The SEW constraint of `robot` (its platform's weight, no other wrench).
     #[must_use]
     pub fn new(robot: &Robot) -> StaticEquilibrium {
+        let centre = &robot.platform.centre_of_mass;
         StaticEquilibrium {
             robot: robot.clone(),
+            point_mass: is_point_mass(robot)
+                && centre.0.iter().all(|x| x.lo() == 0.0 && x.hi() == 0.0),
         }
+    }
+}
+
+impl StaticEquilibrium {
+    /// SEW of a point mass: the force rows, the moment rows freed by
+    /// fictitious columns (see the module documentation).
+    fn point_mass_verdict(&self, region: &[Interval]) -> Verdict {
+        let BoxStatics {
+            mut columns,
+            mut weight,
+            ..
+        } = BoxStatics::new(&self.robot, region);
+        for c in &mut columns {
+            c[3..].fill(Interval::ZERO);
+        }
+        weight[3..].fill(Interval::ZERO);
+        for k in 3..6 {
+            for sign in [1.0, -1.0] {
+                let mut e = [Interval::ZERO; 6];
+                e[k] = Interval::point(sign);
+                columns.push(e);
+            }
+        }
+        let mid = DMatrix::from_fn(6, columns.len(), |k, i| columns[i][k].mid());
+        let rhs = weight.map(|w| -w);
+        let rhs_mid = rhs.map(Interval::mid);
+        let scale = rhs_mid.iter().fold(1.0f64, |a, x| a.max(x.abs())) / mid.amax().max(1e-300);
+        if let Some(t_hat) = interior_solution(&mid, &rhs_mid, scale, f64::INFINITY) {
+            let positive = vec![(0.0, f64::INFINITY); columns.len()];
+            if verify_interior(&columns, &rhs, &mid, &t_hat)
+                || strongly_feasible(&columns, &rhs, &positive)
+            {
+                return Verdict::Inside;
+            }
+        }
+        // The Farkas vector of the force rows alone (the fictitious columns
+        // would leave no margin); its dot products are those of the cables.
+        let cables = self.robot.n_cables();
+        let forces = DMatrix::from_fn(3, cables, |k, i| mid[(k, i)]);
+        if let Some(y) = farkas_vector(&forces, &rhs_mid[..3], true) {
+            if columns[..cables]
+                .iter()
+                .all(|c| certificate_dot(&y, c).lo() >= 0.0)
+                && certificate_dot(&y, &weight).lo() > 0.0
+            {
+                return Verdict::Outside;
+            }
+        }
+        Verdict::Undetermined
     }
 }
 
@@ -65,6 +128,9 @@ impl Constraint for StaticEquilibrium {
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
+        if self.point_mass {
+            return self.point_mass_verdict(region);
+        }
         let m = self.robot.n_cables();
         let BoxStatics {
             columns,
@@ -165,6 +231,25 @@ mod tests {
             TensionMethod::LpSum,
         );
         assert!(!d.feasible);
+    }
+
+    #[test]
+    fn point_mass_boxes() {
+        let robot = example("point_mass");
+        let c = StaticEquilibrium::new(&robot);
+        for (p, h, v) in [
+            ([2.0, 1.5, 1.5], 0.05, Verdict::Inside),
+            ([2.0, 1.5, 2.9], 0.05, Verdict::Inside),
+            ([2.0, 1.5, 3.5], 0.05, Verdict::Outside),
+            ([5.0, 1.5, 1.0], 0.05, Verdict::Outside),
+        ] {
+            let mut region: Vec<Interval> = p
+                .iter()
+                .map(|&x| Interval::new(x - h, x + h))
+                .chain([Interval::ZERO; 3])
+                .collect();
+            assert_eq!(c.evaluate(&mut region), v, "{p:?}");
+        }
     }
 
     #[test]

@@ -28,7 +28,11 @@
 //!   open half-space, so no positive kernel vector exists (Gordan's
 //!   alternative); each `y·c_i` by its centred form where the natural one is
 //!   not enough. With six columns or fewer a positive kernel vector of a
-//!   rank-6 matrix cannot exist: every box is outside.
+//!   rank-6 matrix cannot exist: every box is outside. So is every box of a
+//!   point mass (every platform point exactly the platform's origin): the
+//!   moment rows of its wrench matrix are zero, its rank is 3 (4 with the
+//!   weight's column), which the geometry proves where the enclosures would
+//!   not.
 //!
 //! Every test is sufficient only.
 
@@ -37,8 +41,8 @@ use crate::robot::{orientation, Robot};
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
     certificate_dot, column_dot, farkas_vector, has_full_column_rank, icross, interior_solution,
-    star_wrench_matrix, strongly_feasible, verify_centred_within, verify_interior, IMatrix,
-    ResidualOf, WeightTerm,
+    is_point_mass, star_wrench_matrix, strongly_feasible, verify_centred_within, verify_interior,
+    IMatrix, ResidualOf, WeightTerm,
 };
 use nalgebra::DMatrix;
 
@@ -47,6 +51,7 @@ use nalgebra::DMatrix;
 pub struct WrenchClosure {
     robot: Robot,
     with_weight: bool,
+    point_mass: bool,
 }
 
 impl WrenchClosure {
@@ -56,6 +61,7 @@ impl WrenchClosure {
         WrenchClosure {
             robot: robot.clone(),
             with_weight: false,
+            point_mass: is_point_mass(robot),
         }
     }
 
@@ -66,6 +72,7 @@ impl WrenchClosure {
         WrenchClosure {
             robot: robot.clone(),
             with_weight: true,
+            point_mass: is_point_mass(robot),
         }
     }
 
@@ -98,7 +105,7 @@ impl Constraint for WrenchClosure {
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
         let columns = self.columns(region);
         let m = columns.len();
-        if m <= 6 {
+        if m <= 6 || self.point_mass {
             return Verdict::Outside;
         }
         let mid = DMatrix::from_fn(6, m, |k, i| columns[i][k].mid());
@@ -150,5 +157,49 @@ impl Constraint for WrenchClosure {
             }
         }
         Verdict::Undetermined
+    }
+
+    fn culprit(&self, _region: &[Interval]) -> Option<String> {
+        let few = self.robot.n_cables() + usize::from(self.with_weight) <= 6;
+        if self.point_mass {
+            Some("a point mass: the moment rows of the wrench matrix are zero (rank 3)".into())
+        } else if few {
+            Some("six columns or fewer cannot span the wrenches positively".into())
+        } else {
+            None
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::{parse_robot, Document};
+
+    #[test]
+    fn a_point_mass_has_no_wrench_closure_anywhere() {
+        // Eight cables from the corners of a cube to one point: the moment
+        // rows are zero, so the rank is 3 (the LP alone never decides).
+        let mut text = String::from("[platform]\nmass = 1.0\n[cable_defaults]\n");
+        text += "platform_point = [0.0, 0.0, 0.0]\nexit_point_tolerance = 0.01\n";
+        text += "length_min = 0.1\nlength_max = 5.0\n";
+        for k in 0..8 {
+            let corner = [k & 1, (k >> 1) & 1, k >> 2].map(|b| f64::from(b) * 2.0 - 1.0);
+            text += &format!("[[cable]]\nexit_point = {corner:?}\n");
+        }
+        let robot =
+            parse_robot(&Document::from_text(std::path::Path::new("t.toml"), &text)).unwrap();
+        for closure in [
+            WrenchClosure::new(&robot),
+            WrenchClosure::static_equilibrium_closed(&robot),
+        ] {
+            let mut region: Vec<Interval> = [0.1, -0.2, 0.0, 0.0, 0.0, 0.0]
+                .iter()
+                .map(|&x| Interval::new(x - 0.1, x + 0.1))
+                .collect();
+            region[3..].fill(Interval::new(-0.1, 0.1));
+            assert_eq!(closure.evaluate(&mut region), Verdict::Outside);
+            assert!(closure.culprit(&region).unwrap().contains("point mass"));
+        }
     }
 }

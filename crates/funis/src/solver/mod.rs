@@ -13,6 +13,6 @@ pub use bisection::{choose_dimension, is_small, Bisection, Measure};
 pub use constraint::{Constraint, UnknownName, Verdict};
 pub use hc4::{Expr, ExprBuilder, NodeId, Revision, MAX_NODES};
 pub use partition::check_partition;
-pub use pave::{pave, pave_resume, refine, PaveSettings, Problem, Progress, Traversal};
+pub use pave::{pave, pave_resume, refine, PaveSettings, Problem, Progress, Traversal, FRONTIER};
 pub use paving::{BoxTable, Counts, OutsideBox, Paving, PendingBox, Status, Volumes};
 pub use shaving::shave;

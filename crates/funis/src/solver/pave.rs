@@ -1,10 +1,19 @@
 //! The branch-and-prune paver (thesis Algo. 2.1 and 2.2, SPEC 2.2–2.5).
 //!
-//! Boxes are processed depth first in batches of a fixed size; the boxes of a
-//! batch are evaluated in parallel with rayon and their outcomes applied in
-//! batch order. Because the batch size does not depend on the number of
-//! threads, the paving, the witness and every count are the same with one
-//! thread or many.
+//! Boxes are processed in batches of a fixed size; the boxes of a batch are
+//! evaluated in parallel with rayon and their outcomes applied in batch
+//! order. Because the batch size does not depend on the number of threads,
+//! the paving, the witness and every count are the same with one thread or
+//! many.
+//!
+//! The order is breadth first (the oldest, largest pending boxes first) while
+//! fewer than [`FRONTIER`] boxes are pending, depth first (the newest first)
+//! beyond: a run stopped by a budget has then decided boxes spread over the
+//! whole workspace, not one corner of it, and memory stays bounded by the
+//! frontier plus the depth of the tree. The next batch is a function of the
+//! pending boxes alone, so a resumed run processes the batches of an
+//! uninterrupted one, and a complete paving holds the same boxes in any
+//! order.
 //!
 //! The paver computes; it stores nothing. Its caller sees the paving after
 //! every batch ([`Progress::paving`]) and writes checkpoints if it wants
@@ -19,6 +28,10 @@ use crate::interval::IntervalBox;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
+
+/// Pending boxes below which the paver goes breadth first (see the module
+/// documentation): 16 384 boxes, a few megabytes in memory and checkpoints.
+pub const FRONTIER: usize = 16_384;
 
 /// Goal of the traversal (thesis 2.1.6).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -148,6 +161,8 @@ pub struct Progress<'a> {
 pub struct Problem<'a> {
     constraints: Vec<(usize, &'a dyn Constraint)>,
     names: Vec<String>,
+    /// Per constraint (index order), the bits its proof of inside sets.
+    proves: Vec<u64>,
 }
 
 impl<'a> Problem<'a> {
@@ -164,10 +179,29 @@ impl<'a> Problem<'a> {
         let mut ordered: Vec<(usize, &dyn Constraint)> =
             constraints.into_iter().enumerate().collect();
         ordered.sort_by_key(|(i, c)| (c.cost(), *i));
+        let proves = (0..ordered.len()).map(|i| 1 << i).collect();
         Problem {
             constraints: ordered,
             names,
+            proves,
         }
+    }
+
+    /// The same problem where constraint `i` proven inside a box proves
+    /// constraint `j` inside it too, for every `(i, j)` of `pairs` (indices as
+    /// given to [`Problem::new`]; `crate::constraints::implications` gives
+    /// them): `j` is then not evaluated on that box or its children.
+    ///
+    /// # Panics
+    ///
+    /// If an index is out of range.
+    #[must_use]
+    pub fn with_implications(mut self, pairs: &[(usize, usize)]) -> Problem<'a> {
+        for &(i, j) in pairs {
+            assert!(j < self.proves.len(), "constraint {j} out of range");
+            self.proves[i] |= 1 << j;
+        }
+        self
     }
 
     /// Constraint names in index order.
@@ -212,7 +246,7 @@ fn process(problem: &Problem<'_>, settings: &PaveSettings, item: &PendingBox) ->
                     removed,
                 );
             }
-            Verdict::Inside => proven |= 1 << index,
+            Verdict::Inside => proven |= problem.proves[index],
             Verdict::Undetermined if settings.shaving_slices > 0 => {
                 shave(
                     constraint,
@@ -317,10 +351,18 @@ pub fn pave_resume(
         // Whole batches only, so that a run stopped by a budget and resumed
         // processes exactly the batches of an uninterrupted run.
         let take = batch_size.min(paving.pending.len());
-        let batch: Vec<PendingBox> = paving.pending.split_off(paving.pending.len() - take);
+        let breadth_first = paving.pending.len() < FRONTIER;
+        // The batch in processing order: the front of the queue, or the top
+        // of the stack (the end of the vector) downwards.
+        let batch: Vec<PendingBox> = if breadth_first {
+            paving.pending.drain(..take).collect()
+        } else {
+            let mut top = paving.pending.split_off(paving.pending.len() - take);
+            top.reverse();
+            top
+        };
         let outcomes: Vec<Outcome> = batch
             .par_iter()
-            .rev()
             .map(|item| process(problem, settings, item))
             .collect();
         paving.evaluated += take as u64;
@@ -355,11 +397,19 @@ pub fn pave_resume(
                 paving.outside.push(r);
             }
         }
-        // Depth first: the first box of the batch must be processed next, so
-        // its children go on top of the stack (pushed last).
-        for (a, b) in children.into_iter().rev() {
-            paving.pending.push(b);
-            paving.pending.push(a);
+        if breadth_first {
+            // At the back of the queue, in batch order.
+            for (a, b) in children {
+                paving.pending.push(a);
+                paving.pending.push(b);
+            }
+        } else {
+            // The first box of the batch must be processed next, so its
+            // children go on top of the stack (pushed last).
+            for (a, b) in children.into_iter().rev() {
+                paving.pending.push(b);
+                paving.pending.push(a);
+            }
         }
         paving.elapsed_s = elapsed_before + start.elapsed().as_secs_f64();
         if settings.traversal == Traversal::Certify && witness.is_some() {
@@ -425,8 +475,7 @@ pub fn pave(
 /// and never re-evaluated.
 #[must_use]
 pub fn refine(mut paving: Paving) -> Paving {
-    let mut boxes = std::mem::take(&mut paving.undetermined);
-    boxes.reverse();
+    let boxes = std::mem::take(&mut paving.undetermined);
     paving.pending.extend(boxes);
     paving
 }

@@ -26,6 +26,6 @@ pub(crate) use verified_lp::{
 };
 pub(crate) use wrench_matrix::{certificate_dot, icross, BoxStatics};
 pub use wrench_matrix::{
-    nominal_weight_wrench, star_wrench_matrix, weight_wrench, weight_wrench_enclosure,
-    wrench_matrix,
+    is_point_mass, nominal_weight_wrench, star_wrench_matrix, weight_wrench,
+    weight_wrench_enclosure, wrench_matrix,
 };

@@ -128,6 +128,16 @@ pub fn star_wrench_matrix(robot: &Robot, region: &[Interval]) -> Vec<[Interval; 
         .collect()
 }
 
+/// Every platform point is exactly the platform's origin (a point mass): the
+/// moments `QB_i × (A_i − Q)` of the cables are zero for every pose, so the
+/// moment rows of the wrench matrix are (their enclosures, rounded outward,
+/// are not exactly zero: the geometry says it).
+#[must_use]
+pub fn is_point_mass(robot: &Robot) -> bool {
+    let exact_zero = |v: &IVec3| v.0.iter().all(|x| x.lo() == 0.0 && x.hi() == 0.0);
+    robot.cables.iter().all(|c| exact_zero(&c.platform_point))
+}
+
 /// Enclosure of the platform weight's wrench (N, N·m about Q, world frame)
 /// over a pose box and the uncertain mass, centre of mass and gravity.
 #[must_use]
