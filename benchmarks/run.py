@@ -206,10 +206,13 @@ def statics_jobs_benchmark(baseline: str | None = None) -> list[str]:
         "|---|---|---|---|---|---|---|---|",
     ]
     compared = []
+    margins = []
     for name in jobs:
         print(f"  job {name}", file=sys.stderr)
         job = funis.Job.from_file(ROOT / "examples" / f"{name}.toml")
+        t = time.perf_counter()
         a = funis.analyze(job)
+        wall = time.perf_counter() - t
         task = job.to_dict()["task"]
         vertices = max((2 ** sum(1 for x in c["wrench"] if x[0] != x[1]) for c in task["constraints"]
                         if c["kind"] == "wfw"), default=1)
@@ -220,11 +223,23 @@ def statics_jobs_benchmark(baseline: str | None = None) -> list[str]:
         lines.append(f"| `{name}.toml` | {a.verdict} | {a.time_s:.2f} s | {a.counts['evaluated']:,} | "
                      f"{100 * v['inside'] / total:.2f} % | {100 * v['outside'] / total:.2f} % | "
                      f"{100 * a.undetermined_fraction:.2f} % | {100 * truth:.1f} % ({n} poses) |")
+        if a.margins:
+            t = time.perf_counter()
+            funis.analyze(job.with_settings(margins=False))
+            without = time.perf_counter() - t
+            shown = "; ".join(f"{m['constraint']} ≥ {m['min']:.3g} {m['unit']} (half the volume ≥ {m['median']:.3g})"
+                              for m in a.margins)
+            margins.append(f"| `{name}.toml` | {shown} | {without:.2f} s | {wall:.2f} s | × {wall / without:.2f} |")
         if baseline:
             b = baseline_analysis(baseline, ROOT / "examples" / f"{name}.toml")
             compared.append(f"| `{name}.toml` | {b['verdict']}, {100 * b['inside']:.2f} %, {b['time_s']:.2f} s | "
                             f"{a.verdict}, {100 * v['inside'] / total:.2f} %, {a.time_s:.2f} s | "
                             f"× {a.time_s / max(b['time_s'], 1e-9):.2f} |")
+    lines += ["", "Margins of the inside boxes (proven lower bounds: tensions from their limits, chord lengths "
+              "from theirs), over every inside box and over half their volume, and what computing them costs: "
+              "the whole `funis.analyze` call (paving, counterexample search, margins) with "
+              "`margins=False` and with margins, in this run:", "",
+              "| job | margins | analyze without | with | ratio |", "|---|---|---|---|---|", *margins]
     if compared:
         lines += ["", f"The same jobs analysed in this run by a baseline install (`{baseline}`, "
                   "`--baseline`):", "",

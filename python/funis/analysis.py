@@ -128,16 +128,23 @@ class Job:
         max_time_s: float | None = None,
         traversal: Traversal | None = None,
         counterexamples: int | None = None,
+        margins: bool | None = None,
         output_dir: str | PathLike[str] | None = None,
     ) -> Job:
         """A copy with other settings (ε in m and rad, budgets, ``"certify"``/``"exhaustive"``, the
-        candidates of the counterexample search, output folder)."""
+        candidates of the counterexample search, whether to bound the margins of the inside boxes,
+        output folder)."""
         return Job(
             self._native.with_settings(
                 eps_position, eps_orientation, max_boxes, max_time_s, traversal, counterexamples,
-                None if output_dir is None else str(output_dir),
+                margins, None if output_dir is None else str(output_dir),
             )
         )
+
+
+def _margin_key(names: list[str], k: int) -> str:
+    """Constraint ``k``'s name, with its index where another constraint has the same name."""
+    return names[k] if names.count(names[k]) == 1 else f"{names[k]}_{k}"
 
 
 @dataclass
@@ -173,6 +180,17 @@ class Analysis:
         "obstacle/exit_point" | "workspace/exit_point", "cable": i or None (0-based), "constraint":
         k or None (the obstacle's constraint, 0-based), "contact": "meets" | "undetermined"}``. One
         that meets makes the verdict invalid; an undetermined one keeps it from being valid.
+    margins : list of dict
+        Per constraint that reports margins (the statics ones: the smallest distance of the
+        tensions to their limits, N; ``cable_length``: of the chord lengths to theirs, m) and has
+        inside boxes: ``{"constraint": name, "unit": "N" | "m", "min": bound, "median": bound}``:
+        lower bounds proven over every inside box (``min``) and over at least half of their volume
+        (``median``): how robust the verdict is.
+    inside_margins : dict of str to ndarray
+        The same per inside box (the first ``counts["inside"]`` rows of ``boxes``), by constraint
+        name (with ``_<index>`` where two constraints have the same name).
+    margin_units : dict of str to str
+        The unit of each, by the same keys.
     """
 
     verdict: str
@@ -185,6 +203,9 @@ class Analysis:
     boxes: Boxes
     design: list[dict[str, Any]] = field(default_factory=list)
     counterexample: dict[str, Any] | None = None
+    margins: list[dict[str, Any]] = field(default_factory=list)
+    inside_margins: dict[str, np.ndarray] = field(default_factory=dict)
+    margin_units: dict[str, str] = field(default_factory=dict)
     extra: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
@@ -195,6 +216,9 @@ class Analysis:
             verdict=s["verdict"], witness=s["witness"], status=s["status"], counts=s["counts"],
             volumes=s["volumes"], time_s=s["time_s"], constraints=s["constraints"],
             boxes=Boxes(lo, hi, status, constraint), design=s["design"], counterexample=s["counterexample"],
+            margins=s["margins"],
+            inside_margins={_margin_key(s["constraints"], k): values for k, _, values in native.margins()},
+            margin_units={_margin_key(s["constraints"], k): unit for k, unit, _ in native.margins()},
         )
 
     @property
@@ -218,6 +242,7 @@ class Analysis:
             "constraints": self.constraints,
             "design": self.design,
             "counterexample": self.counterexample,
+            "margins": self.margins,
             **self.extra,
         }
 
@@ -225,13 +250,20 @@ class Analysis:
              robot: Robot | None = None) -> None:
         """Write the summary (JSON) and every box (NPZ), each atomically.
 
-        The NPZ holds ``lo``, ``hi``, ``status``, ``constraint``, ``constraint_names`` and, with a
-        robot, its nominal ``exit_points`` (for plots); the JSON names it as ``boxes_file``.
+        The NPZ holds ``lo``, ``hi``, ``status``, ``constraint``, ``constraint_names``, a
+        ``margin_<constraint>`` array per constraint with margins (one value per box, NaN where the
+        box is not inside; ``margin_units`` holds ``"<constraint>:<unit>"``) and, with a robot, its
+        nominal ``exit_points`` (for plots); the JSON names it as ``boxes_file``.
         """
         arrays: dict[str, np.ndarray] = {
             "lo": self.boxes.lo, "hi": self.boxes.hi, "status": self.boxes.status,
             "constraint": self.boxes.constraint, "constraint_names": np.array(self.constraints),
         }
+        for name, values in self.inside_margins.items():
+            column = np.full(len(self.boxes.status), np.nan)
+            column[: len(values)] = values
+            arrays[f"margin_{name}"] = column
+        arrays["margin_units"] = np.array([f"{name}:{unit}" for name, unit in self.margin_units.items()])
         if robot is not None:
             arrays["exit_points"] = robot.nominal_points()[0]
         write_npz_atomically(Path(boxes_file), **arrays)

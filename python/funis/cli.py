@@ -376,6 +376,11 @@ def _report(name: str, result: Analysis, files: list[Path], console: Console, ro
                       + (f": {w['culprit']}" if w.get("culprit") else ""))
     if result.counterexample:
         _report_counterexample(result.counterexample, robot, console)
+    for m in result.margins:
+        what = "chord lengths from their limits" if m["unit"] == "m" else "tensions from their limits"
+        console.print(f"  margin: [green]{m['constraint']}[/green] keeps the {what} by at least "
+                      f"{m['min']:.4g} {m['unit']} over every inside box, {m['median']:.4g} {m['unit']} "
+                      "over half their volume")
     for d in result.design:
         what = d["kind"].replace("workspace", "required workspace").replace("exit_point", "exit-point box")
         where = "".join([f" of cable {d['cable'] + 1}" if d["cable"] is not None else "",
@@ -394,7 +399,8 @@ def cmd_analyze(args: argparse.Namespace) -> int:
         eps_ori = math.radians(eps_deg)
     job = job.with_settings(eps_position=eps_pos, eps_orientation=eps_ori, max_boxes=args.max_boxes,
                             max_time_s=args.max_time, traversal=args.traversal,
-                            counterexamples=args.counterexamples, output_dir=args.out)
+                            counterexamples=args.counterexamples,
+                            margins=False if args.no_margins else None, output_dir=args.out)
     result_file, boxes_file = job.output_dir / "result.json", job.output_dir / "boxes.npz"
     # One run at a time per output folder, from the checkpoint to the result files.
     with output_lock(job.output_dir):
@@ -445,7 +451,8 @@ def cmd_pave(args: argparse.Namespace) -> int:
 def cmd_plot(args: argparse.Namespace) -> int:
     from .plot import plot_paving
 
-    path = plot_paving(args.result, args.out, axes=args.axes, slice_at=args.slice, title=args.title)
+    path = plot_paving(args.result, args.out, axes=args.axes, slice_at=args.slice, title=args.title,
+                       margin=args.margin)
     print(f"wrote {path}")
     return 0
 
@@ -538,6 +545,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--counterexamples", type=_count, metavar="N",
                    help="when undetermined, try N robots within the tolerances and poses as proven counterexamples "
                         "(verdict not certifiable); default 256, 0: none")
+    p.add_argument("--no-margins", action="store_true",
+                   help="do not bound the margins of the inside boxes (tensions from their limits, N; chord "
+                        "lengths from theirs, m): about one more evaluation per inside box")
     run_options(p)
     p.set_defaults(run=cmd_analyze)
 
@@ -560,6 +570,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--axes", default="x,y", help="the two pose coordinates to draw (default x,y)")
     p.add_argument("--slice", metavar="NAME=VALUE,...",
                    help="where to cut the other coordinates (m, rad; e.g. z=-21,roll=7.5deg); default: their middle")
+    p.add_argument("--margin", metavar="CONSTRAINT",
+                   help="colour the inside boxes by this constraint's proven margin (sew, wfw: N; cable_length: m)")
     p.add_argument("--title", help="title of the figure")
     p.add_argument("--out", required=True, help="image file (.png, .svg, .pdf)")
     p.set_defaults(run=cmd_plot)

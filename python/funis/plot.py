@@ -47,6 +47,7 @@ def plot_paving(
     axes: str = "x,y",
     slice_at: str | None = None,
     title: str | None = None,
+    margin: str | None = None,
 ) -> Path:
     """Draw the boxes of a paving that contain the slice point, projected on two pose coordinates.
 
@@ -62,6 +63,9 @@ def plot_paving(
         Values of the other coordinates, e.g. ``"z=-21,roll=7.5deg"``; default: the middle of the
         paved box.
     title : str, optional
+    margin : str, optional
+        A constraint whose margins colour the inside boxes (``"sew"``, ``"wfw"``, ``"cable_length"``:
+        the proven lower bound per box, N or m), as saved by an analysis.
 
     Returns
     -------
@@ -77,6 +81,13 @@ def plot_paving(
 
     data = load_boxes(result)
     lo, hi, status = data["lo"], data["hi"], data["status"]
+    shade = None
+    if margin is not None:
+        saved = sorted(k.removeprefix("margin_") for k in data if k.startswith("margin_") and k != "margin_units")
+        if f"margin_{margin}" not in data:
+            raise InvalidArgumentError(f"--margin: no margins of {margin!r} in {result} (saved: "
+                                       f"{', '.join(saved) or 'none: analyze with margins'})")
+        shade = data[f"margin_{margin}"]
     names = [a.strip() for a in axes.split(",")]
     if len(names) != 2 or any(n not in POSE_NAMES for n in names) or names[0] == names[1]:
         raise InvalidArgumentError(f"--axes: two different names among {', '.join(POSE_NAMES)}, got {axes!r}")
@@ -98,7 +109,16 @@ def plot_paving(
             Rectangle((low[a] * scale[0], low[b] * scale[1]), (h[a] - low[a]) * scale[0], (h[b] - low[b]) * scale[1])
             for low, h in zip(lo[sel], hi[sel], strict=True)
         ]
-        ax.add_collection(PatchCollection(rects, facecolor=COLOURS[code], edgecolor="black", linewidth=0.15, alpha=0.9))
+        if code == INSIDE and shade is not None:
+            boxes = PatchCollection(rects, cmap="viridis", edgecolor="black", linewidth=0.15, alpha=0.9)
+            boxes.set_array(shade[sel])
+            ax.add_collection(boxes)
+            units = dict(u.split(":", 1) for u in data.get("margin_units", []))
+            unit_of = units.get(margin or "", "")
+            fig.colorbar(boxes, ax=ax, location="bottom", pad=0.12, shrink=0.7, label=f"{margin} margin, proven lower bound ({unit_of})")
+        else:
+            ax.add_collection(PatchCollection(rects, facecolor=COLOURS[code], edgecolor="black", linewidth=0.15,
+                                              alpha=0.9))
         handles.append(Patch(facecolor=COLOURS[code], edgecolor="black", label=f"{LABELS[code]} ({int(sel.sum()):,})"))
     xs: list[float] = []
     ys: list[float] = []

@@ -156,9 +156,23 @@ def test_statics_jobs_of_the_suspended_examples(tmp_path) -> None:
         d = json.loads(run("analyze", f"examples/cogiro/{kind}.toml", "--json", "--out", str(tmp_path / kind),
                            check_code=0).stdout)
         assert d["verdict"] == "valid" and d["constraints"][-1] == kind
+        # Margins: lengths (m) and tensions (N) for SEW, none for SECW (scale-free).
+        margins = {m["constraint"]: m for m in d["margins"]}
+        assert margins["cable_length"]["unit"] == "m" and margins["cable_length"]["min"] > 0
+        assert (kind == "sew") == ("sew" in margins)
     d = json.loads(run("analyze", "examples/thesis6/secw.toml", "--json", "--out", str(tmp_path / "t6"),
                        check_code=1).stdout)
     assert d["status"] == "complete" and d["counts"]["inside"] > 0 and d["counts"]["outside"] == 0
+    # The summary states the margin; --no-margins leaves it out.
+    out = run("analyze", "examples/thesis6/sew.toml", "--no-progress", "--out", str(tmp_path / "m")).stdout
+    assert "margin: sew keeps the tensions from their limits by at least" in " ".join(out.split())
+    run("plot", str(tmp_path / "m"), "--margin", "sew", "--out", str(tmp_path / "m.png"), check_code=0)
+    assert (tmp_path / "m.png").stat().st_size > 0
+    p = run("plot", str(tmp_path / "m"), "--margin", "wfw", "--out", str(tmp_path / "x.png"), check_code=2)
+    assert "saved: sew" in p.stderr and "Traceback" not in p.stderr
+    d = json.loads(run("analyze", "examples/thesis6/sew.toml", "--json", "--no-margins", "--out",
+                       str(tmp_path / "n")).stdout)
+    assert d["margins"] == []
 
 
 def test_catenary_ik_fk_and_plot(tmp_path) -> None:

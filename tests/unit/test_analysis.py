@@ -31,6 +31,22 @@ def test_statics_jobs(tmp_path) -> None:
     assert above.tolist() == [0, 1]
 
 
+def test_margins_of_the_inside_boxes(tmp_path) -> None:
+    # thesis6's SEW: a bound per inside box, saved with the boxes (NaN elsewhere).
+    job = job_in(tmp_path, "thesis6/sew.toml")
+    r = funis.analyze(job)
+    (m,) = r.margins
+    assert m["constraint"] == "sew" and m["unit"] == "N" and 0 <= m["min"] <= m["median"]
+    values = r.inside_margins["sew"]
+    assert len(values) == r.counts["inside"] and values.min() == m["min"]
+    r.save(tmp_path / "r.json", tmp_path / "b.npz")
+    data = funis.load_boxes(tmp_path / "b.npz")
+    inside = data["status"] == funis.analysis.INSIDE
+    np.testing.assert_array_equal(data["margin_sew"][inside], values)
+    assert np.isnan(data["margin_sew"][~inside]).all()
+    assert funis.analyze(job.with_settings(margins=False)).margins == []
+
+
 def test_volumes_partition_the_workspace(tmp_path) -> None:
     r = funis.analyze(job_in(tmp_path))
     v = r.volumes

@@ -50,8 +50,8 @@ impl PyJob {
 
     /// A copy with other settings: ε (`eps_position` m, `eps_orientation`
     /// rad), box and time budgets, traversal, candidates of the
-    /// counterexample search, output folder.
-    #[pyo3(signature = (eps_position=None, eps_orientation=None, max_boxes=None, max_time_s=None, traversal=None, counterexamples=None, output_dir=None))]
+    /// counterexample search, margins of the inside boxes, output folder.
+    #[pyo3(signature = (eps_position=None, eps_orientation=None, max_boxes=None, max_time_s=None, traversal=None, counterexamples=None, margins=None, output_dir=None))]
     #[allow(clippy::too_many_arguments)] // Python's keyword arguments, one per setting
     fn with_settings(
         &self,
@@ -61,6 +61,7 @@ impl PyJob {
         max_time_s: Option<f64>,
         traversal: Option<&str>,
         counterexamples: Option<u32>,
+        margins: Option<bool>,
         output_dir: Option<PathBuf>,
     ) -> PyResult<PyJob> {
         let traversal = traversal
@@ -73,6 +74,7 @@ impl PyJob {
             max_time_s,
             traversal,
             counterexamples,
+            margins,
             output_dir,
         })))
     }
@@ -116,6 +118,22 @@ impl PyAnalysis {
             PyArray1::from_vec(py, status),
             PyArray1::from_vec(py, constraint),
         ))
+    }
+
+    /// The margins of the inside boxes: `[(constraint index, unit, values)]`,
+    /// one value per inside box (the first rows of `boxes`).
+    fn margins<'py>(&self, py: Python<'py>) -> Vec<(usize, String, Bound<'py, PyArray1<f64>>)> {
+        self.0
+            .margins
+            .iter()
+            .map(|m| {
+                (
+                    m.constraint,
+                    m.unit.clone(),
+                    PyArray1::from_slice(py, &m.inside),
+                )
+            })
+            .collect()
     }
 }
 

@@ -22,12 +22,27 @@ fn sample(robot: &Robot, rng: &mut Rng) -> Robot {
     r
 }
 
+/// The SEW paving of `robot` over `region`, sampled; at the points of inside
+/// boxes the weight is also held with every tension at least the box's
+/// margin (`funis::analysis::inside_margins`, less 1e-9 relative slack for
+/// the float LP).
 fn check(robot: &Robot, region: IntervalBox, eps: Vec<f64>, seed: u64) {
-    let paving = complete_paving(&StaticEquilibrium::new(robot), region, eps);
+    let sew = StaticEquilibrium::new(robot);
+    let paving = complete_paving(&sew, region, eps);
+    let margins = funis::analysis::inside_margins(&[&sew], &paving);
+    let margins = &margins[0].inside;
+    assert!(margins.iter().any(|&m| m > 0.0));
     let mut rng = Rng(seed);
     for k in 0..10_000 {
-        let r = sample(robot, &mut rng);
+        let mut r = sample(robot, &mut rng);
         let (region, pose, expected) = paving_sample(&paving, k, &mut rng);
+        if expected {
+            let index = paving.inside.iter().position(|b| b == region).unwrap();
+            let margin = margins[index] * (1.0 - 1e-9) - 1e-9;
+            for c in &mut r.cables {
+                c.tension_min = Some(Interval::point(margin.max(0.0)));
+            }
+        }
         let d = tension_distribution(&r, pose, [0.0; 6], TensionMethod::LpSum);
         assert_eq!(
             d.feasible, expected,
@@ -153,11 +168,25 @@ fn wfw_paving_of_ipanema2_with_a_full_wrench_box_is_sound() {
     // A slab across the border of the WFW (x from the centre to the frame).
     let region = common::position_box((0.0, 4.0), (-1.0, 1.0), (2.75, 3.25));
     let paving = complete_paving(&wfw, region, vec![0.25, 0.25, 0.25, 1.0, 1.0, 1.0]);
+    // Inside, with the limits moved in by the box's margin (less 1e-9
+    // relative slack for the float LPs).
+    let margins = funis::analysis::inside_margins(&[&wfw], &paving);
+    let margins = &margins[0].inside;
+    assert!(margins.iter().filter(|&&m| m > 1.0).count() * 2 > margins.len());
     let mut rng = Rng(43);
     for k in 0..10_000 {
         let (b, pose, expected) = paving_sample(&paving, k, &mut rng);
+        let mut r = robot.clone();
+        if expected {
+            let index = paving.inside.iter().position(|x| x == b).unwrap();
+            let m = Interval::point(margins[index] * (1.0 - 1e-9));
+            for c in &mut r.cables {
+                c.tension_min = Some(c.tension_min.unwrap_or(Interval::ZERO) + m);
+                c.tension_max = c.tension_max.map(|t| t - m);
+            }
+        }
         assert_eq!(
-            balances_every_vertex(&robot, pose, half),
+            balances_every_vertex(&r, pose, half),
             expected,
             "box {b:?} at pose {pose:?}"
         );
@@ -229,13 +258,15 @@ fn six_cable_tensions(robot: &Robot, pose: [f64; 6], applied: [f64; 6]) -> Optio
 /// across the border of thesis6's workspaces (half-widths from 0.1 mm to
 /// 5 cm and 0.003° to 1.5°), holds its verdict at poses and robots drawn in
 /// it (half of them at vertices), by the plain float solve above with the
-/// cable-weight bound τ ≥ μ0·g·ρ for WFW.
+/// cable-weight bound τ ≥ μ0·g·ρ for WFW. On inside boxes the tensions also
+/// keep the constraint's margin ([`funis::solver::Constraint::margin`]).
 #[test]
 fn six_cable_statics_decisions_hold_at_sampled_points() {
     use funis::constraints::WrenchFeasible;
     use funis::solver::{Constraint, Verdict};
     let wrench_half = [5.0, 5.0, 0.0, 0.0, 0.0, 0.0];
     let mut decided = [[0usize; 2]; 2];
+    let mut margins: [Vec<f64>; 2] = Default::default();
     for (file, seed) in [
         ("thesis6/robot_surveyed.toml", 51),
         ("thesis6/robot.toml", 52),
@@ -266,6 +297,17 @@ fn six_cable_statics_decisions_hold_at_sampled_points() {
                 }
                 let inside = verdict == Verdict::Inside;
                 decided[index][usize::from(inside)] += 1;
+                // Inside: every tension is at least this far from its lower
+                // limit (no upper limits here; checked with 1e-9 relative
+                // slack for the float solve).
+                let margin = if inside {
+                    let m = constraint.margin(&region).unwrap();
+                    assert!(m >= 0.0);
+                    margins[index].push(m);
+                    m
+                } else {
+                    0.0
+                };
                 for s in 0..8 {
                     let r = point_robot(&robot, &mut rng);
                     let pose: [f64; 6] = std::array::from_fn(|k| {
@@ -304,7 +346,11 @@ fn six_cable_statics_decisions_hold_at_sampled_points() {
                             } else {
                                 0.0
                             };
-                            *t >= bound
+                            if inside {
+                                *t >= bound + margin - 1e-9 * t.abs().max(1.0)
+                            } else {
+                                *t >= bound
+                            }
                         })
                     };
                     let holds = if index == 0 {
@@ -322,11 +368,20 @@ fn six_cable_statics_decisions_hold_at_sampled_points() {
             }
         }
     }
-    // Both verdicts of both constraints were exercised.
+    // Both verdicts of both constraints were exercised, and most inside
+    // boxes have a positive margin.
     assert!(
         decided.iter().flatten().all(|&n| n >= 20),
         "decided (outside, inside) per constraint: {decided:?}"
     );
+    for m in &margins {
+        let positive = m.iter().filter(|&&x| x > 0.0).count();
+        assert!(
+            2 * positive > m.len(),
+            "{positive} of {} margins positive",
+            m.len()
+        );
+    }
 }
 
 /// A constraint evaluated before all others (cost 0), to test what its

@@ -5,10 +5,12 @@
 //! (`counterexample.rs`). It computes and stores nothing: the caller
 //! (`crate::job`) writes checkpoints and results.
 
-use super::{conclude, find_counterexample, Analysis, AnalysisError, AnalysisVerdict, Task};
+use super::{
+    conclude, find_counterexample, inside_margins, Analysis, AnalysisError, AnalysisVerdict, Task,
+};
 use crate::constraints::implications;
 use crate::interval::IntervalBox;
-use crate::solver::{pave_resume, PaveSettings, Paving, Problem, Progress, Status};
+use crate::solver::{pave_resume, Constraint, PaveSettings, Paving, Problem, Progress, Status};
 
 /// Decides `task` with `settings` (ε one per dimension of its box), from
 /// scratch or continuing `start` (a paving of the same task: the caller
@@ -40,6 +42,10 @@ pub fn analyze(
     let design = task.design_clashes()?;
     let paving = pave_resume(&problem, settings, paving, progress);
     let mut analysis = conclude(paving, design);
+    if settings.margins && analysis.paving.status != Status::Interrupted {
+        let constraints: Vec<&dyn Constraint> = built.iter().map(|b| b.as_ref()).collect();
+        analysis.margins = inside_margins(&constraints, &analysis.paving);
+    }
     analysis.culprit = analysis
         .witness
         .as_ref()

@@ -4,15 +4,18 @@
 mod analyze;
 mod counterexample;
 mod grid;
+mod margins;
 mod task;
 mod verdict;
 
 pub use analyze::analyze;
 pub use counterexample::{find_counterexample, Counterexample};
 pub use grid::{evaluate_poses, explain_pose};
+pub use margins::{inside_margins, ConstraintMargins};
 pub use task::Task;
 pub use verdict::{
-    conclude, Analysis, AnalysisVerdict, CounterexampleSummary, Summary, WitnessSummary,
+    conclude, Analysis, AnalysisVerdict, CounterexampleSummary, MarginSummary, Summary,
+    WitnessSummary,
 };
 
 use crate::robot::POSE_DIM;

@@ -40,6 +40,9 @@ pub struct Analysis {
     /// proven violated, if the verdict is not certifiable.
     #[serde(default)]
     pub counterexample: Option<Counterexample>,
+    /// The margins of the inside boxes, per constraint that reports them.
+    #[serde(default)]
+    pub margins: Vec<super::ConstraintMargins>,
     /// Every box with its status.
     pub paving: Paving,
 }
@@ -68,6 +71,22 @@ pub struct Summary {
     pub design: Vec<crate::collision::DesignClash>,
     /// The counterexample, if not certifiable.
     pub counterexample: Option<CounterexampleSummary>,
+    /// The smallest margin over the inside boxes, per constraint that
+    /// reports one and has inside boxes.
+    pub margins: Vec<MarginSummary>,
+}
+
+/// A guaranteed lower bound of a constraint's margin over every inside box.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MarginSummary {
+    /// The constraint's name.
+    pub constraint: String,
+    /// Its unit (`"N"` for tensions, `"m"` for lengths).
+    pub unit: String,
+    /// The bound: the smallest of the inside boxes' bounds.
+    pub min: f64,
+    /// The largest bound that holds over at least half the inside volume.
+    pub median: f64,
 }
 
 /// A counterexample and the name of the constraint it violates.
@@ -117,6 +136,18 @@ impl Analysis {
                 constraint: self.paving.constraint_names[c.constraint].clone(),
                 culprit: c.culprit.clone(),
             }),
+            margins: self
+                .margins
+                .iter()
+                .filter_map(|m| {
+                    Some(MarginSummary {
+                        constraint: self.paving.constraint_names[m.constraint].clone(),
+                        unit: m.unit.clone(),
+                        min: m.min()?,
+                        median: m.median(&self.paving)?,
+                    })
+                })
+                .collect(),
         }
     }
 }
@@ -150,6 +181,7 @@ pub fn conclude(paving: Paving, design: Vec<crate::collision::DesignClash>) -> A
         culprit: None,
         design,
         counterexample: None,
+        margins: Vec::new(),
         paving,
     }
 }

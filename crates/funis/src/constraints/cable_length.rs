@@ -69,6 +69,27 @@ impl Constraint for CableLength {
         "cable_length"
     }
 
+    fn margin_unit(&self) -> Option<&'static str> {
+        Some("m")
+    }
+
+    /// The smallest distance (m) of a chord length to its limits over the
+    /// box.
+    fn margin(&self, region: &[Interval]) -> Option<f64> {
+        let angles = orientation(region);
+        let margin = self.cables.iter().fold(f64::INFINITY, |acc, cable| {
+            let offset = chord_offset(&angles, &cable.exit_point, &cable.platform_point);
+            let length = self
+                .squared_length
+                .eval(&Self::inputs(region, &offset))
+                .sqrt();
+            let below = length - cable.min_sq.sqrt();
+            let above = cable.max_sq.sqrt() - length;
+            acc.min(below.lo()).min(above.lo())
+        });
+        Some(margin.max(0.0))
+    }
+
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
         debug_assert!(region.len() >= POSE_DIM);
         let angles = orientation(region);

@@ -45,8 +45,8 @@ use crate::solver::{Constraint, Verdict};
 use crate::statics::{
     centred_tensions, certificate_dot, column_dot, farkas_vector, has_full_column_rank,
     interior_solution, is_point_mass, some_outside, square_solution, strictly_within,
-    strongly_feasible, verify_centred_within, verify_interior, weight_dot, BoxStatics, IMatrix,
-    ResidualOf, WeightTerm,
+    strongly_feasible, tension_margin, verify_centred_within, verify_interior, weight_dot,
+    BoxStatics, IMatrix, ResidualOf, WeightTerm,
 };
 use nalgebra::DMatrix;
 
@@ -70,14 +70,15 @@ impl StaticEquilibrium {
 }
 
 impl StaticEquilibrium {
-    /// SEW of a point mass: the force rows, the moment rows freed by
-    /// fictitious columns (see the module documentation).
-    fn point_mass_verdict(&self, region: &[Interval]) -> Verdict {
+    /// The statics of a point mass over `region`: its moment rows zero and
+    /// freed by the fictitious columns `±e_k` after the cables' (see the
+    /// module documentation).
+    fn padded(robot: &Robot, region: &[Interval]) -> BoxStatics {
         let BoxStatics {
             mut columns,
             mut weight,
             ..
-        } = BoxStatics::new(&self.robot, region);
+        } = BoxStatics::new(robot, region);
         for c in &mut columns {
             c[3..].fill(Interval::ZERO);
         }
@@ -90,6 +91,21 @@ impl StaticEquilibrium {
             }
         }
         let mid = DMatrix::from_fn(6, columns.len(), |k, i| columns[i][k].mid());
+        BoxStatics {
+            columns,
+            weight,
+            mid,
+        }
+    }
+
+    /// SEW of a point mass: the force rows, the moment rows freed by
+    /// fictitious columns (see the module documentation).
+    fn point_mass_verdict(&self, region: &[Interval]) -> Verdict {
+        let BoxStatics {
+            columns,
+            weight,
+            mid,
+        } = Self::padded(&self.robot, region);
         let rhs = weight.map(|w| -w);
         let rhs_mid = rhs.map(Interval::mid);
         let scale = rhs_mid.iter().fold(1.0f64, |a, x| a.max(x.abs())) / mid.amax().max(1e-300);
@@ -125,6 +141,38 @@ impl Constraint for StaticEquilibrium {
 
     fn cost(&self) -> u32 {
         10
+    }
+
+    fn margin_unit(&self) -> Option<&'static str> {
+        Some("N")
+    }
+
+    /// The smallest tension (N) of tensions proven to hold the box
+    /// (`crate::statics::tension_margin`).
+    fn margin(&self, region: &[Interval]) -> Option<f64> {
+        let statics = if self.point_mass {
+            Self::padded(&self.robot, region)
+        } else {
+            BoxStatics::new(&self.robot, region)
+        };
+        let rhs = statics.weight.map(|w| -w);
+        let positive = vec![(0.0, f64::INFINITY); statics.columns.len()];
+        let of = ResidualOf {
+            robot: &self.robot,
+            region,
+            weight: WeightTerm::Weight,
+            applied: [Interval::ZERO; 6],
+        };
+        let of = (!self.point_mass).then_some(&of);
+        let m = self.robot.n_cables();
+        Some(tension_margin(
+            of,
+            m,
+            &statics.columns,
+            &rhs,
+            &statics.mid,
+            &positive,
+        ))
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
@@ -261,6 +309,7 @@ mod tests {
             .map(|&x| Interval::new(x - 0.01, x + 0.01))
             .collect();
         assert_eq!(c.evaluate(&mut region), Verdict::Inside);
+        assert!(c.margin(&region).unwrap() > 0.0, "{:?}", c.margin(&region));
     }
 
     #[test]

@@ -54,8 +54,8 @@ use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
     bounded_farkas, centred_solution, centred_tensions, certificate_dot, column_dot,
-    first_unproven_vertex, square_solution, verify_centred_within, verify_interior_within,
-    weight_dot, BoxStatics, ResidualOf, WeightTerm,
+    first_unproven_vertex, square_solution, tension_margin, verify_centred_within,
+    verify_interior_within, weight_dot, BoxStatics, ResidualOf, WeightTerm,
 };
 use nalgebra::DMatrix;
 
@@ -226,6 +226,50 @@ impl Constraint for WrenchFeasible {
 
     fn cost(&self) -> u32 {
         20
+    }
+
+    fn margin_unit(&self) -> Option<&'static str> {
+        Some("N")
+    }
+
+    /// The smallest distance (N) to their limits of tensions proven to
+    /// balance every wrench of the box (`crate::statics::tension_margin`):
+    /// for the whole wrench box at once and, with fewer than 2⁶ vertices, the
+    /// smallest over the vertices (at a fixed pose a wrench of the box is a
+    /// convex combination of vertices, balanced by the same combination of
+    /// their tensions, whose margin is at least the smallest).
+    fn margin(&self, region: &[Interval]) -> Option<f64> {
+        let m = self.robot.n_cables();
+        let BoxStatics {
+            columns,
+            weight,
+            mid,
+        } = BoxStatics::new(&self.robot, region);
+        let (narrow, _) = self.limits(&columns);
+        if m < 6 || narrow.iter().any(|l| l.0 >= l.1) {
+            return Some(0.0);
+        }
+        let margin_for = |applied: [Interval; 6]| {
+            let rhs: [Interval; 6] = std::array::from_fn(|k| -(weight[k] + applied[k]));
+            let of = ResidualOf {
+                robot: &self.robot,
+                region,
+                weight: WeightTerm::Weight,
+                applied,
+            };
+            tension_margin(Some(&of), m, &columns, &rhs, &mid, &narrow)
+        };
+        let whole = margin_for(self.wrench);
+        let vertices = self.vertices();
+        let per_vertex = if vertices.len() < 1 << 6 {
+            vertices
+                .iter()
+                .map(|v| margin_for(v.map(Interval::point)))
+                .fold(f64::INFINITY, f64::min)
+        } else {
+            0.0
+        };
+        Some(whole.max(per_vertex))
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {

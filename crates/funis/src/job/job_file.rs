@@ -128,6 +128,7 @@ fn parse_settings(
             "max_time_s",
             "batch_size",
             "counterexamples",
+            "margins",
         ])?;
         if let Some(v) = t.get("eps_position") {
             eps_position = positive(&v)?;
@@ -163,6 +164,9 @@ fn parse_settings(
         }
         if let Some(v) = t.get("counterexamples") {
             s.counterexamples = u32::try_from(v.as_u64()?).map_err(|_| v.error("too large"))?;
+        }
+        if let Some(v) = t.get("margins") {
+            s.margins = v.as_bool()?;
         }
     }
     s.eps = vec![

@@ -37,6 +37,8 @@ pub struct SettingsChange {
     pub traversal: Option<Traversal>,
     /// Candidates of the counterexample search.
     pub counterexamples: Option<u32>,
+    /// Whether to bound the margins of the inside boxes.
+    pub margins: Option<bool>,
     /// The output folder (and the checkpoint in it).
     pub output_dir: Option<PathBuf>,
 }
@@ -115,6 +117,7 @@ impl Job {
         s.max_time_s = change.max_time_s.or(s.max_time_s);
         s.traversal = change.traversal.unwrap_or(s.traversal);
         s.counterexamples = change.counterexamples.unwrap_or(s.counterexamples);
+        s.margins = change.margins.unwrap_or(s.margins);
         if let Some(dir) = change.output_dir {
             job.checkpoint = Some(dir.join("checkpoint.json"));
             job.output_dir = dir;

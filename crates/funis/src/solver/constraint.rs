@@ -75,6 +75,23 @@ pub trait Constraint: Send + Sync {
         let _ = (region, out);
     }
 
+    /// The unit of [`Constraint::margin`] (`"N"`, `"m"`), for constraints
+    /// that report one.
+    fn margin_unit(&self) -> Option<&'static str> {
+        None
+    }
+
+    /// A guaranteed lower bound, over `region` (a box on which the constraint
+    /// is proven inside), of how far from failing it is, in
+    /// [`Constraint::margin_unit`]: for the statics constraints the smallest
+    /// distance of the tensions to their limits, for the lengths the smallest
+    /// distance to theirs. 0 when no better bound is found. The default
+    /// reports none (`None`).
+    fn margin(&self, region: &[Interval]) -> Option<f64> {
+        let _ = region;
+        None
+    }
+
     /// Which part of the constraint fails or is undecided over `region`
     /// (e.g. `"cables 6 and 8"`), for witnesses and single-pose reports. The
     /// default names none.

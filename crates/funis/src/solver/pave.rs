@@ -91,6 +91,16 @@ pub struct PaveSettings {
     /// counterexamples (`crate::analysis::find_counterexample`; 0: none).
     #[serde(default = "default_counterexamples")]
     pub counterexamples: u32,
+    /// Whether an analysis bounds the margins of its inside boxes
+    /// (`crate::analysis::inside_margins`: about one more evaluation of each
+    /// statics and length constraint per inside box).
+    #[serde(default = "default_margins")]
+    pub margins: bool,
+}
+
+/// Margins by default: yes.
+fn default_margins() -> bool {
+    true
 }
 
 /// Candidates of the counterexample search by default: 256 (a few
@@ -113,6 +123,7 @@ impl PaveSettings {
             max_time_s: None,
             batch_size: 256,
             counterexamples: default_counterexamples(),
+            margins: default_margins(),
         }
     }
 }

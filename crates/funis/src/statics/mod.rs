@@ -6,6 +6,7 @@
 
 mod centred;
 mod linear_systems;
+mod margins;
 mod strong_feasibility;
 mod tension_distribution;
 mod verified_lp;
@@ -15,14 +16,16 @@ pub(crate) use centred::{centred_residual, column_dot, weight_dot, WeightTerm};
 pub use linear_systems::{
     enclose_solutions, enclose_solutions_hbr, gauss_elimination, has_full_column_rank, IMatrix,
 };
+pub(crate) use margins::tension_margin;
 pub(crate) use strong_feasibility::first_unproven_vertex;
 pub use strong_feasibility::strongly_feasible;
 pub use tension_distribution::{tension_distribution, TensionDistribution, TensionMethod};
 pub use verified_lp::is_wrench_closure_f64;
 pub(crate) use verified_lp::{
     bounded_farkas, centred_solution, centred_tensions, farkas_vector, interior_solution,
-    pivoted_columns, some_outside, square_solution, strictly_within, verified_lower_bound,
-    verify_centred_within, verify_interior, verify_interior_within, ResidualOf,
+    interior_tensions, pivoted_columns, some_outside, square_solution, strictly_within,
+    verified_lower_bound, verify_centred_within, verify_interior, verify_interior_within,
+    widest_margin_solution, ResidualOf,
 };
 pub(crate) use wrench_matrix::{certificate_dot, icross, BoxStatics};
 pub use wrench_matrix::{

@@ -55,14 +55,34 @@ pub fn first_unproven_vertex(
     rhs: &[Interval; 6],
     limits: &[(f64, f64)],
 ) -> Option<[bool; 6]> {
+    let mut failed = None;
+    for_each_vertex(columns, rhs, |choice, a, b| {
+        let point_columns = point_columns(a);
+        let rhs_point = b.map(Interval::point);
+        let proven = centred_solution(a, b, limits)
+            .is_some_and(|x| verify_interior_within(&point_columns, &rhs_point, a, &x, limits));
+        if !proven {
+            failed = Some(choice);
+        }
+        proven
+    });
+    failed
+}
+
+/// Calls `f(choice, A_y, b_y)` for each vertex system of the module
+/// documentation (rows of zero width not enumerated) until it returns
+/// `false`.
+pub(crate) fn for_each_vertex(
+    columns: &[[Interval; 6]],
+    rhs: &[Interval; 6],
+    mut f: impl FnMut([bool; 6], &DMatrix<f64>, &[f64; 6]) -> bool,
+) {
     let thick = |x: Interval| x.lo() != x.hi();
     let wide: Vec<usize> = (0..6)
         .filter(|&k| thick(rhs[k]) || columns.iter().any(|c| thick(c[k])))
         .collect();
-    let m = columns.len();
-    let mut a = DMatrix::zeros(6, m);
+    let mut a = DMatrix::zeros(6, columns.len());
     let mut b = [0.0; 6];
-    let mut point_columns = vec![[Interval::ZERO; 6]; m];
     for signs in 0u32..(1 << wide.len()) {
         let mut choice = [false; 6];
         for k in 0..6 {
@@ -73,18 +93,20 @@ pub fn first_unproven_vertex(
             choice[k] = lower_rows;
             for (i, c) in columns.iter().enumerate() {
                 a[(k, i)] = if lower_rows { c[k].lo() } else { c[k].hi() };
-                point_columns[i][k] = Interval::point(a[(k, i)]);
             }
             b[k] = if lower_rows { rhs[k].hi() } else { rhs[k].lo() };
         }
-        let rhs_point = b.map(Interval::point);
-        let proven = centred_solution(&a, &b, limits)
-            .is_some_and(|x| verify_interior_within(&point_columns, &rhs_point, &a, &x, limits));
-        if !proven {
-            return Some(choice);
+        if !f(choice, &a, &b) {
+            return;
         }
     }
-    None
+}
+
+/// The columns of a float matrix as point intervals.
+pub(crate) fn point_columns(a: &DMatrix<f64>) -> Vec<[Interval; 6]> {
+    (0..a.ncols())
+        .map(|i| std::array::from_fn(|k| Interval::point(a[(k, i)])))
+        .collect()
 }
 
 #[cfg(test)]

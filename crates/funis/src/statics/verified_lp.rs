@@ -76,6 +76,34 @@ pub(crate) fn farkas_vector(w: &DMatrix<f64>, b: &[f64], with_rhs: bool) -> Opti
     (s[mu] > 1e-9).then(|| ys.iter().map(|y| s[*y]).collect())
 }
 
+/// `T̂` with `W·T̂ = b` whose smallest distance to the limits, `s` with
+/// `lo_i + s·per_unit_i ≤ T̂_i ≤ hi_i − s·per_unit_i`, is the largest up to
+/// `cap` (a margin in the unit that `per_unit` converts from, e.g. newtons
+/// with `per_unit_i = 1/ρ_i` for star tensions), if one with `s > 0` exists.
+pub(crate) fn widest_margin_solution(
+    w: &DMatrix<f64>,
+    b: &[f64],
+    limits: &[(f64, f64)],
+    per_unit: &[f64],
+    cap: f64,
+) -> Option<Vec<f64>> {
+    let mut lp = Problem::new(OptimizationDirection::Maximize);
+    let s = lp.add_var(1.0, (0.0, cap));
+    let vars: Vec<_> = limits
+        .iter()
+        .map(|&(lo, hi)| lp.add_var(0.0, (lo, hi)))
+        .collect();
+    add_equalities(&mut lp, &vars, w, b);
+    for ((v, &(lo, hi)), &k) in vars.iter().zip(limits).zip(per_unit) {
+        lp.add_constraint([(*v, 1.0), (s, -k)], ComparisonOp::Ge, lo);
+        if hi.is_finite() {
+            lp.add_constraint([(*v, 1.0), (s, k)], ComparisonOp::Le, hi);
+        }
+    }
+    let sol = lp.solve().ok()?;
+    (sol[s] > 0.0).then(|| vars.iter().map(|v| sol[*v]).collect())
+}
+
 /// `T̂` with `W·T̂ = b` and the largest margin `s > 0` inside the limits.
 pub(crate) fn centred_solution(
     w: &DMatrix<f64>,
@@ -196,13 +224,36 @@ pub(crate) fn verify_interior_within(
     limits: &[(f64, f64)],
 ) -> bool {
     let order = pivoted_columns(mid);
-    let (basic, nonbasic) = order.split_at(6);
-    if nonbasic
+    if order[6..]
         .iter()
         .any(|&i| !(limits[i].0 <= t_hat[i] && t_hat[i] <= limits[i].1))
     {
         return false;
     }
+    let within = |t: &[Interval]| {
+        order[..6]
+            .iter()
+            .all(|&i| t[i].lo() > limits[i].0 && t[i].hi() < limits[i].1)
+    };
+    interior_tensions(columns, rhs, mid, t_hat, within).is_some_and(|t| within(&t))
+}
+
+/// The Jansson-style enclosure of tensions over the whole box: `[T]` with the
+/// non-basic entries (those after the first six of a pivoted QR of `mid`)
+/// fixed at `T̂_N` and the basic ones enclosing, for every matrix and
+/// right-hand side of the enclosures, the solution of `[W_B]·T_B = [b] −
+/// [W_N]·T̂_N`. The cheap enclosure first, the Hansen–Bliek–Rohn one
+/// (intersected with it) only when `decides` does not accept the cheap one;
+/// `None` if some `W_B` of the box may be singular.
+pub(crate) fn interior_tensions(
+    columns: &[[Interval; 6]],
+    rhs: &[Interval],
+    mid: &DMatrix<f64>,
+    t_hat: &[f64],
+    decides: impl Fn(&[Interval]) -> bool,
+) -> Option<Vec<Interval>> {
+    let order = pivoted_columns(mid);
+    let (basic, nonbasic) = order.split_at(6);
     let a_b: Vec<&[Interval]> = basic.iter().map(|&i| &columns[i][..]).collect();
     let a_b = IMatrix::from_columns(6, &a_b);
     let mut b = rhs.to_vec();
@@ -212,16 +263,25 @@ pub(crate) fn verify_interior_within(
             b[k] -= columns[i][k] * t;
         }
     }
-    let within = |x: Option<Vec<Interval>>| {
-        x.is_some_and(|x| {
-            x.iter()
-                .zip(basic)
-                .all(|(xi, &i)| xi.lo() > limits[i].0 && xi.hi() < limits[i].1)
-        })
+    let tensions = |x: &[Interval]| {
+        let mut t: Vec<Interval> = t_hat.iter().map(|&v| Interval::point(v)).collect();
+        for (xi, &i) in x.iter().zip(basic) {
+            t[i] = *xi;
+        }
+        t
     };
-    // The cheap enclosure first; the tighter Hansen–Bliek–Rohn one only when
-    // it is not enough.
-    within(enclose_solutions(&a_b, &b)) || within(enclose_solutions_hbr(&a_b, &b))
+    let cheap = enclose_solutions(&a_b, &b);
+    if let Some(t) = cheap.as_deref().map(tensions) {
+        if decides(&t) {
+            return Some(t);
+        }
+    }
+    let x = match (cheap, enclose_solutions_hbr(&a_b, &b)) {
+        (Some(x), Some(y)) => x.iter().zip(&y).map(|(u, v)| u.intersect(*v)).collect(),
+        (Some(x), None) | (None, Some(x)) => x,
+        (None, None) => return None,
+    };
+    Some(tensions(&x))
 }
 
 /// What a residual is made of, for [`centred_tensions`]: the robot and pose
