@@ -54,7 +54,7 @@ use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
     bounded_farkas, centred_solution, centred_tensions, certificate_dot, column_dot,
-    first_unproven_vertex, square_solution, tension_margin, verify_centred_within,
+    first_unproven_vertex, is_point_mass, square_solution, tension_margin, verify_centred_within,
     verify_interior_within, weight_dot, BoxStatics, ResidualOf, WeightTerm,
 };
 use nalgebra::DMatrix;
@@ -67,14 +67,29 @@ pub struct WrenchFeasible {
     robot: Robot,
     wrench: [Interval; 6],
     cable_weight: Vec<Interval>,
+    /// A point mass asked to balance applied moments (see
+    /// [`WrenchFeasible::new`]): outside everywhere.
+    unbalanced_moments: bool,
 }
 
 impl WrenchFeasible {
     /// WFW of `robot` for the applied wrench box `wrench` (N and N·m about
     /// the platform origin, world frame), the platform's weight included.
     /// Tension limits default to `[0, ∞)` where the robot gives none.
+    ///
+    /// The cables of a point mass (every platform point exactly its origin)
+    /// exert no moment at any pose, so its moment rows read `weight moment +
+    /// applied moment = 0`: a moment component of the wrench box of non-zero
+    /// width, or a non-zero one with the centre of mass at the origin (no
+    /// weight moment), is balanced at no pose — every box is outside.
     #[must_use]
     pub fn new(robot: &Robot, wrench: [Interval; 6]) -> WrenchFeasible {
+        let exact_zero = |x: &Interval| x.lo() == 0.0 && x.hi() == 0.0;
+        let centred_mass = robot.platform.centre_of_mass.0.iter().all(exact_zero);
+        let unbalanced_moments = is_point_mass(robot)
+            && wrench[3..]
+                .iter()
+                .any(|w| w.lo() < w.hi() || (centred_mass && !exact_zero(w)));
         let g = robot.gravity.norm_squared().sqrt();
         let cable_weight = robot
             .cables
@@ -85,6 +100,7 @@ impl WrenchFeasible {
             robot: robot.clone(),
             wrench,
             cable_weight,
+            unbalanced_moments,
         }
     }
 
@@ -232,6 +248,12 @@ impl Constraint for WrenchFeasible {
         Some("N")
     }
 
+    fn culprit(&self, _region: &[Interval]) -> Option<String> {
+        self.unbalanced_moments.then(|| {
+            "a point mass: its cables exert no moment, and the wrench box has moments".into()
+        })
+    }
+
     /// The smallest distance (N) to their limits of tensions proven to
     /// balance every wrench of the box (`crate::statics::tension_margin`):
     /// for the whole wrench box at once and, with fewer than 2⁶ vertices, the
@@ -273,6 +295,9 @@ impl Constraint for WrenchFeasible {
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
+        if self.unbalanced_moments {
+            return Verdict::Outside;
+        }
         let m = self.robot.n_cables();
         let BoxStatics {
             columns,
@@ -424,5 +449,34 @@ impl Constraint for WrenchFeasible {
             }
         }
         Verdict::Undetermined
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_point_mass_balances_no_applied_moment() {
+        let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/point_mass/robot.toml");
+        let robot = crate::io::read_robot(&path).unwrap();
+        let mut region: Vec<Interval> = [2.0, 1.5, 1.5]
+            .iter()
+            .map(|&x| Interval::new(x - 0.05, x + 0.05))
+            .chain([Interval::ZERO; 3])
+            .collect();
+        let mut wrench = [Interval::ZERO; 6];
+        wrench[0] = Interval::new(-1.0, 1.0);
+        assert_ne!(
+            WrenchFeasible::new(&robot, wrench).evaluate(&mut region),
+            Verdict::Outside
+        );
+        for moment in [Interval::new(-0.1, 0.1), Interval::point(0.1)] {
+            wrench[4] = moment;
+            let c = WrenchFeasible::new(&robot, wrench);
+            assert_eq!(c.evaluate(&mut region), Verdict::Outside);
+            assert!(c.culprit(&region).unwrap().contains("point mass"));
+        }
     }
 }
