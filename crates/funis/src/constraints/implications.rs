@@ -81,8 +81,7 @@ fn closes(wrench: &[Interval; 6], robot: &Robot) -> bool {
 
 /// The platform's weight is zero for every robot of the tolerances.
 fn weightless(robot: &Robot) -> bool {
-    let zero = |x: Interval| x.lo() == 0.0 && x.hi() == 0.0;
-    robot.gravity.0.iter().all(|g| zero(*g)) || zero(robot.platform.mass)
+    robot.gravity.0.iter().all(|g| *g == Interval::ZERO) || robot.platform.mass == Interval::ZERO
 }
 
 #[cfg(test)]

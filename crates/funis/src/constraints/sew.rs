@@ -63,8 +63,7 @@ impl StaticEquilibrium {
         let centre = &robot.platform.centre_of_mass;
         StaticEquilibrium {
             robot: robot.clone(),
-            point_mass: is_point_mass(robot)
-                && centre.0.iter().all(|x| x.lo() == 0.0 && x.hi() == 0.0),
+            point_mass: is_point_mass(robot) && centre.0.iter().all(|x| *x == Interval::ZERO),
         }
     }
 }
@@ -108,8 +107,7 @@ impl StaticEquilibrium {
         } = Self::padded(&self.robot, region);
         let rhs = weight.map(|w| -w);
         let rhs_mid = rhs.map(Interval::mid);
-        let scale = rhs_mid.iter().fold(1.0f64, |a, x| a.max(x.abs())) / mid.amax().max(1e-300);
-        if let Some(t_hat) = interior_solution(&mid, &rhs_mid, scale, f64::INFINITY) {
+        if let Some(t_hat) = weight_held(&mid, &rhs_mid) {
             let positive = vec![(0.0, f64::INFINITY); columns.len()];
             if verify_interior(&columns, &rhs, &mid, &t_hat)
                 || strongly_feasible(&columns, &rhs, &positive)
@@ -213,8 +211,7 @@ impl Constraint for StaticEquilibrium {
             return Verdict::Undetermined;
         }
         if m > 6 {
-            let scale = rhs_mid.iter().fold(1.0f64, |a, x| a.max(x.abs())) / mid.amax().max(1e-300);
-            if let Some(t_hat) = interior_solution(&mid, &rhs_mid, scale, f64::INFINITY) {
+            if let Some(t_hat) = weight_held(&mid, &rhs_mid) {
                 // The Jansson check of the centre's solution (cheapest), its
                 // centred form, then Rohn's 2⁶ vertex systems (exact for the
                 // interval system) when those enclosures are too wide.
@@ -247,6 +244,13 @@ impl Constraint for StaticEquilibrium {
         }
         Verdict::Undetermined
     }
+}
+
+/// Float tensions `T̂ > 0` with `mid·T̂ = rhs`, their smallest one maximised
+/// up to the scale of `rhs` over `mid` (the guide of the inside checks).
+fn weight_held(mid: &DMatrix<f64>, rhs: &[f64]) -> Option<Vec<f64>> {
+    let scale = rhs.iter().fold(1.0f64, |a, x| a.max(x.abs())) / mid.amax().max(1e-300);
+    interior_solution(mid, rhs, scale, f64::INFINITY)
 }
 
 #[cfg(test)]

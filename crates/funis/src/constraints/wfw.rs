@@ -53,7 +53,7 @@ use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
-    bounded_farkas, centred_solution, centred_tensions, certificate_dot, column_dot,
+    bounded_farkas, centred_solution, centred_tensions, certificate_dot, column_dot, column_length,
     first_unproven_vertex, is_point_mass, square_solution, tension_margin, verify_centred_within,
     verify_interior_within, weight_dot, BoxStatics, ResidualOf, WeightTerm,
 };
@@ -84,12 +84,16 @@ impl WrenchFeasible {
     /// weight moment), is balanced at no pose — every box is outside.
     #[must_use]
     pub fn new(robot: &Robot, wrench: [Interval; 6]) -> WrenchFeasible {
-        let exact_zero = |x: &Interval| x.lo() == 0.0 && x.hi() == 0.0;
-        let centred_mass = robot.platform.centre_of_mass.0.iter().all(exact_zero);
+        let centred_mass = robot
+            .platform
+            .centre_of_mass
+            .0
+            .iter()
+            .all(|x| *x == Interval::ZERO);
         let unbalanced_moments = is_point_mass(robot)
             && wrench[3..]
                 .iter()
-                .any(|w| w.lo() < w.hi() || (centred_mass && !exact_zero(w)));
+                .any(|w| w.lo() < w.hi() || (centred_mass && *w != Interval::ZERO));
         let g = robot.gravity.norm_squared().sqrt();
         let cable_weight = robot
             .cables
@@ -114,7 +118,7 @@ impl WrenchFeasible {
             .zip(&self.robot.cables)
             .zip(&self.cable_weight)
         {
-            let length = (c[0].sqr() + c[1].sqr() + c[2].sqr()).sqrt();
+            let length = column_length(c);
             let tmin = cable
                 .tension_min
                 .unwrap_or(Interval::ZERO)

@@ -27,7 +27,8 @@
 
 use super::strong_feasibility::{for_each_vertex, point_columns};
 use super::{
-    centred_tensions, interior_tensions, square_solution, widest_margin_solution, ResidualOf,
+    centred_tensions, column_length, interior_tensions, square_solution, widest_margin_solution,
+    ResidualOf,
 };
 use crate::interval::Interval;
 use nalgebra::DMatrix;
@@ -48,6 +49,8 @@ pub(crate) fn tension_margin(
     limits: &[(f64, f64)],
 ) -> f64 {
     let rhs_mid = rhs.map(Interval::mid);
+    // The largest force to balance caps the margins the LPs look for.
+    let cap = rhs_mid.iter().fold(1.0f64, |a, x| a.max(x.abs()));
     let t_hat = if columns.len() == 6 {
         square_solution(mid, &rhs_mid)
     } else {
@@ -64,7 +67,6 @@ pub(crate) fn tension_margin(
                 }
             })
             .collect();
-        let cap = rhs_mid.iter().fold(1.0f64, |a, x| a.max(x.abs()));
         widest_margin_solution(mid, &rhs_mid, limits, &per_unit, cap)
     };
     let undecided = |_: &[Interval]| false;
@@ -84,7 +86,6 @@ pub(crate) fn tension_margin(
     }
     // Too wide to enclose: Rohn's vertex systems, each solved for its widest
     // margin and checked (see the module documentation).
-    let cap = rhs_mid.iter().fold(1.0f64, |a, x| a.max(x.abs()));
     vertex_margin(columns, rhs, limits, cables, cap).max(0.0)
 }
 
@@ -102,7 +103,7 @@ fn vertex_margin(
         .iter()
         .enumerate()
         .map(|(i, c)| {
-            let length = (c[0].sqr() + c[1].sqr() + c[2].sqr()).sqrt().lo();
+            let length = column_length(c).lo();
             if i < cables && length > 0.0 {
                 1.0 / length
             } else {
@@ -139,8 +140,7 @@ fn margin_of(t: &[Interval], columns: &[[Interval; 6]], limits: &[(f64, f64)]) -
             if star.is_nan() || star <= 0.0 {
                 return -1.0;
             }
-            let length = (c[0].sqr() + c[1].sqr() + c[2].sqr()).sqrt();
-            (Interval::point(star) * Interval::point(length.lo())).lo()
+            (Interval::point(star) * Interval::point(column_length(c).lo())).lo()
         })
         .fold(f64::INFINITY, f64::min)
 }

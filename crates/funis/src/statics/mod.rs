@@ -27,7 +27,7 @@ pub(crate) use verified_lp::{
     verified_lower_bound, verify_centred_within, verify_interior, verify_interior_within,
     widest_margin_solution, ResidualOf,
 };
-pub(crate) use wrench_matrix::{certificate_dot, icross, BoxStatics};
+pub(crate) use wrench_matrix::{certificate_dot, column_length, icross, BoxStatics};
 pub use wrench_matrix::{
     is_point_mass, nominal_weight_wrench, star_wrench_matrix, weight_wrench,
     weight_wrench_enclosure, wrench_matrix,

@@ -235,7 +235,7 @@ pub(crate) fn verify_interior_within(
             .iter()
             .all(|&i| t[i].lo() > limits[i].0 && t[i].hi() < limits[i].1)
     };
-    interior_tensions(columns, rhs, mid, t_hat, within).is_some_and(|t| within(&t))
+    tensions_for_basis(columns, rhs, &order, t_hat, within).is_some_and(|t| within(&t))
 }
 
 /// The Jansson-style enclosure of tensions over the whole box: `[T]` with the
@@ -252,7 +252,17 @@ pub(crate) fn interior_tensions(
     t_hat: &[f64],
     decides: impl Fn(&[Interval]) -> bool,
 ) -> Option<Vec<Interval>> {
-    let order = pivoted_columns(mid);
+    tensions_for_basis(columns, rhs, &pivoted_columns(mid), t_hat, decides)
+}
+
+/// [`interior_tensions`] with the columns' `order` (basic ones first) given.
+fn tensions_for_basis(
+    columns: &[[Interval; 6]],
+    rhs: &[Interval],
+    order: &[usize],
+    t_hat: &[f64],
+    decides: impl Fn(&[Interval]) -> bool,
+) -> Option<Vec<Interval>> {
     let (basic, nonbasic) = order.split_at(6);
     let a_b: Vec<&[Interval]> = basic.iter().map(|&i| &columns[i][..]).collect();
     let a_b = IMatrix::from_columns(6, &a_b);
@@ -270,13 +280,25 @@ pub(crate) fn interior_tensions(
         }
         t
     };
-    let cheap = enclose_solutions(&a_b, &b);
-    if let Some(t) = cheap.as_deref().map(tensions) {
+    enclose_deciding(&a_b, &b, tensions, decides)
+}
+
+/// The solutions of `[A]·x = [b]`, mapped to tensions by `tensions`: from the
+/// cheap enclosure if `decides` accepts them, else from the Hansen–Bliek–Rohn
+/// one intersected with it; `None` if some `A` of the box may be singular.
+fn enclose_deciding(
+    a: &IMatrix,
+    b: &[Interval],
+    tensions: impl Fn(&[Interval]) -> Vec<Interval>,
+    decides: impl Fn(&[Interval]) -> bool,
+) -> Option<Vec<Interval>> {
+    let cheap = enclose_solutions(a, b);
+    if let Some(t) = cheap.as_deref().map(&tensions) {
         if decides(&t) {
             return Some(t);
         }
     }
-    let x = match (cheap, enclose_solutions_hbr(&a_b, &b)) {
+    let x = match (cheap, enclose_solutions_hbr(a, b)) {
         (Some(x), Some(y)) => x.iter().zip(&y).map(|(u, v)| u.intersect(*v)).collect(),
         (Some(x), None) | (None, Some(x)) => x,
         (None, None) => return None,
@@ -354,20 +376,7 @@ pub(crate) fn centred_tensions(
         }
         t
     };
-    // The cheap enclosure first; the Hansen–Bliek–Rohn one (intersected
-    // with it) only when it does not decide.
-    let cheap = enclose_solutions(&a_b, &minus_r);
-    if let Some(t) = cheap.as_deref().map(tensions) {
-        if decides(&t) {
-            return Some(t);
-        }
-    }
-    let d = match (cheap, enclose_solutions_hbr(&a_b, &minus_r)) {
-        (Some(d), Some(e)) => d.iter().zip(&e).map(|(x, y)| x.intersect(*y)).collect(),
-        (Some(d), None) | (None, Some(d)) => d,
-        (None, None) => return None,
-    };
-    Some(tensions(&d))
+    enclose_deciding(&a_b, &minus_r, tensions, decides)
 }
 
 /// Whether every entry of `t` lies strictly within its `limits`.

@@ -128,14 +128,22 @@ pub fn star_wrench_matrix(robot: &Robot, region: &[Interval]) -> Vec<[Interval; 
         .collect()
 }
 
+/// Enclosure of the length `ρ_i = ‖A_iB_i‖` of a star column (the norm of
+/// its force part `A_i − B_i`).
+pub(crate) fn column_length(c: &[Interval; 6]) -> Interval {
+    (c[0].sqr() + c[1].sqr() + c[2].sqr()).sqrt()
+}
+
 /// Every platform point is exactly the platform's origin (a point mass): the
 /// moments `QB_i × (A_i − Q)` of the cables are zero for every pose, so the
 /// moment rows of the wrench matrix are (their enclosures, rounded outward,
 /// are not exactly zero: the geometry says it).
 #[must_use]
 pub fn is_point_mass(robot: &Robot) -> bool {
-    let exact_zero = |v: &IVec3| v.0.iter().all(|x| x.lo() == 0.0 && x.hi() == 0.0);
-    robot.cables.iter().all(|c| exact_zero(&c.platform_point))
+    robot
+        .cables
+        .iter()
+        .all(|c| c.platform_point.0.iter().all(|x| *x == Interval::ZERO))
 }
 
 /// Enclosure of the platform weight's wrench (N, N·m about Q, world frame)
