@@ -28,6 +28,7 @@ from pathlib import Path
 import funis
 
 from .collision_tables import collision_section, criterion_results
+from .sheath_tightness import sheath_tightness_benchmark
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -407,6 +408,8 @@ def main() -> None:
     catenary = catenary_benchmark()
     print("case: inverse model over pose boxes", file=sys.stderr)
     inverse_model = inverse_model_benchmark()
+    print("case: cables near an obstacle", file=sys.stderr)
+    sheath = sheath_tightness_benchmark(tmp, args.baseline, n=150 if args.quick else 600)
     crit = criterion_results()
     lines = [
         "# Benchmarks",
@@ -442,6 +445,7 @@ def main() -> None:
     lines += catenary
     lines += inverse_model
     lines += collision_section(crit)
+    lines += sheath
     if crit:
         lines += ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",
                   "| bench | mean time | per item |", "|---|---|---|"]

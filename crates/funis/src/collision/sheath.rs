@@ -11,10 +11,11 @@
 //! is separated from K along one of the axes {the facet's normal, x, y, z,
 //! d × x, d × y, d × z, d × e_k, x × e_k, y × e_k, z × e_k} (the normals of
 //! the hull's faces and of the edge pairs; d the chord at the box's centre,
-//! e_k the facet's edges), or, failing them, the directions between the
-//! closest points of the centre chord and each edge (found in floats: any
+//! e_k the facet's edges), or, failing them, the direction between the
+//! closest points of the hull and the facet (found in floats by GJK: any
 //! float axis is valid, the projections are enclosed in interval
-//! arithmetic). K, a solid, then meets no point of the surface, so it lies
+//! arithmetic, so K is proven clear of a facet down to rounding of its true
+//! distance). K, a solid, then meets no point of the surface, so it lies
 //! wholly outside or wholly inside the mesh's solid, which one point decides
 //! (exact winding number) — a whole shell inside K would put its surface in
 //! K. A point set every cable of the box holds, inside the solid beyond the
@@ -22,12 +23,14 @@
 //! `a + λ·(b − a)` for a `λ` between two crossings of the mesh by the centre
 //! segment.
 
-use super::segments::{parameter, vector};
+use super::segments::{cross, vector};
 use super::Mesh;
 use crate::interval::{IVec3, Interval};
 use parry3d_f64::bounding_volume::Aabb;
-use parry3d_f64::math::Vector;
-use parry3d_f64::query::details::closest_points_segment_segment_with_locations_nD;
+use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::query::details::closest_points_support_map_support_map_with_params;
+use parry3d_f64::query::gjk::{GJKResult, VoronoiSimplex};
+use parry3d_f64::shape::{SupportMap, Triangle};
 
 /// A convex set given by the hull of two boxes thickened by a radius.
 struct Sheath {
@@ -99,25 +102,37 @@ impl Sheath {
                 axes[8 + 4 * j + k] = cross(*u, *e);
             }
         }
-        self.separated_from(&t, &axes) || self.separated_from(&t, &self.closest_directions(t))
+        self.separated_from(&t, &axes) || self.separated_from(&t, &[self.closest_direction(t)])
     }
 
-    /// For each edge of the triangle, the direction from it to the centre
-    /// segment between their closest points (in floats, by parry): the
-    /// separating direction of a thin sheath and a triangle where their
-    /// nearest features are an edge and the chord, e.g. a cable parallel to
-    /// an edge, for which every cross product above vanishes or misses.
-    fn closest_directions(&self, t: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
-        let (a, b) = (self.a.mid(), self.b.mid());
-        std::array::from_fn(|k| {
-            let (p, q) = (t[k], t[(k + 1) % 3]);
-            let (on_chord, on_edge) = closest_points_segment_segment_with_locations_nD(
-                (&vector(a), &vector(b)),
-                (&vector(p), &vector(q)),
-            );
-            let (s, u) = (parameter(on_chord), parameter(on_edge));
-            [0, 1, 2].map(|i| (a[i] + s * (b[i] - a[i])) - (p[i] + u * (q[i] - p[i])))
-        })
+    /// The direction from the triangle to the sheath's core `hull([A] ∪
+    /// [B])` between their closest points, found in floats by GJK (parry):
+    /// the separating direction where the nearest features are not faces —
+    /// an edge of the triangle and a side of the hull, whose direction
+    /// differs from the centre chord's by the boxes' widths (over a 10 m
+    /// cable, 1 mm of width turns the chord's cross products enough to lose
+    /// about that much clearance). Any float direction is valid: the caller
+    /// verifies it in interval arithmetic.
+    fn closest_direction(&self, t: [[f64; 3]; 3]) -> [f64; 3] {
+        let triangle = Triangle::new(vector(t[0]), vector(t[1]), vector(t[2]));
+        let core = Hull {
+            a: [0, 1, 2].map(|k| (self.a[k].lo(), self.a[k].hi())),
+            b: [0, 1, 2].map(|k| (self.b[k].lo(), self.b[k].hi())),
+        };
+        match closest_points_support_map_support_map_with_params(
+            &Pose::IDENTITY,
+            &core,
+            &triangle,
+            f64::MAX,
+            &mut VoronoiSimplex::new(),
+            None,
+        ) {
+            GJKResult::ClosestPoints(on_core, on_triangle, _) => {
+                let n = on_core - on_triangle;
+                [n.x, n.y, n.z]
+            }
+            _ => [0.0; 3],
+        }
     }
 
     /// Whether the float box is separated from the sheath along x, y, z,
@@ -165,12 +180,25 @@ impl Sheath {
 /// The coordinate axes.
 const UNIT: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+/// The hull of two float boxes (their `(lo, hi)` per axis), for GJK.
+struct Hull {
+    a: [(f64, f64); 3],
+    b: [(f64, f64); 3],
+}
+
+impl SupportMap for Hull {
+    fn local_support_point(&self, dir: Vector) -> Vector {
+        let corner = |b: &[(f64, f64); 3]| {
+            let d = [dir.x, dir.y, dir.z];
+            vector([0, 1, 2].map(|k| if d[k] >= 0.0 { b[k].1 } else { b[k].0 }))
+        };
+        let (p, q) = (corner(&self.a), corner(&self.b));
+        if p.dot(dir) >= q.dot(dir) {
+            p
+        } else {
+            q
+        }
+    }
 }
 
 /// Whether the hull of the boxes `a` and `b` grown by `radius` meets no
@@ -417,5 +445,74 @@ mod tests {
             true,
         );
         assert!(matches!(through, CableVerdict::Colliding));
+    }
+
+    /// The distance from `p` to the unit cube, in floats.
+    fn cube_distance(p: [f64; 3]) -> f64 {
+        let d = p.map(|x| (-x).max(x - 1.0).max(0.0));
+        (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+    }
+
+    fn unit(v: [f64; 3]) -> [f64; 3] {
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|x| x / n)
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(600))]
+        /// Cables with tolerance boxes of different sizes (the hull's sides
+        /// are then not parallel to the centre chord) along a plane that
+        /// separates them from the cube by `gap` (by construction: each box
+        /// touches the plane, whose normal points out of the cube at its
+        /// support point): proven free whenever the gap exceeds the radius
+        /// and the margin by 0.1 mm — tightness, which the chord's cross
+        /// products missed by the boxes' widths — and, when proven free,
+        /// every sampled segment of the boxes is clear of the cube by them.
+        #[test]
+        fn sheaths_along_a_separating_plane(
+            normal in proptest::array::uniform3(-1.0f64..1.0),
+            along in proptest::array::uniform3(-1.0f64..1.0),
+            gap in -0.005f64..0.012,
+            reach in (0.5f64..10.0, 0.5f64..10.0),
+            half_a in proptest::array::uniform3(0.0f64..0.02),
+            half_b in proptest::array::uniform3(0.0f64..0.01),
+            draws in proptest::collection::vec(proptest::array::uniform7(0.0f64..1.0), 40),
+        ) {
+            proptest::prop_assume!(normal.iter().map(|x| x * x).sum::<f64>() > 0.01);
+            let n = unit(normal);
+            let u = cross(n, along);
+            proptest::prop_assume!(u.iter().map(|x| x * x).sum::<f64>() > 0.01);
+            let u = unit(u);
+            let c = cube();
+            let (radius, margin) = (0.002, c.margin);
+            // The cube's support point along n, moved out by the gap.
+            let touch = n.map(|x| if x >= 0.0 { 1.0 } else { 0.0 });
+            let on_plane: [f64; 3] = std::array::from_fn(|k| touch[k] + gap * n[k]);
+            let place = |half: [f64; 3], t: f64| {
+                let lift: f64 = (0..3).map(|k| n[k].abs() * half[k]).sum();
+                IVec3(std::array::from_fn(|k| {
+                    let centre = on_plane[k] + t * u[k] + lift * n[k];
+                    Interval::new(centre - half[k], centre + half[k])
+                }))
+            };
+            let (a, b) = (place(half_a, -reach.0), place(half_b, reach.1));
+            let verdict = cable_verdict(&c, &a, &b, Some(radius), true, true);
+            let free = matches!(verdict, CableVerdict::Free);
+            if gap > radius + margin + 1e-4 {
+                proptest::prop_assert!(free, "gap {gap}: {}", if matches!(verdict, CableVerdict::Colliding) { "colliding" } else { "undetermined" });
+            }
+            if free {
+                let pick = |x: Interval, f: f64| x.lo() + f * (x.hi() - x.lo());
+                for f in &draws {
+                    let (p, q) = ([0, 1, 2].map(|k| pick(a[k], f[k])), [0, 1, 2].map(|k| pick(b[k], f[3 + k])));
+                    // The segment's points nearest the plane lie about its touching point.
+                    let touching = reach.0 / (reach.0 + reach.1);
+                    for s in [0.0, f[6], touching, 1.0] {
+                        let x = [0, 1, 2].map(|k| p[k] + s * (q[k] - p[k]));
+                        proptest::prop_assert!(cube_distance(x) > radius + margin - 1e-12, "free but {x:?} is within reach");
+                    }
+                }
+            }
+        }
     }
 }

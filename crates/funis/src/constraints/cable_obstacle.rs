@@ -13,10 +13,10 @@
 //!   meets K's box is separated from K along one of the axes {the facet's
 //!   normal, x, y, z, d × x, d × y, d × z, d × e_k, x × e_k, y × e_k,
 //!   z × e_k} (the normals of the hull's faces and of the edge pairs; d the chord at the
-//!   box's centre, e_k the facet's edges), or, failing them, the directions
-//!   between the closest points of the centre chord and each edge (found
-//!   in floats: any float axis is valid, the projections are enclosed in
-//!   interval arithmetic), with r grown by the
+//!   box's centre, e_k the facet's edges), or, failing them, the direction
+//!   between the closest points of the hull and the facet (GJK in floats:
+//!   any float axis is valid, the projections are enclosed in interval
+//!   arithmetic), with r grown by the
 //!   obstacle's margin; (2) the centre of `[A]` is outside the obstacle
 //!   (exact ray parity). K, a solid, then meets no point of the surface (the
 //!   facets outside its box are outside it), so it lies wholly outside the
