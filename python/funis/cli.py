@@ -198,6 +198,11 @@ def _print_catenaries(robot: Robot, eq: CatenaryEquilibrium, title: str, as_json
         console.print(f"{moved:.4g} m and {math.degrees(turned):.3g}° from the start{note}")
 
 
+#: What each constraint's margin measures, for the summary (statics constraints: tensions).
+_MARGIN_WHAT = {"cable_length": "chord lengths from their limits",
+                "cable_obstacle": "cables clear of the obstacle beyond their radius and its profile error"}
+
+
 def _pose_title(robot: Robot, pose: Sequence[float]) -> str:
     return (f"{robot.name} at x,y,z = {pose[0]:g}, {pose[1]:g}, {pose[2]:g} m; "
             f"roll,pitch,yaw = {', '.join(f'{math.degrees(a):g}' for a in pose[3:])}°")
@@ -377,7 +382,7 @@ def _report(name: str, result: Analysis, files: list[Path], console: Console, ro
     if result.counterexample:
         _report_counterexample(result.counterexample, robot, console)
     for m in result.margins:
-        what = "chord lengths from their limits" if m["unit"] == "m" else "tensions from their limits"
+        what = _MARGIN_WHAT.get(m["constraint"], "tensions from their limits")
         console.print(f"  margin: [green]{m['constraint']}[/green] keeps the {what} by at least "
                       f"{m['min']:.4g} {m['unit']} over every inside box, {m['median']:.4g} {m['unit']} "
                       "over half their volume")
@@ -547,7 +552,8 @@ def build_parser() -> argparse.ArgumentParser:
                         "(verdict not certifiable); default 256, 0: none")
     p.add_argument("--no-margins", action="store_true",
                    help="do not bound the margins of the inside boxes (tensions from their limits, N; chord "
-                        "lengths from theirs, m): about one more evaluation per inside box")
+                        "lengths from theirs and cables' clearance from obstacles, m): about one more "
+                        "evaluation per inside box")
     run_options(p)
     p.set_defaults(run=cmd_analyze)
 
@@ -571,7 +577,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--slice", metavar="NAME=VALUE,...",
                    help="where to cut the other coordinates (m, rad; e.g. z=-21,roll=7.5deg); default: their middle")
     p.add_argument("--margin", metavar="CONSTRAINT",
-                   help="colour the inside boxes by this constraint's proven margin (sew, wfw: N; cable_length: m)")
+                   help="colour the inside boxes by this constraint's proven margin (sew, wfw: N; cable_length, "
+                        "cable_obstacle: m)")
     p.add_argument("--title", help="title of the figure")
     p.add_argument("--out", required=True, help="image file (.png, .svg, .pdf)")
     p.set_defaults(run=cmd_plot)

@@ -64,8 +64,8 @@ def plot_paving(
         paved box.
     title : str, optional
     margin : str, optional
-        A constraint whose margins colour the inside boxes (``"sew"``, ``"wfw"``, ``"cable_length"``:
-        the proven lower bound per box, N or m), as saved by an analysis.
+        A constraint whose margins colour the inside boxes (``"sew"``, ``"wfw"``, ``"cable_length"``,
+        ``"cable_obstacle"``: the proven lower bound per box, N or m), as saved by an analysis.
 
     Returns
     -------

@@ -195,6 +195,11 @@ def test_cable_obstacle_job_and_collide(tmp_path) -> None:
     d = json.loads(run("analyze", "examples/obstacle/cables.toml", "--json", "--out", str(tmp_path / "c"),
                        check_code=0).stdout)
     assert d["verdict"] == "valid" and d["constraints"] == ["cable_obstacle"]
+    # The cables' proven clearance (m), in the JSON and the summary.
+    (m,) = d["margins"]
+    assert m["constraint"] == "cable_obstacle" and m["unit"] == "m" and 0 < m["min"] <= m["median"]
+    out = run("analyze", "examples/obstacle/cables.toml", "--no-progress", "--out", str(tmp_path / "s")).stdout
+    assert "keeps the cables clear of the obstacle beyond their radius" in " ".join(out.split())
     # Extended to x = 1 m: invalid, and the witness names the cable.
     job = Path("examples/obstacle/cables.toml").read_text().replace("[[-3.0, -0.5]", "[[-3.0, 1.0]")
     job = job.replace('"../cogiro/robot.toml"', f'"{Path("examples/cogiro/robot.toml").resolve()}"')

@@ -12,6 +12,7 @@ use common::{complete_paving, paving_sample, to_world, Rng};
 use funis::collision::box_mesh;
 use funis::constraints::PlatformObstacle;
 use funis::interval::{Interval, IntervalBox};
+use funis::solver::Constraint;
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::shape::Segment;
 
@@ -112,6 +113,7 @@ fn cable_obstacle_paving_is_sound() {
     let id = Pose::identity();
     let mut rng = Rng(52);
     let mut colliding = 0;
+    let (mut cleared, mut widest) = (0, 0.0f64);
     for k in 0..10_000 {
         let (b, p, inside) = paving_sample(&paving, k, &mut rng);
         let ik = inverse_kinematics(&geometry, p);
@@ -123,10 +125,14 @@ fn cable_obstacle_paving_is_sound() {
             hits |= gap <= 0.002 || exact.contains(*a) || exact.contains(*bw);
         }
         if inside {
+            // The box's guaranteed clearance holds too (issue 14, item 3).
+            let clearance = c.margin(&b.0).unwrap();
             assert!(
-                !hits && closest > 0.002 + margin,
-                "box {b:?} declared free has a cable touching the obstacle at {p:?} (gap {closest})"
+                !hits && closest > 0.002 + margin + clearance,
+                "box {b:?} declared free has a cable within {clearance} m of the obstacle's margin at {p:?} (gap {closest})"
             );
+            cleared += usize::from(clearance > 0.0);
+            widest = widest.max(clearance);
         } else {
             colliding += usize::from(hits);
         }
@@ -135,6 +141,8 @@ fn cable_obstacle_paving_is_sound() {
         colliding, 5_000,
         "every sampled pose of a colliding box collides"
     );
+    println!("clearance > 0 in {cleared} of 5000 free samples, up to {widest} m");
+    assert!(cleared > 4_500, "free boxes report a positive clearance");
 }
 
 /// Two pairs of cables that cross (1–2 in the xz plane, 3–4 in the yz plane)

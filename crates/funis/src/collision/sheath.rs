@@ -65,27 +65,39 @@ impl Sheath {
         [0, 1, 2].map(|k| self.b[k].mid() - self.a[k].mid())
     }
 
+    /// A lower bound of the distance from the sheath to the hull of the
+    /// float points `points`, proven by their projections on `n` (negative
+    /// or −∞ when `n` does not separate them).
+    fn gap(&self, points: &[[f64; 3]], n: [f64; 3]) -> f64 {
+        if n == [0.0; 3] {
+            return f64::NEG_INFINITY;
+        }
+        let n_i = IVec3::point(n);
+        let (lo, hi) = points
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                let x = IVec3::point(*p).dot(&n_i);
+                (lo.min(x.lo()), hi.max(x.hi()))
+            });
+        let beyond = Interval::point(lo) - Interval::point(self.support(n));
+        let before = Interval::point(self.floor(n)) - Interval::point(hi);
+        let gap = Interval::point(beyond.lo().max(before.lo()));
+        if gap.lo() > 0.0 {
+            (gap / n_i.norm_squared().sqrt()).lo()
+        } else {
+            gap.lo()
+        }
+    }
+
     /// Whether the float points `points` all lie strictly beyond the sheath
     /// along one of `axes`.
     fn separated_from(&self, points: &[[f64; 3]], axes: &[[f64; 3]]) -> bool {
-        axes.iter().any(|&n| {
-            if n == [0.0; 3] {
-                return false;
-            }
-            let n_i = IVec3::point(n);
-            let (lo, hi) = points
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-                    let x = IVec3::point(*p).dot(&n_i);
-                    (lo.min(x.lo()), hi.max(x.hi()))
-                });
-            lo > self.support(n) || hi < self.floor(n)
-        })
+        axes.iter().any(|&n| self.gap(points, n) > 0.0)
     }
 
-    /// Whether the triangle is separated from the sheath (SAT over the axes
-    /// of the module documentation).
-    fn separated_from_facet(&self, t: [[f64; 3]; 3]) -> bool {
+    /// The axes of the module documentation for a triangle, but the closest
+    /// points' direction.
+    fn facet_axes(&self, t: [[f64; 3]; 3]) -> [[f64; 3]; 19] {
         let sub = |p: [f64; 3], q: [f64; 3]| [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
         let edges = [sub(t[1], t[0]), sub(t[2], t[1]), sub(t[0], t[2])];
         let d = self.direction();
@@ -102,7 +114,24 @@ impl Sheath {
                 axes[8 + 4 * j + k] = cross(*u, *e);
             }
         }
-        self.separated_from(&t, &axes) || self.separated_from(&t, &[self.closest_direction(t)])
+        axes
+    }
+
+    /// Whether the triangle is separated from the sheath (SAT over the axes
+    /// of the module documentation).
+    fn separated_from_facet(&self, t: [[f64; 3]; 3]) -> bool {
+        self.separated_from(&t, &self.facet_axes(t))
+            || self.separated_from(&t, &[self.closest_direction(t)])
+    }
+
+    /// A lower bound of the distance from the sheath to the triangle: the
+    /// best of the axes of [`Sheath::separated_from_facet`].
+    fn facet_clearance(&self, t: [[f64; 3]; 3]) -> f64 {
+        let fixed = self
+            .facet_axes(t)
+            .iter()
+            .fold(f64::NEG_INFINITY, |best, &n| best.max(self.gap(&t, n)));
+        fixed.max(self.gap(&t, self.closest_direction(t)))
     }
 
     /// The direction from the triangle to the sheath's core `hull([A] ∪
@@ -135,9 +164,9 @@ impl Sheath {
         }
     }
 
-    /// Whether the float box is separated from the sheath along x, y, z,
-    /// d × x, d × y or d × z (the faces of the box and of the hull's sides).
-    fn separated_from_box(&self, b: &Aabb) -> bool {
+    /// The corners of a float box and the axes x, y, z, d × x, d × y,
+    /// d × z (the faces of the box and of the hull's sides).
+    fn box_axes(&self, b: &Aabb) -> ([[f64; 3]; 8], [[f64; 3]; 6]) {
         let corners: [[f64; 3]; 8] = std::array::from_fn(|k| {
             [0, 1, 2].map(|i| {
                 if k >> i & 1 == 1 {
@@ -153,7 +182,21 @@ impl Sheath {
             axes[k] = *u;
             axes[3 + k] = cross(d, *u);
         }
+        (corners, axes)
+    }
+
+    /// Whether the float box is separated from the sheath along one of
+    /// [`Sheath::box_axes`].
+    fn separated_from_box(&self, b: &Aabb) -> bool {
+        let (corners, axes) = self.box_axes(b);
         self.separated_from(&corners, &axes)
+    }
+
+    /// A lower bound (≥ 0) of the distance from the sheath to the float box.
+    fn box_clearance(&self, b: &Aabb) -> f64 {
+        let (corners, axes) = self.box_axes(b);
+        axes.iter()
+            .fold(0.0, |best: f64, &n| best.max(self.gap(&corners, n)))
     }
 
     /// The facets of `mesh` whose grown boxes the tree cannot separate from
@@ -174,6 +217,20 @@ impl Sheath {
     fn clear_of_surface(&self, mesh: &Mesh) -> bool {
         self.near_facets(mesh)
             .all(|k| self.separated_from_facet(mesh.facet(k)))
+    }
+
+    /// A lower bound of the distance from the sheath to the surface of
+    /// `mesh` (+∞ for an empty mesh), by a best-first descent of its tree:
+    /// a node whose box is proven farther than the nearest facet found so
+    /// far holds no nearer facet.
+    fn clearance(&self, mesh: &Mesh) -> f64 {
+        mesh.tree()
+            .find_best(
+                f64::INFINITY,
+                |node, _| self.box_clearance(&node.aabb()),
+                |k, _| Some(self.facet_clearance(mesh.facet(k as usize))),
+            )
+            .map_or(f64::INFINITY, |(_, c)| c)
     }
 }
 
@@ -210,6 +267,19 @@ pub(crate) fn clear_of_surface(a: &IVec3, b: &IVec3, radius: f64, mesh: &Mesh) -
         radius,
     }
     .clear_of_surface(mesh)
+}
+
+/// A lower bound (m, ≥ 0) of how far every cable from `[A]` to `[B]` of
+/// radius `radius` stays beyond the margin of `mesh`'s surface: the
+/// clearance of a cable proven free.
+pub(crate) fn clearance(a: &IVec3, b: &IVec3, radius: f64, mesh: &Mesh) -> f64 {
+    Sheath {
+        a: *a,
+        b: *b,
+        radius: radius + mesh.margin,
+    }
+    .clearance(mesh)
+    .max(0.0)
 }
 
 /// Whether the box lies inside the obstacle beyond its margin.
@@ -467,7 +537,8 @@ mod tests {
         /// support point): proven free whenever the gap exceeds the radius
         /// and the margin by 0.1 mm — tightness, which the chord's cross
         /// products missed by the boxes' widths — and, when proven free,
-        /// every sampled segment of the boxes is clear of the cube by them.
+        /// every sampled segment of the boxes is clear of the cube by them and
+        /// by the clearance reported, which is at least what the plane leaves.
         #[test]
         fn sheaths_along_a_separating_plane(
             normal in proptest::array::uniform3(-1.0f64..1.0),
@@ -502,6 +573,9 @@ mod tests {
                 proptest::prop_assert!(free, "gap {gap}: {}", if matches!(verdict, CableVerdict::Colliding) { "colliding" } else { "undetermined" });
             }
             if free {
+                // The clearance: at least what the plane leaves, and held by every segment.
+                let room = clearance(&a, &b, radius, &c);
+                proptest::prop_assert!(room >= gap - radius - margin - 1e-4, "clearance {room} below gap {gap}");
                 let pick = |x: Interval, f: f64| x.lo() + f * (x.hi() - x.lo());
                 for f in &draws {
                     let (p, q) = ([0, 1, 2].map(|k| pick(a[k], f[k])), [0, 1, 2].map(|k| pick(b[k], f[3 + k])));
@@ -509,7 +583,7 @@ mod tests {
                     let touching = reach.0 / (reach.0 + reach.1);
                     for s in [0.0, f[6], touching, 1.0] {
                         let x = [0, 1, 2].map(|k| p[k] + s * (q[k] - p[k]));
-                        proptest::prop_assert!(cube_distance(x) > radius + margin - 1e-12, "free but {x:?} is within reach");
+                        proptest::prop_assert!(cube_distance(x) > radius + margin + room - 1e-12, "free but {x:?} is within reach");
                     }
                 }
             }

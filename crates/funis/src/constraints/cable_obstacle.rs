@@ -31,13 +31,18 @@
 //!   `[A]` is inside (the whole sheath then is);
 //! * **undetermined** otherwise; bisection settles it down to ε.
 //!
+//! The margin of an inside box is the guaranteed clearance: the smallest
+//! lower bound, over the cables, of the distance from the sheath to the
+//! obstacle's surface beyond the radius and the margin (each facet's best
+//! separating axis above, the tree descended best-first).
+//!
 //! Sagging (catenary) cables: each lies within a bound of its chord
 //! (`crate::collision::sections`), the radius grows by it, and only the ends prove a
 //! collision.
 
 use super::cables::{all_cables, cable_culprit, cable_radii};
 use crate::collision::sections::{sagging, Shapes};
-use crate::collision::sheath::{cable_verdict, CableVerdict};
+use crate::collision::sheath::{cable_verdict, clearance, CableVerdict};
 use crate::collision::Mesh;
 use crate::interval::{IVec3, Interval};
 use crate::robot::{orientation, position, Robot};
@@ -110,6 +115,29 @@ impl Constraint for CableObstacle {
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
         all_cables(self.cables(region))
+    }
+
+    fn margin_unit(&self) -> Option<&'static str> {
+        Some("m")
+    }
+
+    /// The guaranteed clearance (m) of every cable beyond its radius and the
+    /// obstacle's margin over the box: the smallest, over the cables, lower
+    /// bound of the distance from its sheath to the obstacle's surface (a
+    /// sagging cable's sheath grown by its sag bound; 0 where sections were
+    /// needed to prove it free).
+    fn margin(&self, region: &[Interval]) -> Option<f64> {
+        let rotations = orientation(region);
+        let q = position(region);
+        let shapes = Shapes::over(self.sagging.as_ref(), region);
+        let margin = (0..self.radii.len()).fold(f64::INFINITY, |acc, i| {
+            let b = q + rotations.rotate(&self.platform_points[i]);
+            let clearance = shapes.radius(i, self.radii[i]).map_or(0.0, |r| {
+                clearance(&self.exit_points[i], &b, r, &self.obstacle)
+            });
+            acc.min(clearance)
+        });
+        Some(margin)
     }
 
     fn culprit(&self, region: &[Interval]) -> Option<String> {
