@@ -309,6 +309,18 @@ def catenary_benchmark() -> list[str]:
     ]
 
 
+def thesis6_design() -> Path:
+    """thesis6's robot without its tolerances, with its stiffness at the middle of its range (a
+    tolerance-free robot: the sampled range is then the pose's alone)."""
+    text = (ROOT / "examples" / "thesis6" / "robot.toml").read_text()
+    lines = [line for line in text.splitlines() if "_tolerance" not in line]
+    text = "\n".join("axial_stiffness = 1.15e6" if line.startswith("axial_stiffness") else line for line in lines)
+    path = ROOT / "target" / "bench-inputs" / "thesis6-design.toml"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text + "\n")
+    return path
+
+
 def inverse_model_benchmark() -> list[str]:
     """The inverse model over pose boxes (guaranteed, one call per box) against what a sampling
     check costs (1000 exact point-wise solves, no guarantee), same boxes, same run; and the SEW
@@ -316,11 +328,20 @@ def inverse_model_benchmark() -> list[str]:
     import numpy as np
 
     d = np.radians(0.5)
+    t6 = [0.5, 0.45, -19.4, np.radians(14.7), np.radians(-3.9), np.radians(0.5)]
+
+    def around(half_m: float, half_deg: float) -> list[tuple[float, float]]:
+        h = [half_m] * 3 + [np.radians(half_deg)] * 3
+        return [(c - w, c + w) for c, w in zip(t6, h, strict=True)]
+
     cases = [
         ("cogiro (E uncertain), 0.1 m × 0.1 m × 0.1 m × 1°³ at (0, 0, 2)", "cogiro/robot.toml",
          [(-0.05, 0.05), (-0.05, 0.05), (1.95, 2.05), (-d, d), (-d, d), (-d, d)]),
         ("cogiro, 0.1 m³ × 1°³ at (1.5, −1, 3)", "cogiro/robot.toml",
          [(1.45, 1.55), (-1.05, -0.95), (2.95, 3.05), (-d, d), (-d, d), (-d, d)]),
+        ("thesis6 as designed (no tolerances, E = 1.15 MN), 4 mm³ × 0.04°³ at the WFW job's centre",
+         "thesis6-design", around(0.002, 0.02)),
+        ("thesis6 as designed, 2 cm³ × 0.2°³ at the WFW job's centre", "thesis6-design", around(0.01, 0.1)),
     ]
     lines = [
         "## Inverse model over pose boxes with catenary cables (issue 4, item 5)",
@@ -331,14 +352,18 @@ def inverse_model_benchmark() -> list[str]:
         "nominal parameters: what a sampling check costs, with no guarantee. Over-estimation: enclosure "
         "width over the sampled range of the 1,000 solutions, in the configuration they fall in (median "
         "over the cables); CoGiRo is redundant (8 cables), so its enclosures cover every tension "
-        "distribution and the solver samples one.",
+        "distribution and the solver samples one. thesis6 has six cables, all taut in these boxes: the "
+        "parametric Krawczyk step (`cable/square_newton.rs`) contracts the LP enclosures there (its file "
+        "gives no tension_max, so the LPs alone bound no tension). Sag: the enclosure of the largest "
+        "distance to the chord over its sampled range.",
         "",
-        "| box | model | configurations | 1,000 exact solves | ratio | L0 width / sampled | T_B width / sampled |",
-        "|---|---|---|---|---|---|---|",
+        "| box | model | configurations | 1,000 exact solves | ratio | L0 width / sampled | T_B width / sampled "
+        "| sag width / sampled |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     rng = np.random.default_rng(5)
     for title, path, region in cases:
-        robot = funis.Robot.from_file(ROOT / "examples" / path)
+        robot = funis.Robot.from_file(thesis6_design() if path == "thesis6-design" else ROOT / "examples" / path)
         t = time.perf_counter()
         model = robot.catenary_box_model(region)
         model_s = time.perf_counter() - t
@@ -354,10 +379,12 @@ def inverse_model_benchmark() -> list[str]:
         cfg = next(c for c in model.configurations if tuple(c.roles) == roles)
         l0 = np.array([e.unstretched_lengths for e in members])
         tb = np.array([e.tension_b for e in members])
+        sag = np.array([e.max_distance_to_chord for e in members])
         ratio = lambda box, samples: float(np.median((box[:, 1] - box[:, 0]) / np.ptp(samples, axis=0)))
         lines.append(f"| {title} | {model_s * 1e3:.1f} ms | {len(model.configurations)} "
                      f"({model.excluded} excluded) | {solve_s * 1e3:.0f} ms | × {solve_s / model_s:.1f} | "
-                     f"× {ratio(cfg.unstretched_length, l0):.1f} | × {ratio(cfg.end_tension, tb):.1f} |")
+                     f"× {ratio(cfg.unstretched_length, l0):.1f} | × {ratio(cfg.end_tension, tb):.1f} | "
+                     f"× {ratio(cfg.max_sag, sag):.0f} |")
     lines += ["", "### SEW of CoGiRo, segment and catenary cables", "",
               "`examples/cogiro/sew.toml` and `examples/cogiro/sew_catenary.toml` (same region and ε; the catenary "
               "SEW needs an existence proof per box: lengths ≤ length_max and tensions ≤ tension_max hold the "

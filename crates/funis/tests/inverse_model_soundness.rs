@@ -211,6 +211,46 @@ fn thesis6_design_boxes_decide_every_role() {
     println!("thesis6 design {centre:?}: {}", seen.report(&model));
     assert_eq!(model.roles, vec![CableRole::Taut; 6]);
     assert_eq!(model.configurations.len(), 1);
+    // Six taut cables: the parametric Krawczyk step (module square_newton)
+    // brings T_B and L0 within a small factor of the sampled ranges (the
+    // LPs alone: T_B × 6–13).
+    for (h, e) in seen.hits[0].1.iter().zip(&model.configurations[0].cables) {
+        let ratio = |x: Interval, (lo, hi): (f64, f64)| x.width() / (hi - lo);
+        assert!(
+            ratio(e.end_tension, h[0]) < 3.0,
+            "T_B: {}",
+            seen.report(&model)
+        );
+        assert!(
+            ratio(e.unstretched_length, h[1]) < 3.0,
+            "L0: {}",
+            seen.report(&model)
+        );
+    }
+}
+
+/// Six taut cables with every tolerance of the thesis's robot (±25 mm exit
+/// points, ±12.5 mm attachment points, uncertain stiffness) and tensions up
+/// to 2 kN, where the parametric Krawczyk step also contracts: the exact
+/// solutions of sampled robots stay in the enclosures.
+#[test]
+fn thesis6_boxes_with_tolerances_and_tension_limits_enclose_the_exact_solutions() {
+    let mut robot = read_robot(&example("thesis6/robot.toml")).unwrap();
+    for c in &mut robot.cables {
+        c.tension_max = Some(Interval::point(2000.0));
+    }
+    let d = 0.1f64.to_radians();
+    let centres = [
+        [0.5, 0.45, -19.4, 0.2566, -0.0681, 0.0087],
+        [0.785, -0.144, -19.556, -0.019, -0.085, 0.004],
+    ];
+    check_boxes(
+        &robot,
+        "thesis6 ±2000 N",
+        &centres,
+        [0.01, 0.01, 0.01, d, d, d],
+        21,
+    );
 }
 
 #[test]

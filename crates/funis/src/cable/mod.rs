@@ -26,6 +26,7 @@ mod sag;
 mod slack;
 mod slenderness;
 mod solve;
+mod square_newton;
 mod stability;
 mod weak_configurations;
 

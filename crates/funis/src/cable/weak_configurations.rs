@@ -80,6 +80,7 @@
 //! Equilibria beyond these limits are not commandable and not enclosed.
 
 use super::box_system::{consistent, BoxCable, BoxSystem, Polytope};
+use super::square_newton;
 use super::CableError;
 use crate::interval::Interval;
 use crate::robot::Robot;
@@ -254,7 +255,10 @@ fn box_model(
             continue;
         }
         match refine(polytope, cables, &chosen, true, PASSES) {
-            Some(cables) => configurations.push(WeakConfiguration { cables }),
+            Some(mut cables) => {
+                square_newton::tighten(robot, region, applied, &system, &mut cables);
+                configurations.push(WeakConfiguration { cables });
+            }
             None => excluded += 1,
         }
     }
