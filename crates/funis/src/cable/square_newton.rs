@@ -432,7 +432,7 @@ fn initial(system: &BoxSystem, cables: &[CableEnclosure]) -> Option<Vec<Interval
     let mut rhs = system.rhs.clone();
     for (i, c) in system.cables.iter().enumerate() {
         for (r, b) in rhs.iter_mut().enumerate() {
-            *b = *b - system.columns[m + i][r] * c.weight_range();
+            *b -= system.columns[m + i][r] * c.weight_range();
         }
     }
     let columns: Vec<&[Interval]> = system.columns[..m].iter().map(|c| &c[..]).collect();
