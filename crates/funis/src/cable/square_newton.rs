@@ -514,11 +514,15 @@ fn contract(
         let shares_over: Vec<Interval> = (0..m)
             .map(|i| over_box[i].map_or(starts[i][0], |o| o.s.hull(at_centre[i].s)))
             .collect();
-        let g_linear: Vec<Interval> = spread(&shares_over, &s_hat)
-            .iter()
-            .zip(&centred)
-            .map(|(a, b)| *a + *b)
-            .collect();
+        // C·F(T̂) with the shares `s` in place of the point weights ŝ.
+        let residual = |s: &[Interval]| -> Vec<Interval> {
+            spread(s, &s_hat)
+                .iter()
+                .zip(&centred)
+                .map(|(a, b)| *a + *b)
+                .collect()
+        };
+        let g_linear = residual(&shares_over);
         let linear: Vec<Vec<Interval>> = (0..6)
             .map(|r| (0..m).map(|i| columns[i][r]).collect())
             .collect();
@@ -527,11 +531,7 @@ fn contract(
         // J = [c_i + ∂s_i/∂T*·n_i].
         if over_box.iter().all(Option::is_some) {
             let at: Vec<Interval> = at_centre.iter().map(|o| o.s).collect();
-            let g: Vec<Interval> = spread(&at, &s_hat)
-                .iter()
-                .zip(&centred)
-                .map(|(a, b)| *a + *b)
-                .collect();
+            let g = residual(&at);
             let jacobian: Vec<Vec<Interval>> = (0..6)
                 .map(|r| {
                     (0..m)
