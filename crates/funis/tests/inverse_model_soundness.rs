@@ -18,8 +18,8 @@ use funis::robot::{inverse_kinematics, Geometry, Robot};
 
 const SAMPLES: usize = 1000;
 
-/// Per cable, the sampled hulls (min, max) of T_B and L0.
-type Hulls = Vec<[(f64, f64); 2]>;
+/// Per cable, the sampled hulls (min, max) of T_B, L0 and the sag.
+type Hulls = Vec<[(f64, f64); 3]>;
 
 /// What the check of one box saw.
 #[derive(Debug, Default)]
@@ -28,14 +28,14 @@ struct Seen {
     solved: usize,
     beyond_limits: usize,
     no_convergence: usize,
-    /// Per configuration: samples, and per cable the sampled hulls of T_B
-    /// and L0.
+    /// Per configuration: samples, and per cable the sampled hulls of T_B,
+    /// L0 and the sag.
     hits: Vec<(usize, Hulls)>,
 }
 
 impl Seen {
     /// The over-estimation in the most visited configuration: per cable, the
-    /// enclosure's width over the sampled range, for T_B and L0.
+    /// enclosure's width over the sampled range, for T_B, L0 and the sag.
     fn report(&self, model: &BoxInverseModel) -> String {
         let Some((k, (n, hulls))) = self.hits.iter().enumerate().max_by_key(|(_, h)| h.0) else {
             return String::new();
@@ -45,9 +45,10 @@ impl Seen {
             .zip(&model.configurations[k].cables)
             .map(|(h, e)| {
                 format!(
-                    "T_B ×{:.1} L0 ×{:.1}",
+                    "T_B ×{:.1} L0 ×{:.1} sag ×{:.1}",
                     e.end_tension.width() / (h[0].1 - h[0].0),
-                    e.unstretched_length.width() / (h[1].1 - h[1].0)
+                    e.unstretched_length.width() / (h[1].1 - h[1].0),
+                    e.max_sag.width() / (h[2].1 - h[2].0)
                 )
             })
             .collect();
@@ -61,7 +62,7 @@ impl Seen {
 
 fn check_box(robot: &Robot, region: [Interval; 6], seed: u64) -> (BoxInverseModel, Seen) {
     let model = inverse_model_over_box(robot, &region, &[Interval::ZERO; 6]).unwrap();
-    let empty = vec![[(f64::INFINITY, f64::NEG_INFINITY); 2]; robot.n_cables()];
+    let empty = vec![[(f64::INFINITY, f64::NEG_INFINITY); 3]; robot.n_cables()];
     let mut seen = Seen {
         configurations: model.configurations.len(),
         hits: vec![(0, empty); model.configurations.len()],
@@ -133,7 +134,10 @@ fn check_box(robot: &Robot, region: [Interval; 6], seed: u64) -> (BoxInverseMode
             let cat = &s.catenary;
             let l0 = cat.unstretched_length;
             let hull = &mut seen.hits[index].1[i];
-            for (bounds, v) in hull.iter_mut().zip([cat.tension(l0), l0]) {
+            for (bounds, v) in
+                hull.iter_mut()
+                    .zip([cat.tension(l0), l0, cat.max_distance_to_chord()])
+            {
                 *bounds = (bounds.0.min(v), bounds.1.max(v));
             }
             let d = ik.chords[i];
@@ -212,8 +216,8 @@ fn thesis6_design_boxes_decide_every_role() {
     assert_eq!(model.roles, vec![CableRole::Taut; 6]);
     assert_eq!(model.configurations.len(), 1);
     // Six taut cables: the parametric Krawczyk step (module square_newton)
-    // brings T_B and L0 within a small factor of the sampled ranges (the
-    // LPs alone: T_B × 6–13).
+    // brings T_B, L0 and the sag within a small factor of the sampled
+    // ranges (the LPs alone: T_B × 6–8, sag × 100–400).
     for (h, e) in seen.hits[0].1.iter().zip(&model.configurations[0].cables) {
         let ratio = |x: Interval, (lo, hi): (f64, f64)| x.width() / (hi - lo);
         assert!(
@@ -226,6 +230,7 @@ fn thesis6_design_boxes_decide_every_role() {
             "L0: {}",
             seen.report(&model)
         );
+        assert!(ratio(e.max_sag, h[2]) < 5.0, "sag: {}", seen.report(&model));
     }
 }
 

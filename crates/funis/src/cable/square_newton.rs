@@ -41,9 +41,9 @@
 //!   the correlations of the pose (×7–13 on thesis6's boxes).
 //!
 //! The contracted `T*`, then `(s, L0)` per cable, give `H = T*·D`,
-//! `F_z = T*·Δz + s`, the tension at B and the sag
-//! ([`CatenaryBox::max_sag`], where the tangent turns by at most π/2 so
-//! that the distance to the chord's line is the distance to the segment);
+//! `F_z = T*·Δz + s`, the tension at B and the sag ([`max_sag`], where the
+//! tangent turns by at most π/2 so that the distance to the chord's line is
+//! the distance to the segment);
 //! each is intersected with the LP model's enclosure. Where a step cannot be
 //! proven (a cable's solution not proven unique, a singular Jacobian, an
 //! empty intersection) the LP enclosures stay as they are.
@@ -114,6 +114,36 @@ fn t_partials(c: &BoxCable, t: Interval, s: Interval, l0: Interval) -> [Interval
         k * c.span * l0 + c.span * with_v,
         k * c.rise * l0 - h * c.span * plain,
     ]
+}
+
+/// Slices of the sag's integral in [`max_sag`].
+const SAG_SLICES: u32 = 8;
+
+/// The largest distance from the cable to its chord's line: the distance
+/// from B along the cable grows at the rate `sin(θ − θ_C)·(1 + T/EA)`, `θ`
+/// the tangent's angle, `θ_C` the chord's, and
+/// `sin(θ − θ_C) = (V(q)·D − H·Δz)/(T·C) = D·σ(q)/(T·C)` with
+/// `σ = s − w·q` (q the unstretched length from B): no cancellation. It is
+/// largest where σ vanishes, at `q* = s/w`, so with `q = u·q*`
+///
+/// `MS = (D/C)·(s²/w)·∫₀¹ (1 − u)·(1/T + k) du`,
+///
+/// each of [`SAG_SLICES`] slices of u bounded by the exact weight of
+/// `1 − u` times the range of `1/T + k` (`V(q) = T*·Δz + s·(1 − u)`).
+fn max_sag(c: &BoxCable, t: Interval, s: Interval) -> Interval {
+    let k = c.stiffness.map_or(Interval::ZERO, Interval::recip);
+    let h = t * c.span;
+    let base = t * c.rise;
+    let n = f64::from(SAG_SLICES);
+    let integral = (0..SAG_SLICES).fold(Interval::ZERO, |acc, j| {
+        let (u0, u1) = (f64::from(j) / n, f64::from(j + 1) / n);
+        let (lo, hi) = (Interval::point(u0), Interval::point(u1));
+        // ∫ (1 − u) du over [u0, u1].
+        let weight = (hi - lo) - (hi.sqr() - lo.sqr()).scale(0.5);
+        let v = base + s * (Interval::ONE - Interval::new(u0, u1));
+        acc + weight * (k + (h.sqr() + v.sqr()).sqrt().recip())
+    });
+    c.span / c.chord * s.sqr() / c.weight_per_length * integral
 }
 
 /// The catenaries of cable `c` with force `(t·D, t·Δz + s)` at B and
@@ -371,11 +401,7 @@ pub(crate) fn tighten(
         let (tb, _) = set.end_tensions();
         let v_a = set.vertical - c.weight_per_length * sol.l0;
         let turn = (set.vertical / set.horizontal).atan() - (v_a / set.horizontal).atan();
-        let sag = if turn.hi() <= std::f64::consts::FRAC_PI_2 {
-            set.max_sag()
-        } else {
-            None
-        };
+        let sag = (turn.hi() <= std::f64::consts::FRAC_PI_2).then(|| max_sag(c, t[i], sol.s));
         let tight = CableEnclosure {
             tension_per_span: t[i],
             horizontal_force: set.horizontal,
