@@ -11,7 +11,9 @@
 //! is separated from K along one of the axes {the facet's normal, x, y, z,
 //! d × x, d × y, d × z, d × e_k, x × e_k, y × e_k, z × e_k} (the normals of
 //! the hull's faces and of the edge pairs; d the chord at the box's centre,
-//! e_k the facet's edges), or, failing them, the direction between the
+//! e_k the facet's edges), or, failing them, the directions between the
+//! closest points of the centre chord and each edge, then (where the chord
+//! keeps beyond the radius from the edges) the direction between the
 //! closest points of the hull and the facet (found in floats by GJK: any
 //! float axis is valid, the projections are enclosed in interval
 //! arithmetic, so K is proven clear of a facet down to rounding of its true
@@ -23,12 +25,15 @@
 //! `a + λ·(b − a)` for a `λ` between two crossings of the mesh by the centre
 //! segment.
 
-use super::segments::{cross, vector};
+use super::segments::{cross, parameter, vector};
 use super::Mesh;
 use crate::interval::{IVec3, Interval};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Vector};
-use parry3d_f64::query::details::closest_points_support_map_support_map_with_params;
+use parry3d_f64::query::details::{
+    closest_points_segment_segment_with_locations_nD,
+    closest_points_support_map_support_map_with_params,
+};
 use parry3d_f64::query::gjk::{GJKResult, VoronoiSimplex};
 use parry3d_f64::shape::{SupportMap, Triangle};
 
@@ -95,8 +100,8 @@ impl Sheath {
         axes.iter().any(|&n| self.gap(points, n) > 0.0)
     }
 
-    /// The axes of the module documentation for a triangle, but the closest
-    /// points' direction.
+    /// The fixed axes of the module documentation for a triangle (all but
+    /// the closest points' direction).
     fn facet_axes(&self, t: [[f64; 3]; 3]) -> [[f64; 3]; 19] {
         let sub = |p: [f64; 3], q: [f64; 3]| [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
         let edges = [sub(t[1], t[0]), sub(t[2], t[1]), sub(t[0], t[2])];
@@ -120,18 +125,56 @@ impl Sheath {
     /// Whether the triangle is separated from the sheath (SAT over the axes
     /// of the module documentation).
     fn separated_from_facet(&self, t: [[f64; 3]; 3]) -> bool {
-        self.separated_from(&t, &self.facet_axes(t))
-            || self.separated_from(&t, &[self.closest_direction(t)])
+        if self.separated_from(&t, &self.facet_axes(t)) {
+            return true;
+        }
+        let chord = self.chord_directions(t);
+        self.separated_from(&t, &chord)
+            || (self.may_separate(&chord) && self.separated_from(&t, &[self.closest_direction(t)]))
     }
 
     /// A lower bound of the distance from the sheath to the triangle: the
     /// best of the axes of [`Sheath::separated_from_facet`].
     fn facet_clearance(&self, t: [[f64; 3]; 3]) -> f64 {
-        let fixed = self
+        let chord = self.chord_directions(t);
+        let best = self
             .facet_axes(t)
             .iter()
+            .chain(&chord)
             .fold(f64::NEG_INFINITY, |best, &n| best.max(self.gap(&t, n)));
-        fixed.max(self.gap(&t, self.closest_direction(t)))
+        if self.may_separate(&chord) {
+            best.max(self.gap(&t, self.closest_direction(t)))
+        } else {
+            best
+        }
+    }
+
+    /// For each edge of the triangle, the vector from it to the centre
+    /// chord between their closest points (in floats, by parry): cheap
+    /// separating directions where the nearest features are an edge and the
+    /// chord (e.g. a cable parallel to an edge, where every cross product
+    /// vanishes), tried before GJK's.
+    fn chord_directions(&self, t: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+        let (a, b) = (self.a.mid(), self.b.mid());
+        std::array::from_fn(|k| {
+            let (p, q) = (t[k], t[(k + 1) % 3]);
+            let (on_chord, on_edge) = closest_points_segment_segment_with_locations_nD(
+                (&vector(a), &vector(b)),
+                (&vector(p), &vector(q)),
+            );
+            let (s, u) = (parameter(on_chord), parameter(on_edge));
+            [0, 1, 2].map(|i| (a[i] + s * (b[i] - a[i])) - (p[i] + u * (q[i] - p[i])))
+        })
+    }
+
+    /// Whether the centre chord keeps farther than the radius from every
+    /// edge (the lengths of `chord`, [`Sheath::chord_directions`]): where it
+    /// does not, the chord, and so the sheath, reaches the triangle, and no
+    /// axis can separate them (GJK is not tried: it is the costly step).
+    fn may_separate(&self, chord: &[[f64; 3]; 3]) -> bool {
+        chord
+            .iter()
+            .all(|v| v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > self.radius * self.radius)
     }
 
     /// The direction from the triangle to the sheath's core `hull([A] ∪
@@ -143,7 +186,13 @@ impl Sheath {
     /// about that much clearance). Any float direction is valid: the caller
     /// verifies it in interval arithmetic.
     fn closest_direction(&self, t: [[f64; 3]; 3]) -> [f64; 3] {
-        let triangle = Triangle::new(vector(t[0]), vector(t[1]), vector(t[2]));
+        self.closest_direction_to(&Triangle::new(vector(t[0]), vector(t[1]), vector(t[2])))
+    }
+
+    /// The direction from the convex `shape` to the sheath's core between
+    /// their closest points (GJK in floats), `[0; 3]` where GJK finds them
+    /// meeting.
+    fn closest_direction_to(&self, shape: &impl SupportMap) -> [f64; 3] {
         let core = Hull {
             a: [0, 1, 2].map(|k| (self.a[k].lo(), self.a[k].hi())),
             b: [0, 1, 2].map(|k| (self.b[k].lo(), self.b[k].hi())),
@@ -151,17 +200,26 @@ impl Sheath {
         match closest_points_support_map_support_map_with_params(
             &Pose::IDENTITY,
             &core,
-            &triangle,
+            shape,
             f64::MAX,
             &mut VoronoiSimplex::new(),
             None,
         ) {
-            GJKResult::ClosestPoints(on_core, on_triangle, _) => {
-                let n = on_core - on_triangle;
+            GJKResult::ClosestPoints(on_core, on_shape, _) => {
+                let n = on_core - on_shape;
                 [n.x, n.y, n.z]
             }
             _ => [0.0; 3],
         }
+    }
+
+    /// GJK's direction from a float box to the sheath's core.
+    fn box_direction(b: &Aabb, sheath: &Sheath) -> [f64; 3] {
+        let corners = [0, 1, 2].map(|k| (b.mins[k], b.maxs[k]));
+        sheath.closest_direction_to(&Hull {
+            a: corners,
+            b: corners,
+        })
     }
 
     /// The corners of a float box and the axes x, y, z, d × x, d × y,
@@ -186,16 +244,20 @@ impl Sheath {
     }
 
     /// Whether the float box is separated from the sheath along one of
-    /// [`Sheath::box_axes`].
+    /// [`Sheath::box_axes`]
+    /// (then GJK's direction: a node it separates prunes all its facets at
+    /// once, where each facet would need GJK of its own).
     fn separated_from_box(&self, b: &Aabb) -> bool {
         let (corners, axes) = self.box_axes(b);
         self.separated_from(&corners, &axes)
+            || self.separated_from(&corners, &[Sheath::box_direction(b, self)])
     }
 
     /// A lower bound (≥ 0) of the distance from the sheath to the float box.
     fn box_clearance(&self, b: &Aabb) -> f64 {
         let (corners, axes) = self.box_axes(b);
         axes.iter()
+            .chain(&[Sheath::box_direction(b, self)])
             .fold(0.0, |best: f64, &n| best.max(self.gap(&corners, n)))
     }
 
