@@ -18,6 +18,7 @@ pub enum CableError {
 }
 
 mod attack_angle;
+mod box_model;
 mod box_system;
 mod catenary;
 mod enclosure;
@@ -31,6 +32,7 @@ mod stability;
 mod weak_configurations;
 
 pub use attack_angle::{attack_angle_bounds, cos_attack_angle};
+pub use box_model::{inverse_model_over_box, BoxInverseModel};
 pub(crate) use box_system::{BoxCable, BoxSystem};
 pub use catenary::{CableProperties, Catenary, EndForce};
 pub use enclosure::CatenaryBox;
@@ -45,7 +47,4 @@ pub use solve::{
 };
 pub use stability::{pose_distance, principal_angles, Stability, StabilityReport};
 pub(crate) use weak_configurations::{enclose_cable, proven_empty};
-pub use weak_configurations::{
-    inverse_model_over_box, slack_weight_wrench, BoxInverseModel, CableEnclosure, CableRole,
-    WeakConfiguration,
-};
+pub use weak_configurations::{slack_weight_wrench, CableEnclosure, CableRole, WeakConfiguration};
