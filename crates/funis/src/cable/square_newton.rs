@@ -73,17 +73,47 @@ fn partials(
     v: Interval,
     l0: Interval,
 ) -> ([Interval; 3], [Interval; 3]) {
-    let k = c.stiffness.map_or(Interval::ZERO, Interval::recip);
+    let r = Ranges::over(c, h, v, l0);
+    let (k, inv_t3) = (r.compliance, r.inv_t3);
     let v_a = v - c.weight_per_length * l0;
-    let along = v_a.hull(v);
-    let t2 = h.sqr() + along.sqr();
-    let inv_t3 = (t2 * t2.sqrt()).recip();
     let inv_ta = (h.sqr() + v_a.sqr()).sqrt().recip();
-    let cross = -(h * l0 * (along * inv_t3));
+    let cross = -(h * l0 * (r.along * inv_t3));
     (
-        [k * l0 + l0 * along.sqr() * inv_t3, cross, h * (k + inv_ta)],
+        [
+            k * l0 + l0 * r.along.sqr() * inv_t3,
+            cross,
+            h * (k + inv_ta),
+        ],
         [cross, k * l0 + h.sqr() * l0 * inv_t3, v_a * (k + inv_ta)],
     )
+}
+
+/// What the integrals over one cable are bounded by: `k = 1/EA` (0 for an
+/// inextensible cable), the range of `V(q)` from B to A, `T² = H² + V²` and
+/// `1/T³` over it.
+struct Ranges {
+    compliance: Interval,
+    along: Interval,
+    t2: Interval,
+    inv_t3: Interval,
+}
+
+impl Ranges {
+    fn over(c: &BoxCable, h: Interval, v: Interval, l0: Interval) -> Ranges {
+        let along = (v - c.weight_per_length * l0).hull(v);
+        let t2 = h.sqr() + along.sqr();
+        Ranges {
+            compliance: compliance(c),
+            along,
+            t2,
+            inv_t3: (t2 * t2.sqrt()).recip(),
+        }
+    }
+}
+
+/// `1/EA` (N⁻¹), 0 for an inextensible cable.
+fn compliance(c: &BoxCable) -> Interval {
+    c.stiffness.map_or(Interval::ZERO, Interval::recip)
 }
 
 /// `∂(x_B, z_B)/∂T*` at fixed `s` (so `H = T*·D`, `V = T*·Δz + s`), in the
@@ -95,12 +125,14 @@ fn partials(
 /// the last term within `w²·L0³/12·max|df/dV|` (f's first-order term
 /// integrates to 0 about the middle).
 fn t_partials(c: &BoxCable, t: Interval, s: Interval, l0: Interval) -> [Interval; 2] {
-    let k = c.stiffness.map_or(Interval::ZERO, Interval::recip);
     let w = c.weight_per_length;
     let (h, v) = (t * c.span, t * c.rise + s);
-    let along = (v - w * l0).hull(v);
-    let t2 = h.sqr() + along.sqr();
-    let inv_t3 = (t2 * t2.sqrt()).recip();
+    let Ranges {
+        compliance: k,
+        along,
+        t2,
+        inv_t3,
+    } = Ranges::over(c, h, v, l0);
     let inv_t5 = inv_t3 / t2;
     let mean = s - w * l0.scale(0.5);
     let spread = |df_dv: Interval| {
@@ -131,7 +163,7 @@ const SAG_SLICES: u32 = 8;
 /// each of [`SAG_SLICES`] slices of u bounded by the exact weight of
 /// `1 − u` times the range of `1/T + k` (`V(q) = T*·Δz + s·(1 − u)`).
 fn max_sag(c: &BoxCable, t: Interval, s: Interval) -> Interval {
-    let k = c.stiffness.map_or(Interval::ZERO, Interval::recip);
+    let k = compliance(c);
     let h = t * c.span;
     let base = t * c.rise;
     let n = f64::from(SAG_SLICES);
@@ -402,22 +434,13 @@ pub(crate) fn tighten(
         let v_a = set.vertical - c.weight_per_length * sol.l0;
         let turn = (set.vertical / set.horizontal).atan() - (v_a / set.horizontal).atan();
         let sag = (turn.hi() <= std::f64::consts::FRAC_PI_2).then(|| max_sag(c, t[i], sol.s));
-        let tight = CableEnclosure {
-            tension_per_span: t[i],
-            horizontal_force: set.horizontal,
-            vertical_force: set.vertical,
-            end_tension: tb,
-            unstretched_length: sol.l0,
-            max_sag: sag.unwrap_or(e.max_sag),
-            ..e.clone()
-        };
         let merged = CableEnclosure {
-            tension_per_span: e.tension_per_span.intersect(tight.tension_per_span),
-            horizontal_force: e.horizontal_force.intersect(tight.horizontal_force),
-            vertical_force: e.vertical_force.intersect(tight.vertical_force),
-            end_tension: e.end_tension.intersect(tight.end_tension),
-            unstretched_length: e.unstretched_length.intersect(tight.unstretched_length),
-            max_sag: e.max_sag.intersect(tight.max_sag),
+            tension_per_span: e.tension_per_span.intersect(t[i]),
+            horizontal_force: e.horizontal_force.intersect(set.horizontal),
+            vertical_force: e.vertical_force.intersect(set.vertical),
+            end_tension: e.end_tension.intersect(tb),
+            unstretched_length: e.unstretched_length.intersect(sol.l0),
+            max_sag: sag.map_or(e.max_sag, |x| e.max_sag.intersect(x)),
             ..e.clone()
         };
         let fields = [

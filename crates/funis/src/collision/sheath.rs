@@ -214,9 +214,9 @@ impl Sheath {
     }
 
     /// GJK's direction from a float box to the sheath's core.
-    fn box_direction(b: &Aabb, sheath: &Sheath) -> [f64; 3] {
+    fn box_direction(&self, b: &Aabb) -> [f64; 3] {
         let corners = [0, 1, 2].map(|k| (b.mins[k], b.maxs[k]));
-        sheath.closest_direction_to(&Hull {
+        self.closest_direction_to(&Hull {
             a: corners,
             b: corners,
         })
@@ -250,14 +250,14 @@ impl Sheath {
     fn separated_from_box(&self, b: &Aabb) -> bool {
         let (corners, axes) = self.box_axes(b);
         self.separated_from(&corners, &axes)
-            || self.separated_from(&corners, &[Sheath::box_direction(b, self)])
+            || self.separated_from(&corners, &[self.box_direction(b)])
     }
 
     /// A lower bound (≥ 0) of the distance from the sheath to the float box.
     fn box_clearance(&self, b: &Aabb) -> f64 {
         let (corners, axes) = self.box_axes(b);
         axes.iter()
-            .chain(&[Sheath::box_direction(b, self)])
+            .chain(&[self.box_direction(b)])
             .fold(0.0, |best: f64, &n| best.max(self.gap(&corners, n)))
     }
 
