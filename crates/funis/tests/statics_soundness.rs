@@ -141,6 +141,33 @@ fn wcw_paving_of_ipanema2_is_sound() {
     }
 }
 
+#[test]
+fn wcw_paving_of_ipanema2_with_tolerances_and_turns_is_sound() {
+    // The sloped check (issue 14): multipliers affine in the pose, proven
+    // over boxes of position and yaw and every tolerance; sampled with
+    // robots drawn from the tolerances.
+    use funis::constraints::WrenchClosure;
+    use funis::robot::Geometry;
+    use funis::statics::{is_wrench_closure_f64, wrench_matrix};
+    let mut robot = read_robot(&example("ipanema2/robot.toml")).unwrap();
+    let widen = |v: &IVec3, r: f64| IVec3(v.0.map(|x| Interval::new(x.lo() - r, x.hi() + r)));
+    for c in &mut robot.cables {
+        c.exit_point = widen(&c.exit_point, 0.005);
+        c.platform_point = widen(&c.platform_point, 0.002);
+    }
+    let mut region = common::position_box((1.0, 4.0), (-1.0, 2.0), (2.0, 4.0));
+    region.0[5] = Interval::new(-0.05, 0.05);
+    let wcw = WrenchClosure::new(&robot);
+    let paving = complete_paving(&wcw, region, vec![0.2, 0.2, 0.2, 1.0, 1.0, 0.025]);
+    let mut rng = Rng(37);
+    for k in 0..10_000 {
+        let r = point_robot(&robot, &mut rng);
+        let (b, p, expected) = paving_sample(&paving, k, &mut rng);
+        let w = wrench_matrix(&Geometry::nominal(&r), p);
+        assert_eq!(is_wrench_closure_f64(&w), expected, "box {b:?} at {p:?}");
+    }
+}
+
 /// Whether tensions within the limits balance every vertex of the box
 /// `±half` (per component) at `pose`, by plain float LPs.
 fn balances_every_vertex(robot: &Robot, pose: [f64; 6], half: [f64; 6]) -> bool {

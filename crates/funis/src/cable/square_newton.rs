@@ -554,6 +554,7 @@ fn contract(
             &with_shares(robot, &s_hat),
             region,
             &centre,
+            &[],
             WeightTerm::Weight,
             applied,
             &rows,

@@ -18,8 +18,12 @@
 //!   every pose and parameter value, a regular 6 × 6 block (rank 6) and a
 //!   positive kernel vector. Its centred form (the correction of the six
 //!   entries from the mean-value form of the residual in the pose and every
-//!   tolerance, `crate::statics::verify_centred_within`) comes next. If
-//!   those enclosures are too wide, Rohn's vertex
+//!   tolerance, `crate::statics::verify_centred_within`) comes next (below
+//!   eight columns). With eight columns or more, the multipliers are fitted
+//!   affine in the pose over the box's centre and corners and proven by the
+//!   same centred form (`crate::statics::sloped_check`): on IPAnema 2's WCW
+//!   at ε = 0.1 m this took the undetermined volume from 16.4 % to 5.1 %.
+//!   If those enclosures are too wide, Rohn's vertex
 //!   systems of `W*·T = 0, T ≥ 1` ([`strongly_feasible`]) prove the kernel
 //!   vector, and the rank condition of eq. 5.11 ([`has_full_column_rank`] on
 //!   `W*ᵀ`) the rank;
@@ -27,8 +31,11 @@
 //!   checked over the box in interval arithmetic, it puts every column in an
 //!   open half-space, so no positive kernel vector exists (Gordan's
 //!   alternative); each `y·c_i` by its centred form where the natural one is
-//!   not enough. With six columns or fewer a positive kernel vector of a
-//!   rank-6 matrix cannot exist: every box is outside. So is every box of a
+//!   not enough; then one `y` fitted to the box's centre and corners (where
+//!   the columns turn across the box). Neither is looked for when the
+//!   midpoints' LP finds a kernel vector with every entry above 10⁻³. With
+//!   six columns or fewer a positive kernel vector of a rank-6 matrix cannot
+//!   exist: every box is outside. So is every box of a
 //!   point mass (every platform point exactly the platform's origin): the
 //!   moment rows of its wrench matrix are zero, its rank is 3 (4 with the
 //!   weight's column), which the geometry proves where the enclosures would
@@ -40,11 +47,22 @@ use crate::interval::{IVec3, Interval};
 use crate::robot::{orientation, Robot};
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
-    certificate_dot, column_dot, farkas_vector, has_full_column_rank, icross, interior_solution,
-    is_point_mass, star_wrench_matrix, strongly_feasible, verify_centred_within, verify_interior,
-    IMatrix, ResidualOf, WeightTerm,
+    certificate_dot, column_dot, farkas_vector, farkas_vector_over, fitting_poses,
+    has_full_column_rank, icross, interior_solution, is_point_mass, sloped_check,
+    star_wrench_matrix, strongly_feasible, verify_centred_within, verify_interior, IMatrix,
+    PointSystem, ResidualOf, SlopedScale, WeightTerm,
 };
 use nalgebra::DMatrix;
+
+/// The smallest multiplier (of at most 1) with which the midpoints' positive
+/// kernel vector rules out the search for a Farkas vector (an LP answer
+/// barely positive may come from the midpoints alone).
+const CLEARLY_POSITIVE: f64 = 1e-3;
+
+/// The smallest margin (of multipliers at most 1) of a sloped guess worth
+/// its interval check: on IPAnema 2's WCW, every check that succeeded had a
+/// margin above 1e-3, and 42 % of those that failed one below 1e-5.
+const MIN_MARGIN: f64 = 1e-4;
 
 /// WCW, or SECW with the weight's column, over pose boxes (see the module
 /// documentation).
@@ -87,6 +105,77 @@ impl WrenchClosure {
         }
         columns
     }
+
+    /// Whether every column has `y·c_i > 0` over the box: naturally, then by
+    /// its centred form where that is not enough.
+    fn separates(&self, region: &[Interval], columns: &[[Interval; 6]], y: &[f64]) -> bool {
+        columns.iter().enumerate().all(|(i, c)| {
+            certificate_dot(y, c).lo() > 0.0 || column_dot(&self.robot, region, y, c, i).lo() > 0.0
+        })
+    }
+
+    /// The float columns at a point pose (nominal parameters).
+    fn columns_at(&self, p: &[f64; 6]) -> DMatrix<f64> {
+        let pose: Vec<Interval> = p.iter().map(|&x| Interval::point(x)).collect();
+        let c = self.columns(&pose);
+        DMatrix::from_fn(6, c.len(), |k, i| c[i][k].mid())
+    }
+
+    /// A Farkas vector fitted to the box's centre and corners, if the box
+    /// has a moving pose coordinate.
+    fn corner_farkas(&self, region: &[Interval]) -> Option<Vec<f64>> {
+        let poses = fitting_poses(region);
+        if poses.len() == 1 {
+            return None;
+        }
+        let systems: Vec<_> = poses
+            .iter()
+            .map(|p| (self.columns_at(p), vec![0.0; 6]))
+            .collect();
+        farkas_vector_over(&systems, false)
+    }
+
+    /// The centred check with the non-basic multipliers affine in the pose
+    /// ([`sloped_check`]): every multiplier positive
+    /// over the box, and the basic block regular.
+    fn sloped_kernel(
+        &self,
+        of: &ResidualOf<'_>,
+        columns: &[[Interval; 6]],
+        mid: &DMatrix<f64>,
+        t_hat: &[f64],
+    ) -> bool {
+        let m = columns.len();
+        // With a kernel of one dimension (seven columns) the multipliers are
+        // that kernel, up to a scale, which changes no sign: nothing to fit.
+        if m < 8 || of.region[..6].iter().all(|x| x.width() == 0.0) {
+            return false;
+        }
+        let at: Vec<PointSystem> = fitting_poses(of.region)
+            .iter()
+            .map(|p| (self.columns_at(p), vec![0.0; 6]))
+            .collect();
+        let positive = |t: &[Interval]| t.iter().all(|x| x.lo() > 0.0);
+        let scale = SlopedScale {
+            // The scale: every multiplier at most 1 at the fitting poses
+            // (which also keeps the slopes moderate, and the second-order
+            // terms of the check small).
+            limits: &vec![(0.0, 1.0); m],
+            per_unit: &vec![1.0; m],
+            cap: 1.0,
+            min_margin: MIN_MARGIN,
+        };
+        sloped_check(
+            of,
+            columns,
+            &[Interval::ZERO; 6],
+            mid,
+            t_hat,
+            &at,
+            &scale,
+            positive,
+        )
+    }
 }
 
 impl Constraint for WrenchClosure {
@@ -124,15 +213,20 @@ impl Constraint for WrenchClosure {
                 applied: [Interval::ZERO; 6],
             };
             let positive = vec![(0.0, f64::INFINITY); m];
+            // (With eight columns or more the sloped check, which fits its
+            // own multipliers, decides nearly every box the centred one
+            // does: on IPAnema 2's WCW 470 of 12 000, at 12 % of the time.)
             if verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat)
-                || verify_centred_within(
-                    &of,
-                    &columns,
-                    &[Interval::ZERO; 6],
-                    &mid,
-                    &t_hat,
-                    &positive,
-                )
+                || (m < 8
+                    && verify_centred_within(
+                        &of,
+                        &columns,
+                        &[Interval::ZERO; 6],
+                        &mid,
+                        &t_hat,
+                        &positive,
+                    ))
+                || self.sloped_kernel(&of, &columns, &mid, &t_hat)
             {
                 return Verdict::Inside;
             }
@@ -145,16 +239,20 @@ impl Constraint for WrenchClosure {
             {
                 return Verdict::Inside;
             }
-        }
-        if let Some(y) = farkas_vector(&mid, &zero, false) {
-            // Each `y·c_i` naturally, then by its centred form where that
-            // is not enough.
-            if columns.iter().enumerate().all(|(i, c)| {
-                certificate_dot(&y, c).lo() > 0.0
-                    || column_dot(&self.robot, region, &y, c, i).lo() > 0.0
-            }) {
-                return Verdict::Outside;
+            // The columns' midpoints span the wrenches positively with room:
+            // no Farkas vector is to be found for the box.
+            if t_hat.iter().all(|&t| t > CLEARLY_POSITIVE) {
+                return Verdict::Undetermined;
             }
+        }
+        // The Farkas vector of the centre, then one fitted to the corners
+        // too (where the columns turn across the box).
+        if farkas_vector(&mid, &zero, false).is_some_and(|y| self.separates(region, &columns, &y))
+            || self
+                .corner_farkas(region)
+                .is_some_and(|y| self.separates(region, &columns, &y))
+        {
+            return Verdict::Outside;
         }
         Verdict::Undetermined
     }

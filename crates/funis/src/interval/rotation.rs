@@ -127,7 +127,14 @@ fn dot(row: &[Interval; 3], w: &IVec3) -> Interval {
 /// `depth` times.
 fn rotated_coordinate(rb: &RotationBox, v: &IVec3, i: usize, depth: u32) -> Interval {
     let natural = dot(&rb.rows[i], v);
-    let angle_signs = [0, 1, 2].map(|k| sign(dot(&rb.derivative_rows[k][i], v)));
+    if rb.fixed {
+        // Point angles: the coordinate is linear in `v` with (rounded) point
+        // coefficients, each `v_j` once, so the natural enclosure is its
+        // range up to rounding; the monotonicity test would only repeat it.
+        return natural;
+    }
+    let derivative_rows = rb.derivative_rows();
+    let angle_signs = [0, 1, 2].map(|k| sign(dot(&derivative_rows[k][i], v)));
     if depth > 0 {
         let split = (0..3)
             .filter(|&k| angle_signs[k].is_none() && rb.angles[k].width() > MIN_SPLIT_WIDTH)
@@ -185,7 +192,10 @@ pub struct RotationBox {
     angles: [Interval; 3],
     trig: [AngleTrig; 3],
     rows: [[Interval; 3]; 3],
-    derivative_rows: [[[Interval; 3]; 3]; 3],
+    /// Those of the partial derivatives, on first use.
+    derivative_rows: OnceCell<[[[Interval; 3]; 3]; 3]>,
+    /// Every angle a point.
+    fixed: bool,
     halves: [OnceCell<Box<(RotationBox, RotationBox)>>; 3],
 }
 
@@ -199,17 +209,25 @@ impl RotationBox {
     fn from_trig(angles: [Interval; 3], trig: [AngleTrig; 3]) -> RotationBox {
         let whole: Trig = trig.map(|a| a.whole);
         let rows = [0, 1, 2].map(|i| rotation_row(&whole, i));
-        let derivative_rows = [0, 1, 2].map(|k| {
-            let d = differentiate(whole, k);
-            [0, 1, 2].map(|i| rotation_row(&d, i))
-        });
         RotationBox {
             angles,
             trig,
             rows,
-            derivative_rows,
+            derivative_rows: OnceCell::new(),
+            fixed: angles.iter().all(|a| a.width() == 0.0),
             halves: Default::default(),
         }
+    }
+
+    /// The natural enclosures of the rows of `∂R/∂angle_k` (`[k][row]`).
+    fn derivative_rows(&self) -> &[[[Interval; 3]; 3]; 3] {
+        self.derivative_rows.get_or_init(|| {
+            let whole: Trig = self.trig.map(|a| a.whole);
+            [0, 1, 2].map(|k| {
+                let d = differentiate(whole, k);
+                [0, 1, 2].map(|i| rotation_row(&d, i))
+            })
+        })
     }
 
     /// The two halves of the box bisected along angle `k`.
@@ -240,7 +258,8 @@ impl RotationBox {
     /// pitch, 2 yaw): the derivative of a rotated vector, for centred forms.
     #[must_use]
     pub fn derivative_rotate(&self, k: usize, v: &IVec3) -> IVec3 {
-        IVec3([0, 1, 2].map(|i| dot(&self.derivative_rows[k][i], v)))
+        let rows = &self.derivative_rows()[k];
+        IVec3([0, 1, 2].map(|i| dot(&rows[i], v)))
     }
 
     /// The natural enclosure of the rotation matrices, entry by entry (from

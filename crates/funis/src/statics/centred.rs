@@ -106,15 +106,21 @@ fn unit(k: usize) -> IVec3 {
     e
 }
 
-/// The mean-value enclosure of `C·(Σ_i t_i·c_i(x) + weight(x) + w)` over the
-/// pose box `region` (its first six entries), every tolerance of `robot` and
-/// every wrench `w` of the box `applied` (module documentation), for a float preconditioner `C` (rows).
-/// `t` has one multiplier per cable, plus one for the weight's column with
-/// [`WeightTerm::Column`].
+/// The mean-value enclosure of `C·(Σ_i T_i(x)·c_i(x) + weight(x) + w)` over
+/// the pose box `region` (its first six entries), every tolerance of `robot`
+/// and every wrench `w` of the box `applied` (module documentation), for a
+/// float preconditioner `C` (rows). `t` has one multiplier per cable, plus one
+/// for the weight's column with [`WeightTerm::Column`] (that one constant).
+/// The cables' multipliers are affine in the pose, `T_i(x) = t_i +
+/// slopes_i·(x − x̂)` (x̂ the box's centre; `slopes` empty: constant): the
+/// derivative of `T_i·c_i` in the pose coordinate `j` is then
+/// `slopes_ij·[c_i] + [T_i]·[∂c_i/∂x_j]`, summed over the cables before it is
+/// enclosed like the others.
 pub(crate) fn centred_residual(
     robot: &Robot,
     region: &[Interval],
     t: &[f64],
+    slopes: &[[f64; 6]],
     weight: WeightTerm,
     applied: &[Interval; 6],
     c: &[[f64; 6]; 6],
@@ -148,6 +154,12 @@ pub(crate) fn centred_residual(
         force: ZERO3,
         moment: ZERO3,
     }; 3];
+    // The position's derivatives beyond `−T_sum·e_k` and `−(Σ_i T_i·q_i) × e_k`
+    // (the slopes' terms).
+    let mut positions = [Derivative {
+        force: ZERO3,
+        moment: ZERO3,
+    }; 3];
     let (mut t_sum, mut qb_sum) = (Interval::ZERO, ZERO3);
     // Shared by every cable: R·e_k over the box.
     let rotated_units = [0, 1, 2].map(|k| rot.rotate(&unit(k)));
@@ -155,20 +167,38 @@ pub(crate) fn centred_residual(
         force: ZERO3,
         moment: ZERO3,
     };
-    for (cable, &ti) in robot.cables.iter().zip(t) {
-        if ti == 0.0 {
+    for (i, (cable, &t_hat)) in robot.cables.iter().zip(t).enumerate() {
+        let slope = slopes.get(i).copied().unwrap_or([0.0; 6]);
+        if t_hat == 0.0 && slope == [0.0; 6] {
             continue;
         }
-        let ti = Interval::point(ti);
+        let ti_hat = Interval::point(t_hat);
         // At the centre (summed over the cables: point values, no
         // wrapping to avoid).
         let qb_hat = rot_hat.rotate(&centre3(&cable.platform_point));
         let aq_hat = centre3(&cable.exit_point) - q_hat;
-        centre_sum.force = centre_sum.force + scaled(aq_hat - qb_hat, ti);
-        centre_sum.moment = centre_sum.moment + scaled(icross(&qb_hat, &aq_hat), ti);
+        centre_sum.force = centre_sum.force + scaled(aq_hat - qb_hat, ti_hat);
+        centre_sum.moment = centre_sum.moment + scaled(icross(&qb_hat, &aq_hat), ti_hat);
         // First-order terms, derivatives over the box.
         let qb = rot.rotate(&cable.platform_point);
         let aq = cable.exit_point - q;
+        let ti = slope
+            .iter()
+            .zip(region)
+            .fold(ti_hat, |acc, (&s, &x)| acc + Interval::point(s) * offset(x));
+        if slope != [0.0; 6] {
+            let (force, moment) = (aq - qb, icross(&qb, &aq));
+            for (j, &s) in slope.iter().enumerate() {
+                let d = if j < 3 {
+                    &mut positions[j]
+                } else {
+                    &mut angles[j - 3]
+                };
+                let s = Interval::point(s);
+                d.force = d.force + scaled(force, s);
+                d.moment = d.moment + scaled(moment, s);
+            }
+        }
         t_sum += ti;
         qb_sum = qb_sum + scaled(qb, ti);
         if turns {
@@ -191,9 +221,13 @@ pub(crate) fn centred_residual(
         }
     }
     acc.add(centre_sum.force, centre_sum.moment, Interval::ONE);
-    for k in 0..3 {
+    for (k, d) in positions.iter().enumerate() {
         let e = unit(k);
-        acc.add(-scaled(e, t_sum), -icross(&qb_sum, &e), offset(q[k]));
+        acc.add(
+            d.force - scaled(e, t_sum),
+            d.moment - icross(&qb_sum, &e),
+            offset(q[k]),
+        );
     }
     if weight != WeightTerm::Absent {
         let p = &robot.platform;
@@ -282,7 +316,7 @@ fn centred_dot(
     for (ck, &yk) in c[0].iter_mut().zip(y) {
         *ck = yk;
     }
-    let centred = centred_residual(robot, region, t, weight, &[Interval::ZERO; 6], &c)[0];
+    let centred = centred_residual(robot, region, t, &[], weight, &[Interval::ZERO; 6], &c)[0];
     let natural = certificate_dot(y, natural);
     let both = natural.intersect(centred);
     if both.is_empty() {
@@ -296,7 +330,9 @@ fn centred_dot(
 mod tests {
     use super::*;
     use crate::interval::rotation_matrix_f64;
-    use crate::statics::{centred_tensions, pivoted_columns, BoxStatics, ResidualOf};
+    use crate::statics::{
+        centred_tensions, pivoted_columns, sloped_tensions, BoxStatics, ResidualOf,
+    };
     use nalgebra::{DMatrix, DVector};
     use proptest::prelude::*;
 
@@ -343,12 +379,13 @@ mod tests {
     }
 
     /// At a point of the pose box and of the tolerances drawn from `u`: the
-    /// float star matrix, the weight's wrench and its unit-mass column.
+    /// pose, the float star matrix, the weight's wrench and its unit-mass
+    /// column.
     fn point_statics(
         robot: &Robot,
         region: &[Interval],
         u: &mut impl FnMut() -> f64,
-    ) -> (DMatrix<f64>, [f64; 6], [f64; 6]) {
+    ) -> ([f64; 6], DMatrix<f64>, [f64; 6], [f64; 6]) {
         let pose: [f64; 6] = std::array::from_fn(|k| at(region[k], u()));
         let r = rotation_matrix_f64([pose[3], pose[4], pose[5]]);
         let rot = |v: [f64; 3]| -> [f64; 3] {
@@ -380,6 +417,7 @@ mod tests {
         let f = g.map(|x| mass * x);
         let (m, unit) = (cross(qg, f), cross(qg, g));
         (
+            pose,
             w,
             [f[0], f[1], f[2], m[0], m[1], m[2]],
             [g[0], g[1], g[2], unit[0], unit[1], unit[2]],
@@ -443,7 +481,7 @@ mod tests {
             c in prop::array::uniform6(-0.5f64..0.5), h in prop::array::uniform6(0.0f64..1.0),
             t in prop::array::uniform9(0.0f64..20.0), s in prop::array::uniform3(0.0f64..1.0),
             which in 0usize..6, tolerance in prop::array::uniform5(0usize..3), no_tension: bool,
-            point_pose: bool,
+            point_pose: bool, slope in prop::array::uniform6(-300.0f64..300.0), sloped: bool,
         ) {
             let name = if which % 2 == 0 { "thesis6" } else { "cogiro" };
             let robot = robot(name, tolerance);
@@ -458,11 +496,19 @@ mod tests {
             let precondition: [[f64; 6]; 6] = std::array::from_fn(|i| {
                 std::array::from_fn(|j| ((i * 7 + j * 3) % 5) as f64 - 2.0 + if i == j { 3.0 } else { 0.0 })
             });
-            let enclosure = centred_residual(&robot, &region, t, weight, &applied, &precondition);
+            // Multipliers affine in the pose (cable i's slopes: `slope`
+            // rotated by i), or constant.
+            let slopes: Vec<[f64; 6]> = (0..m)
+                .map(|i| std::array::from_fn(|j| if sloped { slope[(i + j) % 6] } else { 0.0 }))
+                .collect();
+            let enclosure = centred_residual(&robot, &region, t, &slopes, weight, &applied, &precondition);
             let mut u = fractions(&s);
             for _ in 0..20 {
-                let (w, weight_wrench, column) = point_statics(&robot, &region, &mut u);
-                let mut r = &w * DVector::from_column_slice(&t[..m]);
+                let (pose, w, weight_wrench, column) = point_statics(&robot, &region, &mut u);
+                let t_at: Vec<f64> = (0..m)
+                    .map(|i| t[i] + (0..6).map(|j| slopes[i][j] * (pose[j] - region[j].mid())).sum::<f64>())
+                    .collect();
+                let mut r = &w * DVector::from_column_slice(&t_at);
                 for k in 0..6 {
                     r[k] += at(applied[k], u()) + match weight {
                         WeightTerm::Weight => weight_wrench[k],
@@ -478,13 +524,15 @@ mod tests {
         }
 
         /// The tensions balancing sampled poses, tolerances and applied
-        /// wrenches (the basic ones solved for, the others at `T̂_N`) lie in
-        /// the centred enclosure, with six cables (thesis6) and eight (CoGiRo).
+        /// wrenches (the basic ones solved for, the others at `T̂_N`, or
+        /// affine in the pose with random slopes) lie in the centred
+        /// enclosure, with six cables (thesis6) and eight (CoGiRo).
         #[test]
         fn centred_tensions_enclose_sampled_solutions(
             c in prop::array::uniform6(-0.5f64..0.5), h in prop::array::uniform6(0.15f64..1.0),
             s in prop::array::uniform3(0.0f64..1.0), cogiro: bool, with_wrench: bool,
             tolerance in prop::array::uniform5(0usize..3),
+            slope in prop::array::uniform6(-300.0f64..300.0), sloped: bool,
         ) {
             let name = if cogiro { "cogiro" } else { "thesis6" };
             let robot = robot(name, tolerance);
@@ -495,17 +543,31 @@ mod tests {
             let rhs_mid = DVector::from_iterator(6, rhs.iter().map(|x| x.mid()));
             let t_hat: Vec<f64> = statics.mid.clone().svd(true, true).solve(&rhs_mid, 1e-12).unwrap().iter().copied().collect();
             let of = ResidualOf { robot: &robot, region: &region, weight: WeightTerm::Weight, applied };
-            let Some(enclosure) = centred_tensions(&of, &statics.columns, &rhs, &statics.mid, &t_hat, |_| false) else {
-                return Ok(());
-            };
             let order = pivoted_columns(&statics.mid);
             let (basic, nonbasic) = order.split_at(6);
+            let mut slopes = vec![[0.0; 6]; t_hat.len()];
+            if sloped {
+                for (n, &i) in nonbasic.iter().enumerate() {
+                    slopes[i] = std::array::from_fn(|j| slope[(j + n) % 6]);
+                }
+            }
+            let enclosure = if sloped {
+                sloped_tensions(&of, &statics.columns, &rhs, &order, &statics.mid, &t_hat, &slopes, |_| false)
+            } else {
+                centred_tensions(&of, &statics.columns, &rhs, &statics.mid, &t_hat, |_| false)
+            };
+            let Some(enclosure) = enclosure else {
+                return Ok(());
+            };
             let mut u = fractions(&s);
             for _ in 0..20 {
-                let (w, weight_wrench, _) = point_statics(&robot, &region, &mut u);
+                let (pose, w, weight_wrench, _) = point_statics(&robot, &region, &mut u);
+                let t_at: Vec<f64> = (0..t_hat.len())
+                    .map(|i| t_hat[i] + (0..6).map(|j| slopes[i][j] * (pose[j] - region[j].mid())).sum::<f64>())
+                    .collect();
                 let mut b = DVector::from_fn(6, |k, _| -(weight_wrench[k] + at(applied[k], u())));
                 for &i in nonbasic {
-                    b -= w.column(i) * t_hat[i];
+                    b -= w.column(i) * t_at[i];
                 }
                 let w_b = DMatrix::from_fn(6, 6, |k, j| w[(k, basic[j])]);
                 let t_b = w_b.lu().solve(&b).unwrap();
@@ -513,7 +575,7 @@ mod tests {
                     prop_assert!(contains(enclosure[i], t_b[j]), "cable {i}: {} vs {}", enclosure[i], t_b[j]);
                 }
                 for &i in nonbasic {
-                    prop_assert!(enclosure[i].contains(t_hat[i]));
+                    prop_assert!(contains(enclosure[i], t_at[i]), "cable {i}: {} vs {}", enclosure[i], t_at[i]);
                 }
             }
         }

@@ -5,8 +5,10 @@
 //! them are in `crate::constraints`.
 
 mod centred;
+mod guarded_lp;
 mod linear_systems;
 mod margins;
+mod sloped_guess;
 mod strong_feasibility;
 mod tension_distribution;
 mod verified_lp;
@@ -17,15 +19,16 @@ pub use linear_systems::{
     enclose_solutions, enclose_solutions_hbr, gauss_elimination, has_full_column_rank, IMatrix,
 };
 pub(crate) use margins::tension_margin;
+pub(crate) use sloped_guess::{fitting_poses, sloped_check, PointSystem, SlopedScale};
 pub(crate) use strong_feasibility::first_unproven_vertex;
 pub use strong_feasibility::strongly_feasible;
 pub use tension_distribution::{tension_distribution, TensionDistribution, TensionMethod};
 pub use verified_lp::is_wrench_closure_f64;
 pub(crate) use verified_lp::{
-    bounded_farkas, centred_solution, centred_tensions, farkas_vector, interior_solution,
-    interior_tensions, pivoted_columns, some_outside, square_solution, strictly_within,
-    verified_lower_bound, verify_centred_within, verify_interior, verify_interior_within,
-    widest_margin_solution, ResidualOf,
+    bounded_farkas, centred_solution, centred_tensions, farkas_vector, farkas_vector_over,
+    interior_solution, interior_tensions, pivoted_columns, sloped_tensions, some_outside,
+    square_solution, strictly_within, verified_lower_bound, verify_centred_within, verify_interior,
+    verify_interior_within, widest_margin_solution, ResidualOf,
 };
 pub(crate) use wrench_matrix::{certificate_dot, column_length, icross, BoxStatics};
 pub use wrench_matrix::{

@@ -259,9 +259,8 @@ fn linear_program(
             problem.add_constraint([(*v, 1.0), (t, -1.0)], ComparisonOp::Le, 0.0);
         }
     }
-    let solution = problem
-        .solve()
-        .map_err(|e| format!("linear program: {e}"))?;
+    let solution =
+        super::guarded_lp::solve_or_say(&problem).map_err(|e| format!("linear program: {e}"))?;
     Ok(DVector::from_iterator(m, vars.iter().map(|v| solution[*v])))
 }
 

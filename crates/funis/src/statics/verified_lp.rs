@@ -43,36 +43,51 @@ pub(crate) fn interior_solution(
     for v in &vars {
         lp.add_constraint([(*v, 1.0), (t, -1.0)], ComparisonOp::Ge, 0.0);
     }
-    let s = lp.solve().ok()?;
+    let s = super::guarded_lp::solve(&lp)?;
     (s[t] > 0.0).then(|| vars.iter().map(|v| s[*v]).collect())
 }
 
-/// A Farkas vector `y ∈ [−1, 1]⁶` with `Wᵀy > 0` and (if `with_rhs`)
+/// A Farkas vector `y ∈ [−1, 1]ⁿ` (`n` the rows of `W`) with `Wᵀy > 0` and (if `with_rhs`)
 /// `b·y < 0`, with the largest margin μ in every inequality (columns and `b`
 /// scaled to unit ∞-norm, which changes no sign), so that the interval check
 /// over a box has room to succeed; `None` if the float LP finds no positive
 /// margin.
 pub(crate) fn farkas_vector(w: &DMatrix<f64>, b: &[f64], with_rhs: bool) -> Option<Vec<f64>> {
+    farkas_vector_over(&[(w.clone(), b.to_vec())], with_rhs)
+}
+
+/// One Farkas vector for several systems `(W, b)` (the same columns at
+/// several poses of a box, e.g. its centre and corners: where a box's
+/// columns turn, the vector of its centre alone may fail at its corners
+/// although one vector holds for all of them), with the largest margin over
+/// all of them.
+pub(crate) fn farkas_vector_over(
+    systems: &[(DMatrix<f64>, Vec<f64>)],
+    with_rhs: bool,
+) -> Option<Vec<f64>> {
     let mut lp = Problem::new(OptimizationDirection::Maximize);
     let mu = lp.add_var(1.0, (f64::NEG_INFINITY, 1.0));
-    let ys: Vec<_> = b.iter().map(|_| lp.add_var(0.0, (-1.0, 1.0))).collect();
-    for i in 0..w.ncols() {
-        let norm = w.column(i).amax().max(f64::MIN_POSITIVE);
-        let mut row: Vec<_> = ys
-            .iter()
-            .enumerate()
-            .map(|(k, y)| (*y, w[(k, i)] / norm))
-            .collect();
-        row.push((mu, -1.0));
-        lp.add_constraint(row.as_slice(), ComparisonOp::Ge, 0.0);
+    let rows = systems.first().map_or(0, |(w, _)| w.nrows());
+    let ys: Vec<_> = (0..rows).map(|_| lp.add_var(0.0, (-1.0, 1.0))).collect();
+    for (w, b) in systems {
+        for i in 0..w.ncols() {
+            let norm = w.column(i).amax().max(f64::MIN_POSITIVE);
+            let mut row: Vec<_> = ys
+                .iter()
+                .enumerate()
+                .map(|(k, y)| (*y, w[(k, i)] / norm))
+                .collect();
+            row.push((mu, -1.0));
+            lp.add_constraint(row.as_slice(), ComparisonOp::Ge, 0.0);
+        }
+        if with_rhs {
+            let b_norm = b.iter().fold(f64::MIN_POSITIVE, |a, x| a.max(x.abs()));
+            let mut row: Vec<_> = ys.iter().zip(b).map(|(y, bk)| (*y, bk / b_norm)).collect();
+            row.push((mu, 1.0));
+            lp.add_constraint(row.as_slice(), ComparisonOp::Le, 0.0);
+        }
     }
-    if with_rhs {
-        let b_norm = b.iter().fold(f64::MIN_POSITIVE, |a, x| a.max(x.abs()));
-        let mut row: Vec<_> = ys.iter().zip(b).map(|(y, bk)| (*y, bk / b_norm)).collect();
-        row.push((mu, 1.0));
-        lp.add_constraint(row.as_slice(), ComparisonOp::Le, 0.0);
-    }
-    let s = lp.solve().ok()?;
+    let s = super::guarded_lp::solve(&lp)?;
     (s[mu] > 1e-9).then(|| ys.iter().map(|y| s[*y]).collect())
 }
 
@@ -100,7 +115,7 @@ pub(crate) fn widest_margin_solution(
             lp.add_constraint([(*v, 1.0), (s, k)], ComparisonOp::Le, hi);
         }
     }
-    let sol = lp.solve().ok()?;
+    let sol = super::guarded_lp::solve(&lp)?;
     (sol[s] > 0.0).then(|| vars.iter().map(|v| sol[*v]).collect())
 }
 
@@ -133,7 +148,7 @@ pub(crate) fn centred_solution(
             lp.add_constraint([(*v, 1.0), (s, 1.0)], ComparisonOp::Le, hi);
         }
     }
-    let sol = lp.solve().ok()?;
+    let sol = super::guarded_lp::solve(&lp)?;
     (sol[s] > 0.0).then(|| vars.iter().map(|v| sol[*v]).collect())
 }
 
@@ -186,7 +201,7 @@ pub(crate) fn bounded_farkas(
             row.extend(us.iter().map(|u| (*u, -1.0)));
             lp.add_constraint(row.as_slice(), ComparisonOp::Ge, g);
         }
-        let sol = lp.solve().ok()?;
+        let sol = super::guarded_lp::solve(&lp)?;
         let gap = ys.iter().zip(b).map(|(y, bk)| sol[*y] * bk).sum::<f64>()
             - us.iter().map(|u| sol[*u]).sum::<f64>();
         Some((ys.iter().map(|y| sol[*y]).collect(), gap))
@@ -335,8 +350,52 @@ pub(crate) fn centred_tensions(
     t_hat: &[f64],
     decides: impl Fn(&[Interval]) -> bool,
 ) -> Option<Vec<Interval>> {
-    let order = pivoted_columns(mid);
+    sloped_tensions(
+        of,
+        columns,
+        rhs,
+        &pivoted_columns(mid),
+        mid,
+        t_hat,
+        &[],
+        decides,
+    )
+}
+
+/// [`centred_tensions`] with the non-basic tensions affine in the pose,
+/// `T(x) = T̂ + slopes·(x − x̂)` (one row of `slopes` per cable's column,
+/// those of the basic ones normally zero; `order` the basis, basic columns
+/// first), so that they follow the kernel of `W` across the box instead of
+/// one value for all of it: for every `x`, `T_B(x) = T̂_B + slopes_B·(x − x̂)
+/// + d_B(x)` with `W_B(x)·d_B = −r(x)`, `r(x) = W(x)·T(x) − b(x)` enclosed by
+/// the mean-value form with the slopes' derivatives ([`centred_residual`]).
+/// The returned `[T_N]` are `T̂_N + slopes_N·(X − x̂)`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn sloped_tensions(
+    of: &ResidualOf<'_>,
+    columns: &[[Interval; 6]],
+    rhs: &[Interval],
+    order: &[usize],
+    mid: &DMatrix<f64>,
+    t_hat: &[f64],
+    slopes: &[[f64; 6]],
+    decides: impl Fn(&[Interval]) -> bool,
+) -> Option<Vec<Interval>> {
     let basic = &order[..6];
+    let over_box: Vec<Interval> = t_hat
+        .iter()
+        .enumerate()
+        .map(|(i, &t)| {
+            let slope = slopes.get(i).filter(|_| i < of.robot.n_cables());
+            slope.map_or(Interval::point(t), |s| {
+                s.iter()
+                    .zip(of.region)
+                    .fold(Interval::point(t), |acc, (&sj, &x)| {
+                        acc + Interval::point(sj) * (x - Interval::point(x.mid()))
+                    })
+            })
+        })
+        .collect();
     let inverse = DMatrix::from_fn(6, 6, |k, j| mid[(k, basic[j])]).try_inverse()?;
     let c: [[f64; 6]; 6] = std::array::from_fn(|k| std::array::from_fn(|j| inverse[(k, j)]));
     let times_c = |v: &[Interval]| -> [Interval; 6] {
@@ -350,11 +409,19 @@ pub(crate) fn centred_tensions(
         .map(|k| {
             columns
                 .iter()
-                .zip(t_hat)
-                .fold(-rhs[k], |acc, (col, &t)| acc + col[k] * Interval::point(t))
+                .zip(&over_box)
+                .fold(-rhs[k], |acc, (col, &t)| acc + col[k] * t)
         })
         .collect();
-    let centred = centred_residual(of.robot, of.region, t_hat, of.weight, &of.applied, &c);
+    let centred = centred_residual(
+        of.robot,
+        of.region,
+        t_hat,
+        slopes,
+        of.weight,
+        &of.applied,
+        &c,
+    );
     let mut minus_r = [Interval::ZERO; 6];
     for (out, (a, b)) in minus_r
         .iter_mut()
@@ -370,7 +437,7 @@ pub(crate) fn centred_tensions(
     let a_b: Vec<&[Interval]> = preconditioned.iter().map(|col| &col[..]).collect();
     let a_b = IMatrix::from_columns(6, &a_b);
     let tensions = |d: &[Interval]| {
-        let mut t: Vec<Interval> = t_hat.iter().map(|&x| Interval::point(x)).collect();
+        let mut t = over_box.clone();
         for (di, &i) in d.iter().zip(basic) {
             t[i] += *di;
         }
@@ -468,7 +535,7 @@ pub(crate) fn verified_lower_bound(
             lp.add_constraint(row.as_slice(), ComparisonOp::Ge, -c[j]);
         }
     }
-    let Ok(sol) = lp.solve() else {
+    let Some(sol) = super::guarded_lp::solve(&lp) else {
         return f64::NEG_INFINITY;
     };
     // Any y ≥ 0 gives a valid bound: the rounded products need no care.
