@@ -140,9 +140,10 @@ def caspr_wcw_benchmark() -> list[str]:
         f"{100 * (v['undetermined'] + v['pending']) / v['total']:.2f} % |",
         "",
         "The grid mode is guaranteed at each pose (no sampling between poses); the paving covers the "
-        "whole volume. The undetermined band of the paving comes from the enclosure of the 6 × 6 "
-        "interval systems over 0.1 m boxes near the border of the WCW (a point-wise evaluation decides "
-        "every grid pose).",
+        "whole volume. Its undetermined boxes are the smallest ones (ε) along the border of the WCW: "
+        "sampled at 8 poses each (issue 14), about 58 % of them hold at some poses and fail at others, "
+        "30 % hold at every sampled pose (the second-order terms of the sloped check exceed its "
+        "margin there) and 12 % fail at every one.",
         "",
     ]
 

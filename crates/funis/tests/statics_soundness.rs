@@ -144,8 +144,9 @@ fn wcw_paving_of_ipanema2_is_sound() {
 #[test]
 fn wcw_paving_of_ipanema2_with_tolerances_and_turns_is_sound() {
     // The sloped check (issue 14): multipliers affine in the pose, proven
-    // over boxes of position and yaw and every tolerance; sampled with
-    // robots drawn from the tolerances.
+    // over boxes of x, y and yaw (three moving coordinates, the most it
+    // fits) and every tolerance; sampled with robots drawn from the
+    // tolerances.
     use funis::constraints::WrenchClosure;
     use funis::robot::Geometry;
     use funis::statics::{is_wrench_closure_f64, wrench_matrix};
@@ -155,10 +156,10 @@ fn wcw_paving_of_ipanema2_with_tolerances_and_turns_is_sound() {
         c.exit_point = widen(&c.exit_point, 0.005);
         c.platform_point = widen(&c.platform_point, 0.002);
     }
-    let mut region = common::position_box((1.0, 4.0), (-1.0, 2.0), (2.0, 4.0));
+    let mut region = common::position_box((1.0, 4.0), (-1.5, 2.5), (3.5, 3.5));
     region.0[5] = Interval::new(-0.05, 0.05);
     let wcw = WrenchClosure::new(&robot);
-    let paving = complete_paving(&wcw, region, vec![0.2, 0.2, 0.2, 1.0, 1.0, 0.025]);
+    let paving = complete_paving(&wcw, region, vec![0.1, 0.1, 1.0, 1.0, 1.0, 0.0125]);
     let mut rng = Rng(37);
     for k in 0..10_000 {
         let r = point_robot(&robot, &mut rng);

@@ -18,8 +18,8 @@
 //!   every pose and parameter value, a regular 6 × 6 block (rank 6) and a
 //!   positive kernel vector. Its centred form (the correction of the six
 //!   entries from the mean-value form of the residual in the pose and every
-//!   tolerance, `crate::statics::verify_centred_within`) comes next (below
-//!   eight columns). With eight columns or more, the multipliers are fitted
+//!   tolerance, `crate::statics::verify_centred_within`) comes next. With
+//!   eight columns or more, the multipliers are then fitted
 //!   affine in the pose over the box's centre and corners and proven by the
 //!   same centred form (`crate::statics::sloped_check`): on IPAnema 2's WCW
 //!   at ε = 0.1 m this took the undetermined volume from 16.4 % to 5.1 %.
@@ -122,12 +122,9 @@ impl WrenchClosure {
     }
 
     /// A Farkas vector fitted to the box's centre and corners, if the box
-    /// has a moving pose coordinate.
+    /// has some moving pose coordinates, not too many ([`fitting_poses`]).
     fn corner_farkas(&self, region: &[Interval]) -> Option<Vec<f64>> {
-        let poses = fitting_poses(region);
-        if poses.len() == 1 {
-            return None;
-        }
+        let poses = fitting_poses(region)?;
         let systems: Vec<_> = poses
             .iter()
             .map(|p| (self.columns_at(p), vec![0.0; 6]))
@@ -148,10 +145,13 @@ impl WrenchClosure {
         let m = columns.len();
         // With a kernel of one dimension (seven columns) the multipliers are
         // that kernel, up to a scale, which changes no sign: nothing to fit.
-        if m < 8 || of.region[..6].iter().all(|x| x.width() == 0.0) {
+        if m < 8 {
             return false;
         }
-        let at: Vec<PointSystem> = fitting_poses(of.region)
+        let Some(poses) = fitting_poses(of.region) else {
+            return false;
+        };
+        let at: Vec<PointSystem> = poses
             .iter()
             .map(|p| (self.columns_at(p), vec![0.0; 6]))
             .collect();
@@ -213,19 +213,19 @@ impl Constraint for WrenchClosure {
                 applied: [Interval::ZERO; 6],
             };
             let positive = vec![(0.0, f64::INFINITY); m];
-            // (With eight columns or more the sloped check, which fits its
-            // own multipliers, decides nearly every box the centred one
-            // does: on IPAnema 2's WCW 470 of 12 000, at 12 % of the time.)
+            // (The centred check stays first although on IPAnema 2's WCW the
+            // sloped one decides nearly every box it does, 470 of 12 000 not,
+            // and it costs 12 % of the time there: without it, CoGiRo's SECW
+            // took × 15 the time, every box then going to the sloped check.)
             if verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat)
-                || (m < 8
-                    && verify_centred_within(
-                        &of,
-                        &columns,
-                        &[Interval::ZERO; 6],
-                        &mid,
-                        &t_hat,
-                        &positive,
-                    ))
+                || verify_centred_within(
+                    &of,
+                    &columns,
+                    &[Interval::ZERO; 6],
+                    &mid,
+                    &t_hat,
+                    &positive,
+                )
                 || self.sloped_kernel(&of, &columns, &mid, &t_hat)
             {
                 return Verdict::Inside;

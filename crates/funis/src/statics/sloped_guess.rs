@@ -46,7 +46,7 @@ pub(crate) struct SlopedScale<'a> {
 
 /// The centred check with tensions affine in the pose: a guess fitted to the
 /// box's centre and corners ([`sloped_guess`], systems `at` at
-/// [`fitting_poses`]) for bases chosen with the weights of
+/// [`fitting_poses`], at most three moving coordinates) for bases chosen with the weights of
 /// [`BASIS_WEIGHTS`] from the midpoints' multipliers `t_hat`, each proven
 /// over the box by [`sloped_tensions`] and accepted by `accept`; stops at the
 /// first basis without a guess (they then seldom have one).
@@ -99,11 +99,21 @@ struct SlopedGuess {
 /// (nominal parameters).
 pub(crate) type PointSystem = (DMatrix<f64>, Vec<f64>);
 
+/// The most pose coordinates that may vary in a box whose guesses are
+/// fitted at its corners: beyond, the 2^d corners cost more than the fit
+/// saves (with six, CoGiRo's SECW took × 11 the time, and decided nothing
+/// more).
+const MAX_FITTED_COORDINATES: usize = 3;
+
 /// Poses at which a float guess for a box is fitted: the centre, then every
-/// corner of the pose coordinates that vary (at most six: 65 poses).
-pub(crate) fn fitting_poses(region: &[Interval]) -> Vec<[f64; 6]> {
+/// corner of the pose coordinates that vary; `None` if none or more than
+/// [`MAX_FITTED_COORDINATES`] vary.
+pub(crate) fn fitting_poses(region: &[Interval]) -> Option<Vec<[f64; 6]>> {
     let centre: [f64; 6] = std::array::from_fn(|k| region[k].mid());
     let moving: Vec<usize> = (0..6).filter(|&k| region[k].width() > 0.0).collect();
+    if moving.is_empty() || moving.len() > MAX_FITTED_COORDINATES {
+        return None;
+    }
     let mut poses = vec![centre];
     for corner in 0..1usize << moving.len() {
         let mut p = centre;
@@ -116,7 +126,7 @@ pub(crate) fn fitting_poses(region: &[Interval]) -> Vec<[f64; 6]> {
         }
         poses.push(p);
     }
-    poses
+    Some(poses)
 }
 
 /// The guess maximising the smallest margin `s`, with `lo_i + s·per_unit_i ≤
@@ -156,7 +166,7 @@ fn sloped_guess(
                 .collect()
         })
         .collect();
-    let poses = fitting_poses(region);
+    let poses = fitting_poses(region)?;
     let centre = poses[0];
     let mut at_centre = None;
     for (p, (w, b)) in poses.iter().zip(at) {
@@ -244,11 +254,13 @@ mod tests {
         let mut region = vec![Interval::point(0.0); 6];
         region[0] = Interval::new(-1.0, 1.0);
         region[4] = Interval::new(0.0, 0.2);
-        let poses = fitting_poses(&region);
+        let poses = fitting_poses(&region).unwrap();
         assert_eq!(poses.len(), 5);
         assert_eq!(poses[0], [0.0, 0.0, 0.0, 0.0, 0.1, 0.0]);
         assert!(poses[1..]
             .iter()
             .all(|p| p[0].abs() == 1.0 && (p[4] == 0.0 || p[4] == 0.2)));
+        assert!(fitting_poses(&[Interval::point(1.0); 6]).is_none());
+        assert!(fitting_poses(&[Interval::new(0.0, 1.0); 6]).is_none());
     }
 }
