@@ -19,12 +19,13 @@
 //!   positive kernel vector. Its centred form (the correction of the six
 //!   entries from the mean-value form of the residual in the pose and every
 //!   tolerance, `crate::statics::verify_centred_within`) comes next. With
-//!   eight columns or more, the multipliers are then fitted
-//!   affine in the pose over the box's centre and corners and proven by the
-//!   same centred form (`crate::statics::sloped_check`): on IPAnema 2's WCW
-//!   at ε = 0.1 m this took the undetermined volume from 16.4 % to 5.1 %.
-//!   If those enclosures are too wide, Rohn's vertex
-//!   systems of `W*·T = 0, T ≥ 1` ([`strongly_feasible`]) prove the kernel
+//!   eight columns or more, the multipliers are then fitted affine in the
+//!   pose over the box's centre and corners (at most three moving pose
+//!   coordinates) and proven by the same centred form
+//!   (`crate::statics::sloped_check`): on IPAnema 2's WCW at ε = 0.1 m this
+//!   took the undetermined volume from 16.4 % to 5.1 %. If those enclosures
+//!   are too wide, Rohn's vertex systems of `W*·T = 0, T ≥ 1`
+//!   ([`strongly_feasible`]) prove the kernel
 //!   vector, and the rank condition of eq. 5.11 ([`has_full_column_rank`] on
 //!   `W*ᵀ`) the rank;
 //! * **outside** — a float LP finds `y` with `W*ᵀy > 0` (largest margin);

@@ -9,7 +9,8 @@
 //! through its limit at a corner although every pose of the box has
 //! solutions: measured on IPAnema 2's WCW, about half of the boxes left
 //! undetermined at ε = 0.1 m were so, every corner of them being wrench
-//! closure. Here the non-basic tensions are affine in the pose,
+//! closure. Here (for WCW and SECW; SEW and WFW do not use it yet) the
+//! non-basic tensions are affine in the pose,
 //! `T_N(x) = T̂_N + K·(x − x̂)`, with `T̂_N` and `K` from one float LP that
 //! maximises the smallest distance to the limits at the box's centre and
 //! corners, the basic tensions `T_B(x) = W_B(x)⁻¹·(b(x) − W_N(x)·T_N(x))`
@@ -46,10 +47,11 @@ pub(crate) struct SlopedScale<'a> {
 
 /// The centred check with tensions affine in the pose: a guess fitted to the
 /// box's centre and corners ([`sloped_guess`], systems `at` at
-/// [`fitting_poses`], at most three moving coordinates) for bases chosen with the weights of
-/// [`BASIS_WEIGHTS`] from the midpoints' multipliers `t_hat`, each proven
-/// over the box by [`sloped_tensions`] and accepted by `accept`; stops at the
-/// first basis without a guess (they then seldom have one).
+/// [`fitting_poses`], at most three moving coordinates) for bases chosen
+/// with the weights of [`BASIS_WEIGHTS`] from the midpoints' multipliers
+/// `t_hat`, each proven over the box by [`sloped_tensions`] and accepted by
+/// `accept`; stops at the first basis without a guess (the others then
+/// seldom have one).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn sloped_check(
     of: &ResidualOf<'_>,
