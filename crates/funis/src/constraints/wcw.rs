@@ -216,8 +216,9 @@ impl Constraint for WrenchClosure {
             let positive = vec![(0.0, f64::INFINITY); m];
             // (The centred check stays first although on IPAnema 2's WCW the
             // sloped one decides nearly every box it does, 470 of 12 000 not,
-            // and it costs 12 % of the time there: without it, CoGiRo's SECW
-            // took × 15 the time, every box then going to the sloped check.)
+            // and it costs 12 % of the time there: it is the cheaper, and the
+            // only one of the two for boxes with more than three moving pose
+            // coordinates.)
             if verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat)
                 || verify_centred_within(
                     &of,
