@@ -122,40 +122,29 @@ impl WrenchClosure {
         DMatrix::from_fn(6, c.len(), |k, i| c[i][k].mid())
     }
 
-    /// A Farkas vector fitted to the box's centre and corners, if the box
-    /// has some moving pose coordinates, not too many ([`fitting_poses`]).
-    fn corner_farkas(&self, region: &[Interval]) -> Option<Vec<f64>> {
+    /// The float systems `W*·T = 0` at the box's fitting poses (its centre
+    /// and corners, [`fitting_poses`]), if it has some.
+    fn fitted_systems(&self, region: &[Interval]) -> Option<Vec<PointSystem>> {
         let poses = fitting_poses(region)?;
-        let systems: Vec<_> = poses
-            .iter()
-            .map(|p| (self.columns_at(p), vec![0.0; 6]))
-            .collect();
-        farkas_vector_over(&systems, false)
+        let system = |pose: [f64; 6]| PointSystem {
+            pose,
+            w: self.columns_at(&pose),
+            b: vec![0.0; 6],
+        };
+        Some(poses.into_iter().map(system).collect())
     }
 
     /// The centred check with the non-basic multipliers affine in the pose
-    /// ([`sloped_check`]): every multiplier positive
-    /// over the box, and the basic block regular.
+    /// ([`sloped_check`], fitted to the systems `at`): every multiplier
+    /// positive over the box, and the basic block regular.
     fn sloped_kernel(
-        &self,
         of: &ResidualOf<'_>,
         columns: &[[Interval; 6]],
         mid: &DMatrix<f64>,
         t_hat: &[f64],
+        at: &[PointSystem],
     ) -> bool {
         let m = columns.len();
-        // With a kernel of one dimension (seven columns) the multipliers are
-        // that kernel, up to a scale, which changes no sign: nothing to fit.
-        if m < 8 {
-            return false;
-        }
-        let Some(poses) = fitting_poses(of.region) else {
-            return false;
-        };
-        let at: Vec<PointSystem> = poses
-            .iter()
-            .map(|p| (self.columns_at(p), vec![0.0; 6]))
-            .collect();
         let positive = |t: &[Interval]| t.iter().all(|x| x.lo() > 0.0);
         let scale = SlopedScale {
             // The scale: every multiplier at most 1 at the fitting poses
@@ -172,7 +161,7 @@ impl WrenchClosure {
             &[Interval::ZERO; 6],
             mid,
             t_hat,
-            &at,
+            at,
             &scale,
             positive,
         )
@@ -200,6 +189,14 @@ impl Constraint for WrenchClosure {
         }
         let mid = DMatrix::from_fn(6, m, |k, i| columns[i][k].mid());
         let zero = [0.0; 6];
+        // The systems at the centre and corners, computed once for the
+        // sloped check and the corner Farkas vector.
+        let fitted = std::cell::OnceCell::new();
+        let fitted_systems = || {
+            fitted
+                .get_or_init(|| self.fitted_systems(region))
+                .as_deref()
+        };
         if let Some(t_hat) = interior_solution(&mid, &zero, 1.0, 1.0) {
             // The Jansson check (cheapest), its centred form (both also prove
             // a regular 6 × 6 block), then Rohn's vertex systems and the rank.
@@ -228,7 +225,13 @@ impl Constraint for WrenchClosure {
                     &t_hat,
                     &positive,
                 )
-                || self.sloped_kernel(&of, &columns, &mid, &t_hat)
+                // With a kernel of one dimension (seven columns) the
+                // multipliers are that kernel, up to a scale, which changes
+                // no sign: nothing to fit.
+                || (m >= 8
+                    && fitted_systems().is_some_and(|at| {
+                        Self::sloped_kernel(&of, &columns, &mid, &t_hat, at)
+                    }))
             {
                 return Verdict::Inside;
             }
@@ -249,10 +252,13 @@ impl Constraint for WrenchClosure {
         }
         // The Farkas vector of the centre, then one fitted to the corners
         // too (where the columns turn across the box).
+        let corner_farkas = || {
+            let at = fitted_systems()?;
+            let systems: Vec<_> = at.iter().map(|s| (&s.w, &s.b[..])).collect();
+            farkas_vector_over(&systems, false)
+        };
         if farkas_vector(&mid, &zero, false).is_some_and(|y| self.separates(region, &columns, &y))
-            || self
-                .corner_farkas(region)
-                .is_some_and(|y| self.separates(region, &columns, &y))
+            || corner_farkas().is_some_and(|y| self.separates(region, &columns, &y))
         {
             return Verdict::Outside;
         }

@@ -57,6 +57,17 @@ fn centre_of(x: Interval) -> Interval {
     Interval::point(x.mid())
 }
 
+/// `t + slope·(X − x̂)` over the pose box `region` (its first six entries):
+/// a multiplier affine in the pose, enclosed over the box.
+pub(crate) fn affine_multiplier(t: f64, slope: &[f64; 6], region: &[Interval]) -> Interval {
+    slope
+        .iter()
+        .zip(region)
+        .fold(Interval::point(t), |acc, (&s, &x)| {
+            acc + Interval::point(s) * offset(x)
+        })
+}
+
 fn centre3(v: &IVec3) -> IVec3 {
     IVec3(v.0.map(centre_of))
 }
@@ -182,10 +193,7 @@ pub(crate) fn centred_residual(
         // First-order terms, derivatives over the box.
         let qb = rot.rotate(&cable.platform_point);
         let aq = cable.exit_point - q;
-        let ti = slope
-            .iter()
-            .zip(region)
-            .fold(ti_hat, |acc, (&s, &x)| acc + Interval::point(s) * offset(x));
+        let ti = affine_multiplier(t_hat, &slope, region);
         if slope != [0.0; 6] {
             let (force, moment) = (aq - qb, icross(&qb, &aq));
             for (j, &s) in slope.iter().enumerate() {

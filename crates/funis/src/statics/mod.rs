@@ -14,7 +14,7 @@ mod tension_distribution;
 mod verified_lp;
 mod wrench_matrix;
 
-pub(crate) use centred::{centred_residual, column_dot, weight_dot, WeightTerm};
+pub(crate) use centred::{affine_multiplier, centred_residual, column_dot, weight_dot, WeightTerm};
 pub use linear_systems::{
     enclose_solutions, enclose_solutions_hbr, gauss_elimination, has_full_column_rank, IMatrix,
 };

@@ -46,7 +46,7 @@ pub(crate) struct SlopedScale<'a> {
 }
 
 /// The centred check with tensions affine in the pose: a guess fitted to the
-/// box's centre and corners ([`sloped_guess`], systems `at` at
+/// box's centre and corners ([`sloped_guess`], systems `at` at the poses
 /// [`fitting_poses`], at most three moving coordinates) for bases chosen
 /// with the weights of [`BASIS_WEIGHTS`] from the midpoints' multipliers
 /// `t_hat`, each proven over the box by [`sloped_tensions`] and accepted by
@@ -97,9 +97,21 @@ struct SlopedGuess {
     slopes: Vec<[f64; 6]>,
 }
 
-/// The float columns and right-hand side of `W(x)·T = b(x)` at a point pose
-/// (nominal parameters).
-pub(crate) type PointSystem = (DMatrix<f64>, Vec<f64>);
+/// The float system `W(p)·T = b(p)` at a point pose `p` of a box (nominal
+/// parameters).
+pub(crate) struct PointSystem {
+    /// The pose `p` (m, rad).
+    pub pose: [f64; 6],
+    /// The columns of `W(p)`.
+    pub w: DMatrix<f64>,
+    /// The right-hand side `b(p)`.
+    pub b: Vec<f64>,
+}
+
+/// The pose coordinates that vary over `region`.
+fn moving_coordinates(region: &[Interval]) -> Vec<usize> {
+    (0..6).filter(|&k| region[k].width() > 0.0).collect()
+}
 
 /// The most pose coordinates that may vary in a box whose guesses are
 /// fitted at its corners: beyond, the 2^d corners cost more than the fit
@@ -112,7 +124,7 @@ const MAX_FITTED_COORDINATES: usize = 3;
 /// [`MAX_FITTED_COORDINATES`] vary.
 pub(crate) fn fitting_poses(region: &[Interval]) -> Option<Vec<[f64; 6]>> {
     let centre: [f64; 6] = std::array::from_fn(|k| region[k].mid());
-    let moving: Vec<usize> = (0..6).filter(|&k| region[k].width() > 0.0).collect();
+    let moving = moving_coordinates(region);
     if moving.is_empty() || moving.len() > MAX_FITTED_COORDINATES {
         return None;
     }
@@ -134,7 +146,8 @@ pub(crate) fn fitting_poses(region: &[Interval]) -> Option<Vec<[f64; 6]>> {
 /// The guess maximising the smallest margin `s`, with `lo_i + s·per_unit_i ≤
 /// T_i(p) ≤ hi_i − s·per_unit_i` (`scale`) at the centre and corners `p` of
 /// the pose box (`s ≤ cap`), for the basis `order` (six basic columns first)
-/// and the systems `at[k]` at the poses `fitting_poses(region)[k]`; slopes
+/// and the systems `at` at the poses [`fitting_poses`] of `region` (the
+/// centre first); slopes
 /// only for the non-basic columns below `sloped` (the cables: a weight's
 /// column keeps a constant multiplier). `None` if no guess has `s >
 /// min_margin` or some `W_B(p)` is singular.
@@ -152,7 +165,7 @@ fn sloped_guess(
         min_margin,
     } = *scale;
     let (basic, nonbasic) = order.split_at(6);
-    let moving: Vec<usize> = (0..6).filter(|&k| region[k].width() > 0.0).collect();
+    let moving = moving_coordinates(region);
     let mut lp = Problem::new(OptimizationDirection::Maximize);
     let s = lp.add_var(1.0, (0.0, cap));
     let t_n: Vec<_> = nonbasic
@@ -168,10 +181,9 @@ fn sloped_guess(
                 .collect()
         })
         .collect();
-    let poses = fitting_poses(region)?;
-    let centre = poses[0];
+    let centre = at.first()?.pose;
     let mut at_centre = None;
-    for (p, (w, b)) in poses.iter().zip(at) {
+    for PointSystem { pose: p, w, b } in at {
         let lu = DMatrix::from_fn(6, 6, |r, j| w[(r, basic[j])]).lu();
         let beta = lu.solve(&DVector::from_column_slice(b))?;
         let w_n = DMatrix::from_fn(6, nonbasic.len(), |r, j| w[(r, nonbasic[j])]);

@@ -9,7 +9,10 @@
 //! hold in interval arithmetic over the box (checked by the callers, whose
 //! inequalities differ).
 
-use super::{centred_residual, enclose_solutions, enclose_solutions_hbr, IMatrix, WeightTerm};
+use super::{
+    affine_multiplier, centred_residual, enclose_solutions, enclose_solutions_hbr, IMatrix,
+    WeightTerm,
+};
 use crate::interval::Interval;
 use crate::robot::Robot;
 use minilp::{ComparisonOp, OptimizationDirection, Problem};
@@ -53,7 +56,7 @@ pub(crate) fn interior_solution(
 /// over a box has room to succeed; `None` if the float LP finds no positive
 /// margin.
 pub(crate) fn farkas_vector(w: &DMatrix<f64>, b: &[f64], with_rhs: bool) -> Option<Vec<f64>> {
-    farkas_vector_over(&[(w.clone(), b.to_vec())], with_rhs)
+    farkas_vector_over(&[(w, b)], with_rhs)
 }
 
 /// One Farkas vector for several systems `(W, b)` (the same columns at
@@ -62,7 +65,7 @@ pub(crate) fn farkas_vector(w: &DMatrix<f64>, b: &[f64], with_rhs: bool) -> Opti
 /// although one vector holds for all of them), with the largest margin over
 /// all of them.
 pub(crate) fn farkas_vector_over(
-    systems: &[(DMatrix<f64>, Vec<f64>)],
+    systems: &[(&DMatrix<f64>, &[f64])],
     with_rhs: bool,
 ) -> Option<Vec<f64>> {
     let mut lp = Problem::new(OptimizationDirection::Maximize);
@@ -82,7 +85,7 @@ pub(crate) fn farkas_vector_over(
         }
         if with_rhs {
             let b_norm = b.iter().fold(f64::MIN_POSITIVE, |a, x| a.max(x.abs()));
-            let mut row: Vec<_> = ys.iter().zip(b).map(|(y, bk)| (*y, bk / b_norm)).collect();
+            let mut row: Vec<_> = ys.iter().zip(*b).map(|(y, bk)| (*y, bk / b_norm)).collect();
             row.push((mu, 1.0));
             lp.add_constraint(row.as_slice(), ComparisonOp::Le, 0.0);
         }
@@ -387,13 +390,7 @@ pub(crate) fn sloped_tensions(
         .enumerate()
         .map(|(i, &t)| {
             let slope = slopes.get(i).filter(|_| i < of.robot.n_cables());
-            slope.map_or(Interval::point(t), |s| {
-                s.iter()
-                    .zip(of.region)
-                    .fold(Interval::point(t), |acc, (&sj, &x)| {
-                        acc + Interval::point(sj) * (x - Interval::point(x.mid()))
-                    })
-            })
+            slope.map_or(Interval::point(t), |s| affine_multiplier(t, s, of.region))
         })
         .collect();
     let inverse = DMatrix::from_fn(6, 6, |k, j| mid[(k, basic[j])]).try_inverse()?;
