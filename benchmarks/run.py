@@ -29,6 +29,7 @@ import funis
 
 from .collision_tables import collision_section, criterion_results
 from .sheath_tightness import sheath_tightness_benchmark
+from .synthesis_bench import synthesis_benchmark
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -436,6 +437,8 @@ def main() -> None:
     catenary = catenary_benchmark()
     print("case: inverse model over pose boxes", file=sys.stderr)
     inverse_model = inverse_model_benchmark()
+    print("case: synthesis", file=sys.stderr)
+    synthesis = synthesis_benchmark()
     print("case: cables near an obstacle", file=sys.stderr)
     sheath = sheath_tightness_benchmark(tmp, args.baseline, n=150 if args.quick else 600)
     crit = criterion_results()
@@ -474,6 +477,7 @@ def main() -> None:
     lines += inverse_model
     lines += collision_section(crit)
     lines += sheath
+    lines += synthesis
     if crit:
         lines += ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",
                   "| bench | mean time | per item |", "|---|---|---|"]

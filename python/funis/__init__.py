@@ -23,6 +23,7 @@ from .robot import (
     TensionDistribution,
     WeakConfiguration,
 )
+from .synthesis import SynthesisJob, SynthesisResult, blame, synthesize
 
 __all__ = [
     "Analysis",
@@ -38,12 +39,16 @@ __all__ = [
     "Job",
     "ResultFileError",
     "Robot",
+    "SynthesisJob",
+    "SynthesisResult",
     "TensionDistribution",
     "WeakConfiguration",
     "__version__",
     "analyze",
+    "blame",
     "cable",
     "evaluate_poses",
     "load_boxes",
     "pave",
+    "synthesize",
 ]

@@ -15,6 +15,7 @@ INSIDE: int
 OUTSIDE: int
 UNDETERMINED: int
 PENDING: int
+NOT_CERTIFIABLE: int
 
 ProgressCallback = Callable[[int, float, int, int, int], bool]
 Floats = npt.NDArray[np.float64]
@@ -113,6 +114,51 @@ class Analysis:
     def boxes(self) -> tuple[Floats, Floats, npt.NDArray[np.int8], npt.NDArray[np.int16]]: ...
     def margins(self) -> list[tuple[int, str, Floats]]: ...
 
+@final
+class SynthesisJob:
+    """A synthesis job: an analysis job's task, design variables, the search's settings."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def robot(self) -> Robot: ...
+    @property
+    def output_dir(self) -> str: ...
+    @property
+    def checkpoint(self) -> str: ...
+    @property
+    def variables(self) -> list[str]: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def with_settings(
+        self,
+        steps: int | None = None,
+        max_time_s: float | None = None,
+        inherit: bool | None = None,
+        eps_position: float | None = None,
+        eps_orientation: float | None = None,
+        output_dir: str | PathLike[str] | None = None,
+    ) -> SynthesisJob: ...
+    def robot_for(self, lo: Sequence[float], hi: Sequence[float]) -> Robot: ...
+
+@final
+class Synthesis:
+    """The state and result of a synthesis."""
+    def to_dict(self) -> dict[str, Any]: ...
+    def volumes(self) -> tuple[float, float, float, float, float]: ...
+    def boxes(self) -> tuple[Floats, Floats, npt.NDArray[np.int8], npt.NDArray[np.int16]]: ...
+
+def read_synthesis_job(path: str | PathLike[str]) -> SynthesisJob: ...
+def run_synthesis(
+    job: SynthesisJob,
+    resume: bool = False,
+    threads: int = 0,
+    progress: ProgressCallback | None = None,
+) -> Synthesis: ...
+def run_blame(
+    job: SynthesisJob,
+    mode: Literal["incremental", "concurrent"] = "incremental",
+    threads: int = 0,
+    progress: ProgressCallback | None = None,
+) -> list[dict[str, Any]]: ...
 def read_robot(path: str | PathLike[str]) -> Robot: ...
 def read_job(path: str | PathLike[str]) -> Job: ...
 def run_analysis(

@@ -5,9 +5,9 @@ says so, e.g. ``--deg``), masses in kg, forces in N. Poses are
 ``x,y,z,roll,pitch,yaw``: the platform frame's origin in the world frame and
 roll–pitch–yaw about the fixed axes x, y, z; z points up.
 
-Exit codes: 0 success (for ``analyze``: the verdict is valid), 1 ``analyze``
-verdict invalid, not certifiable or undetermined (``tensions``: infeasible), 2 bad
-usage or bad input.
+Exit codes: 0 success (for ``analyze``: the verdict is valid; ``synthesize``:
+solutions found), 1 ``analyze`` verdict invalid, not certifiable or undetermined
+(``tensions``: infeasible; ``synthesize``: no solution), 2 bad usage or bad input.
 """
 
 from __future__ import annotations
@@ -29,11 +29,12 @@ from .analysis import POSE_NAMES, Analysis, Job, TomlText, analyze, pave
 from .errors import FunisError, InvalidArgumentError
 from .progress import progress_bar
 from .robot import BoxInverseModel, CatenaryEquilibrium, Robot
+from .synthesis_cli import add_synthesize
 
 EPILOG = """units: m, rad (degrees where an option says so), kg, N; z up.
 poses: x,y,z,roll,pitch,yaw with roll-pitch-yaw about the fixed axes x, y, z.
-exit codes: 0 success (analyze: valid), 1 analyze invalid, not certifiable or undetermined
-(tensions: infeasible), 2 bad usage or input."""
+exit codes: 0 success (analyze: valid; synthesize: solutions found), 1 analyze invalid, not
+certifiable or undetermined (tensions: infeasible; synthesize: no solution), 2 bad usage or input."""
 
 
 def _floats(text: str, n: int, what: str) -> list[float]:
@@ -582,6 +583,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--title", help="title of the figure")
     p.add_argument("--out", required=True, help="image file (.png, .svg, .pdf)")
     p.set_defaults(run=cmd_plot)
+    add_synthesize(command, _count, _seconds)
     return parser
 
 

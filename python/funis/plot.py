@@ -1,4 +1,5 @@
-"""Pictures of pavings: the boxes that meet a plane of the pose space, coloured by status."""
+"""Pictures of pavings (the boxes that meet a plane of the pose space, coloured by status), of
+synthesis results (design boxes projected on pairs of variables) and of catenary cables."""
 
 from __future__ import annotations
 
@@ -209,4 +210,74 @@ def plot_cables(equilibrium: CatenaryEquilibrium, out: str | PathLike[str], titl
     pose = equilibrium.pose
     fig.suptitle((title + "\n" if title else "") + f"pose x,y,z = {pose[0]:.4g}, {pose[1]:.4g}, {pose[2]:.4g} m; "
                  f"roll,pitch,yaw = {', '.join(f'{math.degrees(a):.3g}' for a in pose[3:])}°", fontsize=10)
+    return _save(fig, out)
+
+
+def plot_design(boxes_file: str | PathLike[str], out: str | PathLike[str], *, title: str = "") -> Path:
+    """Draw a synthesis's design boxes projected on every pair of design variables: rejected
+    (red), not certifiable (purple), undetermined (yellow), solutions (green), each drawn over the
+    previous, so that a point is green where some solution box projects onto it, yellow where an
+    undetermined one may still hold solutions. Nodes of discrete variables are marked by status.
+
+    Examples
+    --------
+    >>> import funis, tempfile, pathlib
+    >>> from funis.plot import plot_design
+    >>> out = pathlib.Path(tempfile.mkdtemp())
+    >>> r = funis.synthesize("examples/synthesis/planar.toml")
+    >>> r.save(out / "s.json", out / "b.npz")
+    >>> plot_design(out / "b.npz", out / "design.png").is_file()
+    True
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Patch, Rectangle
+
+    from .synthesis import DESIGN_STATUS_NAMES, NOT_CERTIFIABLE
+
+    try:
+        with np.load(boxes_file, allow_pickle=False) as data:
+            lo, hi, status, names = data["lo"], data["hi"], data["status"], [str(n) for n in data["variable_names"]]
+            node_names = [str(n) for n in data["node_variables"]] if "node_variables" in data else []
+            node_values = data["node_values"] if node_names else np.zeros((0, 0))
+            node_status = data["node_status"] if node_names else np.zeros(0)
+    except (OSError, KeyError, ValueError) as e:
+        raise InvalidArgumentError(f"{boxes_file}: not a funis design_boxes.npz ({e})") from None
+    colours = {**COLOURS, NOT_CERTIFIABLE: "#8e44ad"}
+    dims = max(len(names), 1)
+    pairs = [(a, b) for a in range(dims) for b in range(a + 1, dims)] or [(0, 0)]
+    cols = min(len(pairs), 3)
+    rows = math.ceil(len(pairs) / cols)
+    fig, grid = plt.subplots(rows, cols, figsize=(4.6 * cols + 1.6, 4.2 * rows), dpi=120, squeeze=False)
+    for ax, (a, b) in zip(grid.flat, pairs, strict=False):
+        for code in (OUTSIDE, NOT_CERTIFIABLE, PENDING, UNDETERMINED, INSIDE):
+            rows_k = np.flatnonzero(status == code)
+            if not len(rows_k):
+                continue
+            y0 = lo[rows_k, b] if a != b else np.zeros(len(rows_k))
+            y1 = hi[rows_k, b] if a != b else np.ones(len(rows_k))
+            patches = [Rectangle((lo[k, a], u), hi[k, a] - lo[k, a], w - u)
+                       for k, u, w in zip(rows_k, y0, y1, strict=True)]
+            ax.add_collection(PatchCollection(patches, facecolor=colours[code], edgecolor="white", linewidth=0.2))
+        if names[a] in node_names and names[b] in node_names and a != b:
+            x, y = node_values[:, node_names.index(names[a])], node_values[:, node_names.index(names[b])]
+            for code, marker, colour, label in ((1, "o", "#0b3d17", "valid node"), (0, "x", "#5c0f0a", "invalid node"),
+                                                (2, "s", "#6b5500", "undetermined node")):
+                k = node_status == code
+                if k.any():
+                    ax.scatter(x[k], y[k], marker=marker, s=14, color=colour, label=label, zorder=3)
+        ax.set_xlim(lo[:, a].min(), hi[:, a].max())
+        ax.set_ylim((lo[:, b].min(), hi[:, b].max()) if a != b else (0, 1))
+        ax.set_xlabel(names[a])
+        ax.set_ylabel(names[b] if a != b else "")
+    for ax in list(grid.flat)[len(pairs):]:
+        ax.set_visible(False)
+    present = [c for c in (INSIDE, UNDETERMINED, NOT_CERTIFIABLE, OUTSIDE, PENDING) if (status == c).any()]
+    markers, _ = grid.flat[0].get_legend_handles_labels()
+    grid.flat[0].legend(handles=[Patch(color=colours[c], label=DESIGN_STATUS_NAMES[c]) for c in present] + markers,
+                        loc="best", fontsize=8, framealpha=0.9)
+    fig.suptitle((title + ": " if title else "") + "design boxes projected on pairs of variables", fontsize=10)
     return _save(fig, out)

@@ -14,8 +14,10 @@ from .analysis import ProgressCallback
 
 
 @contextmanager
-def progress_bar(label: str, enabled: bool = True) -> Iterator[ProgressCallback | None]:
+def progress_bar(label: str, enabled: bool = True, unit: str = "pose") -> Iterator[ProgressCallback | None]:
     """Yield a progress callback that draws a bar (volume decided, boxes, counts), or None if disabled.
+
+    ``unit="design"`` labels a synthesis's counts (design boxes analysed, solutions, rejected).
 
     The bar is drawn only on a terminal; it is refreshed at most ten times a second.
     """
@@ -23,8 +25,9 @@ def progress_bar(label: str, enabled: bool = True) -> Iterator[ProgressCallback 
     if not enabled or not console.is_terminal:
         yield None
         return
+    what = "volume" if unit == "pose" else "design space"
     columns = (
-        TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.percentage:>5.1f}% of the volume"),
+        TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.percentage:>5.1f}% of the " + what),
         TextColumn("{task.fields[boxes]}"), TimeElapsedColumn(),
     )
     with Progress(*columns, console=console, transient=False) as bar:
@@ -35,7 +38,9 @@ def progress_bar(label: str, enabled: bool = True) -> Iterator[ProgressCallback 
             now = time.monotonic()
             if now - last[0] >= 0.1:
                 last[0] = now
-                text = f"{evaluated:,} boxes · {inside:,} in · {outside:,} out · {undetermined:,} undet."
+                text = (f"{evaluated:,} boxes · {inside:,} in · {outside:,} out · {undetermined:,} undet."
+                        if unit == "pose" else f"{evaluated:,} analyses · {inside:,} solutions · "
+                        f"{outside:,} rejected · {undetermined:,} open")
                 bar.update(task, completed=fraction, boxes=text)
             return True
 

@@ -19,7 +19,7 @@ def run(*args: str, check_code: int | None = None) -> subprocess.CompletedProces
 def test_help_states_units() -> None:
     p = run("--help", check_code=0)
     assert "units: m, rad" in p.stdout and "exit codes" in p.stdout
-    for command in ("check", "ik", "tensions", "analyze", "pave", "plot"):
+    for command in ("check", "ik", "tensions", "analyze", "pave", "plot", "synthesize"):
         h = run(command, "--help", check_code=0).stdout
         assert "units" in h
 
@@ -141,10 +141,13 @@ def test_every_bundled_job_and_robot_file_reads() -> None:
     import funis
 
     jobs = sorted(p for p in Path("examples").glob("*/*.toml") if "robot" not in p.name)
-    robots = sorted(Path("examples").glob("*/robot*.toml"))
-    assert len(jobs) >= 12 and len(robots) >= 5
+    robots = sorted(Path("examples").glob("*/*robot*.toml"))
+    assert len(jobs) >= 14 and len(robots) >= 6
     for path in jobs:
-        funis.Job.from_file(path)
+        if path.parent.name == "synthesis":
+            funis.SynthesisJob.from_file(path)
+        else:
+            funis.Job.from_file(path)
     for path in robots:
         funis.Robot.from_file(path)
 

@@ -1,7 +1,7 @@
 //! `funis._core.Job`, `Analysis` and the runs: analyses, pavings, poses.
 
 use crate::errors::{core, invalid, to_py};
-use crate::parallel::run_parallel;
+use crate::parallel::{run_parallel, ProgressArgs};
 use crate::robot::{pose_rows, PyRobot};
 use funis::analysis::Analysis;
 use funis::constraints::ConstraintSpec;
@@ -81,7 +81,7 @@ impl PyJob {
 }
 
 /// `lo`, `hi`, `status`, `constraint` of every box.
-type BoxArrays<'py> = (
+pub type BoxArrays<'py> = (
     Bound<'py, PyArray2<f64>>,
     Bound<'py, PyArray2<f64>>,
     Bound<'py, PyArray1<i8>>,
@@ -157,7 +157,9 @@ pub fn run_analysis(
 ) -> PyResult<PyAnalysis> {
     let start = resume.map(|p| core(read_checkpoint(&p))).transpose()?;
     let job = &job.0;
-    let out = run_parallel(py, threads, progress, |cb| job.run(start, refine, cb))?;
+    let out = run_parallel(py, threads, progress, |cb| {
+        job.run(start, refine, &mut |p| cb(p.args()))
+    })?;
     core(out).map(PyAnalysis)
 }
 
@@ -201,7 +203,9 @@ pub fn pave(
     ))?;
     let mut job = Job::for_region(robot.0.clone(), specs, region, settings);
     job.checkpoint = checkpoint;
-    let out = run_parallel(py, threads, progress, |cb| job.run(None, false, cb))?;
+    let out = run_parallel(py, threads, progress, |cb| {
+        job.run(None, false, &mut |p| cb(p.args()))
+    })?;
     core(out).map(PyAnalysis)
 }
 

@@ -8,6 +8,7 @@ mod errors;
 mod job;
 mod parallel;
 mod robot;
+mod synthesis;
 
 use funis::solver::BoxTable;
 use pyo3::prelude::*;
@@ -27,6 +28,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(job::evaluate_poses, m)?)?;
     m.add_function(wrap_pyfunction!(job::evaluate_job_poses, m)?)?;
     m.add_function(wrap_pyfunction!(job::explain_job_pose, m)?)?;
+    m.add_class::<synthesis::PySynthesisJob>()?;
+    m.add_class::<synthesis::PySynthesis>()?;
+    m.add_function(wrap_pyfunction!(synthesis::read_synthesis_job, m)?)?;
+    m.add_function(wrap_pyfunction!(synthesis::run_synthesis, m)?)?;
+    m.add_function(wrap_pyfunction!(synthesis::run_blame, m)?)?;
     m.add_function(wrap_pyfunction!(cable::catenary_end_forces, m)?)?;
     m.add_function(wrap_pyfunction!(cable::catenary_profile, m)?)?;
     m.add_function(wrap_pyfunction!(cable::catenary_length, m)?)?;
@@ -34,6 +40,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("OUTSIDE", BoxTable::OUTSIDE)?;
     m.add("UNDETERMINED", BoxTable::UNDETERMINED)?;
     m.add("PENDING", BoxTable::PENDING)?;
+    m.add("NOT_CERTIFIABLE", synthesis::NOT_CERTIFIABLE)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

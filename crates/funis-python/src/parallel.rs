@@ -2,8 +2,46 @@
 //! progress callback and Ctrl-C.
 
 use funis::solver::Progress;
+use funis::synthesis::SynthesisProgress;
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
+
+/// What a run reports to Python's progress callback after every batch:
+/// `(evaluated, fraction_done, inside, outside, undetermined)`.
+pub type Counts = (u64, f64, u64, u64, u64);
+
+/// A run's progress as the callback's arguments.
+pub trait ProgressArgs {
+    /// The callback's arguments.
+    fn args(&self) -> Counts;
+}
+
+impl ProgressArgs for Progress<'_> {
+    fn args(&self) -> Counts {
+        (
+            self.evaluated,
+            self.fraction_done,
+            self.inside,
+            self.outside,
+            self.undetermined,
+        )
+    }
+}
+
+/// A synthesis reports design boxes: analyses, the decided share of the
+/// design volume, solutions, rejected (and not certifiable), undetermined.
+impl ProgressArgs for SynthesisProgress<'_> {
+    fn args(&self) -> Counts {
+        let s = self.synthesis;
+        (
+            self.analyses,
+            self.fraction_decided,
+            s.solutions.len() as u64,
+            (s.rejected.len() + s.not_certifiable.len()) as u64,
+            (s.undetermined.len() + s.pending.len()) as u64,
+        )
+    }
+}
 
 /// Runs `f` without the GIL on a pool of `threads` threads (0: all cores),
 /// calling the Python `progress(evaluated, fraction_done, inside, outside,
@@ -15,7 +53,7 @@ pub fn run_parallel<T: Send>(
     py: Python<'_>,
     threads: usize,
     progress: Option<Py<PyAny>>,
-    f: impl FnOnce(&mut dyn FnMut(&Progress) -> bool) -> T + Send,
+    f: impl FnOnce(&mut dyn FnMut(Counts) -> bool) -> T + Send,
 ) -> PyResult<T> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -27,25 +65,16 @@ pub fn run_parallel<T: Send>(
         std::thread::scope(|scope| {
             let worker = scope.spawn(|| {
                 pool.install(|| {
-                    let mut callback = |p: &Progress| -> bool {
+                    let mut callback = |counts: Counts| -> bool {
                         if stop.load(Ordering::Relaxed) {
                             return false;
                         }
                         let Some(cb) = &progress else { return true };
-                        Python::attach(|py| {
-                            let args = (
-                                p.evaluated,
-                                p.fraction_done,
-                                p.inside,
-                                p.outside,
-                                p.undetermined,
-                            );
-                            match cb.call1(py, args) {
-                                Ok(v) => v.extract::<bool>(py).unwrap_or(true),
-                                Err(e) => {
-                                    callback_error = Some(e);
-                                    false
-                                }
+                        Python::attach(|py| match cb.call1(py, counts) {
+                            Ok(v) => v.extract::<bool>(py).unwrap_or(true),
+                            Err(e) => {
+                                callback_error = Some(e);
+                                false
                             }
                         })
                     };

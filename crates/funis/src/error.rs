@@ -8,6 +8,7 @@ use crate::interval::BoxError;
 use crate::io::FileError;
 use crate::job::{CheckpointError, JobError};
 use crate::solver::UnknownName;
+use crate::synthesis::SynthesisError;
 
 /// Any error of funis.
 #[derive(Debug, thiserror::Error)]
@@ -40,6 +41,16 @@ pub enum Error {
     /// An argument of an API call is invalid (the message says which and why).
     #[error("{0}")]
     InvalidArgument(String),
+}
+
+impl From<SynthesisError> for Error {
+    fn from(e: SynthesisError) -> Error {
+        match e {
+            SynthesisError::Analysis(e) => Error::Analysis(e),
+            SynthesisError::Checkpoint(e) => Error::Checkpoint(e),
+            SynthesisError::Mismatch(m) => Error::Mismatch(m),
+        }
+    }
 }
 
 impl From<JobError> for Error {

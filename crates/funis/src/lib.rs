@@ -11,6 +11,7 @@
 //! 6. [`constraints`] — one per kind, their registry and conjunction;
 //! 7. [`analysis`] — tasks, the analysis process, grid mode;
 //! 8. [`job`] — job files, checkpoints, runs;
+//! 9. [`synthesis`] — design variables, the synthesis process, blame;
 //!
 //! and the one [`Error`] over every layer's, for the binding.
 //!
@@ -29,5 +30,6 @@ pub mod job;
 pub mod robot;
 pub mod solver;
 pub mod statics;
+pub mod synthesis;
 
 pub use error::Error;

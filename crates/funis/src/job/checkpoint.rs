@@ -92,25 +92,38 @@ pub fn write_checkpoint(
     settings: &PaveSettings,
     paving: &Paving,
 ) -> Result<(), CheckpointError> {
-    let format_error = |e: serde_json::Error| CheckpointError::Format {
-        path: path.into(),
-        message: e.to_string(),
-    };
     #[derive(Serialize)]
     struct Body<'b> {
         inputs: &'b serde_json::Value,
         settings: &'b PaveSettings,
         paving: &'b Paving,
     }
-    let body = serde_json::to_string(&Body {
-        inputs,
-        settings,
-        paving,
-    })
-    .map_err(format_error)?;
+    write_digested(
+        path,
+        FORMAT,
+        &Body {
+            inputs,
+            settings,
+            paving,
+        },
+    )
+}
+
+/// Writes `body` to `path` atomically as a file of `format` with the
+/// SHA-256 of the body's JSON text (see [`read_digested`]).
+pub fn write_digested(
+    path: &Path,
+    format: &str,
+    body: &impl Serialize,
+) -> Result<(), CheckpointError> {
+    let format_error = |e: serde_json::Error| CheckpointError::Format {
+        path: path.into(),
+        message: e.to_string(),
+    };
+    let body = serde_json::to_string(body).map_err(format_error)?;
     let raw = serde_json::value::RawValue::from_string(body).map_err(format_error)?;
     let file = File {
-        format: FORMAT.into(),
+        format: format.into(),
         digest: digest(raw.get()),
         body: &raw,
     };
@@ -124,6 +137,22 @@ pub fn write_checkpoint(
 /// Reads a checkpoint written by [`write_checkpoint`], with its digest and
 /// its paving checked ([`Paving::check_consistency`]).
 pub fn read_checkpoint(path: &Path) -> Result<Checkpoint, CheckpointError> {
+    let cp: Checkpoint = read_digested(path, FORMAT)?;
+    cp.paving
+        .check_consistency()
+        .map_err(|message| CheckpointError::Format {
+            path: path.into(),
+            message,
+        })?;
+    Ok(cp)
+}
+
+/// Reads a file written by [`write_digested`] with the same `format`,
+/// refusing it if its digest does not match its body.
+pub fn read_digested<T: serde::de::DeserializeOwned>(
+    path: &Path,
+    format: &str,
+) -> Result<T, CheckpointError> {
     let bytes = std::fs::read(path).map_err(|source| CheckpointError::Io {
         path: path.into(),
         source,
@@ -137,9 +166,9 @@ pub fn read_checkpoint(path: &Path) -> Result<Checkpoint, CheckpointError> {
         format: Option<String>,
     }
     let marker: Marker = serde_json::from_slice(&bytes).map_err(|e| invalid(e.to_string()))?;
-    if marker.format.as_deref() != Some(FORMAT) {
+    if marker.format.as_deref() != Some(format) {
         return Err(invalid(format!(
-            "format {:?}, expected {FORMAT:?} (written by another version of funis)",
+            "format {:?}, expected {format:?} (written by another version of funis, or another kind of run)",
             marker.format
         )));
     }
@@ -149,8 +178,5 @@ pub fn read_checkpoint(path: &Path) -> Result<Checkpoint, CheckpointError> {
             "its contents do not match their digest: the file was modified or damaged after funis wrote it".into(),
         ));
     }
-    let cp: Checkpoint =
-        serde_json::from_str(file.body.get()).map_err(|e| invalid(e.to_string()))?;
-    cp.paving.check_consistency().map_err(invalid)?;
-    Ok(cp)
+    serde_json::from_str(file.body.get()).map_err(|e| invalid(e.to_string()))
 }

@@ -20,7 +20,21 @@ pub fn read_job(path: &Path) -> Result<Job, FileError> {
 /// Validates the job described by `doc` (the robot path is relative to the
 /// job file's folder).
 pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
+    parse_job_with(doc, false)
+}
+
+/// The keys of a synthesis job beyond an analysis job's.
+pub(crate) const SYNTHESIS_KEYS: [&str; 2] = ["variable", "synthesis"];
+
+/// [`parse_job`], accepting the synthesis keys when `synthesis` (which the
+/// synthesis job reads itself) and refusing them with a hint otherwise.
+pub(crate) fn parse_job_with(doc: &Document, synthesis: bool) -> Result<Job, FileError> {
     doc.with_root(|root| {
+        if let Some(v) = SYNTHESIS_KEYS.iter().find_map(|k| root.get(k)).filter(|_| !synthesis) {
+            return Err(v.error(
+                "this is a synthesis job (it has [[variable]] or [synthesis]): run it with `funis synthesize`",
+            ));
+        }
         if let Some(v) = ["platform", "cable", "cable_defaults"]
             .iter()
             .find_map(|k| root.get(k))
@@ -29,7 +43,7 @@ pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
                 "this is a robot file (it has [platform] and [[cable]]); a job file is expected here (with robot = \"…\", [workspace] and [[constraint]])",
             ));
         }
-        root.deny_unknown(&[
+        let mut allowed = vec![
             "name",
             "robot",
             "cable_model",
@@ -37,7 +51,11 @@ pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
             "constraint",
             "solver",
             "output",
-        ])?;
+        ];
+        if synthesis {
+            allowed.extend(SYNTHESIS_KEYS);
+        }
+        root.deny_unknown(&allowed)?;
         let robot_value =
             root.required("robot", "the path of the robot file, relative to this file")?;
         let base = doc.path().parent().unwrap_or(Path::new("."));

@@ -7,9 +7,12 @@ mod job_file;
 mod resume;
 
 pub use checkpoint::{
-    read_checkpoint, write_atomically, write_checkpoint, Checkpoint, CheckpointError,
+    read_checkpoint, read_digested, write_atomically, write_checkpoint, write_digested, Checkpoint,
+    CheckpointError,
 };
+pub(crate) use job_file::parse_job_with;
 pub use job_file::{parse_job, read_job};
+pub(crate) use resume::first_difference;
 pub use resume::{resumed_paving, DEFAULT_CHECKPOINT_EVERY_S};
 
 use crate::analysis::{analyze, Analysis, AnalysisError, Task};

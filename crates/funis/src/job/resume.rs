@@ -56,7 +56,7 @@ fn forget_files(v: &mut Value) {
 }
 
 /// The first place where `a` and `b` differ, as `path: a vs b`.
-fn first_difference(path: &str, a: &Value, b: &Value) -> Option<String> {
+pub(crate) fn first_difference(path: &str, a: &Value, b: &Value) -> Option<String> {
     match (a, b) {
         (Value::Object(x), Value::Object(y)) => {
             let mut keys: Vec<&String> = x.keys().chain(y.keys()).collect();
