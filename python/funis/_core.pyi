@@ -18,6 +18,8 @@ PENDING: int
 NOT_CERTIFIABLE: int
 
 ProgressCallback = Callable[[int, float, int, int, int], bool]
+# A synthesis's: analyses, share decided, shares in solutions, rejected, undetermined.
+SharesCallback = Callable[[int, float, float, float, float], bool]
 Floats = npt.NDArray[np.float64]
 # A constraint for the registry: its kind and (parameter, value in TOML syntax) pairs.
 ConstraintPairs = list[tuple[str, list[tuple[str, str]]]]
@@ -150,14 +152,15 @@ def read_synthesis_job(path: str | PathLike[str]) -> SynthesisJob: ...
 def run_synthesis(
     job: SynthesisJob,
     resume: bool = False,
+    refine: bool = False,
     threads: int = 0,
-    progress: ProgressCallback | None = None,
+    progress: SharesCallback | None = None,
 ) -> Synthesis: ...
 def run_blame(
     job: SynthesisJob,
     mode: Literal["incremental", "concurrent"] = "incremental",
     threads: int = 0,
-    progress: ProgressCallback | None = None,
+    progress: SharesCallback | None = None,
 ) -> list[dict[str, Any]]: ...
 def read_robot(path: str | PathLike[str]) -> Robot: ...
 def read_job(path: str | PathLike[str]) -> Job: ...

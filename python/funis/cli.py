@@ -24,6 +24,9 @@ from rich.console import Console
 from rich.table import Table
 
 from . import __version__
+from ._arguments import count as _count
+from ._arguments import floats as _floats
+from ._arguments import seconds as _seconds
 from ._files import json_text, output_lock
 from .analysis import POSE_NAMES, Analysis, Job, TomlText, analyze, pave
 from .errors import FunisError, InvalidArgumentError
@@ -35,38 +38,6 @@ EPILOG = """units: m, rad (degrees where an option says so), kg, N; z up.
 poses: x,y,z,roll,pitch,yaw with roll-pitch-yaw about the fixed axes x, y, z.
 exit codes: 0 success (analyze: valid; synthesize: solutions found), 1 analyze invalid, not
 certifiable or undetermined (tensions: infeasible; synthesize: no solution), 2 bad usage or input."""
-
-
-def _floats(text: str, n: int, what: str) -> list[float]:
-    try:
-        values = [float(v) for v in text.split(",")]
-    except ValueError:
-        raise InvalidArgumentError(f"{what}: expected {n} comma-separated numbers, got {text!r}") from None
-    if len(values) != n or not all(math.isfinite(v) for v in values):
-        raise InvalidArgumentError(f"{what}: expected {n} finite comma-separated numbers, got {text!r}")
-    return values
-
-
-def _count(text: str) -> int:
-    """An argparse type: a whole number ≥ 0."""
-    try:
-        n = int(text)
-    except ValueError:
-        n = -1
-    if n < 0:
-        raise argparse.ArgumentTypeError(f"expected a whole number ≥ 0, got {text!r}")
-    return n
-
-
-def _seconds(text: str) -> float:
-    """An argparse type: a duration > 0 (s)."""
-    try:
-        t = float(text)
-    except ValueError:
-        t = math.nan
-    if not (math.isfinite(t) and t > 0):
-        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
-    return t
 
 
 def _parse_region(text: str, degrees: bool) -> list[tuple[float, float]]:
@@ -583,7 +554,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--title", help="title of the figure")
     p.add_argument("--out", required=True, help="image file (.png, .svg, .pdf)")
     p.set_defaults(run=cmd_plot)
-    add_synthesize(command, _count, _seconds)
+    add_synthesize(command)
     return parser
 
 

@@ -4,20 +4,19 @@ from __future__ import annotations
 
 import sys
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-from .analysis import ProgressCallback
-
 
 @contextmanager
-def progress_bar(label: str, enabled: bool = True, unit: str = "pose") -> Iterator[ProgressCallback | None]:
+def progress_bar(label: str, enabled: bool = True, unit: str = "pose") -> Iterator[Callable[..., bool] | None]:
     """Yield a progress callback that draws a bar (volume decided, boxes, counts), or None if disabled.
 
-    ``unit="design"`` labels a synthesis's counts (design boxes analysed, solutions, rejected).
+    ``unit="design"`` draws a synthesis's progress: design boxes analysed and the shares of the
+    design space in solutions, rejected and undetermined.
 
     The bar is drawn only on a terminal; it is refreshed at most ten times a second.
     """
@@ -34,13 +33,13 @@ def progress_bar(label: str, enabled: bool = True, unit: str = "pose") -> Iterat
         task = bar.add_task(label, total=1.0, boxes="")
         last = [0.0]
 
-        def update(evaluated: int, fraction: float, inside: int, outside: int, undetermined: int) -> bool:
+        def update(evaluated: int, fraction: float, inside: float, outside: float, undetermined: float) -> bool:
             now = time.monotonic()
             if now - last[0] >= 0.1:
                 last[0] = now
                 text = (f"{evaluated:,} boxes · {inside:,} in · {outside:,} out · {undetermined:,} undet."
-                        if unit == "pose" else f"{evaluated:,} analyses · {inside:,} solutions · "
-                        f"{outside:,} rejected · {undetermined:,} open")
+                        if unit == "pose" else f"{evaluated:,} analyses · solutions {inside:.1%} · "
+                        f"rejected {outside:.1%} · undetermined {undetermined:.1%}")
                 bar.update(task, completed=fraction, boxes=text)
             return True
 

@@ -8,8 +8,7 @@ allow) and the robot parameters it sets — and an optional ``[synthesis]`` tabl
 
 from __future__ import annotations
 
-import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from os import PathLike
 from pathlib import Path
@@ -19,11 +18,14 @@ import numpy as np
 
 from . import _core
 from ._files import output_lock, write_bytes_atomically, write_json_atomically, write_npz_atomically
-from .analysis import INSIDE, OUTSIDE, PENDING, POSE_NAMES, UNDETERMINED, Boxes, ProgressCallback
+from .analysis import INSIDE, OUTSIDE, PENDING, UNDETERMINED, Boxes
 from .robot import Robot
 
 #: Status code of a design box at its minimal widths holding a design proven to fail.
 NOT_CERTIFIABLE = _core.NOT_CERTIFIABLE
+#: ``progress(analyses, fraction_decided, solution, rejected, undetermined) -> bool``: shares of the
+#: design volume; False stops the run.
+SynthesisProgressCallback = Callable[[int, float, float, float, float], bool]
 DESIGN_STATUS_NAMES = {INSIDE: "solution", OUTSIDE: "rejected", NOT_CERTIFIABLE: "not certifiable",
                        UNDETERMINED: "undetermined", PENDING: "pending"}
 
@@ -175,10 +177,13 @@ class SynthesisResult:
 
 
 def synthesize(job: SynthesisJob | str | PathLike[str], *, threads: int = 0,
-               progress: ProgressCallback | None = None, resume: bool = False) -> SynthesisResult:
+               progress: SynthesisProgressCallback | None = None, resume: bool = False,
+               refine: bool = False) -> SynthesisResult:
     """Run a synthesis job (from scratch, or with ``resume`` from its checkpoint, which must
-    match the job). ``progress(analyses, fraction_decided, solutions, rejected, undetermined)``
-    is called after every batch of design boxes; returning False stops the run (resumable).
+    match the job; with ``refine``, a finished one whose undetermined design boxes are analysed
+    again at the job's pose ε, which may be smaller). ``progress(analyses, fraction_decided,
+    solution, rejected, undetermined)`` — the last three shares of the design volume — is called
+    after every batch of design boxes; returning False stops the run (resumable).
 
     Examples
     --------
@@ -190,7 +195,8 @@ def synthesize(job: SynthesisJob | str | PathLike[str], *, threads: int = 0,
     if not isinstance(job, SynthesisJob):
         job = SynthesisJob.from_file(job)
     with output_lock(job.output_dir):
-        native = _core.run_synthesis(job._native, resume=resume, threads=threads, progress=progress)
+        native = _core.run_synthesis(job._native, resume=resume or refine, refine=refine, threads=threads,
+                                     progress=progress)
     lo, hi, status, constraint = native.boxes()
     spec = job.to_dict()
     variables = [{"name": v["name"], "range": [float(v["range"][0]), float(v["range"][1])],
@@ -207,7 +213,7 @@ def synthesize(job: SynthesisJob | str | PathLike[str], *, threads: int = 0,
 
 
 def blame(job: SynthesisJob | str | PathLike[str], *, mode: Literal["incremental", "concurrent"] = "incremental",
-          threads: int = 0, progress: ProgressCallback | None = None) -> list[dict[str, Any]]:
+          threads: int = 0, progress: SynthesisProgressCallback | None = None) -> list[dict[str, Any]]:
     """The blame of thesis 5.7.2, per constraint in the job's order. ``incremental``: constraint i is
     searched in the solutions of the earlier ones; ``solution_volume`` is that of it and the earlier
     ones, ``removed_volume`` the earlier constraints' solution volume (the design space's for the
@@ -258,13 +264,3 @@ def write_solution_robot(job: SynthesisJob, result: SynthesisResult, path: str |
                                   "Every parameter is the interval the design box and the tolerances give it.")
     write_bytes_atomically(Path(path), text.encode())
     return Path(path)
-
-
-def describe_pose_box(region: Sequence[Sequence[float]]) -> str:
-    """A pose box as text (m and degrees)."""
-    parts = []
-    for n, (lo, hi) in zip(POSE_NAMES, region, strict=True):
-        if n in ("roll", "pitch", "yaw"):
-            lo, hi = math.degrees(lo), math.degrees(hi)
-        parts.append(f"{n} ∈ [{lo:.4g}, {hi:.4g}]" if lo != hi else f"{n} = {lo:.4g}")
-    return ", ".join(parts)

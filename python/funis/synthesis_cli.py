@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import shlex
 import sys
 from pathlib import Path
@@ -10,6 +11,7 @@ from typing import Any
 
 from rich.console import Console
 
+from ._arguments import count, floats, seconds
 from ._files import json_text, output_lock, write_json_atomically
 from .progress import progress_bar
 from .synthesis import SynthesisJob, SynthesisResult, blame, synthesize, write_solution_robot
@@ -65,14 +67,20 @@ def _report(result: SynthesisResult, files: list[Path], blamed: list[dict[str, A
 
 def cmd_synthesize(args: argparse.Namespace) -> int:
     job = SynthesisJob.from_file(args.job)
+    eps_pos = eps_ori = None
+    if args.refine_eps:
+        eps_pos, eps_deg = floats(args.refine_eps, 2, "--refine-eps")
+        eps_ori = math.radians(eps_deg)
     job = job.with_settings(steps=args.steps, max_time_s=args.max_time, output_dir=args.out,
-                            inherit=False if args.no_inheritance else None)
+                            inherit=False if args.no_inheritance else None, eps_position=eps_pos,
+                            eps_orientation=eps_ori)
     out = job.output_dir
     files = {"result": out / "synthesis.json", "boxes": out / "design_boxes.npz",
              "robot": out / "solution_robot.toml", "plot": out / "design.png", "blame": out / "blame.json"}
     with output_lock(out):
         with progress_bar(f"synthesize {job.name}", enabled=not args.no_progress, unit="design") as bar:
-            result = synthesize(job, threads=args.threads, progress=bar, resume=args.resume)
+            result = synthesize(job, threads=args.threads, progress=bar, resume=args.resume,
+                                refine=bool(args.refine_eps))
         result.save(files["result"], files["boxes"])
         written = [files["result"], files["boxes"]]
         if write_solution_robot(job, result, files["robot"]):
@@ -99,12 +107,15 @@ def cmd_synthesize(args: argparse.Namespace) -> int:
     return 0 if result.boxes.status.size and (result.boxes.status == 1).any() else 1
 
 
-def add_synthesize(command: Any, count: Any, seconds: Any) -> None:
-    """Register ``synthesize`` with the CLI's ``command`` factory and option types."""
+def add_synthesize(command: Any) -> None:
+    """Register ``synthesize`` with the CLI's ``command`` factory."""
     p = command("synthesize", "design synthesis: the boxes of design variables (each at least its min_width "
                               "wide) every robot of which is proven valid over the whole workspace")
     p.add_argument("job", help="synthesis job file (TOML): an analysis job with [[variable]] tables")
     p.add_argument("--resume", action="store_true", help="continue from the job's checkpoint (it must match the job)")
+    p.add_argument("--refine-eps", metavar="POS,ORI",
+                   help="continue a finished synthesis: its undetermined design boxes analysed again with "
+                        "the pose ε = POS m, ORI degrees (the min widths stay)")
     p.add_argument("--steps", type=count, help="steps of the ε-schedule (default: the job's, or 3): step k bisects "
                                                "designs down to min_width·2^(steps−1−k), poses to ε·2^(steps−1−k)")
     p.add_argument("--blame", nargs="?", const="incremental", choices=["incremental", "concurrent"],

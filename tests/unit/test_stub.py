@@ -12,7 +12,7 @@ from funis import _core
 
 STUB = Path(__file__).resolve().parents[2] / "python" / "funis" / "_core.pyi"
 # Type aliases of the stub, not objects of the module.
-ALIASES = {"ProgressCallback", "Floats", "ConstraintPairs"}
+ALIASES = {"ProgressCallback", "SharesCallback", "Floats", "ConstraintPairs"}
 
 
 def parameters(node: ast.FunctionDef) -> list[str]:

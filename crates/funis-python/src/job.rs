@@ -225,7 +225,7 @@ fn verdict_codes<'py>(
     threads: usize,
 ) -> PyResult<Bound<'py, PyArray1<i8>>> {
     let rows = pose_rows(poses)?;
-    let verdicts = run_parallel(py, threads, None, |_| {
+    let verdicts = run_parallel::<_, crate::parallel::Counts>(py, threads, None, |_| {
         funis::analysis::evaluate_poses(robot, specs, &rows)
     })?;
     let codes = core(verdicts)?.into_iter().map(verdict_code).collect();

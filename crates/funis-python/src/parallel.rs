@@ -6,17 +6,24 @@ use funis::synthesis::SynthesisProgress;
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-/// What a run reports to Python's progress callback after every batch:
-/// `(evaluated, fraction_done, inside, outside, undetermined)`.
+/// What an analysis reports to Python's progress callback after every
+/// batch: `(evaluated, fraction_done, inside, outside, undetermined)`.
 pub type Counts = (u64, f64, u64, u64, u64);
+
+/// What a synthesis reports: `(analyses, fraction_decided, solution,
+/// rejected, undetermined)`, the last three shares of the design volume.
+pub type Shares = (u64, f64, f64, f64, f64);
 
 /// A run's progress as the callback's arguments.
 pub trait ProgressArgs {
     /// The callback's arguments.
-    fn args(&self) -> Counts;
+    type Args;
+    /// Them.
+    fn args(&self) -> Self::Args;
 }
 
 impl ProgressArgs for Progress<'_> {
+    type Args = Counts;
     fn args(&self) -> Counts {
         (
             self.evaluated,
@@ -28,32 +35,32 @@ impl ProgressArgs for Progress<'_> {
     }
 }
 
-/// A synthesis reports design boxes: analyses, the decided share of the
-/// design volume, solutions, rejected (and not certifiable), undetermined.
 impl ProgressArgs for SynthesisProgress<'_> {
-    fn args(&self) -> Counts {
-        let s = self.synthesis;
+    type Args = Shares;
+    fn args(&self) -> Shares {
+        let v = self.synthesis.volumes();
+        let share = |x: f64| if v.total > 0.0 { x / v.total } else { 0.0 };
         (
             self.analyses,
             self.fraction_decided,
-            s.solutions.len() as u64,
-            (s.rejected.len() + s.not_certifiable.len()) as u64,
-            (s.undetermined.len() + s.pending.len()) as u64,
+            share(v.solution),
+            share(v.rejected),
+            share(v.undetermined),
         )
     }
 }
 
 /// Runs `f` without the GIL on a pool of `threads` threads (0: all cores),
-/// calling the Python `progress(evaluated, fraction_done, inside, outside,
-/// undetermined) -> bool` after every batch. The calling (main) thread stays
+/// calling the Python `progress(*args) -> bool` after every batch with what
+/// `f` reports ([`Counts`] for analyses, [`Shares`] for syntheses). The calling (main) thread stays
 /// out of the pool and checks for Ctrl-C every 50 ms: Python runs signal
 /// handlers on the main thread only. An interruption stops the run cleanly
 /// (status `interrupted`, checkpoint written) instead of raising.
-pub fn run_parallel<T: Send>(
+pub fn run_parallel<T: Send, A: Send + for<'py> pyo3::call::PyCallArgs<'py>>(
     py: Python<'_>,
     threads: usize,
     progress: Option<Py<PyAny>>,
-    f: impl FnOnce(&mut dyn FnMut(Counts) -> bool) -> T + Send,
+    f: impl FnOnce(&mut dyn FnMut(A) -> bool) -> T + Send,
 ) -> PyResult<T> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -65,12 +72,12 @@ pub fn run_parallel<T: Send>(
         std::thread::scope(|scope| {
             let worker = scope.spawn(|| {
                 pool.install(|| {
-                    let mut callback = |counts: Counts| -> bool {
+                    let mut callback = |args: A| -> bool {
                         if stop.load(Ordering::Relaxed) {
                             return false;
                         }
                         let Some(cb) = &progress else { return true };
-                        Python::attach(|py| match cb.call1(py, counts) {
+                        Python::attach(|py| match cb.call1(py, args) {
                             Ok(v) => v.extract::<bool>(py).unwrap_or(true),
                             Err(e) => {
                                 callback_error = Some(e);

@@ -183,18 +183,22 @@ pub fn read_synthesis_job(path: PathBuf) -> PyResult<PySynthesisJob> {
 }
 
 /// Runs a synthesis job; with `resume`, from its checkpoint (checked
-/// against the job).
+/// against the job); with `refine` too, its undetermined design boxes
+/// analysed again at the job's (smaller) pose ε.
 #[pyfunction]
-#[pyo3(signature = (job, resume=false, threads=0, progress=None))]
+#[pyo3(signature = (job, resume=false, refine=false, threads=0, progress=None))]
 pub fn run_synthesis(
     py: Python<'_>,
     job: &PySynthesisJob,
     resume: bool,
+    refine: bool,
     threads: usize,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<PySynthesis> {
     let job = &job.0;
-    let start = resume.then(|| core(job.read_checkpoint())).transpose()?;
+    let start = resume
+        .then(|| core(job.read_checkpoint(refine)))
+        .transpose()?;
     let out = run_parallel(py, threads, progress, |cb| {
         job.run(start, &mut |p| cb(p.args()))
     })?;

@@ -129,7 +129,7 @@ fn a_stopped_synthesis_resumes_to_the_same_boxes() {
         .unwrap();
     assert_eq!(stopped.status, funis::solver::Status::Interrupted);
     let resumed = job
-        .run(Some(job.read_checkpoint().unwrap()), &mut |_| true)
+        .run(Some(job.read_checkpoint(false).unwrap()), &mut |_| true)
         .unwrap();
     assert_eq!(resumed.with_times_of(&full), full);
     std::fs::remove_dir_all(&job.output_dir).ok();

@@ -8,9 +8,10 @@
 //!   of that box, so of the node's uncertainty, is valid), or else if a
 //!   synthesis of `N` alone (its continuous variables bisected, its discrete
 //!   ones not: a node box is their minimal width) finds a solution;
-//! * **invalid** if, with no continuous variable, `N` meets a rejected or
-//!   not certifiable box (a design of the node's uncertainty box fails), or
-//!   if the synthesis of `N` rejects all of it;
+//! * **invalid** if, with no continuous variable, `N` meets a rejected box
+//!   (every design of which fails) or holds the failing design of a not
+//!   certifiable one, or if the synthesis of `N` rejects all of it or finds
+//!   a failing design in it: a design of the node's uncertainty box fails;
 //! * **undetermined** otherwise.
 //!
 //! A node is valid with the continuous sub-box of its solution: the box
@@ -68,7 +69,10 @@ pub fn decide_nodes(
             }
         } else if !continuous
             && (synthesis.rejected.iter().any(|r| meets(&r.region))
-                || synthesis.not_certifiable.iter().any(|r| meets(&r.region)))
+                || synthesis
+                    .not_certifiable
+                    .iter()
+                    .any(|r| region.contains(&r.design)))
         {
             NodeResult {
                 values,

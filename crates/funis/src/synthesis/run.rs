@@ -52,20 +52,33 @@ impl SynthesisJob {
     }
 
     /// The state saved in the job's checkpoint, if its inputs are the job's
-    /// and its design boxes partition the design space.
+    /// (all but the pose ε with `refine`) and its design boxes partition the
+    /// design space; with `refine`, its undetermined design boxes re-opened
+    /// in its last step, to be analysed at the job's pose ε.
     ///
     /// # Errors
     ///
     /// [`SynthesisError::Checkpoint`] for a file that does not read or whose
     /// digest fails, [`SynthesisError::Mismatch`] naming the first input
     /// that differs.
-    pub fn read_checkpoint(&self) -> Result<Synthesis, SynthesisError> {
+    pub fn read_checkpoint(&self, refine: bool) -> Result<Synthesis, SynthesisError> {
         let path = self.checkpoint();
         let body: Body = read_digested(&path, FORMAT)?;
-        if let Some(d) = first_difference("", &body.inputs, &self.inputs()) {
-            return Err(SynthesisError::Mismatch(format!(
-                "{d} (run without --resume to start over)"
-            )));
+        let (mut then, mut now) = (body.inputs, self.inputs());
+        if refine {
+            for v in [&mut then, &mut now] {
+                if let Some(Value::Object(a)) = v.get_mut("analysis") {
+                    a.remove("eps");
+                }
+            }
+        }
+        if let Some(d) = first_difference("", &then, &now) {
+            let hint = if d.starts_with("analysis.eps") {
+                "refine with --refine-eps to change the pose ε, or run without --resume to start over"
+            } else {
+                "run without --resume to start over"
+            };
+            return Err(SynthesisError::Mismatch(format!("{d} ({hint})")));
         }
         let s = &body.state;
         let boxes: Vec<_> = s
@@ -78,7 +91,15 @@ impl SynthesisJob {
         crate::solver::check_partition(&s.initial, &boxes).map_err(|message| {
             SynthesisError::Checkpoint(crate::job::CheckpointError::Format { path, message })
         })?;
-        Ok(body.state)
+        let mut state = body.state;
+        if refine {
+            let last = self.settings.steps.max(1) - 1;
+            state.step = state.step.min(last);
+            let open = std::mem::take(&mut state.undetermined);
+            state.pending.extend(open);
+            state.nodes.clear();
+        }
+        Ok(state)
     }
 
     /// Runs the synthesis from scratch or continues `resume` (read by

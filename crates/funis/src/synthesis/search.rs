@@ -217,20 +217,20 @@ impl Synthesis {
     pub fn volumes(&self) -> DesignVolumes {
         let active: Vec<bool> = self.initial.0.iter().map(|x| x.width() > 0.0).collect();
         let v = |b: &IntervalBox| b.volume_in(&active);
+        // `+ 0.0`: an empty sum is −0.0.
+        let sum = |boxes: &mut dyn Iterator<Item = &IntervalBox>| boxes.map(v).sum::<f64>() + 0.0;
         DesignVolumes {
-            solution: self.solutions.iter().map(v).sum(),
-            rejected: self.rejected.iter().map(|r| v(&r.region)).sum::<f64>()
-                + self
-                    .not_certifiable
-                    .iter()
-                    .map(|r| v(&r.region))
-                    .sum::<f64>(),
-            undetermined: self
+            solution: sum(&mut self.solutions.iter()),
+            rejected: sum(&mut self
+                .rejected
+                .iter()
+                .map(|r| &r.region)
+                .chain(self.not_certifiable.iter().map(|r| &r.region))),
+            undetermined: sum(&mut self
                 .undetermined
                 .iter()
                 .chain(&self.pending)
-                .map(|d| v(&d.region))
-                .sum(),
+                .map(|d| &d.region)),
             total: v(&self.initial),
         }
     }
@@ -299,15 +299,10 @@ pub fn synthesize_resume(
         pose.traversal = Traversal::Certify;
         pose.max_boxes = None;
         pose.max_time_s = None;
-        let mut report = state
-            .steps
-            .get(k as usize)
-            .cloned()
-            .unwrap_or_else(|| StepReport {
-                design_eps: design_eps.clone(),
-                pose_eps: pose.eps.clone(),
-                ..StepReport::default()
-            });
+        let mut report = state.steps.get(k as usize).cloned().unwrap_or_default();
+        // A refinement continues the last step at a smaller pose ε.
+        report.design_eps.clone_from(&design_eps);
+        report.pose_eps.clone_from(&pose.eps);
         let step_start = Instant::now();
         let last = k + 1 == steps;
         while !state.pending.is_empty() {
