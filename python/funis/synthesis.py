@@ -135,8 +135,13 @@ class SynthesisResult:
         counts = {DESIGN_STATUS_NAMES[c].replace(" ", "_"): int(np.sum(b.status == c)) for c in DESIGN_STATUS_NAMES}
         active = np.array([v["range"][1] > v["range"][0] for v in self.variables])
         vol = np.prod(np.where(active, b.hi - b.lo, 1.0), axis=1) if len(b) else np.zeros(0)
-        rejected_by = {name: float(np.sum(vol[(b.status == OUTSIDE) & (b.constraint == i)]))
+        by_check = {i for i, r in enumerate(s["rejected"]) if r["clash"]}
+        clashed = np.zeros(len(b), dtype=bool)
+        clashed[np.flatnonzero(b.status == OUTSIDE)[sorted(by_check)]] = True
+        rejected_by = {name: float(np.sum(vol[(b.status == OUTSIDE) & (b.constraint == i) & ~clashed]))
                        for i, name in enumerate(self.constraints)}
+        if by_check:
+            rejected_by["design checks"] = float(np.sum(vol[clashed]))
         not_certifiable = [{"design": dict(zip([v["name"] for v in self.variables], n["design"], strict=True)),
                             "pose": n["counterexample"]["pose"],
                             "constraint": self.constraints[n["counterexample"]["constraint"]],

@@ -112,7 +112,7 @@ def test_solutions_hold_everywhere_in_floats(synthesis) -> None:
 def test_rejected_designs_fail_at_their_witness(synthesis) -> None:
     job, result = synthesis
     rng = np.random.default_rng(16)
-    rejected = result.state["rejected"]
+    rejected = [r for r in result.state["rejected"] if r["clash"] is None]
     assert rejected
     for r in rejected:
         box = np.array(r["region"], dtype=float)

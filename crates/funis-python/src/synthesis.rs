@@ -131,17 +131,20 @@ impl PySynthesis {
 
     /// Every design box: `(lo, hi, status, constraint)`; status `INSIDE`
     /// (solution), `OUTSIDE` (rejected), `NOT_CERTIFIABLE`, `UNDETERMINED`
-    /// or `PENDING`; `constraint` the rejecting one (−1 otherwise).
+    /// or `PENDING`; `constraint` the rejecting one (−1 otherwise, and for a
+    /// design check without an obstacle).
     fn boxes<'py>(&self, py: Python<'py>) -> PyResult<crate::job::BoxArrays<'py>> {
         let s = &self.0;
         let dim = s.initial.dim();
         let mut rows: Vec<(&IntervalBox, i8, i16)> = Vec::new();
         rows.extend(s.solutions.iter().map(|b| (b, BoxTable::INSIDE, -1)));
-        rows.extend(
-            s.rejected
-                .iter()
-                .map(|r| (&r.region, BoxTable::OUTSIDE, r.constraint as i16)),
-        );
+        rows.extend(s.rejected.iter().map(|r| {
+            (
+                &r.region,
+                BoxTable::OUTSIDE,
+                r.constraint.map_or(-1, |c| c as i16),
+            )
+        }));
         rows.extend(s.not_certifiable.iter().map(|r| {
             (
                 &r.region,

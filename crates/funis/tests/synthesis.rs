@@ -73,7 +73,7 @@ fn the_planar_synthesis_lies_in_the_exact_set_and_covers_more_of_it_at_each_step
     for r in &s.rejected {
         // Every robot of every design of the box fails at the witness pose
         // box: the nominal robot of designs drawn in it, at its centre.
-        let p = r.pose.mid();
+        let p = r.pose.as_ref().expect("rejected at a pose box").mid();
         for (fa, fb) in [(0.0, 0.0), (1.0, 1.0), (0.3, 0.7), (0.5, 0.5)] {
             let a = r.region.0[0].lo() + fa * r.region.0[0].width();
             let b = r.region.0[1].lo() + fb * r.region.0[1].width();
@@ -175,5 +175,47 @@ fn every_node_of_the_planar_grid_is_decided_as_the_closed_form_says() {
         valid >= exact * 9 / 10,
         "{valid} of {exact} valid nodes found"
     );
+    std::fs::remove_dir_all(&job.output_dir).ok();
+}
+
+#[test]
+fn a_design_whose_exit_point_lies_in_an_obstacle_is_rejected_by_the_design_check() {
+    // planar.toml with a pillar (0.5 m × 0.5 m, 4 m tall) standing around
+    // (−1.5, −1.5): designs with cable 1's exit point (−a, −b, 0) inside it.
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+    let text = std::fs::read_to_string(dir.join("synthesis/planar.toml"))
+        .unwrap()
+        .replace(
+            "\"planar_robot.toml\"",
+            &format!("{:?}", dir.join("synthesis/planar_robot.toml")),
+        )
+        .replace(
+            "[[variable]]\nname = \"a\"",
+            &format!(
+                "[[constraint]]\nkind = \"platform_obstacle\"\nplatform_mesh = {:?}\nobstacle_mesh = {:?}\n\
+                 obstacle_translation = [-1.5, -1.5, -2.0]\n\n[[variable]]\nname = \"a\"",
+                dir.join("obstacle/body.stl"),
+                dir.join("obstacle/pillar.stl"),
+            ),
+        );
+    let doc = funis::io::Document::from_text(&dir.join("synthesis/clash.toml"), &text);
+    let mut job = funis::synthesis::parse_synthesis_job(&doc).unwrap();
+    job.output_dir = std::env::temp_dir().join(format!("funis-clash-{}", std::process::id()));
+    job.settings.steps = 1;
+    let s = run(&job, 2);
+    let clashes: Vec<_> = s.rejected.iter().filter(|r| r.clash.is_some()).collect();
+    assert!(!clashes.is_empty());
+    for r in &clashes {
+        // Every exit point of the box (± 1 mm) lies in the pillar's footprint.
+        let (a, b) = (r.region.0[0], r.region.0[1]);
+        assert!(a.lo() - 0.001 >= 1.25 && a.hi() + 0.001 <= 1.75, "{a}");
+        assert!(b.lo() - 0.001 >= 1.25 && b.hi() + 0.001 <= 1.75, "{b}");
+        assert!(r.pose.is_none());
+    }
+    for b in &s.solutions {
+        // No solution's exit point may come near the pillar.
+        let (a, bb) = (b.0[0], b.0[1]);
+        assert!(a.hi() < 1.25 || a.lo() > 1.75 || bb.hi() < 1.25 || bb.lo() > 1.75);
+    }
     std::fs::remove_dir_all(&job.output_dir).ok();
 }

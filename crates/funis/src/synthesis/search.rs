@@ -22,6 +22,7 @@
 use super::variables::{design_robot, DesignVariable, NodeResult};
 use super::SynthesisError;
 use crate::analysis::{find_counterexample, Counterexample, Task};
+use crate::collision::{Contact, DesignClash};
 use crate::constraints::implications;
 use crate::interval::{Interval, IntervalBox};
 use crate::solver::{pave_resume, PaveSettings, Paving, PendingBox, Problem, Status, Traversal};
@@ -77,15 +78,21 @@ pub struct DesignBox {
     pub open: Vec<PendingBox>,
 }
 
-/// A design box every robot of which fails at a pose box.
+/// A design box every robot of which fails: at a pose box, or a design
+/// check (an exit-point box proven inside an obstacle or the workspace, an
+/// obstacle proven to meet the workspace).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Rejection {
     /// The design box.
     pub region: IntervalBox,
-    /// The constraint violated.
-    pub constraint: usize,
-    /// The pose box where every robot of the design box violates it.
-    pub pose: IntervalBox,
+    /// The constraint violated (for a design check, the one holding the
+    /// obstacle, if any).
+    pub constraint: Option<usize>,
+    /// The pose box where every robot of the design box violates it (none
+    /// for a design check).
+    pub pose: Option<IntervalBox>,
+    /// The design check proven to meet, if that is what rejects it.
+    pub clash: Option<DesignClash>,
 }
 
 /// A design box at its minimal widths holding a design proven to fail.
@@ -249,7 +256,7 @@ pub struct SynthesisProgress<'a> {
 
 enum Outcome {
     Solution,
-    Rejected(usize, IntervalBox),
+    Rejected(Rejection),
     Open(Vec<PendingBox>),
 }
 
@@ -330,11 +337,7 @@ pub fn synthesize_resume(
                 report.pose_boxes += evaluated;
                 match outcome {
                     Outcome::Solution => state.solutions.push(d.region),
-                    Outcome::Rejected(constraint, pose) => state.rejected.push(Rejection {
-                        region: d.region,
-                        constraint,
-                        pose,
-                    }),
+                    Outcome::Rejected(r) => state.rejected.push(r),
                     Outcome::Open(open) => match split_dimension(&d.region, &design_eps) {
                         Some(dim) => {
                             let (a, b) = d.region.bisect(dim);
@@ -413,6 +416,18 @@ fn decide(
         constraints: problem.task.constraints.clone(),
     };
     let built = task.build()?;
+    // The design checks of the analysis (thesis 4.2.5): one proven to meet
+    // rejects the box, one not proven apart keeps it from being a solution.
+    let clashes = task.design_clashes()?;
+    if let Some(c) = clashes.iter().find(|c| c.contact == Contact::Meets) {
+        let r = Rejection {
+            region: d.region.clone(),
+            constraint: c.constraint,
+            pose: None,
+            clash: Some(c.clone()),
+        };
+        return Ok((Outcome::Rejected(r), 0));
+    }
     let pave_problem = Problem::new(built.iter().map(|b| b.as_ref()).collect())
         .with_implications(&implications(&task.constraints, &task.robot));
     let mut paving = Paving::start(task.region.clone(), pave_problem.names().to_vec());
@@ -422,8 +437,15 @@ fn decide(
     let paving = pave_resume(&pave_problem, pose, paving, &mut |_| true);
     let evaluated = paving.evaluated;
     let outcome = match (paving.status, paving.witness) {
-        (Status::WitnessFound, Some(w)) => Outcome::Rejected(w.constraint, w.region),
-        _ if paving.undetermined.is_empty() && paving.pending.is_empty() => Outcome::Solution,
+        (Status::WitnessFound, Some(w)) => Outcome::Rejected(Rejection {
+            region: d.region.clone(),
+            constraint: Some(w.constraint),
+            pose: Some(w.region),
+            clash: None,
+        }),
+        _ if paving.undetermined.is_empty() && paving.pending.is_empty() && clashes.is_empty() => {
+            Outcome::Solution
+        }
         _ => Outcome::Open(paving.undetermined),
     };
     match (outcome, parts) {
