@@ -128,7 +128,8 @@ def add_synthesize(command: Any) -> None:
     p.add_argument("--no-plot", action="store_true", help="do not draw design.png")
     p.add_argument("--threads", type=count, default=0, help="worker threads (default: one per core); "
                                                             "results do not depend on it")
-    p.add_argument("--max-time", type=seconds, help="stop after this many seconds (resumable with --resume)")
+    p.add_argument("--max-time", type=seconds, help="stop after this many seconds, inside an analysis too "
+                                                     "(resumable with --resume)")
     p.add_argument("--json", action="store_true", help="print one JSON object on standard output")
     p.add_argument("--no-progress", action="store_true", help="do not draw the progress bar")
     p.set_defaults(run=cmd_synthesize)

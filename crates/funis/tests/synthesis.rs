@@ -219,3 +219,28 @@ fn a_design_whose_exit_point_lies_in_an_obstacle_is_rejected_by_the_design_check
     }
     std::fs::remove_dir_all(&job.output_dir).ok();
 }
+
+#[test]
+fn a_synthesis_cut_by_its_time_budget_inside_a_batch_resumes_to_the_same_boxes() {
+    let mut job = job();
+    job.output_dir = job.output_dir.join("budget");
+    let full = run(&job, 2);
+    // A budget of a few milliseconds runs out inside analyses: each run
+    // stops there and puts its batch back, and the runs resumed one after
+    // the other end with the boxes of the uninterrupted run.
+    job.settings.max_time_s = Some(0.004);
+    let mut state = job.run(None, &mut |_| true).unwrap();
+    let mut runs = 1;
+    while state.status != funis::solver::Status::Complete {
+        assert_eq!(state.status, funis::solver::Status::TimedOut);
+        state = job
+            .run(Some(job.read_checkpoint(false).unwrap()), &mut |_| true)
+            .unwrap();
+        runs += 1;
+        assert!(runs < 10_000, "no progress");
+    }
+    assert!(runs > 1);
+    // Counts included: a batch put back is not counted.
+    assert_eq!(state.with_times_of(&full), full);
+    std::fs::remove_dir_all(&job.output_dir).ok();
+}

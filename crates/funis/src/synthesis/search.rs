@@ -56,7 +56,9 @@ pub struct SynthesisSettings {
     /// undetermined pose boxes (`false`: from the whole workspace, to
     /// measure what inheritance saves).
     pub inherit: bool,
-    /// The time budget (s), checked between batches.
+    /// The time budget (s). The analyses of a batch get what is left of
+    /// it; a batch one of them did not finish is put back whole, so that a
+    /// resumed run makes the batches of a run not stopped.
     pub max_time_s: Option<f64>,
     /// At the last step, a design box at its minimal widths left
     /// undetermined is analysed in parts: bisected this many times more
@@ -258,6 +260,8 @@ enum Outcome {
     Solution,
     Rejected(Rejection),
     Open(Vec<PendingBox>),
+    /// The time budget ran out during its analysis.
+    Unfinished,
 }
 
 /// The thresholds of step `k` of `steps`: `last·2^(steps−1−k)`.
@@ -322,15 +326,30 @@ pub fn synthesize_resume(
             }
             let take = BATCH.min(state.pending.len());
             let batch: Vec<DesignBox> = state.pending.drain(..take).collect();
+            // The analyses get what is left of the budget.
+            let mut budgeted = pose.clone();
+            budgeted.max_time_s = settings
+                .max_time_s
+                .map(|t| (t - start.elapsed().as_secs_f64()).max(1e-3));
             let outcomes = batch
                 .par_iter()
                 .map(|d| {
                     // At its minimal widths in the last step: analysed in parts.
                     let parts = (last && split_dimension(&d.region, &design_eps).is_none())
                         .then_some(settings.part_splits);
-                    decide(problem, &pose, settings.inherit, d, parts)
+                    decide(problem, &budgeted, settings.inherit, d, parts)
                 })
                 .collect::<Result<Vec<_>, _>>()?;
+            if outcomes
+                .iter()
+                .any(|(o, _)| matches!(o, Outcome::Unfinished))
+            {
+                // The whole batch again on resumption: the same batches, and
+                // so the same boxes in the same order, as a run not stopped.
+                state.pending.splice(0..0, batch);
+                state.status = Status::TimedOut;
+                break;
+            }
             analyses += take as u64;
             report.analyses += take as u64;
             for (d, (outcome, evaluated)) in batch.into_iter().zip(outcomes) {
@@ -338,6 +357,9 @@ pub fn synthesize_resume(
                 match outcome {
                     Outcome::Solution => state.solutions.push(d.region),
                     Outcome::Rejected(r) => state.rejected.push(r),
+                    Outcome::Unfinished => {
+                        unreachable!("a batch with an unfinished analysis is put back")
+                    }
                     Outcome::Open(open) => match split_dimension(&d.region, &design_eps) {
                         Some(dim) => {
                             let (a, b) = d.region.bisect(dim);
@@ -437,6 +459,7 @@ fn decide(
     let paving = pave_resume(&pave_problem, pose, paving, &mut |_| true);
     let evaluated = paving.evaluated;
     let outcome = match (paving.status, paving.witness) {
+        (Status::TimedOut, _) => Outcome::Unfinished,
         (Status::WitnessFound, Some(w)) => Outcome::Rejected(Rejection {
             region: d.region.clone(),
             constraint: Some(w.constraint),
@@ -451,10 +474,10 @@ fn decide(
     match (outcome, parts) {
         (Outcome::Open(open), Some(splits)) => {
             let (holds, more) = parts_hold(problem, pose, inherit, &d.region, &open, splits)?;
-            let outcome = if holds {
-                Outcome::Solution
-            } else {
-                Outcome::Open(open)
+            let outcome = match holds {
+                None => Outcome::Unfinished,
+                Some(true) => Outcome::Solution,
+                Some(false) => Outcome::Open(open),
             };
             Ok((outcome, evaluated + more))
         }
@@ -465,7 +488,8 @@ fn decide(
 /// Whether every part of `region` (bisected `splits` times, each half
 /// along its widest dimension relative to the variables' minimal widths,
 /// its analysis starting from `open`) is proven a solution, stopping at the
-/// first part that is not; and the pose boxes evaluated.
+/// first part that is not (`None`: the time budget ran out first); and the
+/// pose boxes evaluated.
 fn parts_hold(
     problem: &SynthesisTask,
     pose: &PaveSettings,
@@ -473,7 +497,7 @@ fn parts_hold(
     region: &IntervalBox,
     open: &[PendingBox],
     splits: u32,
-) -> Result<(bool, u64), SynthesisError> {
+) -> Result<(Option<bool>, u64), SynthesisError> {
     let widths: Vec<f64> = problem.variables.iter().map(|v| v.min_width).collect();
     let dim = region
         .0
@@ -484,7 +508,7 @@ fn parts_hold(
         .max_by(|(_, (a, wa)), (_, (b, wb))| (a.width() / **wa).total_cmp(&(b.width() / **wb)))
         .map(|(k, _)| k);
     let Some(dim) = dim.filter(|_| splits > 0) else {
-        return Ok((false, 0));
+        return Ok((Some(false), 0));
     };
     let (a, b) = region.bisect(dim);
     let mut evaluated = 0;
@@ -495,11 +519,13 @@ fn parts_hold(
         };
         let (outcome, n) = decide(problem, pose, inherit, &part, Some(splits - 1))?;
         evaluated += n;
-        if !matches!(outcome, Outcome::Solution) {
-            return Ok((false, evaluated));
+        match outcome {
+            Outcome::Solution => {}
+            Outcome::Unfinished => return Ok((None, evaluated)),
+            _ => return Ok((Some(false), evaluated)),
         }
     }
-    Ok((true, evaluated))
+    Ok((Some(true), evaluated))
 }
 
 /// Design points tried for a counterexample in a box: its centre and
