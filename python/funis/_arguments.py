@@ -39,3 +39,9 @@ def seconds(text: str) -> float:
     if not (math.isfinite(t) and t > 0):
         raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
     return t
+
+
+def refine_eps(text: str) -> tuple[float, float]:
+    """``--refine-eps POS,ORI``: ε in m and degrees, returned in m and rad."""
+    position, degrees = floats(text, 2, "--refine-eps")
+    return position, math.radians(degrees)

@@ -26,6 +26,7 @@ from rich.table import Table
 from . import __version__
 from ._arguments import count as _count
 from ._arguments import floats as _floats
+from ._arguments import refine_eps
 from ._arguments import seconds as _seconds
 from ._files import json_text, output_lock
 from .analysis import POSE_NAMES, Analysis, Job, TomlText, analyze, pave
@@ -370,10 +371,7 @@ def _report(name: str, result: Analysis, files: list[Path], console: Console, ro
 
 def cmd_analyze(args: argparse.Namespace) -> int:
     job = Job.from_file(args.job)
-    eps_pos = eps_ori = None
-    if args.refine_eps:
-        eps_pos, eps_deg = _floats(args.refine_eps, 2, "--refine-eps")
-        eps_ori = math.radians(eps_deg)
+    eps_pos, eps_ori = refine_eps(args.refine_eps) if args.refine_eps else (None, None)
     job = job.with_settings(eps_position=eps_pos, eps_orientation=eps_ori, max_boxes=args.max_boxes,
                             max_time_s=args.max_time, traversal=args.traversal,
                             counterexamples=args.counterexamples,

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 import shlex
 import sys
 from pathlib import Path
@@ -11,7 +10,7 @@ from typing import Any
 
 from rich.console import Console
 
-from ._arguments import count, floats, seconds
+from ._arguments import count, refine_eps, seconds
 from ._files import json_text, output_lock, write_json_atomically
 from .progress import progress_bar
 from .synthesis import SynthesisJob, SynthesisResult, blame, synthesize, write_solution_robot
@@ -67,10 +66,7 @@ def _report(result: SynthesisResult, files: list[Path], blamed: list[dict[str, A
 
 def cmd_synthesize(args: argparse.Namespace) -> int:
     job = SynthesisJob.from_file(args.job)
-    eps_pos = eps_ori = None
-    if args.refine_eps:
-        eps_pos, eps_deg = floats(args.refine_eps, 2, "--refine-eps")
-        eps_ori = math.radians(eps_deg)
+    eps_pos, eps_ori = refine_eps(args.refine_eps) if args.refine_eps else (None, None)
     job = job.with_settings(steps=args.steps, max_time_s=args.max_time, output_dir=args.out,
                             inherit=False if args.no_inheritance else None, eps_position=eps_pos,
                             eps_orientation=eps_ori)

@@ -88,7 +88,8 @@ pub fn to_py<'py>(py: Python<'py>, value: &impl serde::Serialize) -> PyResult<Bo
     from_json(py, &json)
 }
 
-fn from_json<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
+/// A JSON value as Python objects.
+pub fn from_json<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
     use serde_json::Value;
     Ok(match v {
         Value::Null => py.None().into_bound(py),

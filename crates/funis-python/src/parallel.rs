@@ -38,11 +38,11 @@ impl ProgressArgs for Progress<'_> {
 impl ProgressArgs for SynthesisProgress<'_> {
     type Args = Shares;
     fn args(&self) -> Shares {
-        let v = self.synthesis.volumes();
+        let v = &self.volumes;
         let share = |x: f64| if v.total > 0.0 { x / v.total } else { 0.0 };
         (
             self.analyses,
-            self.fraction_decided,
+            self.fraction_decided(),
             share(v.solution),
             share(v.rejected),
             share(v.undetermined),

@@ -1,6 +1,6 @@
 //! `funis._core.SynthesisJob`, `Synthesis` and the runs: synthesis, blame.
 
-use crate::errors::{core, to_py};
+use crate::errors::{core, from_json, to_py};
 use crate::parallel::{run_parallel, ProgressArgs};
 use crate::robot::PyRobot;
 use funis::interval::IntervalBox;
@@ -112,9 +112,22 @@ pub struct PySynthesis(Synthesis);
 
 #[pymethods]
 impl PySynthesis {
-    /// The state as Python objects (every box, the steps, the status).
+    /// The state as Python objects (every box, the steps, the status), but
+    /// for the pose boxes each open design box's analysis would start from
+    /// (the checkpoint keeps them; converting them cost more than the rest).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        to_py(py, &self.0)
+        let mut state = serde_json::to_value(&self.0)
+            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+        for key in ["undetermined", "pending"] {
+            if let Some(serde_json::Value::Array(boxes)) = state.get_mut(key) {
+                for b in boxes {
+                    if let serde_json::Value::Object(map) = b {
+                        map.remove("open");
+                    }
+                }
+            }
+        }
+        from_json(py, &state)
     }
 
     /// Volumes: solution, rejected, undetermined, total, and completeness.

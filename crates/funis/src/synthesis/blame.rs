@@ -66,9 +66,8 @@ pub fn blame(
 ) -> Result<Vec<BlameEntry>, SynthesisError> {
     let space = design_space(&problem.variables);
     let mut roots = vec![space.clone()];
-    let mut before = Synthesis::start(space.clone(), Vec::new(), &problem.task.region)
-        .volumes()
-        .total;
+    // The earlier constraints' solution volume: none yet, the design space's.
+    let mut before = None;
     let mut out = Vec::new();
     for (index, constraint) in problem.task.constraints.iter().enumerate() {
         let mut one = problem.clone();
@@ -84,10 +83,10 @@ pub fn blame(
             name: constraint.name().to_string(),
             solution_volume: v.solution,
             undetermined_volume: v.undetermined,
-            removed_volume: before - v.solution,
+            removed_volume: before.unwrap_or(v.total) - v.solution,
         });
         if mode == BlameMode::Incremental {
-            before = v.solution;
+            before = Some(v.solution);
         }
         roots = result.solutions;
     }

@@ -3,9 +3,9 @@
 //! tables and an optional `[synthesis]` table.
 
 use super::search::{SynthesisSettings, SynthesisTask};
-use super::variables::{DesignVariable, Parameter, Target, PARAMETER_NAMES};
+use super::variables::{node_box, DesignVariable, Parameter, Target, PARAMETER_NAMES};
 use crate::interval::Interval;
-use crate::io::{Document, FileError, Table};
+use crate::io::{Document, FileError, Table, Value};
 use crate::job::{parse_job_with, Job};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -99,13 +99,7 @@ pub fn parse_synthesis_job(doc: &Document) -> Result<SynthesisJob, FileError> {
                 settings.inherit = s.as_bool()?;
             }
             if let Some(s) = t.get("max_time_s") {
-                let x = s.as_f64()?;
-                if !(x > 0.0 && x.is_finite()) {
-                    return Err(
-                        s.error(format!("expected a positive number of seconds, found {x}"))
-                    );
-                }
-                settings.max_time_s = Some(x);
+                settings.max_time_s = Some(positive(&s, "number of seconds")?);
             }
         }
         settings.max_time_s = settings.max_time_s.or(settings.pose.max_time_s);
@@ -211,10 +205,7 @@ fn parse_range(t: &Table<'_>) -> Result<(Interval, f64), FileError> {
         "min_width",
         "the smallest width a solution must have (the manufacturing tolerance), in the variable's unit",
     )?;
-    let min_width = width_value.as_f64()?;
-    if !(min_width > 0.0 && min_width.is_finite()) {
-        return Err(width_value.error(format!("expected a positive width, found {min_width}")));
-    }
+    let min_width = positive(&width_value, "width")?;
     if range.width() > 0.0 && min_width > range.width() {
         return Err(width_value.error(format!(
             "min_width {min_width} is wider than the range {range}: no box of the range can be a solution"
@@ -227,7 +218,7 @@ fn parse_range(t: &Table<'_>) -> Result<(Interval, f64), FileError> {
 /// their tolerance, its minimal width a node box's.
 fn parse_nodes(
     t: &Table<'_>,
-    value: &crate::io::Value<'_>,
+    value: &Value<'_>,
 ) -> Result<(Interval, f64, Vec<f64>, f64), FileError> {
     if let Some(v) = t.get("range").or_else(|| t.get("min_width")) {
         return Err(v.error(
@@ -237,7 +228,7 @@ fn parse_nodes(
     let nodes = value
         .as_array()?
         .iter()
-        .map(crate::io::Value::as_f64)
+        .map(Value::as_f64)
         .collect::<Result<Vec<f64>, _>>()?;
     if nodes.is_empty() || nodes.iter().any(|x| !x.is_finite()) {
         return Err(value.error("expected a list of finite node values"));
@@ -249,15 +240,17 @@ fn parse_nodes(
         "node_tolerance",
         "the uncertainty of each node (±, in the variable's unit), e.g. 0.01",
     )?;
-    let tolerance = tol_value.as_f64()?;
-    if !(tolerance > 0.0 && tolerance.is_finite()) {
-        return Err(tol_value.error(format!("expected a positive tolerance, found {tolerance}")));
-    }
-    let (lo, hi) = (nodes[0], nodes[nodes.len() - 1]);
-    let hull = |x: f64| Interval::point(x);
-    let range = Interval::new(
-        (hull(lo) - hull(tolerance)).lo(),
-        (hull(hi) + hull(tolerance)).hi(),
-    );
+    let tolerance = positive(&tol_value, "tolerance")?;
+    let range = node_box(nodes[0], tolerance).hull(node_box(nodes[nodes.len() - 1], tolerance));
     Ok((range, 2.0 * tolerance, nodes, tolerance))
+}
+
+/// A positive finite number (`what` it is, for the message).
+fn positive(v: &Value<'_>, what: &str) -> Result<f64, FileError> {
+    let x = v.as_f64()?;
+    if x > 0.0 && x.is_finite() {
+        Ok(x)
+    } else {
+        Err(v.error(format!("expected a positive {what}, found {x}")))
+    }
 }

@@ -250,10 +250,23 @@ impl Synthesis {
 pub struct SynthesisProgress<'a> {
     /// Design boxes analysed in this run.
     pub analyses: u64,
-    /// Share of the design volume decided (solutions and rejected).
-    pub fraction_decided: f64,
+    /// The state's volumes.
+    pub volumes: DesignVolumes,
     /// The state.
     pub synthesis: &'a Synthesis,
+}
+
+impl SynthesisProgress<'_> {
+    /// Share of the design volume decided (solutions and rejected).
+    #[must_use]
+    pub fn fraction_decided(&self) -> f64 {
+        let v = &self.volumes;
+        if v.total > 0.0 {
+            ((v.solution + v.rejected) / v.total).min(1.0)
+        } else {
+            0.0
+        }
+    }
 }
 
 enum Outcome {
@@ -273,12 +286,18 @@ fn scaled(last: &[f64], steps: u32, k: u32) -> Vec<f64> {
 /// The dimension to bisect `region` along: the widest relative to its
 /// threshold among those whose halves keep at least the threshold.
 fn split_dimension(region: &IntervalBox, eps: &[f64]) -> Option<usize> {
+    widest(region, eps, |width, e| width * 0.5 >= e * (1.0 - 1e-9))
+}
+
+/// The widest dimension of `region` relative to `eps` among those `keep`
+/// accepts (given the width and the threshold).
+fn widest(region: &IntervalBox, eps: &[f64], keep: impl Fn(f64, f64) -> bool) -> Option<usize> {
     region
         .0
         .iter()
         .zip(eps)
         .enumerate()
-        .filter(|(_, (x, e))| x.width() * 0.5 >= **e * (1.0 - 1e-9))
+        .filter(|(_, (x, e))| keep(x.width(), **e))
         .max_by(|(_, (a, ea)), (_, (b, eb))| (a.width() / **ea).total_cmp(&(b.width() / **eb)))
         .map(|(k, _)| k)
 }
@@ -376,14 +395,9 @@ pub fn synthesize_resume(
                     },
                 }
             }
-            let v = state.volumes();
             let report_now = SynthesisProgress {
                 analyses,
-                fraction_decided: if v.total > 0.0 {
-                    ((v.solution + v.rejected) / v.total).min(1.0)
-                } else {
-                    0.0
-                },
+                volumes: state.volumes(),
                 synthesis: &state,
             };
             if !progress(&report_now) {
@@ -437,7 +451,6 @@ fn decide(
         region: problem.task.region.clone(),
         constraints: problem.task.constraints.clone(),
     };
-    let built = task.build()?;
     // The design checks of the analysis (thesis 4.2.5): one proven to meet
     // rejects the box, one not proven apart keeps it from being a solution.
     let clashes = task.design_clashes()?;
@@ -450,6 +463,7 @@ fn decide(
         };
         return Ok((Outcome::Rejected(r), 0));
     }
+    let built = task.build()?;
     let pave_problem = Problem::new(built.iter().map(|b| b.as_ref()).collect())
         .with_implications(&implications(&task.constraints, &task.robot));
     let mut paving = Paving::start(task.region.clone(), pave_problem.names().to_vec());
@@ -499,14 +513,7 @@ fn parts_hold(
     splits: u32,
 ) -> Result<(Option<bool>, u64), SynthesisError> {
     let widths: Vec<f64> = problem.variables.iter().map(|v| v.min_width).collect();
-    let dim = region
-        .0
-        .iter()
-        .zip(&widths)
-        .enumerate()
-        .filter(|(_, (x, _))| x.width() > 0.0)
-        .max_by(|(_, (a, wa)), (_, (b, wb))| (a.width() / **wa).total_cmp(&(b.width() / **wb)))
-        .map(|(k, _)| k);
+    let dim = widest(region, &widths, |width, _| width > 0.0);
     let Some(dim) = dim.filter(|_| splits > 0) else {
         return Ok((Some(false), 0));
     };

@@ -229,11 +229,7 @@ impl DesignVariable {
     /// outward).
     #[must_use]
     pub fn node_box(&self, k: usize) -> Interval {
-        let (v, t) = (
-            Interval::point(self.nodes[k]),
-            Interval::point(self.node_tolerance),
-        );
-        Interval::new((v - t).lo(), (v + t).hi())
+        node_box(self.nodes[k], self.node_tolerance)
     }
 }
 
@@ -259,6 +255,13 @@ pub struct NodeResult {
     pub status: NodeStatus,
     /// For a valid node, a solution design box holding its uncertainty box.
     pub solution: Option<IntervalBox>,
+}
+
+/// The box of a node: `value ± tolerance`, rounded outward.
+#[must_use]
+pub fn node_box(value: f64, tolerance: f64) -> Interval {
+    let (v, t) = (Interval::point(value), Interval::point(tolerance));
+    Interval::new((v - t).lo(), (v + t).hi())
 }
 
 /// The box of every variable's range.
