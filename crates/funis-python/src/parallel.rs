@@ -5,6 +5,7 @@ use funis::solver::Progress;
 use funis::synthesis::SynthesisProgress;
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::RecvTimeoutError;
 
 /// What an analysis reports to Python's progress callback after every
 /// batch: `(evaluated, fraction_done, inside, outside, undetermined)`.
@@ -70,7 +71,10 @@ pub fn run_parallel<T: Send, A: Send + for<'py> pyo3::call::PyCallArgs<'py>>(
     let mut callback_error: Option<PyErr> = None;
     let result = py.detach(|| {
         std::thread::scope(|scope| {
+            let (done, finished) = std::sync::mpsc::channel::<()>();
             let worker = scope.spawn(|| {
+                // Dropped when the run ends or unwinds from a panic.
+                let _done = done;
                 pool.install(|| {
                     let mut callback = |args: A| -> bool {
                         if stop.load(Ordering::Relaxed) {
@@ -88,8 +92,11 @@ pub fn run_parallel<T: Send, A: Send + for<'py> pyo3::call::PyCallArgs<'py>>(
                     f(&mut callback)
                 })
             });
-            while !worker.is_finished() {
-                std::thread::sleep(std::time::Duration::from_millis(50));
+            // The worker's end (or panic) drops the sender: the wait ends at
+            // once, not at the next 50 ms tick.
+            while let Err(RecvTimeoutError::Timeout) =
+                finished.recv_timeout(std::time::Duration::from_millis(50))
+            {
                 if Python::attach(|py| py.check_signals().is_err()) {
                     stop.store(true, Ordering::Relaxed);
                 }

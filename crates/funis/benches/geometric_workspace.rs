@@ -88,6 +88,27 @@ fn gw_constraint(c: &mut Criterion) {
     c.bench_function("rotation_box_new", |b| {
         b.iter(|| RotationBox::new(black_box(angles)))
     });
+    // The six platform points of the thesis's robot (with their tolerances)
+    // rotated over the box: tight (monotonicity) and natural enclosures.
+    let points: Vec<_> = robot.cables.iter().map(|c| c.platform_point).collect();
+    c.bench_function("rotation_box_rotate_6_points", |b| {
+        b.iter(|| {
+            let r = RotationBox::new(black_box(angles));
+            points
+                .iter()
+                .map(|p| r.rotate(p)[0])
+                .fold(Interval::ZERO, |a, x| a.hull(x))
+        })
+    });
+    c.bench_function("rotation_box_rotate_natural_6_points", |b| {
+        b.iter(|| {
+            let r = RotationBox::new(black_box(angles));
+            points
+                .iter()
+                .map(|p| r.rotate_natural(p)[0])
+                .fold(Interval::ZERO, |a, x| a.hull(x))
+        })
+    });
     let mut robot_crossing = robot.clone();
     for cable in &mut robot_crossing.cables {
         cable.length_min = Interval::point(21.0);

@@ -12,7 +12,7 @@ use common::{complete_paving, paving_sample, to_world, Rng};
 use funis::collision::box_mesh;
 use funis::constraints::PlatformObstacle;
 use funis::interval::{Interval, IntervalBox};
-use funis::solver::Constraint;
+use funis::solver::{Constraint, Verdict};
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::shape::Segment;
 
@@ -143,6 +143,79 @@ fn cable_obstacle_paving_is_sound() {
     );
     println!("clearance > 0 in {cleared} of 5000 free samples, up to {widest} m");
     assert!(cleared > 4_500, "free boxes report a positive clearance");
+}
+
+/// The far-obstacle tests (issue 16: decided by bounding boxes, with no
+/// rotation): random pose boxes at every orientation (±π on every angle)
+/// around a small obstacle, platform and cables; where either constraint says
+/// free, sampled poses are checked by the float model as above. Some boxes
+/// are decided by the far test, some by the full one, some not at all.
+#[test]
+fn far_obstacles_are_decided_soundly_at_any_orientation() {
+    use funis::constraints::CableObstacle;
+    use funis::io::read_robot;
+    use funis::robot::{inverse_kinematics, Geometry};
+
+    let obstacle_parts: Vec<Part> = vec![box_mesh([0.9, -0.1, -0.4], [1.1, 0.1, -0.2])];
+    // A bar: turned at random, it often reaches most of its half-length.
+    let platform_parts: Vec<Part> = vec![box_mesh([-0.3, -0.02, -0.02], [0.3, 0.02, 0.02])];
+    let obstacle = shells_mesh("obstacle", &obstacle_parts, 0.002);
+    let platform = shells_mesh("platform", &platform_parts, 0.002);
+    let robot = read_robot(&common::example("cogiro/robot.toml")).unwrap();
+    let platform_c = PlatformObstacle::new(platform, obstacle.clone());
+    let cable_c = CableObstacle::new(&robot, obstacle, None);
+    let exact = Solid::at_rest(&obstacle_parts);
+    let geometry = Geometry::nominal(&robot);
+    let id = Pose::identity();
+    let mut rng = Rng(53);
+    let pi = std::f64::consts::PI;
+    let (mut free_platform, mut free_cables) = (0, 0);
+    for _ in 0..400 {
+        // Positions within a metre of the obstacle, some boxes narrow (the
+        // orientation alone decides what the platform reaches), some wide.
+        let centre = [
+            rng.in_interval(Interval::new(-0.2, 2.2)),
+            rng.in_interval(Interval::new(-1.2, 1.2)),
+            rng.in_interval(Interval::new(-1.5, 2.5)),
+        ];
+        let half = if rng.next_f64() < 0.5 {
+            0.01
+        } else {
+            rng.next_f64() * 0.5
+        };
+        let mut region: Vec<Interval> = centre
+            .iter()
+            .map(|&c| Interval::new(c - half, c + half))
+            .collect();
+        region.extend([Interval::new(-pi, pi); 3]);
+        let platform_free = platform_c.evaluate(&mut region.clone()) == Verdict::Inside;
+        let cables_free = cable_c.evaluate(&mut region.clone()) == Verdict::Inside;
+        free_platform += usize::from(platform_free);
+        free_cables += usize::from(cables_free);
+        for _ in 0..100 {
+            let b = IntervalBox::new(region.clone());
+            let p: [f64; 6] = std::array::from_fn(|i| rng.in_box(&b)[i]);
+            if platform_free {
+                let placed = Solid::new(&platform_parts, |v| to_world(&p, &[v])[0]);
+                assert!(
+                    !placed.meets(&exact) && placed.gap(&exact) > 0.004,
+                    "platform at {p:?}"
+                );
+            }
+            if cables_free {
+                let ik = inverse_kinematics(&geometry, p);
+                for (a, bw) in geometry.exit_points.iter().zip(&ik.attachment_points) {
+                    let gap = exact.surface_distance(&id, &segment(*a, *bw));
+                    assert!(gap > 0.002 + 0.002 && !exact.contains(*a), "cable at {p:?}");
+                }
+            }
+        }
+    }
+    println!("free: platform {free_platform}, cables {free_cables} of 400 boxes");
+    assert!(
+        free_platform > 100 && free_cables > 20,
+        "{free_platform}, {free_cables}"
+    );
 }
 
 /// Two pairs of cables that cross (1–2 in the xz plane, 3–4 in the yz plane)

@@ -345,6 +345,19 @@ pub(crate) fn clearance(a: &IVec3, b: &IVec3, radius: f64, mesh: &Mesh) -> f64 {
 }
 
 /// Whether the box lies inside the obstacle beyond its margin.
+/// Whether every point within `reach` (m) of the box `v` lies outside the
+/// bounding box of `mesh` (its tree's root, whose leaves are grown by the
+/// margin): then no such point is on the obstacle's surface or inside it (a
+/// closed mesh's inside lies within its vertices' box). One test per axis:
+/// how far obstacles are decided at once.
+pub(crate) fn beyond_bounds(v: &IVec3, reach: f64, mesh: &Mesh) -> bool {
+    let root = mesh.tree().root_aabb();
+    (0..3).any(|i| {
+        let grown = v[i] + Interval::new(-reach, reach);
+        grown.hi() < root.mins[i] || grown.lo() > root.maxs[i]
+    })
+}
+
 pub(crate) fn box_inside(v: &IVec3, mesh: &Mesh) -> bool {
     let point = Sheath {
         a: *v,
@@ -466,6 +479,9 @@ pub(crate) fn cable_verdict(
     straight: bool,
     b_on_cable: bool,
 ) -> CableVerdict {
+    if radius.is_some_and(|r| beyond_bounds(&a.hull(b), r, mesh)) {
+        return CableVerdict::Free;
+    }
     if (b_on_cable && box_inside(b, mesh)) || box_inside(a, mesh) {
         return CableVerdict::Colliding;
     }
@@ -526,6 +542,29 @@ mod tests {
             assert!(matches!(v, CableVerdict::Colliding), "{a:?}–{b:?}");
         }
         assert!(free(&m, [2.0, 0.5, 0.3], [2.5, 0.5, 0.7], 0.002));
+    }
+
+    /// The far test grows the mesh's box by its margin and the reach, on
+    /// every side, and never passes a box that meets it.
+    #[test]
+    fn beyond_bounds_grows_the_bounding_box_by_margin_and_reach() {
+        let m = cube();
+        for (side, sign) in [(0, 1.0), (1, -1.0), (2, 1.0)] {
+            let at = |d: f64| {
+                let mut p = [0.5; 3];
+                p[side] = 0.5 + sign * (0.5 + d);
+                IVec3::point(p)
+            };
+            assert!(beyond_bounds(&at(0.1 + 0.001 + 1e-6), 0.1, &m));
+            assert!(!beyond_bounds(&at(0.1 + 0.001 - 1e-6), 0.1, &m));
+        }
+        assert!(!beyond_bounds(&IVec3::point([0.5; 3]), 0.0, &m));
+        let across = IVec3([
+            Interval::new(-5.0, 5.0),
+            Interval::point(0.5),
+            Interval::point(0.5),
+        ]);
+        assert!(!beyond_bounds(&across, 0.0, &m));
     }
 
     /// The unit cube, 1 mm margin.

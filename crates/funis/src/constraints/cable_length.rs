@@ -95,14 +95,26 @@ impl Constraint for CableLength {
         let angles = orientation(region);
         let mut all_inside = true;
         for cable in &self.cables {
+            let inside =
+                |sq: Interval| sq.lo() >= cable.min_sq.hi() && sq.hi() <= cable.max_sq.lo();
+            let loose = Interval::new(cable.min_sq.lo(), cable.max_sq.hi());
+            // The natural enclosure of `R·B` first: it decides most cables of
+            // a box for a fifth of the cost. It contains the tight one, so a
+            // cable it decides would be decided the same way by the tight one.
+            let natural = angles.rotate_natural(&cable.platform_point) - cable.exit_point;
+            let sq = self.squared_length.eval(&Self::inputs(region, &natural));
+            if inside(sq) {
+                continue;
+            }
+            if sq.disjoint(loose) {
+                return Verdict::Outside;
+            }
             let offset = chord_offset(&angles, &cable.exit_point, &cable.platform_point);
             let mut inputs = Self::inputs(region, &offset);
-            let sq = self.squared_length.eval(&inputs);
-            if sq.lo() >= cable.min_sq.hi() && sq.hi() <= cable.max_sq.lo() {
+            if inside(self.squared_length.eval(&inputs)) {
                 continue;
             }
             all_inside = false;
-            let loose = Interval::new(cable.min_sq.lo(), cable.max_sq.hi());
             match self.squared_length.revise(&mut inputs, loose) {
                 Revision::Empty => return Verdict::Outside,
                 Revision::Contracted => region[..3].copy_from_slice(&inputs[..3]),

@@ -31,6 +31,11 @@
 //!   `[A]` is inside (the whole sheath then is);
 //! * **undetermined** otherwise; bisection settles it down to ε.
 //!
+//! A far obstacle is decided first, cable by cable and with no rotation:
+//! `[B]` lies within `‖b‖` of `[Q]` whatever the orientation, and the box of
+//! that and `[A]`, grown by the radius and the margin, missing the
+//! obstacle's bounding box proves the cable free.
+//!
 //! The margin of an inside box is the guaranteed clearance: the smallest
 //! lower bound, over the cables, of the distance from the sheath to the
 //! obstacle's surface beyond the radius and the margin (each facet's best
@@ -42,11 +47,12 @@
 
 use super::cables::{all_cables, cable_culprit, cable_radii};
 use crate::collision::sections::{sagging, Shapes};
-use crate::collision::sheath::{cable_verdict, clearance, CableVerdict};
+use crate::collision::sheath::{beyond_bounds, cable_verdict, clearance, CableVerdict};
 use crate::collision::Mesh;
-use crate::interval::{IVec3, Interval};
+use crate::interval::{IVec3, Interval, RotationBox};
 use crate::robot::{orientation, position, Robot};
 use crate::solver::{Constraint, Verdict};
+use std::cell::OnceCell;
 use std::sync::Arc;
 
 /// The cable/obstacle constraint (see the module documentation).
@@ -54,6 +60,9 @@ pub struct CableObstacle {
     exit_points: Vec<IVec3>,
     platform_points: Vec<IVec3>,
     radii: Vec<f64>,
+    /// Each platform point's largest distance to the platform's origin
+    /// (m): whatever the orientation, `B` lies within it of `Q`.
+    reaches: Vec<f64>,
     obstacle: Arc<Mesh>,
     sagging: Option<Robot>,
 }
@@ -68,6 +77,11 @@ impl CableObstacle {
             exit_points: robot.cables.iter().map(|c| c.exit_point).collect(),
             platform_points: robot.cables.iter().map(|c| c.platform_point).collect(),
             radii: cable_radii(robot, radius).iter().map(|r| r.hi()).collect(),
+            reaches: robot
+                .cables
+                .iter()
+                .map(|c| c.platform_point.max_norm())
+                .collect(),
             obstacle,
             sagging: sagging(robot),
         }
@@ -77,13 +91,20 @@ impl CableObstacle {
 impl CableObstacle {
     /// Each cable's verdict over `region`, lazily, in order.
     fn cables<'a>(&'a self, region: &[Interval]) -> impl Iterator<Item = CableVerdict> + 'a {
-        let rotations = orientation(region);
+        let angles = [region[3], region[4], region[5]];
+        let rotations = OnceCell::new();
         let q = position(region);
         let shapes = Shapes::over(self.sagging.as_ref(), region);
         (0..self.radii.len()).map(move |i| {
-            let b = q + rotations.rotate(&self.platform_points[i]);
             let a = &self.exit_points[i];
             let radius = shapes.radius(i, self.radii[i]);
+            // Whatever the orientation: a far obstacle needs no rotation.
+            let anywhere = q + IVec3([Interval::new(-self.reaches[i], self.reaches[i]); 3]);
+            if radius.is_some_and(|r| beyond_bounds(&a.hull(&anywhere), r, &self.obstacle)) {
+                return CableVerdict::Free;
+            }
+            let rotations = rotations.get_or_init(|| RotationBox::new(angles));
+            let b = q + rotations.rotate(&self.platform_points[i]);
             match cable_verdict(&self.obstacle, a, &b, radius, shapes.straight(), true) {
                 // A sagging cable whose cylinder meets the obstacle: by sections.
                 CableVerdict::Unknown

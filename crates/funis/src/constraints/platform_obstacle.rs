@@ -35,11 +35,17 @@
 //! needs the meshes apart by more than the sum of the margins; a collision
 //! needs a point of one mesh deeper than that sum inside the other.
 //!
+//! A far obstacle is decided first, with no rotation: the platform lies
+//! within its bounding box's largest distance to the platform frame's origin
+//! of `[p]`, whatever the orientation; that box, grown by the margins, missing
+//! the obstacle's bounding box proves the box inside.
+//!
 //! Pruning uses parry's simultaneous traversal of both trees
 //! (`Bvh::leaf_pairs`) with the interval image of each platform node's box
 //! tested against the obstacle node's grown box; parry's own (round-to-
 //! nearest, surface-only) queries decide nothing.
 
+use crate::collision::sheath::beyond_bounds;
 use crate::collision::Mesh;
 use crate::interval::{IMat3, IVec3, Interval, RotationBox};
 use crate::robot::{orientation, position};
@@ -51,6 +57,9 @@ use std::sync::Arc;
 pub struct PlatformObstacle {
     platform: Arc<Mesh>,
     obstacle: Arc<Mesh>,
+    /// The largest distance from the platform frame's origin to a point of
+    /// the platform's bounding box (m).
+    reach: f64,
 }
 
 impl PlatformObstacle {
@@ -58,7 +67,12 @@ impl PlatformObstacle {
     /// mesh (world frame).
     #[must_use]
     pub fn new(platform: Arc<Mesh>, obstacle: Arc<Mesh>) -> PlatformObstacle {
-        PlatformObstacle { platform, obstacle }
+        let reach = ivec(&platform.tree().root_aabb()).max_norm();
+        PlatformObstacle {
+            platform,
+            obstacle,
+            reach,
+        }
     }
 }
 
@@ -241,6 +255,12 @@ impl Constraint for PlatformObstacle {
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
+        // Far apart whatever the orientation: the platform lies within its
+        // reach of Q (no rotation computed).
+        let anywhere = position(region) + IVec3([Interval::new(-self.reach, self.reach); 3]);
+        if beyond_bounds(&anywhere, self.platform.margin, &self.obstacle) {
+            return Verdict::Inside;
+        }
         let pose = PoseBox {
             rotations: orientation(region),
             matrix: std::cell::OnceCell::new(),

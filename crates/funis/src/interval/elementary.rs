@@ -43,6 +43,26 @@ fn extrema_inside(q: Interval, max_residue: i64, min_residue: i64) -> Option<(bo
     Some((has_max, has_min))
 }
 
+/// A `2π`-periodic function with values in `[−1, 1]` over an interval, from
+/// `q ⊇ x / (π/2)` and its correctly rounded values `(f(lo), f(hi))` at the two
+/// bounds (see [`extrema_inside`] for the residues).
+fn periodic(q: Interval, (a, b): (f64, f64), max_residue: i64, min_residue: i64) -> Interval {
+    let Some((has_max, has_min)) = extrema_inside(q, max_residue, min_residue) else {
+        return Interval::from_bounds_unchecked(-1.0, 1.0);
+    };
+    let lo = if has_min {
+        -1.0
+    } else {
+        lo_of(a.min(b)).max(-1.0)
+    };
+    let hi = if has_max {
+        1.0
+    } else {
+        hi_of(a.max(b)).min(1.0)
+    };
+    Interval::from_bounds_unchecked(lo, hi)
+}
+
 impl Interval {
     /// `e^x`, increasing.
     #[must_use]
@@ -160,43 +180,51 @@ impl Interval {
     /// `sin x`: maxima at `π/2 + 2kπ`, minima at `−π/2 + 2kπ`.
     #[must_use]
     pub fn sin(self) -> Interval {
-        self.periodic(cm::sin, 1, 3)
+        if self.is_empty() {
+            return self;
+        }
+        periodic(
+            self / Interval::HALF_PI,
+            (cm::sin(self.lo()), cm::sin(self.hi())),
+            1,
+            3,
+        )
     }
 
     /// `cos x`: maxima at `2kπ`, minima at `π + 2kπ`.
     #[must_use]
     pub fn cos(self) -> Interval {
-        self.periodic(cm::cos, 0, 2)
+        if self.is_empty() {
+            return self;
+        }
+        periodic(
+            self / Interval::HALF_PI,
+            (cm::cos(self.lo()), cm::cos(self.hi())),
+            0,
+            2,
+        )
     }
 
     /// `sin` and `cos` over the same argument.
     #[must_use]
     pub fn sin_cos(self) -> (Interval, Interval) {
-        (self.sin(), self.cos())
+        let (s, c, _) = self.sin_cos_with_ends();
+        (s, c)
     }
 
-    fn periodic(self, f: fn(f64) -> f64, max_residue: i64, min_residue: i64) -> Interval {
+    /// `sin` and `cos` over `self`, with the correctly rounded `(cos, sin)` at
+    /// its lower and its upper bound (each computed once, shared by the
+    /// enclosures).
+    #[must_use]
+    pub fn sin_cos_with_ends(self) -> (Interval, Interval, [(f64, f64); 2]) {
+        let ends = [self.lo(), self.hi()].map(|a| (cm::cos(a), cm::sin(a)));
         if self.is_empty() {
-            return self;
+            return (self, self, ends);
         }
-        let full = Interval::from_bounds_unchecked(-1.0, 1.0);
-        let Some((has_max, has_min)) =
-            extrema_inside(self / Interval::HALF_PI, max_residue, min_residue)
-        else {
-            return full;
-        };
-        let (a, b) = (f(self.lo()), f(self.hi()));
-        let lo = if has_min {
-            -1.0
-        } else {
-            lo_of(a.min(b)).max(-1.0)
-        };
-        let hi = if has_max {
-            1.0
-        } else {
-            hi_of(a.max(b)).min(1.0)
-        };
-        Interval::from_bounds_unchecked(lo, hi)
+        let q = self / Interval::HALF_PI;
+        let sin = periodic(q, (ends[0].1, ends[1].1), 1, 3);
+        let cos = periodic(q, (ends[0].0, ends[1].0), 0, 2);
+        (sin, cos, ends)
     }
 
     /// `tan x`: the entire line if a pole `π/2 + kπ` may lie in `self`, else

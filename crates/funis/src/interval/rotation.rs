@@ -21,7 +21,6 @@
 //! up to rounding.
 
 use super::{IMat3, IVec3, Interval};
-use core_math as cm;
 use std::cell::OnceCell;
 
 /// `(cos, sin, 1)` of the three angles, as intervals; the third factor, of the
@@ -37,9 +36,9 @@ struct AngleTrig {
     at_hi: (Interval, Interval, bool),
 }
 
-fn point_trig(a: f64) -> (Interval, Interval, bool) {
-    let c = cm::cos(a);
-    let s = cm::sin(a);
+/// `(cos, sin, 1)` from the correctly rounded cosine and sine of a float
+/// angle: one ulp either way, within `[−1, 1]`.
+fn point_trig((c, s): (f64, f64)) -> (Interval, Interval, bool) {
     let clamp =
         |r: f64| Interval::from_bounds_unchecked(r.next_down().max(-1.0), r.next_up().min(1.0));
     (clamp(c), clamp(s), true)
@@ -47,10 +46,11 @@ fn point_trig(a: f64) -> (Interval, Interval, bool) {
 
 impl AngleTrig {
     fn new(a: Interval) -> AngleTrig {
+        let (sin, cos, [at_lo, at_hi]) = a.sin_cos_with_ends();
         AngleTrig {
-            whole: (a.cos(), a.sin(), true),
-            at_lo: point_trig(a.lo()),
-            at_hi: point_trig(a.hi()),
+            whole: (cos, sin, true),
+            at_lo: point_trig(at_lo),
+            at_hi: point_trig(at_hi),
         }
     }
 }
@@ -254,6 +254,14 @@ impl RotationBox {
         IVec3([0, 1, 2].map(|i| rotated_coordinate(self, v, i, 0)))
     }
 
+    /// Natural enclosure of `{R·v}`: the rows of the whole box's sines and
+    /// cosines times `v`. Cheap, and wider than [`RotationBox::rotate`], which
+    /// it contains.
+    #[must_use]
+    pub fn rotate_natural(&self, v: &IVec3) -> IVec3 {
+        IVec3([0, 1, 2].map(|i| dot(&self.rows[i], v)))
+    }
+
     /// Natural enclosure of `(∂R/∂angle_k)·v` over the box (`k` = 0 roll, 1
     /// pitch, 2 yaw): the derivative of a rotated vector, for centred forms.
     #[must_use]
@@ -347,7 +355,7 @@ mod tests {
             let r = rotation_matrix(&angles);
             let p = [0, 1, 2].map(|k| lerp(b[k].0, b[k].1, t[k]));
             // Point values from correctly rounded trig, enclosed tightly.
-            let exact = rotation_from_trig(&p.map(point_trig));
+            let exact = rotation_from_trig(&p.map(|a| point_trig((core_math::cos(a), core_math::sin(a)))));
             for i in 0..3 { for j in 0..3 {
                 prop_assert!(!exact[i][j].disjoint(r.0[i][j]), "R[{i}][{j}] {} vs {}", exact[i][j], r.0[i][j]);
                 // The float evaluation is within a few ulps of the real value.
@@ -364,7 +372,7 @@ mod tests {
             let angles = b.map(|(lo, hi)| Interval::new(lo, hi));
             let m = RotationBox::new(angles).natural_matrix();
             let p = [0, 1, 2].map(|k| lerp(b[k].0, b[k].1, t[k]));
-            let exact = rotation_from_trig(&p.map(point_trig));
+            let exact = rotation_from_trig(&p.map(|a| point_trig((core_math::cos(a), core_math::sin(a)))));
             for i in 0..3 { for j in 0..3 {
                 prop_assert!(!exact[i][j].disjoint(m.0[i][j]), "R[{i}][{j}] {} vs {}", exact[i][j], m.0[i][j]);
             }}
@@ -387,7 +395,7 @@ mod tests {
             let out = rotate_box(&angles, &vb);
             let p = [0, 1, 2].map(|k| lerp(b[k].0, b[k].1, t[k]));
             let q = [0, 1, 2].map(|k| lerp(vb[k].lo(), vb[k].hi(), s[k]));
-            let exact = IMat3(rotation_from_trig(&p.map(point_trig))).mul_vec(&IVec3::point(q));
+            let exact = IMat3(rotation_from_trig(&p.map(|a| point_trig((core_math::cos(a), core_math::sin(a)))))).mul_vec(&IVec3::point(q));
             for i in 0..3 {
                 prop_assert!(!exact[i].disjoint(out[i]), "coordinate {i}: {} vs {}", exact[i], out[i]);
             }

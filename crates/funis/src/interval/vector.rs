@@ -13,6 +13,21 @@ pub struct IVec3(pub [Interval; 3]);
 pub struct IMat3(pub [[Interval; 3]; 3]);
 
 impl IVec3 {
+    /// The largest Euclidean norm of a point of the box, rounded up.
+    #[must_use]
+    pub fn max_norm(&self) -> f64 {
+        IVec3(self.0.map(|x| Interval::point(x.mag())))
+            .norm_squared()
+            .sqrt()
+            .hi()
+    }
+
+    /// The smallest box holding both boxes.
+    #[must_use]
+    pub fn hull(&self, other: &IVec3) -> IVec3 {
+        IVec3([0, 1, 2].map(|k| self.0[k].hull(other.0[k])))
+    }
+
     /// The degenerate box of a float point.
     #[must_use]
     pub fn point(p: [f64; 3]) -> IVec3 {
