@@ -28,6 +28,7 @@ from pathlib import Path
 import funis
 
 from .collision_tables import collision_section, criterion_results
+from .gw_codac import codac_gw, in_child, random_robots_section
 from .sheath_tightness import sheath_tightness_benchmark
 from .synthesis_bench import synthesis_benchmark
 
@@ -66,47 +67,9 @@ def run_funis(robot: Path, eps_pos: float, eps_deg: float, budget_s: float) -> d
 
 
 def run_codac(lmin: float, lmax: float, eps_pos: float, eps_deg: float) -> dict | None:
-    try:
-        import codac as cd
-    except ImportError:
-        return None
-    scale = math.radians(eps_deg) / eps_pos  # rad per unit of the scaled angle coordinates
-    x = cd.VectorVar(6)
-    r, p, w = scale * x[3], scale * x[4], scale * x[5]
-    cr, sr, cp, sp, cw, sw = cd.cos(r), cd.sin(r), cd.cos(p), cd.sin(p), cd.cos(w), cd.sin(w)
-    R = [[cw * cp, cw * sp * sr - sw * cr, cw * sp * cr + sw * sr],
-         [sw * cp, sw * sp * sr + cw * cr, sw * sp * cr - cw * sr],
-         [-sp, cp * sr, cp * cr]]
-    exprs = []
-    for a, b in zip(A, B, strict=True):
-        c = [x[i] + R[i][0] * b[0] + R[i][1] * b[1] + R[i][2] * b[2] - a[i] for i in range(3)]
-        exprs.append(cd.sqr(c[0]) + cd.sqr(c[1]) + cd.sqr(c[2]))
-    f = cd.AnalyticFunction([x], cd.vec(*exprs))
-    y = cd.IntervalVector([[lmin * lmin, lmax * lmax]] * 6)
-    x0 = cd.IntervalVector([list(r) if i < 3 else [math.radians(r[0]) / scale, math.radians(r[1]) / scale]
-                            for i, r in enumerate(LARGE_DEG)])
-    t = time.perf_counter()
-    paving = cd.sivia(x0, f, y, eps_pos)
-    wall = time.perf_counter() - t
-    vol = lambda kind: sum(b.volume() for b in paving.boxes(getattr(cd.PavingInOut, kind)))
-    total = x0.volume()
-    inner, bound, out = vol("inner"), vol("bound"), vol("outer_complem")
-    n = len(paving.boxes(cd.PavingInOut.all))
-    return {"time_s": wall, "boxes": n, "inside": inner / total, "outside": out / total, "undetermined": bound / total}
-
-
-def run_codac_with_timeout(args: tuple, timeout_s: float) -> dict | None:
-    """Codac in a child process, stopped after ``timeout_s`` (its sivia has no budget of its own)."""
-    import multiprocessing as mp
-
-    with mp.get_context("spawn").Pool(1) as pool:
-        job = pool.apply_async(run_codac, args)
-        try:
-            return job.get(timeout=timeout_s)
-        except mp.TimeoutError:
-            pool.terminate()
-            return {"time_s": timeout_s, "status": "timed_out", "boxes": 0, "inside": math.nan,
-                    "outside": math.nan, "undetermined": math.nan}
+    """Codac's ``sivia`` on the thesis robot's nominal geometry, angles scaled to funis's ε."""
+    region = [r if i < 3 else (math.radians(r[0]), math.radians(r[1])) for i, r in enumerate(LARGE_DEG)]
+    return codac_gw(A, B, lmin, lmax, region, eps_pos, angle_scale=math.radians(eps_deg) / eps_pos)
 
 
 def caspr_wcw_benchmark() -> list[str]:
@@ -408,6 +371,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="coarser cases only (a smoke run)")
     parser.add_argument("--budget", type=float, default=300.0, help="time budget per funis case (s)")
+    parser.add_argument("--codac-budget", type=float, default=120.0,
+                        help="wall-time budget of each Codac run on the generated robots (s)")
     parser.add_argument("--out", default=str(ROOT / "docs" / "BENCHMARKS.md"))
     parser.add_argument("--baseline", metavar="PYTHON",
                         help="another funis install's Python interpreter: the statics jobs are also run with it")
@@ -426,9 +391,12 @@ def main() -> None:
         print(f"case: {title}", file=sys.stderr)
         nominal = run_funis(robot_file(tmp, lmin, lmax, False), ep, ed, args.budget)
         tolerant = run_funis(robot_file(tmp, lmin, lmax, True), ep, ed, args.budget)
-        codac = run_codac_with_timeout((lmin, lmax, ep, ed), args.budget)
+        codac = in_child(run_codac, (lmin, lmax, ep, ed), args.budget)
         rows.append((title, nominal, tolerant, codac))
 
+    print("case: generated robots against Codac", file=sys.stderr)
+    generated = random_robots_section(tmp, [1, 2, 3, 4] if not args.quick else [2],
+                                      [0.4, 0.2] if not args.quick else [0.4], args.codac_budget)
     print("case: CASPR's IPAnema 2 WCW benchmark", file=sys.stderr)
     caspr = caspr_wcw_benchmark()
     print("case: statics jobs", file=sys.stderr)
@@ -471,6 +439,7 @@ def main() -> None:
                             if nominal["undetermined"] > 0 else "no undetermined volume in either")
             lines += [f"Ratio Codac / funis (nominal): time × {codac['time_s'] / max(nominal['time_s'], 1e-9):.1f}, "
                       f"boxes × {codac['boxes'] / max(nominal['boxes'], 1):.1f}, {undetermined}.", ""]
+    lines += generated
     lines += caspr
     lines += statics
     lines += catenary

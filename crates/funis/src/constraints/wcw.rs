@@ -60,6 +60,9 @@ use nalgebra::DMatrix;
 /// barely positive may come from the midpoints alone).
 const CLEARLY_POSITIVE: f64 = 1e-3;
 
+/// Relative width of a column entry below which it is known to rounding.
+const NARROW: f64 = 1e-12;
+
 /// The smallest margin (of multipliers at most 1) of a sloped guess worth
 /// its interval check: on IPAnema 2's WCW, every check that succeeded had a
 /// margin above 1e-3, and 42 % of those that failed one below 1e-5.
@@ -211,13 +214,25 @@ impl Constraint for WrenchClosure {
                 applied: [Interval::ZERO; 6],
             };
             let positive = vec![(0.0, f64::INFINITY); m];
-            // (The centred check stays first although on IPAnema 2's WCW the
-            // sloped one decides nearly every box it does, 470 of 12 000 not,
-            // and it costs 12 % of the time there: it is the cheaper, and the
-            // only one of the two for boxes with more than three moving pose
-            // coordinates.)
-            if verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat)
-                || verify_centred_within(
+            if verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat) {
+                return Verdict::Inside;
+            }
+            // Columns known to rounding (a point pose of a robot without
+            // tolerances, as in grid mode): the checks below gain over
+            // Jansson's only from the widths of the columns over the box, and
+            // there are none (on IPAnema 2's grid they decided no pose, for
+            // 40 % of the time at CASPR's orientation).
+            let narrow = columns
+                .iter()
+                .flatten()
+                .all(|x| x.width() <= NARROW * (1.0 + x.mag()));
+            // (The centred check comes before the sloped one although on
+            // IPAnema 2's WCW the sloped one decides nearly every box it
+            // does, 470 of 12 000 not, and it costs 12 % of the time there:
+            // it is the cheaper, and the only one of the two for boxes with
+            // more than three moving pose coordinates.)
+            if !narrow
+                && (verify_centred_within(
                     &of,
                     &columns,
                     &[Interval::ZERO; 6],
@@ -232,15 +247,15 @@ impl Constraint for WrenchClosure {
                     && fitted_systems().is_some_and(|at| {
                         Self::sloped_kernel(&of, &columns, &mid, &t_hat, at)
                     }))
-            {
-                return Verdict::Inside;
-            }
-            let transposed = IMatrix::new(m, 6, columns.iter().flatten().copied().collect());
-            if strongly_feasible(
-                &columns,
-                &[Interval::ZERO; 6],
-                &vec![(1.0, f64::INFINITY); m],
-            ) && has_full_column_rank(&transposed)
+                || strongly_feasible(
+                    &columns,
+                    &[Interval::ZERO; 6],
+                    &vec![(1.0, f64::INFINITY); m],
+                ) && has_full_column_rank(&IMatrix::new(
+                    m,
+                    6,
+                    columns.iter().flatten().copied().collect(),
+                )))
             {
                 return Verdict::Inside;
             }
