@@ -33,7 +33,7 @@ test-python: build
 
 bench: build
 	FUNIS_TEST_MESHES=$$($(PY) -c "import sysconfig; print(sysconfig.get_paths()['purelib'])") \
-		cargo bench -p funis --bench geometric_workspace --bench catenary --bench collision -- --noplot
+		cargo bench -p funis --bench geometric_workspace --bench catenary --bench collision --bench statics -- --noplot
 	$(PY) -m benchmarks.run
 
 lint: $(STAMP)

@@ -77,16 +77,17 @@ def robot_text(robot: dict, tolerances: bool) -> str:
     return "\n".join(lines) + "\n"
 
 
-def funis_gw(robot_file: str, region: list, eps: list[float]) -> dict:
-    """funis's GW paving on one thread; CPU time of the call."""
+def funis_gw(robot_file: str, region: list, eps: list[float], threads: int = 1) -> dict:
+    """funis's GW paving on ``threads`` threads; CPU and wall time of the call."""
     import funis
 
-    t = time.process_time()
-    p = funis.pave(robot_file, "cable_length", region, eps=eps, threads=1)
-    cpu = time.process_time() - t
+    t, w = time.process_time(), time.perf_counter()
+    p = funis.pave(robot_file, "cable_length", region, eps=eps, threads=threads)
+    cpu, wall = time.process_time() - t, time.perf_counter() - w
     v = p.volumes
-    return {"time_s": cpu, "status": p.status, "boxes": len(p.boxes), "inside": v["inside"] / v["total"],
-            "outside": v["outside"] / v["total"], "undetermined": (v["undetermined"] + v["pending"]) / v["total"]}
+    return {"time_s": cpu, "wall_s": wall, "status": p.status, "boxes": len(p.boxes),
+            "inside": v["inside"] / v["total"], "outside": v["outside"] / v["total"],
+            "undetermined": (v["undetermined"] + v["pending"]) / v["total"]}
 
 
 def codac_gw(exits: list, platform: list, lmin: float, lmax: float, region: list, eps: float,
@@ -180,4 +181,15 @@ def random_robots_section(folder: Path, seeds: list[int], epsilons: list[float],
     if ratios:
         lines += ["", f"Time ratio Codac / funis over the finished pairs: smallest × {min(ratios):.1f}, "
                   f"median × {float(np.median(ratios)):.1f}."]
+    lines += ["", "Two threads against one, funis with the tolerances at the smallest ε (the longest pavings; wall "
+              "and CPU time, the same boxes):", "", "| robot | ε | 1 thread: wall, CPU | 2 threads: wall, CPU | "
+              "wall-time speed-up | same boxes |", "|---|---|---|---|---|---|"]
+    for seed in seeds:
+        robot, eps = random_robot(seed), min(epsilons)
+        path = str(folder / f"random_{seed}_tol.toml")
+        one = in_child(funis_gw, (path, robot["region"], [eps] * 6, 1), timeout_s * 5)
+        two = in_child(funis_gw, (path, robot["region"], [eps] * 6, 2), timeout_s * 5)
+        lines.append(f"| {seed} | {eps} | {one['wall_s']:.2f} s, {one['time_s']:.2f} s | {two['wall_s']:.2f} s, "
+                     f"{two['time_s']:.2f} s | × {one['wall_s'] / two['wall_s']:.2f} | "
+                     f"{'yes' if (one['boxes'], one['inside']) == (two['boxes'], two['inside']) else 'NO'} |")
     return lines + [""]

@@ -72,18 +72,63 @@ def run_codac(lmin: float, lmax: float, eps_pos: float, eps_deg: float) -> dict 
     return codac_gw(A, B, lmin, lmax, region, eps_pos, angle_scale=math.radians(eps_deg) / eps_pos)
 
 
-def caspr_wcw_benchmark() -> list[str]:
-    """CASPR's published benchmark: WCW of IPAnema 2 at a fixed orientation on the planes z = 2, 3, 4 m,
-    x ∈ [−4, 4], y ∈ [−3, 3], 0.1 m grid (14 823 poses)."""
+GRID_CODE = """
+import json, math, sys, time
+import numpy as np, funis
+robot = funis.Robot.from_file(sys.argv[1])
+angles = [math.radians(float(a)) for a in sys.argv[2:5]]
+xs, ys = np.linspace(-4, 4, 81), np.linspace(-3, 3, 61)
+poses = np.array([[x, y, z, *angles] for z in (2.0, 3.0, 4.0) for x in xs for y in ys])
+funis.evaluate_poses(robot, "wcw", poses[:10])
+t, c = time.perf_counter(), time.process_time()
+verdicts = funis.evaluate_poses(robot, "wcw", poses)
+wall, cpu = time.perf_counter() - t, time.process_time() - c
+print(json.dumps({"wall": wall, "cpu": cpu, "poses": len(poses), "counts": np.bincount(verdicts, minlength=3).tolist()}))
+"""
+
+
+def grid_run(python: str, angles_deg: tuple[float, float, float]) -> dict:
+    """IPAnema 2's WCW grid at a fixed orientation, timed in a fresh process of ``python``."""
+    p = subprocess.run([python, "-c", GRID_CODE, str(ROOT / "examples/ipanema2/robot.toml"),
+                        *map(str, angles_deg)], capture_output=True, text=True, check=True)
+    return json.loads(p.stdout.strip().splitlines()[-1])
+
+
+def funis_angles_of_xyz_euler(angles_deg: tuple[float, float, float]) -> tuple[float, float, float]:
+    """funis's (roll, pitch, yaw), R = Rz·Ry·Rx, of the rotation R = Rx(a)·Ry(b)·Rz(c) (CASPR's xyz-Euler), in
+    degrees."""
     import numpy as np
 
+    def axis(k: int, a: float) -> np.ndarray:
+        c, s = math.cos(a), math.sin(a)
+        i, j = [(1, 2), (2, 0), (0, 1)][k]
+        m = np.eye(3)
+        m[i, i], m[i, j], m[j, i], m[j, j] = c, -s, s, c
+        return m
+
+    a, b, c = (math.radians(x) for x in angles_deg)
+    r = axis(0, a) @ axis(1, b) @ axis(2, c)
+    pitch = -math.asin(r[2, 0])
+    return (math.degrees(math.atan2(r[2, 1], r[2, 2])), math.degrees(pitch), math.degrees(math.atan2(r[1, 0], r[0, 0])))
+
+
+def caspr_wcw_benchmark(baseline: str | None = None) -> list[str]:
+    """CASPR's published benchmark: WCW of IPAnema 2 at a fixed orientation on the planes z = 2, 3, 4 m,
+    x ∈ [−4, 4], y ∈ [−3, 3], 0.1 m grid (14 823 poses), at zero orientation and at the paper's."""
     robot = funis.Robot.from_file(ROOT / "examples/ipanema2/robot.toml")
-    xs, ys = np.linspace(-4, 4, 81), np.linspace(-3, 3, 61)
-    poses = np.array([[x, y, z, 0, 0, 0] for z in (2.0, 3.0, 4.0) for x in xs for y in ys])
-    t = time.perf_counter()
-    verdicts = funis.evaluate_poses(robot, "wcw", poses)
-    grid_s = time.perf_counter() - t
-    counts = np.bincount(verdicts, minlength=3)
+    grid_rows = []
+    for angles in ((0.0, 0.0, 0.0), funis_angles_of_xyz_euler((30.0, -30.0, 5.0))):
+        g = grid_run(sys.executable, angles)
+        shown = ", ".join(f"{a:.2f}°" for a in angles)
+        row = (f"| funis grid mode at ({shown}) (each pose a degenerate box, verified) | {g['wall']:.3f} s wall, "
+               f"{g['cpu']:.3f} s CPU ({1e6 * g['wall'] / g['poses']:.0f} µs per pose) | {g['poses']:,} poses | "
+               f"{g['counts'][1]:,} | {g['counts'][0]:,} | {g['counts'][2]:,} |")
+        grid_rows.append(row)
+        if baseline:
+            b = grid_run(baseline, angles)
+            grid_rows.append(f"| baseline install, same grid | {b['wall']:.3f} s wall, {b['cpu']:.3f} s CPU "
+                             f"(this build × {g['wall'] / b['wall']:.2f} in wall time) | {b['poses']:,} poses | "
+                             f"{b['counts'][1]:,} | {b['counts'][0]:,} | {b['counts'][2]:,} |")
     t = time.perf_counter()
     paving = funis.pave(robot, "wcw", [(-4, 4), (-3, 3), (2, 4), (0, 0), (0, 0), (0, 0)], eps=[0.1, 0.1])
     pave_s = time.perf_counter() - t
@@ -93,12 +138,14 @@ def caspr_wcw_benchmark() -> list[str]:
         "",
         "IPAnema 2 (8 cables, CASPR's geometry), fixed orientation, planes z = 2, 3, 4 m over "
         "x ∈ [−4, 4] m, y ∈ [−3, 3] m. CASPR's published figures (MATLAB, i7-4770, not run here: no "
-        "MATLAB on this machine) are 89–455 s for the 14 823 grid poses, about 6 ms per pose at best.",
+        "MATLAB on this machine) are 89–455 s for the 14 823 grid poses, about 6 ms per pose at best, at the "
+        "orientation xyz-Euler (30°, −30°, 5°), R = Rx·Ry·Rz; funis's grid runs at zero orientation and at that "
+        "one, converted to funis's roll–pitch–yaw (R = Rz·Ry·Rx: the rows give funis's angles). Both cores, "
+        "each grid in a fresh process.",
         "",
         "| run | time | poses / boxes | inside | outside | undetermined |",
         "|---|---|---|---|---|---|",
-        f"| funis grid mode (each pose a degenerate box, verified) | {grid_s:.3f} s "
-        f"({1e6 * grid_s / len(poses):.0f} µs per pose) | {len(poses):,} poses | {counts[1]:,} | {counts[0]:,} | {counts[2]:,} |",
+        *grid_rows,
         f"| funis guaranteed paving of x × y × z ∈ [−4, 4] × [−3, 3] × [2, 4], ε = 0.1 m | {pave_s:.2f} s | "
         f"{len(paving.boxes):,} boxes | {100 * v['inside'] / v['total']:.2f} % | {100 * v['outside'] / v['total']:.2f} % | "
         f"{100 * (v['undetermined'] + v['pending']) / v['total']:.2f} % |",
@@ -398,7 +445,7 @@ def main() -> None:
     generated = random_robots_section(tmp, [1, 2, 3, 4] if not args.quick else [2],
                                       [0.4, 0.2] if not args.quick else [0.4], args.codac_budget)
     print("case: CASPR's IPAnema 2 WCW benchmark", file=sys.stderr)
-    caspr = caspr_wcw_benchmark()
+    caspr = caspr_wcw_benchmark(args.baseline)
     print("case: statics jobs", file=sys.stderr)
     statics = statics_jobs_benchmark(args.baseline)
     print("case: catenary", file=sys.stderr)
@@ -452,6 +499,8 @@ def main() -> None:
                   "| bench | mean time | per item |", "|---|---|---|"]
         per_item = {"interval_op/add": 2046, "interval_op/mul": 1023, "interval_op/sqr": 1024, "interval_op/sin": 1024,
                     "catenary_forward_1000": 1000, "catenary_inverse_1000": 1000,
+                    "wcw_grid_ipanema2_zero_orientation_451": 451, "wcw_grid_ipanema2_caspr_orientation_451": 451,
+                    "rotation_box_rotate_6_points": 6, "rotation_box_rotate_natural_6_points": 6,
                     **{f"collision_platform_obstacle_{d}_{w}_3375": 3375 for d in ("small", "large") for w in ("far", "near")}}
         for name, ns in sorted(crit.items()):
             n = per_item.get(name)

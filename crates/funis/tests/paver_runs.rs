@@ -137,9 +137,9 @@ fn tampered_checkpoints_are_refused(
     let e = read_checkpoint(path).unwrap_err().to_string();
     assert!(e.contains("modified or damaged"), "{e}");
     let mut dropped = paving.clone();
-    dropped.pending.pop();
+    dropped.pending.pop_back();
     let mut twice = paving.clone();
-    twice.pending.push(twice.pending[0].clone());
+    twice.pending.push_back(twice.pending[0].clone());
     let mut moved = paving.clone();
     moved.pending[0].region.0[0] = Interval::new(10.0, 11.0);
     let mut bits = paving.clone();

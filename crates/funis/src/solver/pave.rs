@@ -368,9 +368,8 @@ pub fn pave_resume(
         let batch: Vec<PendingBox> = if breadth_first {
             paving.pending.drain(..take).collect()
         } else {
-            let mut top = paving.pending.split_off(paving.pending.len() - take);
-            top.reverse();
-            top
+            let top = paving.pending.split_off(paving.pending.len() - take);
+            top.into_iter().rev().collect()
         };
         let outcomes: Vec<Outcome> = batch
             .par_iter()
@@ -411,15 +410,15 @@ pub fn pave_resume(
         if breadth_first {
             // At the back of the queue, in batch order.
             for (a, b) in children {
-                paving.pending.push(a);
-                paving.pending.push(b);
+                paving.pending.push_back(a);
+                paving.pending.push_back(b);
             }
         } else {
             // The first box of the batch must be processed next, so its
             // children go on top of the stack (pushed last).
             for (a, b) in children.into_iter().rev() {
-                paving.pending.push(b);
-                paving.pending.push(a);
+                paving.pending.push_back(b);
+                paving.pending.push_back(a);
             }
         }
         paving.elapsed_s = elapsed_before + start.elapsed().as_secs_f64();

@@ -3,6 +3,7 @@
 
 use crate::interval::IntervalBox;
 use serde::{Deserialize, Serialize};
+use std::collections::VecDeque;
 
 /// Why a run stopped.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -85,8 +86,9 @@ pub struct Paving {
     pub outside: Vec<OutsideBox>,
     /// Boxes smaller than ε that could not be decided (kept for refinement).
     pub undetermined: Vec<PendingBox>,
-    /// Boxes not processed yet, in processing order (last first).
-    pub pending: Vec<PendingBox>,
+    /// Boxes not processed yet: a queue (processed from the front) while
+    /// fewer than the paver's frontier, a stack (from the back) beyond.
+    pub pending: VecDeque<PendingBox>,
     /// The first outside box found by a certify run.
     pub witness: Option<OutsideBox>,
     /// Why the run stopped.
@@ -112,7 +114,7 @@ impl Paving {
             inside: Vec::new(),
             outside: Vec::new(),
             undetermined: Vec::new(),
-            pending: vec![root],
+            pending: VecDeque::from([root]),
             witness: None,
             status: Status::Interrupted,
             evaluated: 0,

@@ -26,7 +26,7 @@ impl Paving {
     /// [`Paving::merge`] them back into this one.
     pub fn split(&mut self, parts: usize) -> Vec<Paving> {
         let parts = parts.max(1);
-        let pending = std::mem::take(&mut self.pending);
+        let pending = Vec::from(std::mem::take(&mut self.pending));
         let chunk = pending.len().div_ceil(parts).max(1);
         let mut out: Vec<Paving> = pending
             .chunks(chunk)
@@ -45,7 +45,7 @@ impl Paving {
             inside: Vec::new(),
             outside: Vec::new(),
             undetermined: Vec::new(),
-            pending,
+            pending: pending.into(),
             witness: None,
             status: Status::Interrupted,
             evaluated: 0,
@@ -96,7 +96,7 @@ impl Paving {
         self.outside.sort_by(outside);
         let open = |a: &PendingBox, b: &PendingBox| by_bounds(&a.region, &b.region);
         self.undetermined.sort_by(open);
-        self.pending.sort_by(open);
+        self.pending.make_contiguous().sort_by(open);
         self
     }
 }

@@ -468,7 +468,7 @@ fn decide(
         .with_implications(&implications(&task.constraints, &task.robot));
     let mut paving = Paving::start(task.region.clone(), pave_problem.names().to_vec());
     if inherit {
-        paving.pending.clone_from(&d.open);
+        paving.pending = d.open.iter().cloned().collect();
     }
     let paving = pave_resume(&pave_problem, pose, paving, &mut |_| true);
     let evaluated = paving.evaluated;
