@@ -27,7 +27,7 @@
 
 use super::segments::{cross, parameter, vector};
 use super::Mesh;
-use crate::interval::{IVec3, Interval};
+use crate::interval::{dot_of_points, IVec3, Interval};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::query::details::{
@@ -45,10 +45,19 @@ struct Sheath {
 }
 
 impl Sheath {
-    /// Upper bound of `max n·x` over the sheath.
+    /// Upper bound of `max n·x` over the sheath: over each box, at its
+    /// corner on `n`'s side.
     fn support(&self, n: [f64; 3]) -> f64 {
         let n_i = IVec3::point(n);
-        let top = self.a.dot(&n_i).hi().max(self.b.dot(&n_i).hi());
+        let top = |v: &IVec3| {
+            let corner = [0, 1, 2].map(|k| if n[k] >= 0.0 { v[k].hi() } else { v[k].lo() });
+            if corner.iter().all(|x| x.is_finite()) {
+                dot_of_points(corner, n).hi()
+            } else {
+                v.dot(&n_i).hi()
+            }
+        };
+        let top = top(&self.a).max(top(&self.b));
         (Interval::point(top) + Interval::point(self.radius) * n_i.norm_squared().sqrt()).hi()
     }
 
@@ -81,7 +90,7 @@ impl Sheath {
         let (lo, hi) = points
             .iter()
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-                let x = IVec3::point(*p).dot(&n_i);
+                let x = dot_of_points(*p, n);
                 (lo.min(x.lo()), hi.max(x.hi()))
             });
         let beyond = Interval::point(lo) - Interval::point(self.support(n));

@@ -171,8 +171,10 @@ impl CableCable {
         if sheaths_apart(&a_i, &b_i, &a_j, &b_j, reach.hi()) {
             return PairVerdict::Apart;
         }
-        // W first from the cables' R·b (cheap), then, if that is not
-        // enough, as R·(b_i − b_j), which keeps their correlation.
+        // W from the cables' R·b, intersected with R·(b_i − b_j), which
+        // keeps their correlation: one search of the cells with both (the
+        // cheap W alone first, then both, took × 1.7 the time on the
+        // thesis's large boxes, deciding the same pairs).
         let mut pair = Pair {
             c: a_i - a_j,
             w: rotated[i] - rotated[j],
@@ -180,9 +182,6 @@ impl CableCable {
             reach: Interval::point(reach.hi()),
         };
         let perpendicular = cross((b_i - a_i).mid(), (b_j - a_j).mid());
-        if pair.apart(perpendicular) {
-            return PairVerdict::Apart;
-        }
         let tight = rotations.rotate(&(self.platform_points[i] - self.platform_points[j]));
         pair.w = IVec3([0, 1, 2].map(|k| tight[k].intersect(pair.w[k])));
         let radii = [self.radii[i].hi(), self.radii[j].hi()];

@@ -124,30 +124,44 @@ fn dot(row: &[Interval; 3], w: &IVec3) -> Interval {
 
 /// Enclosure of coordinate `i` of `R·v` over the angle box, by the
 /// monotonicity test; angles on which it is not monotone are bisected up to
-/// `depth` times.
-fn rotated_coordinate(rb: &RotationBox, v: &IVec3, i: usize, depth: u32) -> Interval {
-    let natural = dot(&rb.rows[i], v);
+/// `depth` times. `natural` is the box's natural enclosure of `R·v`.
+fn rotated_coordinate(
+    rb: &RotationBox,
+    v: &IVec3,
+    natural: &IVec3,
+    i: usize,
+    depth: u32,
+) -> Interval {
     if rb.fixed {
         // Point angles: the coordinate is linear in `v` with (rounded) point
         // coefficients, each `v_j` once, so the natural enclosure is its
         // range up to rounding; the monotonicity test would only repeat it.
-        return natural;
+        return natural[i];
     }
     let derivative_rows = rb.derivative_rows();
-    let angle_signs = [0, 1, 2].map(|k| sign(dot(&derivative_rows[k][i], v)));
+    // The yaw derivative of `R·v` is `e_z × R·v`: its natural enclosure is
+    // that of `R·v`'s other coordinates (see `derivative_rows`), and the
+    // third coordinate does not depend on yaw.
+    let yaw = match i {
+        0 => sign(-natural[1]),
+        1 => sign(natural[0]),
+        _ => Some(true),
+    };
+    let angle_signs = [
+        sign(dot(&derivative_rows[0][i], v)),
+        sign(dot(&derivative_rows[1][i], v)),
+        yaw,
+    ];
     if depth > 0 {
         let split = (0..3)
             .filter(|&k| angle_signs[k].is_none() && rb.angles[k].width() > MIN_SPLIT_WIDTH)
             .max_by(|&a, &b| rb.angles[a].width().total_cmp(&rb.angles[b].width()));
         if let Some(k) = split {
             let (left, right) = rb.halves(k);
-            let hull = rotated_coordinate(left, v, i, depth - 1).hull(rotated_coordinate(
-                right,
-                v,
-                i,
-                depth - 1,
-            ));
-            return natural.intersect(hull);
+            let hull = rotated_coordinate(left, v, &left.rotate_natural(v), i, depth - 1).hull(
+                rotated_coordinate(right, v, &right.rotate_natural(v), i, depth - 1),
+            );
+            return natural[i].intersect(hull);
         }
     }
     let whole: Trig = rb.trig.map(|a| a.whole);
@@ -176,7 +190,7 @@ fn rotated_coordinate(rb: &RotationBox, v: &IVec3, i: usize, depth: u32) -> Inte
         }
         dot(&rotation_row(&t, i), &w)
     };
-    natural.intersect(Interval::from_bounds_unchecked(
+    natural[i].intersect(Interval::from_bounds_unchecked(
         bound(true).lo(),
         bound(false).hi(),
     ))
@@ -220,13 +234,20 @@ impl RotationBox {
     }
 
     /// The natural enclosures of the rows of `∂R/∂angle_k` (`[k][row]`).
+    /// Those of roll and yaw are made of `R`'s: `∂R/∂φ = R·[e_x]×` has rows
+    /// `(0, R_i2, −R_i1)` and `∂R/∂ψ = [e_z]×·R` rows `(−R_1, R_0, 0)`, and
+    /// their natural evaluations are exactly those entries' (interval
+    /// negation, sums and the sign cases of products are symmetric; tested
+    /// against the direct evaluation), so only pitch's are evaluated.
     fn derivative_rows(&self) -> &[[[Interval; 3]; 3]; 3] {
         self.derivative_rows.get_or_init(|| {
-            let whole: Trig = self.trig.map(|a| a.whole);
-            [0, 1, 2].map(|k| {
-                let d = differentiate(whole, k);
-                [0, 1, 2].map(|i| rotation_row(&d, i))
-            })
+            let r = &self.rows;
+            let pitch = differentiate(self.trig.map(|a| a.whole), 1);
+            [
+                r.map(|row| [Interval::ZERO, row[2], -row[1]]),
+                [0, 1, 2].map(|i| rotation_row(&pitch, i)),
+                [r[1].map(|x| -x), r[0], [Interval::ZERO; 3]],
+            ]
         })
     }
 
@@ -251,7 +272,8 @@ impl RotationBox {
     /// of `v`). Used for platform points `R·QB` over pose boxes.
     #[must_use]
     pub fn rotate(&self, v: &IVec3) -> IVec3 {
-        IVec3([0, 1, 2].map(|i| rotated_coordinate(self, v, i, 0)))
+        let natural = self.rotate_natural(v);
+        IVec3([0, 1, 2].map(|i| rotated_coordinate(self, v, &natural, i, 0)))
     }
 
     /// Natural enclosure of `{R·v}`: the rows of the whole box's sines and
@@ -288,7 +310,8 @@ impl RotationBox {
         for j in 0..3 {
             let mut e = IVec3::point([0.0; 3]);
             e[j] = Interval::ONE;
-            let column = [0, 1, 2].map(|i| rotated_coordinate(self, &e, i, SPLIT_DEPTH));
+            let natural = self.rotate_natural(&e);
+            let column = [0, 1, 2].map(|i| rotated_coordinate(self, &e, &natural, i, SPLIT_DEPTH));
             for i in 0..3 {
                 out[i][j] = column[i].intersect(Interval::new(-1.0, 1.0));
             }
@@ -349,6 +372,34 @@ mod tests {
     }
 
     proptest! {
+        /// The derivative rows taken from `R`'s rows are the direct natural
+        /// evaluation of the derivatives, bound for bound.
+        #[test]
+        fn derivative_rows_are_the_direct_evaluation(
+            b in angle_box(), v in prop::array::uniform3((-2.0f64..2.0, 0.0f64..0.1)),
+        ) {
+            let rb = RotationBox::new(b.map(|(lo, hi)| Interval::new(lo, hi)));
+            let whole: Trig = rb.trig.map(|a| a.whole);
+            let direct = [0, 1, 2].map(|k| {
+                let d = differentiate(whole, k);
+                [0, 1, 2].map(|i| rotation_row(&d, i))
+            });
+            let bounds = |x: &Interval| (x.lo().to_bits(), x.hi().to_bits());
+            for k in 0..3 { for i in 0..3 { for j in 0..3 {
+                let (a, d) = (rb.derivative_rows()[k][i][j], direct[k][i][j]);
+                // (0 and −0 are the same bound.)
+                prop_assert!(bounds(&a) == bounds(&d) || (a.lo() == d.lo() && a.hi() == d.hi()),
+                    "∂R/∂{k} [{i}][{j}]: {a} vs {d}");
+            }}}
+            // The yaw derivatives of R·v are the natural R·v's other
+            // coordinates, as `rotated_coordinate` takes them.
+            let v = IVec3(v.map(|(c, w)| Interval::new(c - w, c + w)));
+            let natural = rb.rotate_natural(&v);
+            let (d0, d1) = (dot(&direct[2][0], &v), dot(&direct[2][1], &v));
+            prop_assert!(d0.lo() == -natural[1].hi() && d0.hi() == -natural[1].lo());
+            prop_assert!(d1.lo() == natural[0].lo() && d1.hi() == natural[0].hi());
+        }
+
         #[test]
         fn rotation_encloses_points(b in angle_box(), t in prop::array::uniform3(0.0f64..=1.0)) {
             let angles = b.map(|(lo, hi)| Interval::new(lo, hi));

@@ -1,7 +1,7 @@
 //! Interval 3-vectors and 3×3 matrices, and squared norms written with each
 //! coordinate once.
 
-use super::Interval;
+use super::{down, up, Interval};
 use std::ops::{Add, Index, IndexMut, Neg, Sub};
 
 /// A 3-vector of intervals (a box in ℝ³), e.g. a point known to a tolerance.
@@ -59,6 +59,28 @@ impl IVec3 {
     #[must_use]
     pub fn mid(&self) -> [f64; 3] {
         self.0.map(Interval::mid)
+    }
+}
+
+/// Enclosure of `p·n` for two float vectors, a few times cheaper than the
+/// interval product of their degenerate boxes: the float evaluation `s` and
+/// a bound on its error (Higham, eq. 3.5: `|s − p·n| ≤ γ₃·Σ|pᵢnᵢ|`, `γ₃ =
+/// 3u/(1 − 3u)`, `u = 2⁻⁵³`), taken as `2⁻⁵¹·m` with `m` the float sum of the
+/// computed `|pᵢnᵢ|` (`4u·m` covers `γ₃` and the roundings of the products
+/// and of `m`), plus `2⁻¹⁰⁶⁰` for products that underflow; the bounds are
+/// then rounded outward. Where something overflows (or is NaN), the interval
+/// product.
+#[must_use]
+pub fn dot_of_points(p: [f64; 3], n: [f64; 3]) -> Interval {
+    const FOUR_U: f64 = 2.0 * f64::EPSILON; // 2⁻⁵¹
+    const UNDERFLOW: f64 = f64::MIN_POSITIVE / 274_877_906_944.0; // 2⁻¹⁰²² / 2³⁸ = 2⁻¹⁰⁶⁰, exact
+    let t = [p[0] * n[0], p[1] * n[1], p[2] * n[2]];
+    let s = (t[0] + t[1]) + t[2];
+    let e = ((t[0].abs() + t[1].abs()) + t[2].abs()) * FOUR_U + UNDERFLOW;
+    if s.is_finite() && e.is_finite() {
+        Interval::from_bounds_unchecked(down(s - e), up(s + e))
+    } else {
+        IVec3::point(p).dot(&IVec3::point(n))
     }
 }
 
@@ -130,6 +152,56 @@ impl IMat3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    /// `a·b` as an unevaluated sum `hi + lo` (error-free products by FMA,
+    /// compensated sums): exact to about `u²` of the terms.
+    fn double_double_dot(a: [f64; 3], b: [f64; 3]) -> (f64, f64) {
+        let two_sum = |x: f64, y: f64| {
+            let s = x + y;
+            let z = s - x;
+            (s, (x - (s - z)) + (y - z))
+        };
+        let (mut hi, mut lo) = (0.0, 0.0);
+        for k in 0..3 {
+            let p = a[k] * b[k];
+            let e = a[k].mul_add(b[k], -p);
+            let (s, err) = two_sum(hi, p);
+            hi = s;
+            lo += err + e;
+        }
+        two_sum(hi, lo)
+    }
+
+    proptest! {
+        /// The float dot product's enclosure holds the (nearly) exact value,
+        /// with cancellation, mixed magnitudes and subnormal products.
+        #[test]
+        fn dot_of_points_encloses_the_exact_value(
+            a in prop::array::uniform3(-1e3f64..1e3), b in prop::array::uniform3(-1e3f64..1e3),
+            scale in prop::array::uniform3(-320i32..300), cancel in 0.0f64..1.0,
+        ) {
+            let a = [0, 1, 2].map(|k| a[k] * 2f64.powi(scale[k] / 2));
+            let mut b = [0, 1, 2].map(|k| b[k] * 2f64.powi(scale[k] - scale[k] / 2));
+            // Near cancellation: the third term nearly undoes the first two.
+            if cancel < 0.5 && a[2] != 0.0 {
+                b[2] = -(a[0] * b[0] + a[1] * b[1]) / a[2];
+            }
+            let d = dot_of_points(a, b);
+            let (hi, lo) = double_double_dot(a, b);
+            prop_assume!(hi.is_finite() && lo.is_finite());
+            // lo ≤ hi + lo ≤ hi: compared as exact differences.
+            prop_assert!(d.lo() <= hi && (d.lo() < hi || lo >= 0.0), "{d} vs {hi} + {lo}");
+            prop_assert!(hi <= d.hi() && (hi < d.hi() || lo <= 0.0), "{d} vs {hi} + {lo}");
+            prop_assert!((d.lo() - hi) <= lo && lo <= (d.hi() - hi), "{d} vs {hi} + {lo}");
+        }
+    }
+
+    #[test]
+    fn dot_of_points_overflows_to_the_interval_product() {
+        let d = dot_of_points([1e308, 1e308, 0.0], [10.0, -10.0, 1.0]);
+        assert!(d.lo() == f64::NEG_INFINITY && d.hi() == f64::INFINITY);
+    }
 
     #[test]
     fn norm_squared_is_tight_around_zero() {
