@@ -37,8 +37,9 @@
 //!
 //! A far obstacle is decided first, with no rotation: the platform lies
 //! within its bounding box's largest distance to the platform frame's origin
-//! of `[p]`, whatever the orientation; that box, grown by the margins, missing
-//! the obstacle's bounding box proves the box inside.
+//! of `[p]`, whatever the orientation; that box missing the obstacle's
+//! bounding box proves the box inside (each mesh's box holds its margin,
+//! and the platform's margin is added once more).
 //!
 //! Pruning uses parry's simultaneous traversal of both trees
 //! (`Bvh::leaf_pairs`) with the interval image of each platform node's box
