@@ -181,8 +181,8 @@ def random_robots_section(folder: Path, seeds: list[int], epsilons: list[float],
     if ratios:
         lines += ["", f"Time ratio Codac / funis over the finished pairs: smallest × {min(ratios):.1f}, "
                   f"median × {float(np.median(ratios)):.1f}."]
-    lines += ["", "Two threads against one, funis with the tolerances at the smallest ε, and robot 1 at ε = 0.12 (a "
-              "paving of more than 10 s on one thread); wall and CPU time, each run in a fresh process:", "",
+    lines += ["", "Two threads against one, funis with the tolerances at the smallest ε, and robot 1 at ε = 0.12 (the "
+              "longest paving of the set); wall and CPU time, each run in a fresh process:", "",
               "| robot | ε | 1 thread: wall, CPU | 2 threads: wall, CPU | wall-time speed-up | same boxes |",
               "|---|---|---|---|---|---|"]
     for seed, eps in [(seed, min(epsilons)) for seed in seeds] + ([(1, 0.12)] if 1 in seeds else []):
