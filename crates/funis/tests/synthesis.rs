@@ -118,7 +118,10 @@ impl WithTimes for Synthesis {
 #[test]
 fn a_stopped_synthesis_resumes_to_the_same_boxes() {
     let mut job = job();
-    job.output_dir = job.output_dir.join("resume");
+    // A folder of its own: the tests run in parallel, and the first one
+    // removes the default folder when it ends.
+    job.output_dir =
+        std::env::temp_dir().join(format!("funis-synthesis-resume-{}", std::process::id()));
     let full = run(&job, 2);
     let mut batches = 0;
     let stopped = job
@@ -223,7 +226,8 @@ fn a_design_whose_exit_point_lies_in_an_obstacle_is_rejected_by_the_design_check
 #[test]
 fn a_synthesis_cut_by_its_time_budget_inside_a_batch_resumes_to_the_same_boxes() {
     let mut job = job();
-    job.output_dir = job.output_dir.join("budget");
+    job.output_dir =
+        std::env::temp_dir().join(format!("funis-synthesis-budget-{}", std::process::id()));
     let full = run(&job, 2);
     // A budget of a few milliseconds runs out inside analyses: each run
     // stops there and puts its batch back, and the runs resumed one after
