@@ -13,10 +13,16 @@ the example's tolerances.
 
 from __future__ import annotations
 
+import os
+
+# numpy's OpenBLAS threads busy-wait after each call and take the cores from the runs timed here
+# (measured: a two-thread GW paving in a child process took 1.43 s beside them, 1.04 s without).
+# Set before numpy is first imported; the child processes inherit it.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 import argparse
 import json
 import math
-import os
 import platform
 import subprocess
 import sys
