@@ -353,7 +353,6 @@ pub(crate) fn clearance(a: &IVec3, b: &IVec3, radius: f64, mesh: &Mesh) -> f64 {
     .max(0.0)
 }
 
-/// Whether the box lies inside the obstacle beyond its margin.
 /// Whether every point within `reach` (m) of the box `v` lies outside the
 /// bounding box of `mesh` (its tree's root, whose leaves are grown by the
 /// margin): then no such point is on the obstacle's surface or inside it (a
@@ -367,6 +366,7 @@ pub(crate) fn beyond_bounds(v: &IVec3, reach: f64, mesh: &Mesh) -> bool {
     })
 }
 
+/// Whether the box lies inside the obstacle beyond its margin.
 pub(crate) fn box_inside(v: &IVec3, mesh: &Mesh) -> bool {
     let point = Sheath {
         a: *v,

@@ -221,7 +221,7 @@ impl Constraint for WrenchClosure {
             // tolerances, as in grid mode): the checks below gain over
             // Jansson's only from the widths of the columns over the box, and
             // there are none (on IPAnema 2's grid they decided no pose, for
-            // 40 % of the time at CASPR's orientation).
+            // about 40 % of the time at roll, pitch, yaw = 30°, −30°, 5°).
             let narrow = columns
                 .iter()
                 .flatten()
