@@ -4,7 +4,7 @@
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use funis::constraints::CableLength;
-use funis::interval::{Interval, IntervalBox, RotationBox};
+use funis::interval::{IVec3, Interval, IntervalBox, RotationBox};
 use funis::io::read_robot;
 use funis::solver::{pave, Constraint, PaveSettings, Problem};
 use std::hint::black_box;
@@ -91,24 +91,25 @@ fn gw_constraint(c: &mut Criterion) {
     // The six platform points of the thesis's robot (with their tolerances)
     // rotated over the box: tight (monotonicity) and natural enclosures.
     let points: Vec<_> = robot.cables.iter().map(|c| c.platform_point).collect();
-    c.bench_function("rotation_box_rotate_6_points", |b| {
-        b.iter(|| {
-            let r = RotationBox::new(black_box(angles));
-            points
-                .iter()
-                .map(|p| r.rotate(p)[0])
-                .fold(Interval::ZERO, |a, x| a.hull(x))
-        })
-    });
-    c.bench_function("rotation_box_rotate_natural_6_points", |b| {
-        b.iter(|| {
-            let r = RotationBox::new(black_box(angles));
-            points
-                .iter()
-                .map(|p| r.rotate_natural(p)[0])
-                .fold(Interval::ZERO, |a, x| a.hull(x))
-        })
-    });
+    type Enclosure = fn(&RotationBox, &IVec3) -> IVec3;
+    let enclosures: [(&str, Enclosure); 2] = [
+        ("rotation_box_rotate_6_points", RotationBox::rotate),
+        (
+            "rotation_box_rotate_natural_6_points",
+            RotationBox::rotate_natural,
+        ),
+    ];
+    for (name, rotate) in enclosures {
+        c.bench_function(name, |b| {
+            b.iter(|| {
+                let r = RotationBox::new(black_box(angles));
+                points
+                    .iter()
+                    .map(|p| rotate(&r, p)[0])
+                    .fold(Interval::ZERO, |a, x| a.hull(x))
+            })
+        });
+    }
     let mut robot_crossing = robot.clone();
     for cable in &mut robot_crossing.cables {
         cable.length_min = Interval::point(21.0);
