@@ -230,18 +230,57 @@ impl<'a> Problem<'a> {
     }
 }
 
-/// The outcome of one box.
-enum Outcome {
-    Inside(IntervalBox, Vec<OutsideBox>),
-    Outside(OutsideBox, Vec<OutsideBox>),
-    Undetermined(PendingBox, Vec<OutsideBox>),
-    Split(PendingBox, PendingBox, Vec<OutsideBox>),
+/// What became of one box: its decided part, and the parts its constraints
+/// removed as outside, with the volume they settle (computed with the box,
+/// in parallel, not when the batch is applied).
+struct Outcome {
+    kind: Kind,
+    removed: Vec<OutsideBox>,
+    settled: f64,
 }
 
-fn process(problem: &Problem<'_>, settings: &PaveSettings, item: &PendingBox) -> Outcome {
-    let mut region = item.region.clone();
-    let mut proven = item.proven;
+/// The decided part of a box, or its two halves.
+enum Kind {
+    Inside(IntervalBox),
+    Outside(OutsideBox),
+    Undetermined(PendingBox),
+    Split(PendingBox, PendingBox),
+}
+
+fn process(
+    problem: &Problem<'_>,
+    settings: &PaveSettings,
+    active: &[bool],
+    item: PendingBox,
+) -> Outcome {
     let mut removed = Vec::new();
+    let kind = decide(problem, settings, item, &mut removed);
+    let volume = |b: &IntervalBox| b.volume_in(active);
+    let settled = removed.iter().map(|r| volume(&r.region)).sum::<f64>()
+        + match &kind {
+            Kind::Inside(b) => volume(b),
+            Kind::Outside(b) => volume(&b.region),
+            Kind::Undetermined(b) => volume(&b.region),
+            Kind::Split(..) => 0.0,
+        };
+    Outcome {
+        kind,
+        removed,
+        settled,
+    }
+}
+
+fn decide(
+    problem: &Problem<'_>,
+    settings: &PaveSettings,
+    item: PendingBox,
+    removed: &mut Vec<OutsideBox>,
+) -> Kind {
+    let PendingBox {
+        mut region,
+        mut proven,
+        next_dim,
+    } = item;
     for &(index, constraint) in &problem.constraints {
         if proven & (1 << index) != 0 {
             continue;
@@ -249,13 +288,10 @@ fn process(problem: &Problem<'_>, settings: &PaveSettings, item: &PendingBox) ->
         let before = region.clone();
         match constraint.evaluate(&mut region.0) {
             Verdict::Outside => {
-                return Outcome::Outside(
-                    OutsideBox {
-                        region: before,
-                        constraint: index,
-                    },
-                    removed,
-                );
+                return Kind::Outside(OutsideBox {
+                    region: before,
+                    constraint: index,
+                });
             }
             Verdict::Inside => proven |= problem.proves[index],
             Verdict::Undetermined if settings.shaving_slices > 0 => {
@@ -277,38 +313,34 @@ fn process(problem: &Problem<'_>, settings: &PaveSettings, item: &PendingBox) ->
         }
     }
     if proven == problem.all_proven() {
-        return Outcome::Inside(region, removed);
+        return Kind::Inside(region);
     }
-    let open: Vec<&dyn Constraint> = problem
-        .constraints
-        .iter()
-        .filter(|(i, _)| proven & (1 << i) == 0)
-        .map(|(_, c)| *c)
-        .collect();
+    // Only the smear rule looks at the constraints still open.
+    let open: Vec<&dyn Constraint> = if settings.bisection == Bisection::Smear {
+        problem
+            .constraints
+            .iter()
+            .filter(|(i, _)| proven & (1 << i) == 0)
+            .map(|(_, c)| *c)
+            .collect()
+    } else {
+        Vec::new()
+    };
     let dim = if is_small(&region, &settings.eps, settings.measure) {
         None
     } else {
-        choose_dimension(
-            settings.bisection,
-            &region,
-            &settings.eps,
-            item.next_dim,
-            &open,
-        )
+        choose_dimension(settings.bisection, &region, &settings.eps, next_dim, &open)
     };
     let Some(dim) = dim else {
-        return Outcome::Undetermined(
-            PendingBox {
-                region,
-                proven,
-                next_dim: item.next_dim,
-            },
-            removed,
-        );
+        return Kind::Undetermined(PendingBox {
+            region,
+            proven,
+            next_dim,
+        });
     };
     let (a, b) = region.bisect(dim);
     let next_dim = ((dim + 1) % region.dim()) as u32;
-    Outcome::Split(
+    Kind::Split(
         PendingBox {
             region: a,
             proven,
@@ -319,7 +351,6 @@ fn process(problem: &Problem<'_>, settings: &PaveSettings, item: &PendingBox) ->
             proven,
             next_dim,
         },
-        removed,
     )
 }
 
@@ -364,45 +395,43 @@ pub fn pave_resume(
         let take = batch_size.min(paving.pending.len());
         let breadth_first = paving.pending.len() < FRONTIER;
         // The batch in processing order: the front of the queue, or the top
-        // of the stack (the end of the vector) downwards.
-        let batch: Vec<PendingBox> = if breadth_first {
-            paving.pending.drain(..take).collect()
+        // of the stack (the end of the vector) downwards. Its boxes move into
+        // the parallel evaluation (they are dropped there, not here).
+        let len = paving.pending.len();
+        let outcomes: Vec<Outcome> = if breadth_first {
+            paving
+                .pending
+                .par_drain(..take)
+                .map(|item| process(problem, settings, &active, item))
+                .collect()
         } else {
-            let top = paving.pending.split_off(paving.pending.len() - take);
-            top.into_iter().rev().collect()
+            paving
+                .pending
+                .par_drain(len - take..)
+                .rev()
+                .map(|item| process(problem, settings, &active, item))
+                .collect()
         };
-        let outcomes: Vec<Outcome> = batch
-            .par_iter()
-            .map(|item| process(problem, settings, item))
-            .collect();
         paving.evaluated += take as u64;
         let mut children = Vec::new();
         let mut witness = None;
-        for outcome in outcomes {
-            let removed = match outcome {
-                Outcome::Inside(region, removed) => {
-                    settled_volume += region.volume_in(&active);
-                    paving.inside.push(region);
-                    removed
-                }
-                Outcome::Outside(b, removed) => {
-                    settled_volume += b.region.volume_in(&active);
+        for Outcome {
+            kind,
+            removed,
+            settled,
+        } in outcomes
+        {
+            settled_volume += settled;
+            match kind {
+                Kind::Inside(region) => paving.inside.push(region),
+                Kind::Outside(b) => {
                     witness = witness.or_else(|| Some(b.clone()));
                     paving.outside.push(b);
-                    removed
                 }
-                Outcome::Undetermined(b, removed) => {
-                    settled_volume += b.region.volume_in(&active);
-                    paving.undetermined.push(b);
-                    removed
-                }
-                Outcome::Split(a, b, removed) => {
-                    children.push((a, b));
-                    removed
-                }
-            };
+                Kind::Undetermined(b) => paving.undetermined.push(b),
+                Kind::Split(a, b) => children.push((a, b)),
+            }
             for r in removed {
-                settled_volume += r.region.volume_in(&active);
                 witness = witness.or_else(|| Some(r.clone()));
                 paving.outside.push(r);
             }

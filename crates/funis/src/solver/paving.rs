@@ -243,9 +243,15 @@ impl Paving {
     /// Every box with its status.
     #[must_use]
     pub fn box_table(&self) -> BoxTable {
+        let dim = self.initial.dim();
+        let n =
+            self.inside.len() + self.outside.len() + self.undetermined.len() + self.pending.len();
         let mut t = BoxTable {
-            dim: self.initial.dim(),
-            ..BoxTable::default()
+            dim,
+            lo: Vec::with_capacity(n * dim),
+            hi: Vec::with_capacity(n * dim),
+            status: Vec::with_capacity(n),
+            constraint: Vec::with_capacity(n),
         };
         for b in &self.inside {
             t.push(b, BoxTable::INSIDE, -1);
