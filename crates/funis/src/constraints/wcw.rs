@@ -12,8 +12,9 @@
 //!
 //! On a pose box:
 //!
-//! * **inside** — a float LP at the centre finds `T̂` with `W*·T̂ = 0` and
-//!   `0 < t ≤ T̂ ≤ 1`; the interval system of six pivoted columns with the
+//! * **inside** — a float guide at the centre finds `T̂` with `W*·T̂ = 0` and
+//!   `0 < t ≤ T̂ ≤ 1`: with seven or eight columns the kernel's rows
+//!   (`crate::statics::kernel_guess`), then, or else, an LP; the interval system of six pivoted columns with the
 //!   others fixed at `T̂_N` is enclosed: a positive enclosure proves, for
 //!   every pose and parameter value, a regular 6 × 6 block (rank 6) and a
 //!   positive kernel vector. Its centred form (the correction of the six
@@ -34,7 +35,9 @@
 //!   alternative); each `y·c_i` by its centred form where the natural one is
 //!   not enough; then one `y` fitted to the box's centre and corners (where
 //!   the columns turn across the box). Neither is looked for when the
-//!   midpoints' LP finds a kernel vector with every entry above 10⁻³. With
+//!   midpoints' LP finds a kernel vector with every entry above 10⁻³; no
+//!   interior LP is solved when the kernel's rows show that the midpoints
+//!   have no positive kernel vector. With
 //!   six columns or fewer a positive kernel vector of a rank-6 matrix cannot
 //!   exist: every box is outside. So is every box of a
 //!   point mass (every platform point exactly the platform's origin): the
@@ -49,9 +52,9 @@ use crate::robot::{orientation, Robot};
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
     certificate_dot, column_dot, farkas_vector, farkas_vector_over, fitting_poses,
-    has_full_column_rank, icross, interior_solution, is_point_mass, sloped_check,
+    has_full_column_rank, icross, interior_solution, is_point_mass, kernel_guess, sloped_check,
     star_wrench_matrix, strongly_feasible, verify_centred_within, verify_interior, IMatrix,
-    PointSystem, ResidualOf, SlopedScale, WeightTerm,
+    KernelGuess, PointSystem, ResidualOf, SlopedScale, WeightTerm,
 };
 use nalgebra::DMatrix;
 
@@ -200,7 +203,20 @@ impl Constraint for WrenchClosure {
                 .get_or_init(|| self.fitted_systems(region))
                 .as_deref()
         };
-        if let Some(t_hat) = interior_solution(&mid, &zero, 1.0, 1.0) {
+        // The kernel's float guide first (no LP for seven or eight columns):
+        // a positive kernel vector it finds is verified as the LP's would be;
+        // where it fails, the LP's more centred one is tried with the rest.
+        let guess = kernel_guess(&mid);
+        if let KernelGuess::Positive(t) = &guess {
+            if verify_interior(&columns, &[Interval::ZERO; 6], &mid, t) {
+                return Verdict::Inside;
+            }
+        }
+        let interior = match guess {
+            KernelGuess::NoPositive => None,
+            _ => interior_solution(&mid, &zero, 1.0, 1.0),
+        };
+        if let Some(t_hat) = interior {
             // The Jansson check (cheapest), its centred form (both also prove
             // a regular 6 × 6 block), then Rohn's vertex systems and the rank.
             let of = ResidualOf {

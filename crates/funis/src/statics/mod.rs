@@ -6,6 +6,7 @@
 
 mod centred;
 mod guarded_lp;
+mod kernel_guess;
 mod linear_systems;
 mod margins;
 mod sloped_guess;
@@ -15,6 +16,7 @@ mod verified_lp;
 mod wrench_matrix;
 
 pub(crate) use centred::{affine_multiplier, centred_residual, column_dot, weight_dot, WeightTerm};
+pub(crate) use kernel_guess::{kernel_guess, KernelGuess};
 pub use linear_systems::{
     enclose_solutions, enclose_solutions_hbr, gauss_elimination, has_full_column_rank, IMatrix,
 };
