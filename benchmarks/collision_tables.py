@@ -198,20 +198,29 @@ def collision_section(crit: dict[str, float]) -> list[str]:
     lines += contraction_table(decisive)
     from .coal_comparison import compare
 
-    r = compare()
+    rows = compare()
     lines += [
         "",
-        "Against coal 3.0.3 (FCL's successor, not guaranteed) on the same queries: the near case's 3 375 "
-        "poses as points, one thread each; funis evaluates them in one vectorised call (each a degenerate "
-        "box, every tolerance), coal is called once per pose from Python, so its figure includes Python's "
-        "call overhead (`benchmarks/coal_comparison.py`).",
+        "Against coal 3.0.3 (FCL's successor, not guaranteed) on the same poses of several mesh pairs, one "
+        "thread each (`benchmarks/coal_comparison.py`): the far pair of the near case above and three pairs "
+        "5 mm apart at the central pose (offsets ±10 mm, ±2°), two of them meshes of robot links and animal "
+        "bones not used elsewhere, one generated. funis evaluates each pair's poses in one vectorised call "
+        "(each a degenerate box, 1 mm profile error), coal is called once per pose from Python on objects "
+        "built beforehand (its figures include Python's call overhead, about 1 µs). coal's collision query "
+        "answers the same yes/no question without a guarantee; its distance query, the one the issue "
+        "compares with, computes more.",
         "",
-        "| run | per pose | free | colliding | undetermined |",
-        "|---|---|---|---|---|",
-        f"| funis (guaranteed) | {r['funis_us']:.1f} µs | {r['free']:,} | {r['colliding']:,} | {r['undetermined']:,} |",
-        f"| coal (not guaranteed) | {r['coal_us']:.1f} µs | {r['poses'] - r['coal_hits']:,} | {r['coal_hits']:,} | — |",
-        "",
-        f"Ratio funis / coal: × {r['funis_us'] / r['coal_us']:.2f}. Disagreements: {r['wrong_free']} poses proven "
-        f"free that coal finds colliding, {r['wrong_colliding']} proven colliding that coal finds free.",
+        "| pair | facets (platform, obstacle) | poses | funis per pose | coal collide | coal distance | funis / "
+        "coal distance | funis / coal collide | funis free / colliding / undetermined | coal colliding | "
+        "proven free where coal collides |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
+    for r in rows:
+        lines.append(
+            f"| {r['name']} | {r['facets'][0]:,}, {r['facets'][1]:,} | {r['poses']:,} | {r['funis_us']:.1f} µs | "
+            f"{r['coal_collide_us']:.1f} µs | {r['coal_distance_us']:.1f} µs | × {r['funis_us'] / r['coal_distance_us']:.2f} | "
+            f"× {r['funis_us'] / r['coal_collide_us']:.2f} | {r['free']:,} / {r['colliding']:,} / {r['undetermined']:,} | "
+            f"{r['coal_hits']:,} | {r['wrong_free']} |")
+    lines += ["", "No pose is proven colliding where coal finds the meshes apart: "
+              f"{sum(r['wrong_colliding'] for r in rows)} over every pair."]
     return lines + [""]
