@@ -121,6 +121,13 @@ def codac_gw(exits: list, platform: list, lmin: float, lmax: float, region: list
             "outside": vol("outer_complem"), "undetermined": vol("bound")}
 
 
+def in_children_at_once(function, args: tuple, n: int, timeout_s: float) -> list[dict]:
+    """``function(*args)`` in ``n`` fresh processes started together (each its own run)."""
+    with mp.get_context("spawn").Pool(n) as pool:
+        jobs = [pool.apply_async(function, args) for _ in range(n)]
+        return [job.get(timeout=timeout_s) for job in jobs]
+
+
 def in_child(function, args: tuple, timeout_s: float) -> dict | None:
     """``function(*args)`` in a fresh process (one per run: no state shared between runs), stopped
     after ``timeout_s`` of wall time."""
@@ -182,15 +189,22 @@ def random_robots_section(folder: Path, seeds: list[int], epsilons: list[float],
         lines += ["", f"Time ratio Codac / funis over the finished pairs: smallest × {min(ratios):.1f}, "
                   f"median × {float(np.median(ratios)):.1f}."]
     lines += ["", "Two threads against one, funis with the tolerances at the smallest ε, and robot 1 at ε = 0.12 (the "
-              "longest paving of the set); wall and CPU time, each run in a fresh process:", "",
-              "| robot | ε | 1 thread: wall, CPU | 2 threads: wall, CPU | wall-time speed-up | same boxes |",
-              "|---|---|---|---|---|---|"]
+              "longest paving of the set); wall and CPU time, each run in a fresh process. The last column is what "
+              "this machine gives two independent programs: the same one-thread run twice at once, in two "
+              "processes, against once alone (throughput, 2 × alone / the slower of the two; no shared state, so "
+              "it bounds what two threads of one run can reach here):", "",
+              "| robot | ε | 1 thread: wall, CPU | 2 threads: wall, CPU | wall-time speed-up | same boxes | "
+              "two 1-thread processes at once: walls, throughput |",
+              "|---|---|---|---|---|---|---|"]
     for seed, eps in [(seed, min(epsilons)) for seed in seeds] + ([(1, 0.12)] if 1 in seeds else []):
         robot = random_robot(seed)
         path = str(folder / f"random_{seed}_tol.toml")
         one = in_child(funis_gw, (path, robot["region"], [eps] * 6, 1), timeout_s * 5)
         two = in_child(funis_gw, (path, robot["region"], [eps] * 6, 2), timeout_s * 5)
+        pair = in_children_at_once(funis_gw, (path, robot["region"], [eps] * 6, 1), 2, timeout_s * 5)
+        walls = [r["wall_s"] for r in pair]
         lines.append(f"| {seed} | {eps} | {one['wall_s']:.2f} s, {one['time_s']:.2f} s | {two['wall_s']:.2f} s, "
                      f"{two['time_s']:.2f} s | × {one['wall_s'] / two['wall_s']:.2f} | "
-                     f"{'yes' if (one['boxes'], one['inside']) == (two['boxes'], two['inside']) else 'NO'} |")
+                     f"{'yes' if (one['boxes'], one['inside']) == (two['boxes'], two['inside']) else 'NO'} | "
+                     f"{walls[0]:.2f} s, {walls[1]:.2f} s, × {2 * one['wall_s'] / max(walls):.2f} |")
     return lines + [""]
