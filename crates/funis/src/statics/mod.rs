@@ -5,6 +5,7 @@
 //! them are in `crate::constraints`.
 
 mod centred;
+mod dense_lp;
 mod guarded_lp;
 mod kernel_guess;
 mod linear_systems;

@@ -18,9 +18,10 @@
 //! [`crate::statics::sloped_tensions`] proves the result over the whole box
 //! and every tolerance.
 
+use super::dense_lp::{Problem, Variable};
 use super::{pivoted_columns, sloped_tensions, ResidualOf};
 use crate::interval::Interval;
-use minilp::{ComparisonOp, OptimizationDirection, Problem};
+use minilp::{ComparisonOp, OptimizationDirection};
 use nalgebra::{DMatrix, DVector};
 
 /// The exponents `p` of the column weights `t̂_i^p` from which the bases of
@@ -243,8 +244,8 @@ fn sloped_guess(
 /// finite).
 fn bound_row(
     lp: &mut Problem,
-    terms: Vec<(minilp::Variable, f64)>,
-    s: minilp::Variable,
+    terms: Vec<(Variable, f64)>,
+    s: Variable,
     constant: f64,
     (lo, hi): (f64, f64),
     u: f64,

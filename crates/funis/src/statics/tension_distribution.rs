@@ -239,7 +239,8 @@ fn linear_program(
     hi: &[f64],
     minimise_max: bool,
 ) -> Result<DVector<f64>, String> {
-    use minilp::{ComparisonOp, OptimizationDirection, Problem};
+    use super::dense_lp::Problem;
+    use minilp::{ComparisonOp, OptimizationDirection};
     let m = w.ncols();
     let mut problem = Problem::new(OptimizationDirection::Minimize);
     let vars: Vec<_> = (0..m)

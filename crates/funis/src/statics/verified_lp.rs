@@ -9,17 +9,18 @@
 //! hold in interval arithmetic over the box (checked by the callers, whose
 //! inequalities differ).
 
+use super::dense_lp::{Problem, Variable};
 use super::{
     affine_multiplier, centred_residual, enclose_solutions, enclose_solutions_hbr, IMatrix,
     WeightTerm,
 };
 use crate::interval::Interval;
 use crate::robot::Robot;
-use minilp::{ComparisonOp, OptimizationDirection, Problem};
+use minilp::{ComparisonOp, OptimizationDirection};
 use nalgebra::DMatrix;
 
 /// The rows `W·T = b` over the variables `vars`.
-fn add_equalities(lp: &mut Problem, vars: &[minilp::Variable], w: &DMatrix<f64>, b: &[f64]) {
+fn add_equalities(lp: &mut Problem, vars: &[Variable], w: &DMatrix<f64>, b: &[f64]) {
     for (r, &rhs) in b.iter().enumerate() {
         let row: Vec<_> = vars
             .iter()
