@@ -178,3 +178,29 @@ proptest! {
         prop_assert!(x.tan().contains(tn));
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(3000))]
+    /// `scale` gives the product by the point interval bound for bound, and
+    /// so encloses the scaled points (zero, subnormal and unbounded cases
+    /// included).
+    #[test]
+    fn scale_is_the_product_by_a_point(
+        (x, p) in interval_and_point(1e3),
+        k in prop_oneof![-1e3f64..1e3, Just(0.0), Just(-0.0), Just(5e-324), Just(-1e-310)],
+        unbounded in 0u8..4,
+    ) {
+        let x = match unbounded {
+            0 => Interval::new(x.lo(), f64::INFINITY),
+            1 => Interval::new(0.0, x.hi().abs()),
+            _ => x,
+        };
+        let r = x.scale(k);
+        let q = x * Interval::point(k);
+        prop_assert!(r.lo().to_bits() == q.lo().to_bits() && r.hi().to_bits() == q.hi().to_bits(), "{x} × {k:e}: {r} against {q}");
+        let v = p.clamp(x.lo(), x.hi()) * k;
+        if x.contains(p) {
+            prop_assert!(r.contains(v), "{v:e} not in {r}");
+        }
+    }
+}

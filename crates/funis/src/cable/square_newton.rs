@@ -198,9 +198,9 @@ fn inverse2(m: [[f64; 2]; 2]) -> Option<[[f64; 2]; 2]> {
 
 /// `Σ_j row_j·x_j` in interval arithmetic (a float row, interval entries).
 fn dot(row: &[f64], x: &[Interval]) -> Interval {
-    row.iter().zip(x).fold(Interval::ZERO, |acc, (&r, &xi)| {
-        acc + Interval::point(r) * xi
-    })
+    row.iter()
+        .zip(x)
+        .fold(Interval::ZERO, |acc, (&r, &xi)| acc + xi.scale(r))
 }
 
 /// One Krawczyk step `K = û − C·g + (I − C·J)·(X − û)` in `n` unknowns,
@@ -218,9 +218,7 @@ fn krawczyk(
         .map(|i| {
             // Row i of I − C·J, times the offset.
             let spread = (0..n).fold(Interval::ZERO, |acc, j| {
-                let cj = (0..n).fold(Interval::ZERO, |s, k| {
-                    s + Interval::point(c[i][k]) * jacobian[k][j]
-                });
+                let cj = (0..n).fold(Interval::ZERO, |s, k| s + jacobian[k][j].scale(c[i][k]));
                 let e = if i == j { Interval::ONE - cj } else { -cj };
                 acc + e * offset[j]
             });

@@ -386,14 +386,6 @@ impl Interval {
         Interval::ONE / self
     }
 
-    /// `self × k` for a float `k` (exact scaling by powers of two is not
-    /// special-cased).
-    #[inline]
-    #[must_use]
-    pub fn scale(self, k: f64) -> Interval {
-        self * Interval::point(k)
-    }
-
     /// Fused `self × b + c` evaluated as two rounded operations.
     #[inline]
     #[must_use]

@@ -94,6 +94,31 @@ impl Mul for Interval {
     }
 }
 
+impl Interval {
+    /// `self × k` for a float `k`: the same bounds as `self ×
+    /// Interval::point(k)`, with one sign test instead of the product's nine
+    /// cases where everything is finite (the preconditioned products of the
+    /// statics tests are mostly these).
+    #[inline(always)]
+    #[must_use]
+    pub fn scale(self, k: f64) -> Interval {
+        if self.is_empty() || !(k.is_finite() && self.lo.is_finite() && self.hi.is_finite()) {
+            return self * Interval::point(k);
+        }
+        if k >= 0.0 {
+            Interval {
+                lo: prod_down(self.lo, k),
+                hi: prod_up(self.hi, k),
+            }
+        } else {
+            Interval {
+                lo: prod_down(self.hi, k),
+                hi: prod_up(self.lo, k),
+            }
+        }
+    }
+}
+
 /// Lower bound of the product of two finite bounds (exact when it is 0 by a
 /// zero factor).
 #[inline(always)]

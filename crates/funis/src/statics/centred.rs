@@ -63,9 +63,7 @@ pub(crate) fn affine_multiplier(t: f64, slope: &[f64; 6], region: &[Interval]) -
     slope
         .iter()
         .zip(region)
-        .fold(Interval::point(t), |acc, (&s, &x)| {
-            acc + Interval::point(s) * offset(x)
-        })
+        .fold(Interval::point(t), |acc, (&s, &x)| acc + offset(x).scale(s))
 }
 
 fn centre3(v: &IVec3) -> IVec3 {
@@ -94,9 +92,10 @@ impl Accumulator<'_> {
             if row.iter().all(|&x| x == 0.0) {
                 continue;
             }
-            let cg = row.iter().zip(&g).fold(Interval::ZERO, |acc, (&cr, &gk)| {
-                acc + Interval::point(cr) * gk
-            });
+            let cg = row
+                .iter()
+                .zip(&g)
+                .fold(Interval::ZERO, |acc, (&cr, &gk)| acc + gk.scale(cr));
             *out += cg * k;
         }
     }

@@ -91,9 +91,9 @@ fn float_times(c: &DMatrix<f64>, a: &IMatrix) -> IMatrix {
     let mut data = Vec::with_capacity(c.nrows() * a.cols);
     for i in 0..c.nrows() {
         for j in 0..a.cols {
-            data.push((0..a.rows).fold(Interval::ZERO, |acc, k| {
-                acc + Interval::point(c[(i, k)]) * a.get(k, j)
-            }));
+            data.push(
+                (0..a.rows).fold(Interval::ZERO, |acc, k| acc + a.get(k, j).scale(c[(i, k)])),
+            );
         }
     }
     IMatrix {
@@ -105,11 +105,7 @@ fn float_times(c: &DMatrix<f64>, a: &IMatrix) -> IMatrix {
 
 fn float_times_vec(c: &DMatrix<f64>, v: &[Interval]) -> Vec<Interval> {
     (0..c.nrows())
-        .map(|i| {
-            (0..v.len()).fold(Interval::ZERO, |acc, k| {
-                acc + Interval::point(c[(i, k)]) * v[k]
-            })
-        })
+        .map(|i| (0..v.len()).fold(Interval::ZERO, |acc, k| acc + v[k].scale(c[(i, k)])))
         .collect()
 }
 

@@ -398,9 +398,9 @@ pub(crate) fn sloped_tensions(
     let c: [[f64; 6]; 6] = std::array::from_fn(|k| std::array::from_fn(|j| inverse[(k, j)]));
     let times_c = |v: &[Interval]| -> [Interval; 6] {
         std::array::from_fn(|k| {
-            c[k].iter().zip(v).fold(Interval::ZERO, |acc, (&ck, &x)| {
-                acc + Interval::point(ck) * x
-            })
+            c[k].iter()
+                .zip(v)
+                .fold(Interval::ZERO, |acc, (&ck, &x)| acc + x.scale(ck))
         })
     };
     let natural: Vec<Interval> = (0..6)

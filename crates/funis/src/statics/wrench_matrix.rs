@@ -38,9 +38,9 @@ pub(crate) fn icross(a: &IVec3, b: &IVec3) -> IVec3 {
 /// `y · v` for a float 6-vector `y` (a certificate) and an interval 6-vector
 /// `v` (a column or right-hand side enclosure), in interval arithmetic.
 pub(crate) fn certificate_dot(y: &[f64], v: &[Interval]) -> Interval {
-    y.iter().zip(v).fold(Interval::ZERO, |acc, (&yk, vk)| {
-        acc + Interval::point(yk) * *vk
-    })
+    y.iter()
+        .zip(v)
+        .fold(Interval::ZERO, |acc, (&yk, vk)| acc + vk.scale(yk))
 }
 
 /// The wrench matrix W (6 × m, N and N·m per N of tension) at a float pose:
