@@ -201,3 +201,10 @@ def test_check_given_a_job_file_says_a_robot_file_is_expected() -> None:
     p = run("check", "examples/thesis6/analysis.toml", check_code=2)
     assert "this is a job file" in p.stderr and "a robot file is expected" in p.stderr, p.stderr
     assert "Traceback" not in p.stderr
+
+
+def test_a_pose_beyond_a_million_metres_is_refused_not_a_panic() -> None:
+    """Issue 19: `funis collide JOB --pose 1e308,...` panicked (`invalid interval [inf, inf]`)."""
+    for command in (["collide", "examples/obstacle/pillar.toml"], ["ik", "examples/thesis6/robot.toml"]):
+        p = run(*command, "--pose", "1e308,0,1.5,0,0,0", check_code=2)
+        assert "beyond" in p.stderr and "Traceback" not in p.stderr and "panic" not in p.stderr, p.stderr

@@ -56,6 +56,28 @@ def test_bad_pose_is_a_clean_error() -> None:
         robot.inverse_kinematics([0, 0, 0])
 
 
+NAN = float("nan")
+
+
+@pytest.mark.parametrize("call", [
+    # Each panicked, looped forever (ignoring Ctrl-C) or returned NaN silently (issue 19).
+    lambda r, j: r.inverse_kinematics([NAN] * 6),
+    lambda r, j: r.inverse_kinematics([1e308, 0, 1.5, 0, 0, 0]),
+    lambda r, j: r.tension_distribution([NAN] * 6),
+    lambda r, j: r.tension_distribution([0, 0, 1.5, 0, 0, 0], wrench=[NAN] * 6),
+    lambda r, j: r.catenary_inverse([NAN, 0, 1.5, 0, 0, 0]),
+    lambda r, j: r.catenary_inverse([float("inf"), 0, 1.5, 0, 0, 0]),
+    lambda r, j: j.explain_pose([NAN] * 6),
+    lambda r, j: j.evaluate_poses([[0, 0, 1.5, 0, 0, 0], [NAN] * 6]),
+    lambda r, j: j.evaluate_poses([[1e308, 0, 1.5, 0, 0, 0]]),
+])
+def test_non_finite_and_overflowing_poses_are_clean_errors(call) -> None:
+    robot = funis.Robot.from_file("examples/cogiro/robot.toml")
+    job = funis.Job.from_file("examples/obstacle/pillar.toml")
+    with pytest.raises(funis.InvalidArgumentError, match="finite number|beyond"):
+        call(robot, job)
+
+
 def test_file_errors_are_input_file_errors(tmp_path) -> None:
     bad = tmp_path / "bad.toml"
     bad.write_text("[platform]\nmass = 1\n[[cable]]\nexit_point = [0, 0]\nplatform_point = [0,0,0]\nlength_max = 1\n")

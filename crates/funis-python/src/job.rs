@@ -2,7 +2,7 @@
 
 use crate::errors::{core, invalid, to_py};
 use crate::parallel::{run_parallel, ProgressArgs};
-use crate::robot::{pose_rows, PyRobot};
+use crate::robot::{checked_pose, pose_rows, PyRobot};
 use funis::analysis::Analysis;
 use funis::constraints::ConstraintSpec;
 use funis::interval::{apply_named, Interval, IntervalBox};
@@ -274,6 +274,7 @@ type Explained = (String, i8, Option<String>);
 #[pyfunction]
 pub fn explain_job_pose(job: &PyJob, pose: [f64; 6]) -> PyResult<(i8, Vec<Explained>)> {
     let task = &job.0.task;
+    let pose = checked_pose(pose, "pose")?;
     let explained = core(funis::analysis::explain_pose(
         &task.robot,
         &task.constraints,

@@ -3,7 +3,7 @@
 use crate::errors::{core, invalid, to_py};
 use funis::cable::StaticState;
 use funis::interval::{Interval, IntervalBox};
-use funis::robot::{inverse_kinematics, CableModel, Geometry, Robot};
+use funis::robot::{check_pose, inverse_kinematics, CableModel, Geometry, Pose, Robot};
 use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -67,6 +67,7 @@ impl PyRobot {
         py: Python<'py>,
         pose: [f64; 6],
     ) -> PyResult<Bound<'py, PyDict>> {
+        let pose = checked_pose(pose, "pose")?;
         let ik = inverse_kinematics(&Geometry::nominal(&self.0), pose);
         let d = PyDict::new(py);
         d.set_item("attachment_points", array2(py, &ik.attachment_points)?)?;
@@ -84,6 +85,8 @@ impl PyRobot {
         pose: [f64; 6],
         applied: [f64; 6],
     ) -> PyResult<PyEquilibrium> {
+        let pose = checked_pose(pose, "pose")?;
+        let applied = checked_finite(applied, "applied wrench")?;
         let state = py.detach(|| funis::cable::inverse_geometrico_static(&self.0, pose, applied));
         Ok(PyEquilibrium(core(state)?, self.0.clone()))
     }
@@ -97,6 +100,13 @@ impl PyRobot {
         start: [f64; 6],
         applied: [f64; 6],
     ) -> PyResult<PyEquilibrium> {
+        let start = checked_pose(start, "start pose")?;
+        let applied = checked_finite(applied, "applied wrench")?;
+        if let Some(l) = lengths.iter().find(|l| !(l.is_finite() && **l > 0.0)) {
+            return Err(invalid(format!(
+                "unstretched lengths: {l} is not a positive finite length (m)"
+            )));
+        }
         let state = py
             .detach(|| funis::cable::forward_geometrico_static(&self.0, &lengths, start, applied));
         Ok(PyEquilibrium(core(state)?, self.0.clone()))
@@ -132,6 +142,8 @@ impl PyRobot {
         method: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         let method = core(funis::statics::TensionMethod::from_name(method))?;
+        let pose = checked_pose(pose, "pose")?;
+        let applied = checked_finite(applied, "applied wrench")?;
         to_py(
             py,
             &funis::statics::tension_distribution(&self.0, pose, applied, method),
@@ -263,7 +275,28 @@ pub fn read_robot(path: std::path::PathBuf) -> PyResult<PyRobot> {
     core(funis::io::read_robot(&path)).map(PyRobot)
 }
 
-/// The poses of an `(n, 6)` array (m, rad).
+/// `pose` if funis computes with it (`funis::robot::check_pose`), else an
+/// `InvalidArgumentError` naming it `what`: every pose the binding takes
+/// passes here, so no NaN or overflowing coordinate reaches the core.
+pub fn checked_pose(pose: Pose, what: &str) -> PyResult<Pose> {
+    check_pose(&pose, what).map_err(invalid)?;
+    Ok(pose)
+}
+
+/// `values` if every entry is a finite number, else an
+/// `InvalidArgumentError` naming them `what` (e.g. an applied wrench).
+pub fn checked_finite<const N: usize>(values: [f64; N], what: &str) -> PyResult<[f64; N]> {
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(values),
+        Some(k) => Err(invalid(format!(
+            "{what}: entry {} is {}; a finite number is needed",
+            k + 1,
+            values[k]
+        ))),
+    }
+}
+
+/// The poses of an `(n, 6)` array (m, rad), each checked ([`checked_pose`]).
 pub fn pose_rows(poses: &numpy::PyReadonlyArray2<'_, f64>) -> PyResult<Vec<[f64; 6]>> {
     let array = poses.as_array();
     if array.ncols() != 6 {
@@ -272,9 +305,10 @@ pub fn pose_rows(poses: &numpy::PyReadonlyArray2<'_, f64>) -> PyResult<Vec<[f64;
             array.ncols()
         )));
     }
-    Ok(array
+    array
         .rows()
         .into_iter()
-        .map(|r| std::array::from_fn(|k| r[k]))
-        .collect())
+        .enumerate()
+        .map(|(i, r)| checked_pose(std::array::from_fn(|k| r[k]), &format!("pose {}", i + 1)))
+        .collect()
 }

@@ -45,7 +45,7 @@ use super::stability::{pose_distance, principal_angles, stability, StabilityRepo
 use super::CableError;
 use super::{solve_end_force, CableProperties, CableRole, Catenary};
 use crate::robot::{inverse_kinematics, CableModel, Geometry, Pose, Robot};
-use crate::statics::{nominal_weight_wrench, tension_distribution, TensionMethod};
+use crate::statics::{nominal_weight_wrench, pseudo_inverse, tension_distribution, TensionMethod};
 use nalgebra::{DMatrix, DVector};
 
 /// One cable of an equilibrium.
@@ -281,7 +281,7 @@ pub fn inverse_geometrico_static(
         let step = if m == 6 {
             j.lu().solve(&rv)
         } else {
-            j.pseudo_inverse(1e-14).ok().map(|p| p * &rv)
+            pseudo_inverse(j, 1e-14).map(|p| p * &rv)
         };
         step.map(|s| s.iter().copied().collect()).ok_or_else(|| {
             CableError::NoConvergence(format!("singular equilibrium Jacobian at {pose:?}"))

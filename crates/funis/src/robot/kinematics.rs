@@ -7,6 +7,37 @@ use serde::Serialize;
 /// A float pose `(x, y, z, roll, pitch, yaw)` in m and rad.
 pub type Pose = [f64; 6];
 
+/// The largest position coordinate a pose may have (m): beyond it, squared
+/// cable lengths lose every digit of the robot's size, and near 10¹⁵⁴ they
+/// overflow.
+pub const MAX_POSITION: f64 = 1e6;
+
+/// Why `pose` (named `what` in the message, e.g. "pose 3") is not one funis
+/// computes with: a coordinate that is not a finite number, or a position
+/// beyond ±[`MAX_POSITION`]; `Ok` for every other pose.
+///
+/// # Errors
+///
+/// The message, naming the coordinate and its value.
+pub fn check_pose(pose: &Pose, what: &str) -> Result<(), String> {
+    let names = super::POSE_NAMES;
+    for (k, &v) in pose.iter().enumerate() {
+        if !v.is_finite() {
+            return Err(format!(
+                "{what}: {} is {v}; a finite number is needed",
+                names[k]
+            ));
+        }
+        if k < 3 && v.abs() > MAX_POSITION {
+            return Err(format!(
+                "{what}: {} = {v:e} m is beyond ±{MAX_POSITION:e} m",
+                names[k]
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Values of a robot's geometric parameters at one point of their tolerance
 /// boxes (nominal values or a sample).
 #[derive(Clone, Debug, PartialEq, Serialize)]

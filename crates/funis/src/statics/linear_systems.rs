@@ -14,7 +14,28 @@
 //! step keeps every solution.
 
 use crate::interval::Interval;
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, SVD};
+
+/// Sweeps the SVD may take before it is abandoned: nalgebra's own default
+/// is no bound, and a NaN entry then loops forever.
+const SVD_SWEEPS: usize = 1000;
+
+/// The float SVD of `m` (with both singular bases), or `None` where it does
+/// not converge within [`SVD_SWEEPS`] or `m` has a non-finite entry.
+#[must_use]
+pub fn bounded_svd(m: DMatrix<f64>) -> Option<SVD<f64, nalgebra::Dyn, nalgebra::Dyn>> {
+    if m.iter().any(|x| !x.is_finite()) {
+        return None;
+    }
+    SVD::try_new(m, true, true, f64::EPSILON, SVD_SWEEPS)
+}
+
+/// The pseudo-inverse of `m` (singular values up to `eps` treated as zero),
+/// by [`bounded_svd`].
+#[must_use]
+pub fn pseudo_inverse(m: DMatrix<f64>, eps: f64) -> Option<DMatrix<f64>> {
+    bounded_svd(m)?.pseudo_inverse(eps).ok()
+}
 
 /// An interval matrix, row-major.
 #[derive(Clone, Debug, PartialEq)]
@@ -341,7 +362,7 @@ pub fn has_full_column_rank(a: &IMatrix) -> bool {
     if a.rows < n || a.data.iter().any(|x| !x.is_bounded()) {
         return false;
     }
-    let Ok(c) = a.mid().pseudo_inverse(1e-12) else {
+    let Some(c) = pseudo_inverse(a.mid(), 1e-12) else {
         return false;
     };
     if c.iter().any(|v| !v.is_finite()) {

@@ -19,7 +19,8 @@ mod wrench_matrix;
 pub(crate) use centred::{affine_multiplier, centred_residual, column_dot, weight_dot, WeightTerm};
 pub(crate) use kernel_guess::{kernel_guess, KernelGuess};
 pub use linear_systems::{
-    enclose_solutions, enclose_solutions_hbr, gauss_elimination, has_full_column_rank, IMatrix,
+    bounded_svd, enclose_solutions, enclose_solutions_hbr, gauss_elimination, has_full_column_rank,
+    pseudo_inverse, IMatrix,
 };
 pub(crate) use margins::tension_margin;
 pub(crate) use sloped_guess::{fitting_poses, sloped_check, PointSystem, SlopedScale};

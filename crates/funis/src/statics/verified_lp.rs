@@ -570,7 +570,9 @@ pub(crate) fn verified_lower_bound(
 /// decides nothing about boxes).
 #[must_use]
 pub fn is_wrench_closure_f64(w: &DMatrix<f64>) -> bool {
-    let sv = w.clone().svd(false, false).singular_values;
+    let Some(sv) = super::bounded_svd(w.clone()).map(|s| s.singular_values) else {
+        return false;
+    };
     let rank_ok = sv.iter().fold(f64::INFINITY, |a, &x| a.min(x)) > 1e-9 * sv.max();
     rank_ok
         && w.ncols() > 6
