@@ -366,6 +366,22 @@ pub(crate) fn beyond_bounds(v: &IVec3, reach: f64, mesh: &Mesh) -> bool {
     })
 }
 
+/// Whether the sheath of radius `radius` (m) plus the mesh's margin around
+/// the segments from `a` to `b` is separated from the bounding box of
+/// `mesh` (its tree's root) along one of the box's faces or the sheath's
+/// sides ([`Sheath::box_axes`]; no GJK): then the cable is clear of the
+/// surface and outside the obstacle, as for [`beyond_bounds`], which it
+/// refines where a diagonal cable's box holds the obstacle's.
+pub(crate) fn beyond_root(a: &IVec3, b: &IVec3, radius: f64, mesh: &Mesh) -> bool {
+    let sheath = Sheath {
+        a: *a,
+        b: *b,
+        radius: radius + mesh.margin,
+    };
+    let (corners, axes) = sheath.box_axes(&mesh.tree().root_aabb());
+    sheath.separated_from(&corners, &axes)
+}
+
 /// Whether the box lies inside the obstacle beyond its margin.
 pub(crate) fn box_inside(v: &IVec3, mesh: &Mesh) -> bool {
     let point = Sheath {
@@ -574,6 +590,25 @@ mod tests {
             Interval::point(0.5),
         ]);
         assert!(!beyond_bounds(&across, 0.0, &m));
+    }
+
+    /// A diagonal cable whose box holds the cube's but which passes beside
+    /// it is decided at the root; one through it, or grazing it within the
+    /// radius and margin, is not.
+    #[test]
+    fn beyond_root_separates_a_diagonal_cable_passing_beside_the_cube() {
+        let m = cube();
+        // y = x + 1.5, 0.35 m from the cube's corner (0, 1).
+        let (a, b) = (IVec3::point([-2.0, -0.5, 0.5]), IVec3::point([1.0, 2.5, 0.5]));
+        assert!(!beyond_bounds(&a.hull(&b), 0.01, &m));
+        assert!(beyond_root(&a, &b, 0.01, &m));
+        // Through the cube's centre, and 0.5 mm beside its edge x = 0, y = 1
+        // (y = x + 1 + 0.5 mm·√2) with 1 mm of radius.
+        let through = IVec3::point([-1.5, -1.5, 0.5]);
+        assert!(!beyond_root(&through, &IVec3::point([2.5, 2.5, 0.5]), 0.0, &m));
+        let off = 0.0005 * std::f64::consts::SQRT_2;
+        let (c, d) = (IVec3::point([-2.0, -1.0 + off, 0.5]), IVec3::point([1.0, 2.0 + off, 0.5]));
+        assert!(!beyond_root(&c, &d, 0.001, &m));
     }
 
     /// The unit cube, 1 mm margin.

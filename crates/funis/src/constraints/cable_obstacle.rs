@@ -47,7 +47,9 @@
 
 use super::cables::{all_cables, cable_culprit, cable_radii};
 use crate::collision::sections::{sagging, Shapes};
-use crate::collision::sheath::{beyond_bounds, cable_verdict, clearance, CableVerdict};
+use crate::collision::sheath::{
+    beyond_bounds, beyond_root, cable_verdict, clearance, CableVerdict,
+};
 use crate::collision::Mesh;
 use crate::interval::{IVec3, Interval, RotationBox};
 use crate::robot::{orientation, position, Robot};
@@ -100,7 +102,13 @@ impl CableObstacle {
             let radius = shapes.radius(i, self.radii[i]);
             // Whatever the orientation: a far obstacle needs no rotation.
             let anywhere = q + IVec3([Interval::new(-self.reaches[i], self.reaches[i]); 3]);
-            if radius.is_some_and(|r| beyond_bounds(&a.hull(&anywhere), r, &self.obstacle)) {
+            // The cable's box, else (with the platform's end beyond the
+            // obstacle's box: not worth trying otherwise) its sheath.
+            if radius.is_some_and(|r| {
+                beyond_bounds(&a.hull(&anywhere), r, &self.obstacle)
+                    || (beyond_bounds(&anywhere, r, &self.obstacle)
+                        && beyond_root(a, &anywhere, r, &self.obstacle))
+            }) {
                 return CableVerdict::Free;
             }
             let rotations = rotations.get_or_init(|| RotationBox::new(angles));
