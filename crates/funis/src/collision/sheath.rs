@@ -599,15 +599,26 @@ mod tests {
     fn beyond_root_separates_a_diagonal_cable_passing_beside_the_cube() {
         let m = cube();
         // y = x + 1.5, 0.35 m from the cube's corner (0, 1).
-        let (a, b) = (IVec3::point([-2.0, -0.5, 0.5]), IVec3::point([1.0, 2.5, 0.5]));
+        let (a, b) = (
+            IVec3::point([-2.0, -0.5, 0.5]),
+            IVec3::point([1.0, 2.5, 0.5]),
+        );
         assert!(!beyond_bounds(&a.hull(&b), 0.01, &m));
         assert!(beyond_root(&a, &b, 0.01, &m));
         // Through the cube's centre, and 0.5 mm beside its edge x = 0, y = 1
         // (y = x + 1 + 0.5 mm·√2) with 1 mm of radius.
         let through = IVec3::point([-1.5, -1.5, 0.5]);
-        assert!(!beyond_root(&through, &IVec3::point([2.5, 2.5, 0.5]), 0.0, &m));
+        assert!(!beyond_root(
+            &through,
+            &IVec3::point([2.5, 2.5, 0.5]),
+            0.0,
+            &m
+        ));
         let off = 0.0005 * std::f64::consts::SQRT_2;
-        let (c, d) = (IVec3::point([-2.0, -1.0 + off, 0.5]), IVec3::point([1.0, 2.0 + off, 0.5]));
+        let (c, d) = (
+            IVec3::point([-2.0, -1.0 + off, 0.5]),
+            IVec3::point([1.0, 2.0 + off, 0.5]),
+        );
         assert!(!beyond_root(&c, &d, 0.001, &m));
     }
 

@@ -84,6 +84,45 @@ pub fn dot_of_points(p: [f64; 3], n: [f64; 3]) -> Interval {
     }
 }
 
+/// Enclosure of `c·x` for a float vector `c` and an interval vector `x` (the
+/// preconditioned products `C·[A]` of the statics), in midpoint–radius form:
+/// with `x_k ⊆ m_k ± ρ_k` (`ρ_k` the larger distance from the float midpoint
+/// to a bound, rounded to nearest: the exact one is at most `(1 + 2u)·ρ_k`),
+/// the float `s = Σ c_k·m_k`, `a = Σ |c_k·m_k|` and `r = Σ |c_k|·ρ_k` (each
+/// rounded to nearest), every `c·x` lies within `(r + g·a)·(1 + g)` of `s`,
+/// `g = 2(n + 2)u` (Higham's `γₙ` for the rounding of `s`, `a` and `r`, and
+/// the `ρ_k`'s, with room), plus `2⁻¹⁰⁶⁰` for products that underflow; that
+/// radius and the bounds are rounded outward. Where a bound
+/// is unbounded or something overflows, the interval dot product.
+#[must_use]
+pub fn float_dot(c: &[f64], x: &[Interval]) -> Interval {
+    const UNDERFLOW: f64 = f64::MIN_POSITIVE / 274_877_906_944.0; // 2⁻¹⁰⁶⁰, exact
+    let interval_dot = || {
+        c.iter()
+            .zip(x)
+            .fold(Interval::ZERO, |acc, (&ck, xk)| acc + xk.scale(ck))
+    };
+    if x.iter().any(|v| v.is_empty()) {
+        return Interval::EMPTY;
+    }
+    let (mut s, mut a, mut r) = (0.0, 0.0, 0.0);
+    for (&ck, xk) in c.iter().zip(x) {
+        let m = 0.5 * xk.lo() + 0.5 * xk.hi();
+        let rho = (xk.hi() - m).max(m - xk.lo());
+        let p = ck * m;
+        s += p;
+        a += p.abs();
+        r += ck.abs() * rho;
+    }
+    let g = (2 * (c.len() + 2)) as f64 * (0.5 * f64::EPSILON);
+    let radius = up(up(up(r + up(g * a)) * (1.0 + g)) + UNDERFLOW);
+    if s.is_finite() && radius.is_finite() {
+        Interval::from_bounds_unchecked(down(s - radius), up(s + radius))
+    } else {
+        interval_dot()
+    }
+}
+
 impl Index<usize> for IVec3 {
     type Output = Interval;
     fn index(&self, k: usize) -> &Interval {
@@ -195,6 +234,74 @@ mod tests {
             prop_assert!(hi <= d.hi() && (hi < d.hi() || lo <= 0.0), "{d} vs {hi} + {lo}");
             prop_assert!((d.lo() - hi) <= lo && lo <= (d.hi() - hi), "{d} vs {hi} + {lo}");
         }
+    }
+
+    /// `c·x` as `hi + lo`, as [`double_double_dot`], for any length.
+    fn double_double(c: &[f64], x: &[f64]) -> (f64, f64) {
+        let two_sum = |x: f64, y: f64| {
+            let s = x + y;
+            let z = s - x;
+            (s, (x - (s - z)) + (y - z))
+        };
+        let (mut hi, mut lo) = (0.0, 0.0);
+        for (a, b) in c.iter().zip(x) {
+            let p = a * b;
+            let (s, err) = two_sum(hi, p);
+            hi = s;
+            lo += err + a.mul_add(*b, -p);
+        }
+        two_sum(hi, lo)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(3000))]
+        /// The midpoint–radius enclosure of `c·x` holds the (nearly) exact
+        /// `c·p` of points `p` of `x` (its corners and a random point), with
+        /// mixed magnitudes, cancellation, point and wide intervals, and
+        /// subnormal products.
+        #[test]
+        fn float_dot_encloses_the_exact_values(
+            c in prop::collection::vec(-1e3f64..1e3, 6),
+            mid in prop::collection::vec(-1e3f64..1e3, 6),
+            width in prop::collection::vec(prop_oneof![Just(0.0), 0.0f64..1e-6, 0.0f64..10.0], 6),
+            scale in prop::collection::vec(-320i32..300, 6),
+            t in prop::collection::vec(0.0f64..=1.0, 6),
+            corner in 0u32..64, cancel in any::<bool>(),
+        ) {
+            let c: Vec<f64> = (0..6).map(|k| c[k] * 2f64.powi(scale[k] / 2)).collect();
+            let mut mid: Vec<f64> = (0..6).map(|k| mid[k] * 2f64.powi(scale[k] - scale[k] / 2)).collect();
+            if cancel && c[5] != 0.0 {
+                mid[5] = -(0..5).map(|k| c[k] * mid[k]).sum::<f64>() / c[5];
+            }
+            let x: Vec<Interval> = (0..6)
+                .map(|k| {
+                    let w = width[k] * mid[k].abs().max(1e-300);
+                    Interval::new(mid[k] - w, mid[k] + w)
+                })
+                .collect();
+            let d = float_dot(&c, &x);
+            let inner = |k: usize| (x[k].lo() + t[k] * (x[k].hi() - x[k].lo())).clamp(x[k].lo(), x[k].hi());
+            let corner_point = |k: usize| if corner >> k & 1 == 1 { x[k].hi() } else { x[k].lo() };
+            for p in [(0..6).map(inner).collect::<Vec<f64>>(), (0..6).map(corner_point).collect()] {
+                let (hi, lo) = double_double(&c, &p);
+                prop_assume!(hi.is_finite() && lo.is_finite());
+                prop_assert!(d.lo() <= hi && (d.lo() < hi || lo >= 0.0), "{d} vs {hi} + {lo}");
+                prop_assert!(hi <= d.hi() && (hi < d.hi() || lo <= 0.0), "{d} vs {hi} + {lo}");
+                prop_assert!((d.lo() - hi) <= lo && lo <= (d.hi() - hi), "{d} vs {hi} + {lo}");
+            }
+        }
+    }
+
+    #[test]
+    fn float_dot_of_unbounded_or_overflowing_terms_is_the_interval_dot() {
+        let x = [Interval::new(0.0, f64::INFINITY), Interval::ONE];
+        assert_eq!(float_dot(&[1.0, 2.0], &x).hi(), f64::INFINITY);
+        let d = float_dot(
+            &[1e308, 1e308],
+            &[Interval::point(10.0), Interval::point(-10.0)],
+        );
+        assert!(d.lo() == f64::NEG_INFINITY && d.hi() == f64::INFINITY);
+        assert!(float_dot(&[1.0], &[Interval::EMPTY]).is_empty());
     }
 
     #[test]

@@ -28,7 +28,7 @@
 //! with `|T|` times the columns' widths.
 
 use super::{certificate_dot, icross};
-use crate::interval::{IVec3, Interval};
+use crate::interval::{float_dot, IVec3, Interval};
 use crate::robot::{orientation, position, Robot};
 
 /// The weight term of a residual.
@@ -92,11 +92,7 @@ impl Accumulator<'_> {
             if row.iter().all(|&x| x == 0.0) {
                 continue;
             }
-            let cg = row
-                .iter()
-                .zip(&g)
-                .fold(Interval::ZERO, |acc, (&cr, &gk)| acc + gk.scale(cr));
-            *out += cg * k;
+            *out += float_dot(row, &g) * k;
         }
     }
 }

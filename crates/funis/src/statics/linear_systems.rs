@@ -13,7 +13,7 @@
 //! preconditioned interval Gauss–Seidel iteration on `C·[A]·x = C·[b]`; each
 //! step keeps every solution.
 
-use crate::interval::Interval;
+use crate::interval::{float_dot, Interval};
 use nalgebra::{DMatrix, SVD};
 
 /// Sweeps the SVD may take before it is abandoned: nalgebra's own default
@@ -110,12 +110,15 @@ impl IMatrix {
 /// `C · [A]` for a float matrix `C`.
 fn float_times(c: &DMatrix<f64>, a: &IMatrix) -> IMatrix {
     let mut data = Vec::with_capacity(c.nrows() * a.cols);
+    let columns: Vec<Vec<Interval>> = (0..a.cols)
+        .map(|j| (0..a.rows).map(|k| a.get(k, j)).collect())
+        .collect();
+    let mut row = vec![0.0; a.rows];
     for i in 0..c.nrows() {
-        for j in 0..a.cols {
-            data.push(
-                (0..a.rows).fold(Interval::ZERO, |acc, k| acc + a.get(k, j).scale(c[(i, k)])),
-            );
+        for (k, x) in row.iter_mut().enumerate() {
+            *x = c[(i, k)];
         }
+        data.extend(columns.iter().map(|col| float_dot(&row, col)));
     }
     IMatrix {
         rows: c.nrows(),
@@ -125,8 +128,14 @@ fn float_times(c: &DMatrix<f64>, a: &IMatrix) -> IMatrix {
 }
 
 fn float_times_vec(c: &DMatrix<f64>, v: &[Interval]) -> Vec<Interval> {
+    let mut row = vec![0.0; v.len()];
     (0..c.nrows())
-        .map(|i| (0..v.len()).fold(Interval::ZERO, |acc, k| acc + v[k].scale(c[(i, k)])))
+        .map(|i| {
+            for (k, x) in row.iter_mut().enumerate() {
+                *x = c[(i, k)];
+            }
+            float_dot(&row, v)
+        })
         .collect()
 }
 
