@@ -241,6 +241,10 @@ impl Tableau {
     fn iterate(&mut self) -> Result<(), Failure> {
         let (m, cols) = (self.m, self.cols);
         let mut degenerate = 0;
+        // The basic values, updated along each step (exactly the tableau's
+        // values in exact arithmetic; the ratio test clamps what rounding
+        // puts beyond a bound).
+        let mut xb = self.basic_values();
         for _ in 0..50 * (m + cols) {
             let bland = degenerate > DEGENERATE;
             let d = &self.t[m * cols..];
@@ -264,7 +268,6 @@ impl Tableau {
             let Some(c) = entering else { return Ok(()) };
             let k = self.nonbasic[c];
             let sigma = d[c].signum();
-            let xb = self.basic_values();
             let column_max = (0..m).fold(0.0f64, |a, r| a.max(self.t[r * cols + c].abs()));
             let mut theta = self.hi[k] - self.lo[k];
             let mut leaving: Option<(usize, f64)> = None;
@@ -304,6 +307,10 @@ impl Tableau {
                 return Err(Failure::Unbounded);
             }
             degenerate = if theta <= FEASIBLE { degenerate + 1 } else { 0 };
+            let step = sigma * theta;
+            for (r, x) in xb.iter_mut().enumerate() {
+                *x += self.t[r * cols + c] * step;
+            }
             match leaving {
                 None => {
                     self.value[k] = if sigma > 0.0 { self.hi[k] } else { self.lo[k] };
@@ -312,6 +319,7 @@ impl Tableau {
                     let q = self.basic[r];
                     let hits_upper = self.t[r * cols + c] * sigma > 0.0;
                     self.value[q] = if hits_upper { self.hi[q] } else { self.lo[q] };
+                    xb[r] = self.value[k] + step;
                     self.pivot(r, c);
                     self.basic[r] = k;
                     self.nonbasic[c] = q;
