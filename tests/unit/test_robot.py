@@ -74,7 +74,7 @@ NAN = float("nan")
 def test_non_finite_and_overflowing_poses_are_clean_errors(call) -> None:
     robot = funis.Robot.from_file("examples/cogiro/robot.toml")
     job = funis.Job.from_file("examples/obstacle/pillar.toml")
-    with pytest.raises(funis.InvalidArgumentError, match="finite number|beyond"):
+    with pytest.raises(funis.InvalidArgumentError, match=r"finite number|beyond"):
         call(robot, job)
 
 

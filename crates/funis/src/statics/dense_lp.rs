@@ -357,31 +357,6 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
-    /// The same problem in minilp.
-    fn in_minilp(p: &Problem) -> minilp::Problem {
-        let mut q = minilp::Problem::new(p.direction);
-        let vars: Vec<_> = p
-            .objective
-            .iter()
-            .zip(&p.bounds)
-            .map(|(&c, &b)| q.add_var(c, b))
-            .collect();
-        for (terms, l, u) in &p.rows {
-            let row: Vec<_> = terms.iter().map(|&(j, a)| (vars[j], a)).collect();
-            if l == u {
-                q.add_constraint(row.as_slice(), ComparisonOp::Eq, *l);
-            } else {
-                if l.is_finite() {
-                    q.add_constraint(row.as_slice(), ComparisonOp::Ge, *l);
-                }
-                if u.is_finite() {
-                    q.add_constraint(row.as_slice(), ComparisonOp::Le, *u);
-                }
-            }
-        }
-        q
-    }
-
     fn value_of(p: &Problem, x: &[f64]) -> f64 {
         p.objective.iter().zip(x).map(|(c, v)| c * v).sum()
     }
@@ -436,14 +411,13 @@ mod tests {
                 p.add_constraint(row, op, level);
             }
             let ours = p.solve();
-            let theirs = in_minilp(&p).solve();
+            let theirs = super::super::guarded_lp::solve_with_minilp(&p);
             match (&ours, &theirs) {
                 (Ok(x), Ok(y)) => {
-                    let ours = value_of(&p, &x.0);
-                    let theirs = y.objective();
+                    let (ours, theirs) = (value_of(&p, &x.0), value_of(&p, &y.0));
                     prop_assert!((ours - theirs).abs() <= 1e-7 * (1.0 + theirs.abs()), "{} against {}", ours, theirs);
                 }
-                (Err(Failure::Infeasible), Err(minilp::Error::Infeasible)) => {}
+                (Err(Failure::Infeasible), Err(e)) if e.contains("infeasible") => {}
                 _ => prop_assert!(false, "{:?} against {:?}", ours.map(|_| ()), theirs.map(|_| ())),
             }
         }

@@ -44,7 +44,7 @@ pub(crate) fn solve_or_say(lp: &Problem) -> Result<Solution, String> {
 }
 
 /// `lp` solved by minilp, its panics caught.
-fn solve_with_minilp(lp: &Problem) -> Result<Solution, String> {
+pub(super) fn solve_with_minilp(lp: &Problem) -> Result<Solution, String> {
     QUIET_HOOK.call_once(|| {
         let previous = panic::take_hook();
         panic::set_hook(Box::new(move |info| {
