@@ -197,7 +197,8 @@ proptest! {
         };
         let r = x.scale(k);
         let q = x * Interval::point(k);
-        prop_assert!(r.lo().to_bits() == q.lo().to_bits() && r.hi().to_bits() == q.hi().to_bits(), "{x} × {k:e}: {r} against {q}");
+        // Equal bounds (a zero bound may differ in sign: min(−0, 0) is either).
+        prop_assert!(r.lo() == q.lo() && r.hi() == q.hi(), "{x} × {k:e}: {r} against {q}");
         let v = p.clamp(x.lo(), x.hi()) * k;
         if x.contains(p) {
             prop_assert!(r.contains(v), "{v:e} not in {r}");

@@ -14,8 +14,9 @@
 //!
 //! * **inside** — a float guide at the centre finds `T̂` with `W*·T̂ = 0` and
 //!   `0 < t ≤ T̂ ≤ 1`: with seven or eight columns the kernel's rows
-//!   (`crate::statics::kernel_guess`), then, or else, an LP; the interval system of six pivoted columns with the
-//!   others fixed at `T̂_N` is enclosed: a positive enclosure proves, for
+//!   (`crate::statics::kernel_guess`), then, or else, an LP; the interval
+//!   system of six pivoted columns with the others fixed at `T̂_N` is
+//!   enclosed: a positive enclosure proves, for
 //!   every pose and parameter value, a regular 6 × 6 block (rank 6) and a
 //!   positive kernel vector. Its centred form (the correction of the six
 //!   entries from the mean-value form of the residual in the pose and every

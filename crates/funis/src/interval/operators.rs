@@ -105,16 +105,20 @@ impl Interval {
         if self.is_empty() || !(k.is_finite() && self.lo.is_finite() && self.hi.is_finite()) {
             return self * Interval::point(k);
         }
-        if k >= 0.0 {
-            Interval {
-                lo: prod_down(self.lo, k),
-                hi: prod_up(self.hi, k),
-            }
+        // A bound of known sign is not rounded past zero (as in the product).
+        let (lo, hi) = if k >= 0.0 {
+            (prod_down(self.lo, k), prod_up(self.hi, k))
         } else {
-            Interval {
-                lo: prod_down(self.hi, k),
-                hi: prod_up(self.lo, k),
-            }
+            (prod_down(self.hi, k), prod_up(self.lo, k))
+        };
+        let (nonnegative, nonpositive) = if k >= 0.0 {
+            (self.lo >= 0.0, self.hi <= 0.0)
+        } else {
+            (self.hi <= 0.0, self.lo >= 0.0)
+        };
+        Interval {
+            lo: if nonnegative { lo.max(0.0) } else { lo },
+            hi: if nonpositive { hi.min(0.0) } else { hi },
         }
     }
 }
