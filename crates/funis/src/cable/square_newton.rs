@@ -52,7 +52,7 @@ use super::box_system::{BoxCable, BoxSystem};
 use super::enclosure::CatenaryBox;
 use super::inverse_geometrico_static;
 use super::weak_configurations::{enclose_cable, CableEnclosure, CableRole};
-use crate::interval::{IVec3, Interval};
+use crate::interval::{interval_dot, IVec3, Interval};
 use crate::robot::Robot;
 use crate::statics::{centred_residual, enclose_solutions_hbr, IMatrix, WeightTerm};
 use nalgebra::{Matrix2, Matrix6};
@@ -196,13 +196,6 @@ fn inverse2(m: [[f64; 2]; 2]) -> Option<[[f64; 2]; 2]> {
     Some([[inv[(0, 0)], inv[(0, 1)]], [inv[(1, 0)], inv[(1, 1)]]])
 }
 
-/// `Σ_j row_j·x_j` in interval arithmetic (a float row, interval entries).
-fn dot(row: &[f64], x: &[Interval]) -> Interval {
-    row.iter()
-        .zip(x)
-        .fold(Interval::ZERO, |acc, (&r, &xi)| acc + xi.scale(r))
-}
-
 /// One Krawczyk step `K = û − C·g + (I − C·J)·(X − û)` in `n` unknowns,
 /// `cg` the enclosure of `C·g(û)` over the box.
 fn krawczyk(
@@ -269,12 +262,12 @@ fn solve_cable(c: &BoxCable, t: Interval, start: [Interval; 2]) -> Option<CableS
         ];
         Some([0, 1].map(|k| {
             let row = &pre[k];
-            let centred = terms
-                .iter()
-                .fold(Interval::ZERO, |acc, (g, off)| acc + dot(row, g) * *off);
-            let both = dot(row, &natural).intersect(centred);
+            let centred = terms.iter().fold(Interval::ZERO, |acc, (g, off)| {
+                acc + interval_dot(row, g) * *off
+            });
+            let both = interval_dot(row, &natural).intersect(centred);
             if both.is_empty() {
-                dot(row, &natural)
+                interval_dot(row, &natural)
             } else {
                 both
             }
@@ -535,7 +528,7 @@ fn contract(
                 })
             })
             .collect();
-        (0..6).map(|r| dot(&c[r], &rest)).collect()
+        (0..6).map(|r| interval_dot(&c[r], &rest)).collect()
     };
     for _ in 0..STEPS {
         let centre: Vec<f64> = (0..m)

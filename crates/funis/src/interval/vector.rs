@@ -97,11 +97,6 @@ pub fn dot_of_points(p: [f64; 3], n: [f64; 3]) -> Interval {
 #[must_use]
 pub fn float_dot(c: &[f64], x: &[Interval]) -> Interval {
     const UNDERFLOW: f64 = f64::MIN_POSITIVE / 274_877_906_944.0; // 2⁻¹⁰⁶⁰, exact
-    let interval_dot = || {
-        c.iter()
-            .zip(x)
-            .fold(Interval::ZERO, |acc, (&ck, xk)| acc + xk.scale(ck))
-    };
     if x.iter().any(|v| v.is_empty()) {
         return Interval::EMPTY;
     }
@@ -119,8 +114,18 @@ pub fn float_dot(c: &[f64], x: &[Interval]) -> Interval {
     if s.is_finite() && radius.is_finite() {
         Interval::from_bounds_unchecked(down(s - radius), up(s + radius))
     } else {
-        interval_dot()
+        interval_dot(c, x)
     }
+}
+
+/// `c·x` for a float vector `c` and an interval vector `x` in interval
+/// arithmetic, term by term (where [`float_dot`]'s bound does not apply, and
+/// where each term's enclosure matters, as in a Krawczyk step).
+#[must_use]
+pub fn interval_dot(c: &[f64], x: &[Interval]) -> Interval {
+    c.iter()
+        .zip(x)
+        .fold(Interval::ZERO, |acc, (&ck, xk)| acc + xk.scale(ck))
 }
 
 impl Index<usize> for IVec3 {
