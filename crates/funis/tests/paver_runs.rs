@@ -350,3 +350,47 @@ fn a_run_stopped_by_its_budget_has_decided_boxes_all_around() {
         assert!(inside_ring.count() > 10, "quadrant ({sx}, {sy})");
     }
 }
+
+/// The ring, decided only in a box's last chance.
+struct LastRing(Ring);
+
+impl funis::solver::Constraint for LastRing {
+    fn name(&self) -> &str {
+        "last ring"
+    }
+    fn evaluate(&self, _: &mut [Interval]) -> funis::solver::Verdict {
+        funis::solver::Verdict::Undetermined
+    }
+    fn evaluate_last(&self, b: &[Interval]) -> funis::solver::Verdict {
+        self.0.evaluate(&mut b.to_vec())
+    }
+}
+
+#[test]
+fn the_last_chance_decides_the_boxes_that_are_not_bisected() {
+    use funis::constraints::Conjunction;
+    use funis::solver::{evaluate_unsplit, Constraint, Verdict};
+    // Every box is bisected down to ε (65 536 of them).
+    let eps = 1.0 / 64.0;
+    let last = LastRing(Ring(Default::default()));
+    let paving = pave(
+        &Problem::new(vec![&last]),
+        &PaveSettings::new(vec![eps; 2]),
+        square(),
+        &mut |_| true,
+    );
+    let at_eps = |b: &IntervalBox| b.0.iter().all(|x| x.width() <= eps * (1.0 + 1e-9));
+    assert!(!paving.inside.is_empty() && !paving.outside.is_empty());
+    assert!(paving.inside.iter().all(at_eps));
+    assert!(paving.outside.iter().all(|o| at_eps(&o.region)));
+    // Called once per box at ε, on no larger one.
+    let leaves = paving.inside.len() + paving.outside.len() + paving.undetermined.len();
+    assert_eq!(last.0 .0.into_inner() as usize, leaves);
+    // Through a conjunction, and for a point (grid mode).
+    let both = Conjunction::new(vec![Box::new(LastRing(Ring(Default::default())))]);
+    let mut on_ring = [Interval::point(0.0), Interval::point(0.97)];
+    assert_eq!(both.evaluate(&mut on_ring.clone()), Verdict::Undetermined);
+    assert_eq!(evaluate_unsplit(&both, &mut on_ring), Verdict::Inside);
+    assert_eq!(both.evaluate_last(&[Interval::point(0.0); 2]), Verdict::Outside);
+    assert_eq!(both.evaluate_last(&square().0), Verdict::Undetermined);
+}

@@ -222,6 +222,43 @@ fn wfw_paving_of_ipanema2_with_a_full_wrench_box_is_sound() {
 }
 
 #[test]
+fn wfw_last_chance_of_cogiro_holds_at_sampled_points() {
+    // ε-boxes of CoGiRo's wfw job at the frame's low corner, where Rohn's
+    // systems for the whole wrench box leave them undetermined and the
+    // vertices one by one, with tensions affine in the pose for some, prove
+    // them (`evaluate_last`). Every wrench vertex is balanced at points
+    // drawn in them, for robots drawn within the tolerances.
+    use funis::constraints::WrenchFeasible;
+    use funis::solver::{Constraint, Verdict};
+    let robot = cogiro_with_tolerances();
+    let half = [50.0, 50.0, 50.0, 10.0, 10.0, 10.0];
+    let wfw = WrenchFeasible::new(&robot, half.map(|h| Interval::new(-h, h)));
+    let turn = 0.5f64.to_radians();
+    let mut rng = Rng(47);
+    let mut proven = 0;
+    for k in 0..8 {
+        let y = -2.5 + f64::from(k) * 0.078125;
+        let mut region = common::position_box((-4.0, -3.9375), (y, y + 0.078125), (1.0, 1.0625));
+        for r in &mut region.0[3..] {
+            *r = Interval::new(-turn, turn);
+        }
+        if wfw.evaluate(&mut region.0.clone()) != Verdict::Undetermined
+            || wfw.evaluate_last(&region.0) != Verdict::Inside
+        {
+            continue;
+        }
+        proven += 1;
+        for _ in 0..20 {
+            let r = point_robot(&robot, &mut rng);
+            let p = rng.in_box(&region);
+            let pose = std::array::from_fn(|i| p[i]);
+            assert!(balances_every_vertex(&r, pose, half), "box {region:?} at {pose:?}");
+        }
+    }
+    assert!(proven > 0);
+}
+
+#[test]
 fn wfw_paving_of_ipanema2_is_sound() {
     use funis::constraints::WrenchFeasible;
     let robot = read_robot(&example("ipanema2/robot.toml")).unwrap();

@@ -5,7 +5,7 @@ use super::AnalysisError;
 use crate::constraints::{Conjunction, ConstraintSpec};
 use crate::interval::Interval;
 use crate::robot::Robot;
-use crate::solver::{Constraint, Verdict};
+use crate::solver::{evaluate_unsplit, Verdict};
 use rayon::prelude::*;
 
 /// The verdict of the conjunction of `constraints` at each float pose
@@ -31,7 +31,7 @@ pub fn evaluate_poses(
     );
     Ok(poses
         .par_iter()
-        .map(|pose| conjunction.evaluate(&mut pose.map(Interval::point)))
+        .map(|pose| evaluate_unsplit(&conjunction, &mut pose.map(Interval::point)))
         .collect())
 }
 
@@ -52,7 +52,7 @@ pub fn explain_pose(
         .map(|c| {
             let built = c.build(robot)?;
             let mut region: Vec<Interval> = pose.iter().map(|&x| Interval::point(x)).collect();
-            let verdict = built.evaluate(&mut region);
+            let verdict = evaluate_unsplit(built.as_ref(), &mut region);
             let culprit = match verdict {
                 Verdict::Inside => None,
                 _ => built.culprit(&region),

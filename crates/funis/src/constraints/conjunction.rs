@@ -3,7 +3,7 @@
 //! turn (cheapest first).
 
 use crate::interval::Interval;
-use crate::solver::{Constraint, Verdict};
+use crate::solver::{evaluate_unsplit, Constraint, Verdict};
 
 /// Every constraint of `parts` at once.
 pub struct Conjunction {
@@ -37,6 +37,21 @@ impl Constraint for Conjunction {
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
         // Lazily: the parts after an outside one are not evaluated.
         Verdict::all(self.parts.iter().map(|c| c.evaluate(region)))
+    }
+
+    /// Each part to the end (its `evaluate`, then its last chance), on a
+    /// copy of the box: inside only if no part contracted it, since the
+    /// slices a part removes are not recorded here.
+    fn evaluate_last(&self, region: &[Interval]) -> Verdict {
+        let mut copy = region.to_vec();
+        match Verdict::all(
+            self.parts
+                .iter()
+                .map(|c| evaluate_unsplit(c.as_ref(), &mut copy)),
+        ) {
+            Verdict::Inside if copy != region => Verdict::Undetermined,
+            verdict => verdict,
+        }
     }
 
     fn culprit(&self, region: &[Interval]) -> Option<String> {

@@ -20,22 +20,24 @@
 //!   every pose and parameter value, a regular 6 × 6 block (rank 6) and a
 //!   positive kernel vector. Its centred form (the correction of the six
 //!   entries from the mean-value form of the residual in the pose and every
-//!   tolerance, `crate::statics::verify_centred_within`) comes next. With
+//!   tolerance, `crate::statics::verify_centred_within`) comes next, except
+//!   where the sloped check below applies. With
 //!   eight columns or more, the multipliers are then fitted affine in the
 //!   pose over the box's centre and corners (at most three moving pose
 //!   coordinates) and proven by the same centred form
 //!   (`crate::statics::sloped_check`): on IPAnema 2's WCW at ε = 0.1 m this
-//!   took the undetermined volume from 16.4 % to 5.1 %. If those enclosures
-//!   are too wide, Rohn's vertex systems of `W*·T = 0, T ≥ 1`
-//!   ([`strongly_feasible`]) prove the kernel
-//!   vector, and the rank condition of eq. 5.11 ([`has_full_column_rank`] on
-//!   `W*ᵀ`) the rank;
+//!   took the undetermined volume from 16.4 % to 5.1 %. In a box's last
+//!   chance (at ε, [`Constraint::evaluate_last`]): the centred check where
+//!   the sloped one applies, then Rohn's vertex systems of `W*·T = 0, T ≥ 1`
+//!   ([`strongly_feasible`]) prove the kernel vector, and the rank condition
+//!   of eq. 5.11 ([`has_full_column_rank`] on `W*ᵀ`) the rank;
 //! * **outside** — a float LP finds `y` with `W*ᵀy > 0` (largest margin);
 //!   checked over the box in interval arithmetic, it puts every column in an
 //!   open half-space, so no positive kernel vector exists (Gordan's
 //!   alternative); each `y·c_i` by its centred form where the natural one is
-//!   not enough; then one `y` fitted to the box's centre and corners (where
-//!   the columns turn across the box). Neither is looked for when the
+//!   not enough; then, in the box's last chance, one `y` fitted to the
+//!   box's centre and corners (where the columns turn across the box).
+//!   Neither is looked for when the
 //!   midpoints' LP finds a kernel vector with every entry above 10⁻³; no
 //!   interior LP is solved when the kernel's rows show that the midpoints
 //!   have no positive kernel vector. With
@@ -52,10 +54,11 @@ use crate::interval::{IVec3, Interval};
 use crate::robot::{orientation, Robot};
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
-    certificate_dot, column_dot, farkas_vector, farkas_vector_over, fitting_poses,
-    has_full_column_rank, icross, interior_solution, is_point_mass, kernel_guess, sloped_check,
-    star_wrench_matrix, strongly_feasible, verify_centred_within, verify_interior, IMatrix,
-    KernelGuess, PointSystem, ResidualOf, SlopedScale, WeightTerm,
+    certificate_dot, column_dot, farkas_vector, farkas_vector_over, fits_at_corners, fitting_poses,
+    has_full_column_rank, icross, interior_solution, is_point_mass, kernel_guess,
+    nominal_star_matrix, sloped_check, star_wrench_matrix, strongly_feasible,
+    verify_centred_within, verify_interior, weight_wrench, IMatrix, KernelGuess, PointSystem,
+    ResidualOf, SlopedScale, WeightTerm, BASIS_WEIGHTS, MAX_FITTED_COORDINATES,
 };
 use nalgebra::DMatrix;
 
@@ -124,15 +127,27 @@ impl WrenchClosure {
 
     /// The float columns at a point pose (nominal parameters).
     fn columns_at(&self, p: &[f64; 6]) -> DMatrix<f64> {
-        let pose: Vec<Interval> = p.iter().map(|&x| Interval::point(x)).collect();
-        let c = self.columns(&pose);
-        DMatrix::from_fn(6, c.len(), |k, i| c[i][k].mid())
+        let w = nominal_star_matrix(&self.robot, p);
+        if !self.with_weight {
+            return w;
+        }
+        // The weight's column `[g; QG × g]` (unit mass).
+        let column = weight_wrench(
+            1.0,
+            self.robot.platform.centre_of_mass.mid(),
+            self.robot.gravity.mid(),
+            *p,
+        );
+        let m = self.robot.n_cables();
+        let mut out = w.insert_column(m, 0.0);
+        out.column_mut(m).copy_from(&column);
+        out
     }
 
     /// The float systems `W*·T = 0` at the box's fitting poses (its centre
     /// and corners, [`fitting_poses`]), if it has some.
     fn fitted_systems(&self, region: &[Interval]) -> Option<Vec<PointSystem>> {
-        let poses = fitting_poses(region)?;
+        let poses = fitting_poses(region, MAX_FITTED_COORDINATES)?;
         let system = |pose: [f64; 6]| PointSystem {
             pose,
             w: self.columns_at(&pose),
@@ -150,6 +165,7 @@ impl WrenchClosure {
         mid: &DMatrix<f64>,
         t_hat: &[f64],
         at: &[PointSystem],
+        bases: &[f64],
     ) -> bool {
         let m = columns.len();
         let positive = |t: &[Interval]| t.iter().all(|x| x.lo() > 0.0);
@@ -161,6 +177,7 @@ impl WrenchClosure {
             per_unit: &vec![1.0; m],
             cap: 1.0,
             min_margin: MIN_MARGIN,
+            bases,
         };
         sloped_check(
             of,
@@ -175,20 +192,19 @@ impl WrenchClosure {
     }
 }
 
-impl Constraint for WrenchClosure {
-    fn name(&self) -> &str {
-        if self.with_weight {
-            "secw"
-        } else {
-            "wcw"
-        }
-    }
+/// Which tests [`WrenchClosure::decide`] runs: those of every evaluation,
+/// or those of a box's last chance.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Stage {
+    Every,
+    Last,
+}
 
-    fn cost(&self) -> u32 {
-        10
-    }
-
-    fn evaluate(&self, region: &mut [Interval]) -> Verdict {
+impl WrenchClosure {
+    /// The tests of `stage` on `region`.
+    fn decide(&self, region: &[Interval], stage: Stage) -> Verdict {
+        let every = stage == Stage::Every;
+        let last = stage == Stage::Last;
         let columns = self.columns(region);
         let m = columns.len();
         if m <= 6 || self.point_mass {
@@ -204,12 +220,31 @@ impl Constraint for WrenchClosure {
                 .get_or_init(|| self.fitted_systems(region))
                 .as_deref()
         };
+        // Where the sloped check applies (eight columns or more, at most
+        // three moving pose coordinates: with seven the multipliers are the
+        // kernel up to a scale, which changes no sign) it runs on every
+        // evaluation, and the checks with fixed multipliers, Jansson's and
+        // the centred one, only in the box's last chance: on IPAnema 2's WCW
+        // Jansson's decided none of 40 000 boxes, for 15 % of the time, and
+        // the centred one 368, for 18 %. Elsewhere both run on every
+        // evaluation. Rohn's vertex systems and the rank (IPAnema 2: 470 of
+        // 29 000 boxes, 9 % of the time) are left to the last chance.
+        let sloped_fits = m >= 8 && fits_at_corners(region, MAX_FITTED_COORDINATES);
+        let fixed_now = if sloped_fits { last } else { every };
+        // The first basis of the sloped check on every evaluation, the
+        // others in the last chance (on IPAnema 2's WCW the first decides
+        // 89 % of what the three decide).
+        let sloped_bases = if every {
+            &BASIS_WEIGHTS[..1]
+        } else {
+            &BASIS_WEIGHTS[1..]
+        };
         // The kernel's float guide first (no LP for seven or eight columns):
         // a positive kernel vector it finds is verified as the LP's would be;
         // where it fails, the LP's more centred one is tried with the rest.
         let guess = kernel_guess(&mid);
         if let KernelGuess::Positive(t) = &guess {
-            if verify_interior(&columns, &[Interval::ZERO; 6], &mid, t) {
+            if fixed_now && verify_interior(&columns, &[Interval::ZERO; 6], &mid, t) {
                 return Verdict::Inside;
             }
         }
@@ -231,7 +266,7 @@ impl Constraint for WrenchClosure {
                 applied: [Interval::ZERO; 6],
             };
             let positive = vec![(0.0, f64::INFINITY); m];
-            if verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat) {
+            if fixed_now && verify_interior(&columns, &[Interval::ZERO; 6], &mid, &t_hat) {
                 return Verdict::Inside;
             }
             // Columns known to rounding (a point pose of a robot without
@@ -243,36 +278,31 @@ impl Constraint for WrenchClosure {
                 .iter()
                 .flatten()
                 .all(|x| x.width() <= NARROW * (1.0 + x.mag()));
-            // (The centred check comes before the sloped one although on
-            // IPAnema 2's WCW the sloped one decides nearly every box it
-            // does, 470 of 12 000 not, and it costs 12 % of the time there:
-            // it is the cheaper, and the only one of the two for boxes with
-            // more than three moving pose coordinates.)
             if !narrow
-                && (verify_centred_within(
-                    &of,
-                    &columns,
-                    &[Interval::ZERO; 6],
-                    &mid,
-                    &t_hat,
-                    &positive,
-                )
-                // With a kernel of one dimension (seven columns) the
-                // multipliers are that kernel, up to a scale, which changes
-                // no sign: nothing to fit.
-                || (m >= 8
-                    && fitted_systems().is_some_and(|at| {
-                        Self::sloped_kernel(&of, &columns, &mid, &t_hat, at)
-                    }))
-                || strongly_feasible(
-                    &columns,
-                    &[Interval::ZERO; 6],
-                    &vec![(1.0, f64::INFINITY); m],
-                ) && has_full_column_rank(&IMatrix::new(
-                    m,
-                    6,
-                    columns.iter().flatten().copied().collect(),
-                )))
+                && ((fixed_now
+                    && verify_centred_within(
+                        &of,
+                        &columns,
+                        &[Interval::ZERO; 6],
+                        &mid,
+                        &t_hat,
+                        &positive,
+                    ))
+                    || (sloped_fits
+                        && fitted_systems().is_some_and(|at| {
+                            Self::sloped_kernel(&of, &columns, &mid, &t_hat, at, sloped_bases)
+                        }))
+                    || (last
+                        && strongly_feasible(
+                            &columns,
+                            &[Interval::ZERO; 6],
+                            &vec![(1.0, f64::INFINITY); m],
+                        )
+                        && has_full_column_rank(&IMatrix::new(
+                            m,
+                            6,
+                            columns.iter().flatten().copied().collect(),
+                        ))))
             {
                 return Verdict::Inside;
             }
@@ -289,12 +319,39 @@ impl Constraint for WrenchClosure {
             let systems: Vec<_> = at.iter().map(|s| (&s.w, &s.b[..])).collect();
             farkas_vector_over(&systems, false)
         };
-        if farkas_vector(&mid, &zero, false).is_some_and(|y| self.separates(region, &columns, &y))
-            || corner_farkas().is_some_and(|y| self.separates(region, &columns, &y))
+        if (every
+            && farkas_vector(&mid, &zero, false)
+                .is_some_and(|y| self.separates(region, &columns, &y)))
+            || (last && corner_farkas().is_some_and(|y| self.separates(region, &columns, &y)))
         {
             return Verdict::Outside;
         }
         Verdict::Undetermined
+    }
+}
+
+impl Constraint for WrenchClosure {
+    fn name(&self) -> &str {
+        if self.with_weight {
+            "secw"
+        } else {
+            "wcw"
+        }
+    }
+
+    fn cost(&self) -> u32 {
+        10
+    }
+
+    fn evaluate(&self, region: &mut [Interval]) -> Verdict {
+        self.decide(region, Stage::Every)
+    }
+
+    /// The tests that seldom decide a box its halves would not: the centred
+    /// check with fixed multipliers, Rohn's vertex systems and the Farkas
+    /// vector fitted to the corners.
+    fn evaluate_last(&self, region: &[Interval]) -> Verdict {
+        self.decide(region, Stage::Last)
     }
 
     fn culprit(&self, _region: &[Interval]) -> Option<String> {

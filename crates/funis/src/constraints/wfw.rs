@@ -24,14 +24,21 @@
 //!   older tests below decided no further box with six cables, at 2–3× the
 //!   time, so they run for redundant robots only;
 //! * **feasible everywhere** (more than six cables) — with fewer than 2⁶
-//!   vertices, a float LP at the
-//!   centre finds `T̂` with the largest margin inside the limits for each;
-//!   six pivoted columns are solved for with the others fixed at `T̂_N`
-//!   ([`enclose_solutions`]); enclosures within the narrowest limits prove a
-//!   solution for every pose and parameter value of the box. Otherwise, or
-//!   if that fails, Rohn's 2⁶ vertex systems of `[W*]·T = −[w_weight] − W`
+//!   vertices, each vertex on its own: float tensions at the centre (moved
+//!   affinely with the wrench from the centre's, else a float LP with the
+//!   largest margin inside the limits); six pivoted columns are solved for
+//!   with the others fixed at `T̂_N` ([`enclose_solutions`]) and by the
+//!   centred form; enclosures within the narrowest limits prove a solution
+//!   for every pose and parameter value of the box. Otherwise, or if that
+//!   fails, Rohn's 2⁶ vertex systems of `[W*]·T = −[w_weight] − W`
 //!   ([`strongly_feasible`]) decide for the whole wrench box at once (exact
 //!   for the interval system);
+//! * **a box's last chance** (at ε, [`Constraint::evaluate_last`]): the 2⁶
+//!   vertices one by one as above, and for a vertex these do not prove, the
+//!   non-basic tensions affine in the pose, fitted at the box's centre and
+//!   its 2⁶ corners ([`sloped_check`]). On CoGiRo's wfw job this decides
+//!   the 0.05 % of the volume Rohn's systems left undetermined (the job
+//!   becomes valid);
 //! * **infeasible everywhere** — a float LP finds `y` maximising
 //!   `y·b − Σ_i max(T_min,i·(y·c_i), T_max,i·(y·c_i))`; a positive value of this
 //!   quantity, evaluated over the box in interval arithmetic with the widest
@@ -54,10 +61,20 @@ use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
     bounded_farkas, centred_solution, centred_tensions, certificate_dot, column_dot, column_length,
-    first_unproven_vertex, is_point_mass, square_solution, tension_margin, verify_centred_within,
-    verify_interior_within, weight_dot, BoxStatics, ResidualOf, WeightTerm,
+    first_unproven_vertex, fitting_poses, is_point_mass, nominal_star_matrix,
+    nominal_weight_wrench, pseudo_inverse, sloped_check, square_solution, tension_margin,
+    verify_centred_within, verify_interior_within, weight_dot, BoxStatics, PointSystem, ResidualOf,
+    SlopedScale, WeightTerm, BASIS_WEIGHTS,
 };
 use nalgebra::DMatrix;
+
+/// The largest margin (N/m of star tension) a sloped guess seeks: beyond,
+/// no check gains.
+const MAX_MARGIN: f64 = 1e6;
+
+/// Relative singular values below which the midpoint matrix's
+/// pseudo-inverse treats them as zero (a float guide only).
+const PSEUDO_INVERSE_EPS: f64 = 1e-12;
 
 /// `(lo, hi)` limits of each `T_i`.
 type Limits = Vec<(f64, f64)>;
@@ -217,6 +234,185 @@ impl WrenchFeasible {
         false
     }
 
+    /// Whether each vertex of the applied wrench box (of `vertices`) is
+    /// balanced over the box within the `narrow` limits. The float tensions
+    /// tried for a vertex `v`: with more than six cables, first the centre's
+    /// moved affinely with the wrench, `T̂(v) = T̂(ŵ) − M⁺·(v − ŵ)` (`M⁺` the
+    /// midpoint matrix's pseudo-inverse; no LP per vertex) where they are
+    /// within the limits, then the vertex's own
+    /// ([`WrenchFeasible::vertex_guess`]); with `sloped` (a box's last
+    /// chance), then tensions affine in the pose
+    /// ([`WrenchFeasible::vertex_sloped`]).
+    fn every_vertex(
+        &self,
+        region: &[Interval],
+        statics: &BoxStatics,
+        narrow: &[(f64, f64)],
+        vertices: &[[f64; 6]],
+        sloped: bool,
+    ) -> bool {
+        let centre: [f64; 6] = std::array::from_fn(|k| self.wrench[k].mid());
+        let redundant = statics.columns.len() > 6;
+        let t_centre = redundant
+            .then(|| self.vertex_guess(statics, narrow, &centre))
+            .flatten();
+        let inverse = t_centre
+            .as_ref()
+            .and_then(|_| pseudo_inverse(statics.mid.clone(), PSEUDO_INVERSE_EPS));
+        let affine = |v: &[f64; 6]| -> Option<Vec<f64>> {
+            let (t_c, inverse) = (t_centre.as_ref()?, inverse.as_ref()?);
+            let t: Vec<f64> = (0..t_c.len())
+                .map(|i| {
+                    t_c[i]
+                        - (0..6)
+                            .map(|k| inverse[(i, k)] * (v[k] - centre[k]))
+                            .sum::<f64>()
+                })
+                .collect();
+            t.iter()
+                .zip(narrow)
+                .all(|(t, l)| l.0 < *t && *t < l.1)
+                .then_some(t)
+        };
+        vertices.iter().all(|v| {
+            affine(v).is_some_and(|t| self.vertex_proven(region, statics, narrow, v, &t))
+                || self.vertices_inside(region, statics, narrow, &[*v])
+                || (sloped && self.vertex_sloped(region, statics, narrow, v))
+        })
+    }
+
+    /// Whether each vertex of the applied wrench box (of `vertices`) is
+    /// balanced over the box within the `narrow` limits, by tensions proven
+    /// from its own centre's solution ([`WrenchFeasible::vertex_guess`]).
+    fn vertices_inside(
+        &self,
+        region: &[Interval],
+        statics: &BoxStatics,
+        narrow: &[(f64, f64)],
+        vertices: &[[f64; 6]],
+    ) -> bool {
+        vertices.iter().all(|v| {
+            self.vertex_guess(statics, narrow, v)
+                .is_some_and(|t| self.vertex_proven(region, statics, narrow, v, &t))
+        })
+    }
+
+    /// Float tensions balancing the wrench vertex `v` at the box's centre
+    /// (midpoint matrix) within the `narrow` limits: the unique ones with six
+    /// cables, the LP's most centred ones with more.
+    fn vertex_guess(
+        &self,
+        statics: &BoxStatics,
+        narrow: &[(f64, f64)],
+        v: &[f64; 6],
+    ) -> Option<Vec<f64>> {
+        let b: Vec<f64> = (0..6).map(|k| -(statics.weight[k].mid() + v[k])).collect();
+        if statics.columns.len() > 6 {
+            centred_solution(&statics.mid, &b, narrow)
+        } else {
+            square_solution(&statics.mid, &b)
+        }
+    }
+
+    /// Whether the wrench vertex `v` is balanced over the box within the
+    /// `narrow` limits, by tensions proven from the float guess `t`: the
+    /// Jansson check (more than six cables), then the centred one.
+    fn vertex_proven(
+        &self,
+        region: &[Interval],
+        statics: &BoxStatics,
+        narrow: &[(f64, f64)],
+        v: &[f64; 6],
+        t: &[f64],
+    ) -> bool {
+        let BoxStatics {
+            columns,
+            weight,
+            mid,
+        } = statics;
+        let rhs: [Interval; 6] = std::array::from_fn(|k| -(weight[k] + Interval::point(v[k])));
+        let of = ResidualOf {
+            robot: &self.robot,
+            region,
+            weight: WeightTerm::Weight,
+            applied: v.map(Interval::point),
+        };
+        (columns.len() > 6 && verify_interior_within(columns, &rhs, mid, t, narrow))
+            || verify_centred_within(&of, columns, &rhs, mid, t, narrow)
+    }
+
+    /// The float systems of the wrench vertex `v` at the centre and the
+    /// corners of the box ([`fitting_poses`], every coordinate), every
+    /// tolerance at its nominal value: `W(p)·T = −w_weight(p) − v`.
+    fn corner_systems(&self, region: &[Interval], v: &[f64; 6]) -> Option<Vec<PointSystem>> {
+        let poses = fitting_poses(region, 6)?;
+        Some(
+            poses
+                .into_iter()
+                .map(|pose| {
+                    let weight = nominal_weight_wrench(&self.robot, pose);
+                    PointSystem {
+                        pose,
+                        w: nominal_star_matrix(&self.robot, &pose),
+                        b: (0..6).map(|k| -(weight[k] + v[k])).collect(),
+                    }
+                })
+                .collect(),
+        )
+    }
+
+    /// The centred check of the wrench vertex `v` with the non-basic
+    /// tensions affine in the pose ([`sloped_check`]), fitted at the box's
+    /// centre and corners ([`WrenchFeasible::corner_systems`]).
+    fn vertex_sloped(
+        &self,
+        region: &[Interval],
+        statics: &BoxStatics,
+        narrow: &[(f64, f64)],
+        v: &[f64; 6],
+    ) -> bool {
+        let rhs: [Interval; 6] =
+            std::array::from_fn(|k| -(statics.weight[k] + Interval::point(v[k])));
+        let Some(t_hat) = self.vertex_guess(statics, narrow, v) else {
+            return false;
+        };
+        let Some(at) = self.corner_systems(region, v) else {
+            return false;
+        };
+        let of = ResidualOf {
+            robot: &self.robot,
+            region,
+            weight: WeightTerm::Weight,
+            applied: v.map(Interval::point),
+        };
+        let scale = SlopedScale {
+            limits: narrow,
+            per_unit: &vec![1.0; narrow.len()],
+            cap: narrow
+                .iter()
+                .map(|l| l.1 - l.0)
+                .fold(f64::INFINITY, f64::min)
+                .min(MAX_MARGIN),
+            min_margin: 0.0,
+            bases: &BASIS_WEIGHTS,
+        };
+        let within = |t: &[Interval]| {
+            t.iter()
+                .zip(narrow)
+                .all(|(t, &(lo, hi))| lo < t.lo() && t.hi() < hi)
+        };
+        sloped_check(
+            &of,
+            &statics.columns,
+            &rhs,
+            &statics.mid,
+            &t_hat,
+            &at,
+            &scale,
+            within,
+        )
+    }
+
     /// The distinct vertices of the applied wrench box.
     fn vertices(&self) -> Vec<[f64; 6]> {
         let mut out: Vec<[f64; 6]> = vec![[0.0; 6]];
@@ -298,18 +494,41 @@ impl Constraint for WrenchFeasible {
         Some(whole.max(per_vertex))
     }
 
+    /// Every wrench vertex one by one where there are 2⁶ of them, too many
+    /// for [`Constraint::evaluate`] (an LP each with more than six cables):
+    /// on CoGiRo's wfw job, where Rohn's systems for the whole wrench box
+    /// leave 0.05 % of the volume undetermined, that is 120 boxes at ε.
+    fn evaluate_last(&self, region: &[Interval]) -> Verdict {
+        let vertices = self.vertices();
+        if self.unbalanced_moments || self.robot.n_cables() < 6 || vertices.len() < 1 << 6 {
+            return Verdict::Undetermined;
+        }
+        let statics = BoxStatics::new(&self.robot, region);
+        let (narrow, _) = self.limits(&statics.columns);
+        if narrow.iter().any(|l| l.0 >= l.1) {
+            return Verdict::Undetermined;
+        }
+        let inside = self.every_vertex(region, &statics, &narrow, &vertices, true);
+        if inside {
+            Verdict::Inside
+        } else {
+            Verdict::Undetermined
+        }
+    }
+
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
         if self.unbalanced_moments {
             return Verdict::Outside;
         }
         let m = self.robot.n_cables();
+        let statics = BoxStatics::new(&self.robot, region);
         let BoxStatics {
             columns,
             weight,
             mid,
-        } = BoxStatics::new(&self.robot, region);
-        let (narrow, wide) = self.limits(&columns);
-        if !self.within_reach(&columns, &weight, &wide) {
+        } = &statics;
+        let (narrow, wide) = self.limits(columns);
+        if !self.within_reach(columns, weight, &wide) {
             return Verdict::Outside;
         }
         let vertices = self.vertices();
@@ -334,53 +553,30 @@ impl Constraint for WrenchFeasible {
                 // needs an LP per box and, on CoGiRo's wfw job, decided
                 // nothing the tests below do not, at 1.25× the time.)
                 let rhs_box: [Interval; 6] = std::array::from_fn(|k| -(weight[k] + self.wrench[k]));
-                if square_solution(&mid, &rhs_box.map(Interval::mid)).is_some_and(|t| {
+                if square_solution(mid, &rhs_box.map(Interval::mid)).is_some_and(|t| {
                     let of = residual_of(self.wrench);
-                    verify_centred_within(&of, &columns, &rhs_box, &mid, &t, &narrow)
+                    verify_centred_within(&of, columns, &rhs_box, mid, &t, &narrow)
                 }) {
                     return Verdict::Inside;
                 }
             }
+            // Each vertex on its own, where they are few (else in the box's
+            // last chance, `evaluate_last`).
+            let per_vertex = vertices.len() < 1 << 6
+                && self.every_vertex(region, &statics, &narrow, &vertices, false);
+            if per_vertex {
+                return Verdict::Inside;
+            }
             if m == 6 {
-                // Unique tensions: the centred enclosure at each vertex, from
-                // its own centre's solution.
-                if vertices.len() < 1 << 6
-                    && vertices.iter().all(|v| {
-                        let rhs = rhs_of(v);
-                        square_solution(&mid, &rhs.map(Interval::mid)).is_some_and(|t| {
-                            let of = residual_of(v.map(Interval::point));
-                            verify_centred_within(&of, &columns, &rhs, &mid, &t, &narrow)
-                        })
-                    })
-                {
-                    return Verdict::Inside;
-                }
-                return if self.unique_tensions_outside(region, &columns, &weight, &mid, &wide) {
+                return if self.unique_tensions_outside(region, columns, weight, mid, &wide) {
                     Verdict::Outside
                 } else {
                     Verdict::Undetermined
                 };
             }
-            // With few wrench vertices, the centred and the Jansson checks of
-            // each at its own centre's solution; with many (or if that
-            // fails), Rohn's vertex systems for the whole wrench box at once.
-            // (With all 2⁶ vertices checked one by one where Rohn's systems
-            // do not decide, CoGiRo's wfw job is left 0.01 % undetermined
-            // instead of 0.05 %, at 2.2× the time: not done.)
-            let per_vertex = vertices.len() < 1 << 6
-                && vertices.iter().all(|v| {
-                    let rhs = rhs_of(v);
-                    centred_solution(&mid, &rhs.map(Interval::mid), &narrow).is_some_and(|t| {
-                        let of = residual_of(v.map(Interval::point));
-                        verify_interior_within(&columns, &rhs, &mid, &t, &narrow)
-                            || verify_centred_within(&of, &columns, &rhs, &mid, &t, &narrow)
-                    })
-                });
-            if per_vertex {
-                return Verdict::Inside;
-            }
+            // Rohn's vertex systems for the whole wrench box at once.
             let rhs_box: [Interval; 6] = std::array::from_fn(|k| -(weight[k] + self.wrench[k]));
-            match first_unproven_vertex(&columns, &rhs_box, &narrow) {
+            match first_unproven_vertex(columns, &rhs_box, &narrow) {
                 None => return Verdict::Inside,
                 Some(choice) => {
                     vertex = std::array::from_fn(|k| {
@@ -393,7 +589,7 @@ impl Constraint for WrenchFeasible {
                 }
             }
         }
-        if m == 6 && self.unique_tensions_outside(region, &columns, &weight, &mid, &wide) {
+        if m == 6 && self.unique_tensions_outside(region, columns, weight, mid, &wide) {
             return Verdict::Outside;
         }
         // Outside: a bounded Farkas vector y for one vertex, checked over the
@@ -407,7 +603,7 @@ impl Constraint for WrenchFeasible {
             let mut vertex = start;
             for _ in 0..4 {
                 let rhs = rhs_of(&vertex);
-                let Some(y) = bounded_farkas(&mid, &rhs.map(Interval::mid), &wide) else {
+                let Some(y) = bounded_farkas(mid, &rhs.map(Interval::mid), &wide) else {
                     break;
                 };
                 // y·b − Σ max over T_i ∈ [lo, hi] of z_i·T_i, over the box,
@@ -418,7 +614,7 @@ impl Constraint for WrenchFeasible {
                     .enumerate()
                     .map(|(i, c)| column_dot(&self.robot, region, &y, c, i))
                     .collect();
-                let y_weight = weight_dot(&self.robot, region, &y, &weight);
+                let y_weight = weight_dot(&self.robot, region, &y, weight);
                 let gap_at = |vertex: &[f64; 6]| {
                     let mut gap = -y_weight - certificate_dot(&y, &vertex.map(Interval::point));
                     for (&z, &(lo, hi)) in zs.iter().zip(&wide) {

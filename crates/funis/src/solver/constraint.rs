@@ -45,6 +45,16 @@ pub struct UnknownName {
     pub known: &'static str,
 }
 
+/// The verdict of `constraint` on a box that will not be bisected (a point
+/// pose, a box at ε): [`Constraint::evaluate`], then
+/// [`Constraint::evaluate_last`] where that decides nothing.
+pub fn evaluate_unsplit(constraint: &dyn Constraint, region: &mut [Interval]) -> Verdict {
+    match constraint.evaluate(region) {
+        Verdict::Undetermined => constraint.evaluate_last(region),
+        decided => decided,
+    }
+}
+
 /// A constraint on the points of a box, decided in interval arithmetic.
 ///
 /// # Contract
@@ -67,6 +77,17 @@ pub trait Constraint: Send + Sync {
 
     /// Decides (and possibly contracts) `region`.
     fn evaluate(&self, region: &mut [Interval]) -> Verdict;
+
+    /// A costlier test for a box that [`Constraint::evaluate`] left
+    /// undetermined and that will not be bisected any further (every width
+    /// within its ε, or a point pose): its last chance to be decided. Same
+    /// contract as `evaluate`, without contraction. Tests that rarely decide a
+    /// box its halves would not belong here: they cost only where nothing else
+    /// is left to try. The default decides nothing.
+    fn evaluate_last(&self, region: &[Interval]) -> Verdict {
+        let _ = region;
+        Verdict::Undetermined
+    }
 
     /// Enclosures of the constraint's functions over `region`, appended to
     /// `out` (used by the smear bisection rule, thesis eq. 2.10). The default

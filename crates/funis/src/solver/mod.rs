@@ -10,7 +10,7 @@ mod shaving;
 mod split;
 
 pub use bisection::{choose_dimension, is_small, Bisection, Measure};
-pub use constraint::{Constraint, UnknownName, Verdict};
+pub use constraint::{evaluate_unsplit, Constraint, UnknownName, Verdict};
 pub use hc4::{Expr, ExprBuilder, NodeId, Revision, MAX_NODES};
 pub use partition::check_partition;
 pub use pave::{pave, pave_resume, refine, PaveSettings, Problem, Progress, Traversal, FRONTIER};

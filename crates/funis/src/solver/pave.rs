@@ -332,6 +332,26 @@ fn decide(
         choose_dimension(settings.bisection, &region, &settings.eps, next_dim, &open)
     };
     let Some(dim) = dim else {
+        // The box is not bisected: the last chance of each constraint still
+        // open, cheapest first.
+        for &(index, constraint) in &problem.constraints {
+            if proven & (1 << index) != 0 {
+                continue;
+            }
+            match constraint.evaluate_last(&region.0) {
+                Verdict::Outside => {
+                    return Kind::Outside(OutsideBox {
+                        region,
+                        constraint: index,
+                    });
+                }
+                Verdict::Inside => proven |= problem.proves[index],
+                Verdict::Undetermined => {}
+            }
+        }
+        if proven == problem.all_proven() {
+            return Kind::Inside(region);
+        }
         return Kind::Undetermined(PendingBox {
             region,
             proven,

@@ -23,7 +23,10 @@ pub use linear_systems::{
     pseudo_inverse, IMatrix,
 };
 pub(crate) use margins::tension_margin;
-pub(crate) use sloped_guess::{fitting_poses, sloped_check, PointSystem, SlopedScale};
+pub(crate) use sloped_guess::{
+    fits_at_corners, fitting_poses, sloped_check, PointSystem, SlopedScale, BASIS_WEIGHTS,
+    MAX_FITTED_COORDINATES,
+};
 pub(crate) use strong_feasibility::first_unproven_vertex;
 pub use strong_feasibility::strongly_feasible;
 pub use tension_distribution::{tension_distribution, TensionDistribution, TensionMethod};
@@ -34,7 +37,9 @@ pub(crate) use verified_lp::{
     square_solution, strictly_within, verified_lower_bound, verify_centred_within, verify_interior,
     verify_interior_within, widest_margin_solution, ResidualOf,
 };
-pub(crate) use wrench_matrix::{certificate_dot, column_length, icross, BoxStatics};
+pub(crate) use wrench_matrix::{
+    certificate_dot, column_length, icross, nominal_star_matrix, BoxStatics,
+};
 pub use wrench_matrix::{
     is_point_mass, nominal_weight_wrench, star_wrench_matrix, weight_wrench,
     weight_wrench_enclosure, wrench_matrix,

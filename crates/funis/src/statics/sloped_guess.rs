@@ -32,7 +32,7 @@ use nalgebra::{DMatrix, DVector};
 /// worse conditioned. On IPAnema 2's WCW, `p = ½` decided 89 % of what the
 /// three decide, `p = 0` 4 % more, `p = ¼` 7 % more (`p = 1` almost
 /// nothing after `p = 0`).
-const BASIS_WEIGHTS: [f64; 3] = [0.5, 0.0, 0.25];
+pub(crate) const BASIS_WEIGHTS: [f64; 3] = [0.5, 0.0, 0.25];
 
 /// The limits and scale of a sloped guess ([`sloped_guess`]).
 pub(crate) struct SlopedScale<'a> {
@@ -44,12 +44,15 @@ pub(crate) struct SlopedScale<'a> {
     pub cap: f64,
     /// Guesses with a smaller margin are not checked.
     pub min_margin: f64,
+    /// The exponents of the column weights of the bases tried, in order
+    /// (of [`BASIS_WEIGHTS`]).
+    pub bases: &'a [f64],
 }
 
 /// The centred check with tensions affine in the pose: a guess fitted to the
 /// box's centre and corners ([`sloped_guess`], systems `at` at the poses
-/// [`fitting_poses`], at most three moving coordinates) for bases chosen
-/// with the weights of [`BASIS_WEIGHTS`] from the midpoints' multipliers
+/// [`fitting_poses`]) for bases chosen
+/// with the weights of `scale.bases` from the midpoints' multipliers
 /// `t_hat`, each proven over the box by [`sloped_tensions`] and accepted by
 /// `accept`; stops at the first basis without a guess (the others then
 /// seldom have one).
@@ -65,7 +68,7 @@ pub(crate) fn sloped_check(
     accept: impl Fn(&[Interval]) -> bool,
 ) -> bool {
     let m = columns.len();
-    for p in BASIS_WEIGHTS {
+    for &p in scale.bases {
         let weighted = DMatrix::from_fn(6, m, |k, i| mid[(k, i)] * t_hat[i].abs().powf(p));
         let order = pivoted_columns(&weighted);
         let Some(guess) = sloped_guess(of.region, &order, of.robot.n_cables(), at, scale) else {
@@ -115,20 +118,27 @@ fn moving_coordinates(region: &[Interval]) -> Vec<usize> {
 }
 
 /// The most pose coordinates that may vary in a box whose guesses are
-/// fitted at its corners: beyond, the 2^d corners cost more than the fit
-/// saves (with six, CoGiRo's SECW took × 11 the time, and decided nothing
-/// more).
-const MAX_FITTED_COORDINATES: usize = 3;
+/// fitted at its corners on every evaluation: beyond, the 2^d corners cost
+/// more than the fit saves (with six, CoGiRo's SECW took × 11 the time, and
+/// decided nothing more). A box's last chance
+/// ([`crate::solver::Constraint::evaluate_last`]) may fit at more.
+pub(crate) const MAX_FITTED_COORDINATES: usize = 3;
+
+/// Whether [`fitting_poses`] gives poses for `region`: between one and
+/// `max_moving` pose coordinates vary.
+pub(crate) fn fits_at_corners(region: &[Interval], max_moving: usize) -> bool {
+    (1..=max_moving).contains(&moving_coordinates(region).len())
+}
 
 /// Poses at which a float guess for a box is fitted: the centre, then every
 /// corner of the pose coordinates that vary; `None` if none or more than
-/// [`MAX_FITTED_COORDINATES`] vary.
-pub(crate) fn fitting_poses(region: &[Interval]) -> Option<Vec<[f64; 6]>> {
+/// `max_moving` vary.
+pub(crate) fn fitting_poses(region: &[Interval], max_moving: usize) -> Option<Vec<[f64; 6]>> {
     let centre: [f64; 6] = std::array::from_fn(|k| region[k].mid());
-    let moving = moving_coordinates(region);
-    if moving.is_empty() || moving.len() > MAX_FITTED_COORDINATES {
+    if !fits_at_corners(region, max_moving) {
         return None;
     }
+    let moving = moving_coordinates(region);
     let mut poses = vec![centre];
     for corner in 0..1usize << moving.len() {
         let mut p = centre;
@@ -164,6 +174,7 @@ fn sloped_guess(
         per_unit,
         cap,
         min_margin,
+        ..
     } = *scale;
     let (basic, nonbasic) = order.split_at(6);
     let moving = moving_coordinates(region);
@@ -269,13 +280,19 @@ mod tests {
         let mut region = vec![Interval::point(0.0); 6];
         region[0] = Interval::new(-1.0, 1.0);
         region[4] = Interval::new(0.0, 0.2);
-        let poses = fitting_poses(&region).unwrap();
+        let poses = fitting_poses(&region, MAX_FITTED_COORDINATES).unwrap();
         assert_eq!(poses.len(), 5);
         assert_eq!(poses[0], [0.0, 0.0, 0.0, 0.0, 0.1, 0.0]);
         assert!(poses[1..]
             .iter()
             .all(|p| p[0].abs() == 1.0 && (p[4] == 0.0 || p[4] == 0.2)));
-        assert!(fitting_poses(&[Interval::point(1.0); 6]).is_none());
-        assert!(fitting_poses(&[Interval::new(0.0, 1.0); 6]).is_none());
+        assert!(fitting_poses(&[Interval::point(1.0); 6], 6).is_none());
+        assert!(fitting_poses(&[Interval::new(0.0, 1.0); 6], MAX_FITTED_COORDINATES).is_none());
+        assert_eq!(
+            fitting_poses(&[Interval::new(0.0, 1.0); 6], 6)
+                .unwrap()
+                .len(),
+            65
+        );
     }
 }

@@ -22,15 +22,22 @@
 //! bound of `b_k`: exact floats, no rounding. Rows of zero width give the
 //! same system for both signs and are not enumerated.
 //!
-//! Each vertex system is solved by a float LP and its solution verified by
-//! the Jansson check ([`verify_interior_within`]); the result is *proven*
+//! Each vertex system gets a float solution — one Newton step from the
+//! midpoint system's most centred solution (an LP solved once), else the
+//! vertex system's own LP — verified by the Jansson check
+//! ([`verify_interior_within`]); the result is *proven*
 //! only if every vertex system is. The test is exact for the interval system
 //! but, because callers enclose the entries of `W(pose)` separately, only
 //! sufficient for the pose box.
 
+use super::linear_systems::pseudo_inverse;
 use super::verified_lp::{centred_solution, verify_interior_within};
 use crate::interval::Interval;
 use nalgebra::DMatrix;
+
+/// Singular values of the midpoint matrix below which its pseudo-inverse
+/// treats them as zero (a float guide only).
+const PSEUDO_INVERSE_EPS: f64 = 1e-12;
 
 /// Whether every `A·x = b` with `A ∈ [A]` (6 × m, given as `columns`) and
 /// `b ∈ rhs` is proven to have a solution with `limits[i].0 < x_i <
@@ -55,12 +62,37 @@ pub fn first_unproven_vertex(
     rhs: &[Interval; 6],
     limits: &[(f64, f64)],
 ) -> Option<[bool; 6]> {
+    // A float guide for every vertex system without an LP each: one Newton
+    // step `x = x_c + A_c⁺·(b_y − A_y·x_c)` from the midpoint system's most
+    // centred solution `x_c`; the vertex system's own LP where that step
+    // leaves the limits or is not proven.
+    let a_c = DMatrix::from_fn(6, columns.len(), |k, i| columns[i][k].mid());
+    let b_c = rhs.map(Interval::mid);
+    let x_c = centred_solution(&a_c, &b_c, limits);
+    let inverse = x_c
+        .as_ref()
+        .and_then(|_| pseudo_inverse(a_c.clone(), PSEUDO_INVERSE_EPS));
+    let newton = |a: &DMatrix<f64>, b: &[f64; 6]| -> Option<Vec<f64>> {
+        let (x_c, inverse) = (x_c.as_ref()?, inverse.as_ref()?);
+        let r: Vec<f64> = (0..6)
+            .map(|k| b[k] - (0..x_c.len()).map(|i| a[(k, i)] * x_c[i]).sum::<f64>())
+            .collect();
+        let x: Vec<f64> = (0..x_c.len())
+            .map(|i| x_c[i] + (0..6).map(|k| inverse[(i, k)] * r[k]).sum::<f64>())
+            .collect();
+        x.iter()
+            .zip(limits)
+            .all(|(x, l)| l.0 < *x && *x < l.1)
+            .then_some(x)
+    };
     let mut failed = None;
     for_each_vertex(columns, rhs, |choice, a, b| {
         let point_columns = point_columns(a);
         let rhs_point = b.map(Interval::point);
-        let proven = centred_solution(a, b, limits)
-            .is_some_and(|x| verify_interior_within(&point_columns, &rhs_point, a, &x, limits));
+        let verified =
+            |x: Vec<f64>| verify_interior_within(&point_columns, &rhs_point, a, &x, limits);
+        let proven = newton(a, b).is_some_and(verified)
+            || centred_solution(a, b, limits).is_some_and(verified);
         if !proven {
             failed = Some(choice);
         }

@@ -128,6 +128,25 @@ pub fn star_wrench_matrix(robot: &Robot, region: &[Interval]) -> Vec<[Interval; 
         .collect()
 }
 
+/// The star wrench matrix (as [`star_wrench_matrix`]) at a float pose, every
+/// tolerance at its midpoint: a float guide, in floats.
+pub(crate) fn nominal_star_matrix(robot: &Robot, pose: &Pose) -> DMatrix<f64> {
+    let r = crate::interval::rotation_matrix_f64([pose[3], pose[4], pose[5]]);
+    let mut w = DMatrix::zeros(6, robot.cables.len());
+    for (i, c) in robot.cables.iter().enumerate() {
+        let b = c.platform_point.mid();
+        let qb = [0, 1, 2].map(|k| r[k][0] * b[0] + r[k][1] * b[1] + r[k][2] * b[2]);
+        let a = c.exit_point.mid();
+        let aq = [0, 1, 2].map(|k| a[k] - pose[k]);
+        let moment = cross(qb, aq);
+        for k in 0..3 {
+            w[(k, i)] = aq[k] - qb[k];
+            w[(k + 3, i)] = moment[k];
+        }
+    }
+    w
+}
+
 /// Enclosure of the length `ρ_i = ‖A_iB_i‖` of a star column (the norm of
 /// its force part `A_i − B_i`).
 pub(crate) fn column_length(c: &[Interval; 6]) -> Interval {
@@ -190,6 +209,22 @@ mod tests {
         let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
             .join(format!("../../examples/{name}/robot.toml"));
         read_robot(&path).unwrap()
+    }
+
+    /// The float star matrix at a pose lies in the enclosure at that pose.
+    #[test]
+    fn nominal_star_matrix_is_within_the_enclosure() {
+        for name in ["thesis6", "cogiro", "ipanema2"] {
+            let robot = robot(name);
+            let pose = [0.3, -0.2, 1.5, 0.05, -0.1, 0.2];
+            let w = nominal_star_matrix(&robot, &pose);
+            let c = star_wrench_matrix(&robot, &pose.map(Interval::point));
+            for (i, column) in c.iter().enumerate() {
+                for k in 0..6 {
+                    assert!(column[k].contains(w[(k, i)]), "{name} {k} {i}");
+                }
+            }
+        }
     }
 
     proptest! {
