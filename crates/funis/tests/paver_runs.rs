@@ -391,6 +391,9 @@ fn the_last_chance_decides_the_boxes_that_are_not_bisected() {
     let mut on_ring = [Interval::point(0.0), Interval::point(0.97)];
     assert_eq!(both.evaluate(&mut on_ring.clone()), Verdict::Undetermined);
     assert_eq!(evaluate_unsplit(&both, &mut on_ring), Verdict::Inside);
-    assert_eq!(both.evaluate_last(&[Interval::point(0.0); 2]), Verdict::Outside);
+    assert_eq!(
+        both.evaluate_last(&[Interval::point(0.0); 2]),
+        Verdict::Outside
+    );
     assert_eq!(both.evaluate_last(&square().0), Verdict::Undetermined);
 }

@@ -252,7 +252,10 @@ fn wfw_last_chance_of_cogiro_holds_at_sampled_points() {
             let r = point_robot(&robot, &mut rng);
             let p = rng.in_box(&region);
             let pose = std::array::from_fn(|i| p[i]);
-            assert!(balances_every_vertex(&r, pose, half), "box {region:?} at {pose:?}");
+            assert!(
+                balances_every_vertex(&r, pose, half),
+                "box {region:?} at {pose:?}"
+            );
         }
     }
     assert!(proven > 0);

@@ -64,17 +64,13 @@ use crate::statics::{
     first_unproven_vertex, fitting_poses, is_point_mass, nominal_star_matrix,
     nominal_weight_wrench, pseudo_inverse, sloped_check, square_solution, tension_margin,
     verify_centred_within, verify_interior_within, weight_dot, BoxStatics, PointSystem, ResidualOf,
-    SlopedScale, WeightTerm, BASIS_WEIGHTS,
+    SlopedScale, WeightTerm, BASIS_WEIGHTS, GUIDE_EPS,
 };
 use nalgebra::DMatrix;
 
 /// The largest margin (N/m of star tension) a sloped guess seeks: beyond,
 /// no check gains.
 const MAX_MARGIN: f64 = 1e6;
-
-/// Relative singular values below which the midpoint matrix's
-/// pseudo-inverse treats them as zero (a float guide only).
-const PSEUDO_INVERSE_EPS: f64 = 1e-12;
 
 /// `(lo, hi)` limits of each `T_i`.
 type Limits = Vec<(f64, f64)>;
@@ -241,7 +237,7 @@ impl WrenchFeasible {
     /// midpoint matrix's pseudo-inverse; no LP per vertex) where they are
     /// within the limits, then the vertex's own
     /// ([`WrenchFeasible::vertex_guess`]); with `sloped` (a box's last
-    /// chance), then tensions affine in the pose
+    /// chance) and more than six cables, then tensions affine in the pose
     /// ([`WrenchFeasible::vertex_sloped`]).
     fn every_vertex(
         &self,
@@ -258,7 +254,7 @@ impl WrenchFeasible {
             .flatten();
         let inverse = t_centre
             .as_ref()
-            .and_then(|_| pseudo_inverse(statics.mid.clone(), PSEUDO_INVERSE_EPS));
+            .and_then(|_| pseudo_inverse(statics.mid.clone(), GUIDE_EPS));
         let affine = |v: &[f64; 6]| -> Option<Vec<f64>> {
             let (t_c, inverse) = (t_centre.as_ref()?, inverse.as_ref()?);
             let t: Vec<f64> = (0..t_c.len())
@@ -277,7 +273,7 @@ impl WrenchFeasible {
         vertices.iter().all(|v| {
             affine(v).is_some_and(|t| self.vertex_proven(region, statics, narrow, v, &t))
                 || self.vertices_inside(region, statics, narrow, &[*v])
-                || (sloped && self.vertex_sloped(region, statics, narrow, v))
+                || (sloped && redundant && self.vertex_sloped(region, statics, narrow, v))
         })
     }
 

@@ -30,6 +30,10 @@ pub fn bounded_svd(m: DMatrix<f64>) -> Option<SVD<f64, nalgebra::Dyn, nalgebra::
     SVD::try_new(m, true, true, f64::EPSILON, SVD_SWEEPS)
 }
 
+/// The singular values below which the pseudo-inverse of a float guide (a
+/// midpoint matrix whose inverse only steers a search) treats them as zero.
+pub(crate) const GUIDE_EPS: f64 = 1e-12;
+
 /// The pseudo-inverse of `m` (singular values up to `eps` treated as zero),
 /// by [`bounded_svd`].
 #[must_use]
@@ -371,7 +375,7 @@ pub fn has_full_column_rank(a: &IMatrix) -> bool {
     if a.rows < n || a.data.iter().any(|x| !x.is_bounded()) {
         return false;
     }
-    let Some(c) = pseudo_inverse(a.mid(), 1e-12) else {
+    let Some(c) = pseudo_inverse(a.mid(), GUIDE_EPS) else {
         return false;
     };
     if c.iter().any(|v| !v.is_finite()) {

@@ -18,6 +18,7 @@ mod wrench_matrix;
 
 pub(crate) use centred::{affine_multiplier, centred_residual, column_dot, weight_dot, WeightTerm};
 pub(crate) use kernel_guess::{kernel_guess, KernelGuess};
+pub(crate) use linear_systems::GUIDE_EPS;
 pub use linear_systems::{
     bounded_svd, enclose_solutions, enclose_solutions_hbr, gauss_elimination, has_full_column_rank,
     pseudo_inverse, IMatrix,

@@ -30,14 +30,10 @@
 //! but, because callers enclose the entries of `W(pose)` separately, only
 //! sufficient for the pose box.
 
-use super::linear_systems::pseudo_inverse;
+use super::linear_systems::{pseudo_inverse, GUIDE_EPS};
 use super::verified_lp::{centred_solution, verify_interior_within};
 use crate::interval::Interval;
 use nalgebra::DMatrix;
-
-/// Singular values of the midpoint matrix below which its pseudo-inverse
-/// treats them as zero (a float guide only).
-const PSEUDO_INVERSE_EPS: f64 = 1e-12;
 
 /// Whether every `A·x = b` with `A ∈ [A]` (6 × m, given as `columns`) and
 /// `b ∈ rhs` is proven to have a solution with `limits[i].0 < x_i <
@@ -71,7 +67,7 @@ pub fn first_unproven_vertex(
     let x_c = centred_solution(&a_c, &b_c, limits);
     let inverse = x_c
         .as_ref()
-        .and_then(|_| pseudo_inverse(a_c.clone(), PSEUDO_INVERSE_EPS));
+        .and_then(|_| pseudo_inverse(a_c.clone(), GUIDE_EPS));
     let newton = |a: &DMatrix<f64>, b: &[f64; 6]| -> Option<Vec<f64>> {
         let (x_c, inverse) = (x_c.as_ref()?, inverse.as_ref()?);
         let r: Vec<f64> = (0..6)

@@ -5,7 +5,7 @@
 //! cross-checks); they never decide a box. Every result reports its
 //! equilibrium residual and whether every tension is within its limits.
 
-use super::{nominal_weight_wrench, pseudo_inverse, wrench_matrix};
+use super::{nominal_weight_wrench, pseudo_inverse, wrench_matrix, GUIDE_EPS};
 use crate::robot::{Geometry, Pose, Robot};
 use crate::solver::UnknownName;
 use nalgebra::{DMatrix, DVector, Vector6};
@@ -156,7 +156,7 @@ fn describe_violations(tau: &DVector<f64>, lo: &[f64], hi: &[f64]) -> String {
 }
 
 fn min_norm(w: &DMatrix<f64>, target: &DVector<f64>) -> Option<DVector<f64>> {
-    let pinv = pseudo_inverse(w.clone(), 1e-12)?;
+    let pinv = pseudo_inverse(w.clone(), GUIDE_EPS)?;
     Some(pinv * target)
 }
 
@@ -197,7 +197,7 @@ fn closed_form(
                 }
             }),
         );
-        let pinv = pseudo_inverse(wf.clone(), 1e-12)
+        let pinv = pseudo_inverse(wf.clone(), GUIDE_EPS)
             .ok_or("closed-form method: the free cables' wrench matrix has no pseudo-inverse")?;
         let tau_free = &middle + pinv * (&rhs - &wf * &middle);
         let worst = free
