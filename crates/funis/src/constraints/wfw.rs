@@ -61,7 +61,7 @@ use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
     bounded_farkas, centred_solution, centred_tensions, certificate_dot, column_dot, column_length,
-    first_unproven_vertex, fitting_poses, is_point_mass, nominal_star_matrix,
+    first_unproven_vertex, fitting_poses, is_point_mass, newton_guess, nominal_star_matrix,
     nominal_weight_wrench, pseudo_inverse, sloped_check, square_solution, tension_margin,
     verify_centred_within, verify_interior_within, weight_dot, BoxStatics, PointSystem, ResidualOf,
     SlopedScale, WeightTerm, BASIS_WEIGHTS, GUIDE_EPS,
@@ -235,7 +235,7 @@ impl WrenchFeasible {
     /// tried for a vertex `v`: with more than six cables, first the centre's
     /// moved affinely with the wrench, `T̂(v) = T̂(ŵ) − M⁺·(v − ŵ)` (`M⁺` the
     /// midpoint matrix's pseudo-inverse; no LP per vertex) where they are
-    /// within the limits, then the vertex's own
+    /// within the limits ([`newton_guess`]), then the vertex's own
     /// ([`WrenchFeasible::vertex_guess`]); with `sloped` (a box's last
     /// chance) and more than six cables, then tensions affine in the pose
     /// ([`WrenchFeasible::vertex_sloped`]).
@@ -255,41 +255,22 @@ impl WrenchFeasible {
         let inverse = t_centre
             .as_ref()
             .and_then(|_| pseudo_inverse(statics.mid.clone(), GUIDE_EPS));
-        let affine = |v: &[f64; 6]| -> Option<Vec<f64>> {
-            let (t_c, inverse) = (t_centre.as_ref()?, inverse.as_ref()?);
-            let t: Vec<f64> = (0..t_c.len())
-                .map(|i| {
-                    t_c[i]
-                        - (0..6)
-                            .map(|k| inverse[(i, k)] * (v[k] - centre[k]))
-                            .sum::<f64>()
-                })
-                .collect();
-            t.iter()
-                .zip(narrow)
-                .all(|(t, l)| l.0 < *t && *t < l.1)
-                .then_some(t)
+        // T̂(v) is one Newton step from T̂(ŵ) on the vertex's system.
+        let affine = |v: &[f64; 6]| {
+            newton_guess(
+                t_centre.as_deref()?,
+                inverse.as_ref()?,
+                &statics.mid,
+                &self.vertex_rhs(statics, v),
+                narrow,
+            )
         };
         vertices.iter().all(|v| {
             affine(v).is_some_and(|t| self.vertex_proven(region, statics, narrow, v, &t))
-                || self.vertices_inside(region, statics, narrow, &[*v])
+                || self
+                    .vertex_guess(statics, narrow, v)
+                    .is_some_and(|t| self.vertex_proven(region, statics, narrow, v, &t))
                 || (sloped && redundant && self.vertex_sloped(region, statics, narrow, v))
-        })
-    }
-
-    /// Whether each vertex of the applied wrench box (of `vertices`) is
-    /// balanced over the box within the `narrow` limits, by tensions proven
-    /// from its own centre's solution ([`WrenchFeasible::vertex_guess`]).
-    fn vertices_inside(
-        &self,
-        region: &[Interval],
-        statics: &BoxStatics,
-        narrow: &[(f64, f64)],
-        vertices: &[[f64; 6]],
-    ) -> bool {
-        vertices.iter().all(|v| {
-            self.vertex_guess(statics, narrow, v)
-                .is_some_and(|t| self.vertex_proven(region, statics, narrow, v, &t))
         })
     }
 
@@ -302,12 +283,18 @@ impl WrenchFeasible {
         narrow: &[(f64, f64)],
         v: &[f64; 6],
     ) -> Option<Vec<f64>> {
-        let b: Vec<f64> = (0..6).map(|k| -(statics.weight[k].mid() + v[k])).collect();
+        let b = self.vertex_rhs(statics, v);
         if statics.columns.len() > 6 {
             centred_solution(&statics.mid, &b, narrow)
         } else {
             square_solution(&statics.mid, &b)
         }
+    }
+
+    /// The float right-hand side `−w_weight − v` of the wrench vertex `v` at
+    /// the box's centre.
+    fn vertex_rhs(&self, statics: &BoxStatics, v: &[f64; 6]) -> Vec<f64> {
+        (0..6).map(|k| -(statics.weight[k].mid() + v[k])).collect()
     }
 
     /// Whether the wrench vertex `v` is balanced over the box within the

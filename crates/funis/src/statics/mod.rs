@@ -34,9 +34,9 @@ pub use tension_distribution::{tension_distribution, TensionDistribution, Tensio
 pub use verified_lp::is_wrench_closure_f64;
 pub(crate) use verified_lp::{
     bounded_farkas, centred_solution, centred_tensions, farkas_vector, farkas_vector_over,
-    interior_solution, interior_tensions, pivoted_columns, sloped_tensions, some_outside,
-    square_solution, strictly_within, verified_lower_bound, verify_centred_within, verify_interior,
-    verify_interior_within, widest_margin_solution, ResidualOf,
+    interior_solution, interior_tensions, newton_guess, pivoted_columns, sloped_tensions,
+    some_outside, square_solution, strictly_within, verified_lower_bound, verify_centred_within,
+    verify_interior, verify_interior_within, widest_margin_solution, ResidualOf,
 };
 pub(crate) use wrench_matrix::{
     certificate_dot, column_length, icross, nominal_star_matrix, BoxStatics,

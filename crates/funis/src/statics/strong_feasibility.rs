@@ -31,7 +31,7 @@
 //! sufficient for the pose box.
 
 use super::linear_systems::{pseudo_inverse, GUIDE_EPS};
-use super::verified_lp::{centred_solution, verify_interior_within};
+use super::verified_lp::{centred_solution, newton_guess, verify_interior_within};
 use crate::interval::Interval;
 use nalgebra::DMatrix;
 
@@ -68,18 +68,8 @@ pub fn first_unproven_vertex(
     let inverse = x_c
         .as_ref()
         .and_then(|_| pseudo_inverse(a_c.clone(), GUIDE_EPS));
-    let newton = |a: &DMatrix<f64>, b: &[f64; 6]| -> Option<Vec<f64>> {
-        let (x_c, inverse) = (x_c.as_ref()?, inverse.as_ref()?);
-        let r: Vec<f64> = (0..6)
-            .map(|k| b[k] - (0..x_c.len()).map(|i| a[(k, i)] * x_c[i]).sum::<f64>())
-            .collect();
-        let x: Vec<f64> = (0..x_c.len())
-            .map(|i| x_c[i] + (0..6).map(|k| inverse[(i, k)] * r[k]).sum::<f64>())
-            .collect();
-        x.iter()
-            .zip(limits)
-            .all(|(x, l)| l.0 < *x && *x < l.1)
-            .then_some(x)
+    let newton = |a: &DMatrix<f64>, b: &[f64; 6]| {
+        newton_guess(x_c.as_deref()?, inverse.as_ref()?, a, b, limits)
     };
     let mut failed = None;
     for_each_vertex(columns, rhs, |choice, a, b| {

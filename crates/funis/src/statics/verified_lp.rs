@@ -156,6 +156,28 @@ pub(crate) fn centred_solution(
     (sol[s] > 0.0).then(|| vars.iter().map(|v| sol[*v]).collect())
 }
 
+/// One Newton step `x = x_c + P·(b − A·x_c)` towards `A·x = b` from `x_c`
+/// (`P` a pseudo-inverse of a nearby matrix), if it lies strictly within the
+/// limits: a float guide for a system near one `x_c` solves.
+pub(crate) fn newton_guess(
+    x_c: &[f64],
+    p: &DMatrix<f64>,
+    a: &DMatrix<f64>,
+    b: &[f64],
+    limits: &[(f64, f64)],
+) -> Option<Vec<f64>> {
+    let r: Vec<f64> = (0..b.len())
+        .map(|k| b[k] - (0..x_c.len()).map(|i| a[(k, i)] * x_c[i]).sum::<f64>())
+        .collect();
+    let x: Vec<f64> = (0..x_c.len())
+        .map(|i| x_c[i] + (0..r.len()).map(|k| p[(i, k)] * r[k]).sum::<f64>())
+        .collect();
+    x.iter()
+        .zip(limits)
+        .all(|(x, l)| l.0 < *x && *x < l.1)
+        .then_some(x)
+}
+
 /// `y ∈ [−1, 1]⁶` maximising `y·b − Σ max(lo_i·z_i, hi_i·z_i)` with `z = Wᵀy`,
 /// if the maximum is positive: then no `lo ≤ T ≤ hi` has `W·T = b` (the
 /// bounded-variable Farkas lemma). An infinite `hi_i` makes the term finite
