@@ -19,26 +19,47 @@ def floats(text: str, n: int, what: str) -> list[float]:
     return values
 
 
+MAX_COUNT = 2**63 - 1
+MAX_THREADS = 4096
+
+
 def count(text: str) -> int:
-    """An argparse type: a whole number ≥ 0."""
+    """An argparse type: a whole number ≥ 0 (and below 2⁶³)."""
     try:
         n = int(text)
     except ValueError:
         n = -1
-    if n < 0:
+    if not 0 <= n <= MAX_COUNT:
         raise argparse.ArgumentTypeError(f"expected a whole number ≥ 0, got {text!r}")
     return n
 
 
+def threads(text: str) -> int:
+    """An argparse type: a number of threads, 0 (one per core) to 4096."""
+    n = count(text)
+    if n > MAX_THREADS:
+        raise argparse.ArgumentTypeError(f"expected at most {MAX_THREADS} threads (0: one per core), got {text!r}")
+    return n
+
+
+def _positive(text: str, what: str) -> float:
+    try:
+        x = float(text)
+    except ValueError:
+        x = math.nan
+    if not (math.isfinite(x) and x > 0):
+        raise argparse.ArgumentTypeError(f"expected a positive {what}, got {text!r}")
+    return x
+
+
 def seconds(text: str) -> float:
     """An argparse type: a duration > 0 (s)."""
-    try:
-        t = float(text)
-    except ValueError:
-        t = math.nan
-    if not (math.isfinite(t) and t > 0):
-        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
-    return t
+    return _positive(text, "number of seconds")
+
+
+def length(text: str) -> float:
+    """An argparse type: a length > 0 (m)."""
+    return _positive(text, "length in m")
 
 
 def refine_eps(text: str) -> tuple[float, float]:

@@ -31,6 +31,7 @@ def output_lock(folder: Path) -> Iterator[None]:
     there (another process) is refused at once instead of mixing files. The lock is an
     ``flock`` on ``folder/.funis.lock``: the system releases it when the process ends, even on
     ``kill -9``."""
+    output_folder(folder)
     key = folder.resolve()
     if key in _HELD or fcntl is None:
         _HELD[key] = _HELD.get(key, 0) + 1
@@ -58,6 +59,37 @@ def output_lock(folder: Path) -> Iterator[None]:
             fcntl.flock(fd, fcntl.LOCK_UN)
     finally:
         os.close(fd)
+
+
+def output_folder(folder: str | os.PathLike[str]) -> Path:
+    """``folder`` as a folder to write results in (created when missing); refused when it is a file."""
+    path = Path(folder)
+    if path.exists() and not path.is_dir():
+        raise InvalidArgumentError(f"{path}: is a file, not a folder; give the folder to write the results in "
+                                   "(created when missing)")
+    _no_file_above(path)
+    return path
+
+
+def _no_file_above(path: Path) -> None:
+    """Refuses ``path`` when its nearest existing parent is a file (no folder can be made there)."""
+    for parent in path.parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise InvalidArgumentError(f"{path}: {parent} is a file, not a folder")
+            return
+
+
+def output_file(file: str | os.PathLike[str], suffixes: tuple[str, ...] = ()) -> Path:
+    """``file`` as a file to write: refused when it is a folder, or when its name does not end in one
+    of ``suffixes`` (lower case, with the dot) when they are given."""
+    path = Path(file)
+    if path.is_dir():
+        raise InvalidArgumentError(f"{path}: is a folder; give the name of the file to write")
+    if suffixes and path.suffix.lower() not in suffixes:
+        raise InvalidArgumentError(f"{path}: expected a file name ending in {', '.join(suffixes)}")
+    _no_file_above(path)
+    return path
 
 
 def _umask() -> int:

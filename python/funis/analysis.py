@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import math
+import zipfile
+import zlib
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from os import PathLike
@@ -283,8 +285,8 @@ def load_boxes(path: str | PathLike[str]) -> dict[str, np.ndarray]:
     try:
         with np.load(path, allow_pickle=False) as data:
             arrays = {k: data[k] for k in data.files}
-    except (OSError, ValueError) as e:
-        raise ResultFileError(f"{path}: cannot read the boxes file ({e})") from None
+    except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile, zlib.error) as e:
+        raise ResultFileError(f"{path}: cannot read the boxes file, damaged or not a .npz ({e})") from None
     missing = {"lo", "hi", "status"} - arrays.keys()
     if missing:
         raise ResultFileError(f"{path}: not a funis boxes file (missing {', '.join(sorted(missing))})")
@@ -463,7 +465,10 @@ def evaluate_poses(
 
 
 def _poses_array(poses: Sequence[Sequence[float]] | np.ndarray) -> np.ndarray:
-    array = np.ascontiguousarray(np.asarray(poses, dtype=float))
+    try:
+        array = np.ascontiguousarray(np.asarray(poses, dtype=float))
+    except (TypeError, ValueError) as e:
+        raise InvalidArgumentError(f"poses must be an (n, 6) array of numbers (m, rad): {e}") from None
     if array.ndim != 2 or array.shape[1] != 6:
         raise InvalidArgumentError(f"poses must have shape (n, 6), got {array.shape}")
     return array

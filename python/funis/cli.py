@@ -5,15 +5,17 @@ says so, e.g. ``--deg``), masses in kg, forces in N. Poses are
 ``x,y,z,roll,pitch,yaw``: the platform frame's origin in the world frame and
 roll–pitch–yaw about the fixed axes x, y, z; z points up.
 
-Exit codes: 0 success (for ``analyze``: the verdict is valid; ``synthesize``:
-solutions found), 1 ``analyze`` verdict invalid, not certifiable or undetermined
-(``tensions``: infeasible; ``synthesize``: no solution), 2 bad usage or bad input.
+Exit codes: 0 success (for ``analyze`` and ``pave``: the verdict is valid; ``synthesize``:
+solutions found), 1 ``analyze`` or ``pave`` verdict invalid, not certifiable or undetermined
+(``tensions``: infeasible; ``synthesize``: no solution), 2 bad usage or bad input, 70 an
+internal error (a bug of funis, never an answer).
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import os
 import shlex
 import sys
 from collections.abc import Sequence
@@ -28,17 +30,23 @@ from ._arguments import count as _count
 from ._arguments import floats as _floats
 from ._arguments import refine_eps
 from ._arguments import seconds as _seconds
-from ._files import json_text, output_lock
+from ._arguments import threads as _threads
+from ._files import json_text, output_file, output_lock
 from .analysis import POSE_NAMES, Analysis, Job, TomlText, analyze, pave
 from .errors import FunisError, InvalidArgumentError
+from .import_cli import add_import
 from .progress import progress_bar
 from .robot import BoxInverseModel, CatenaryEquilibrium, Robot
 from .synthesis_cli import add_synthesize
 
 EPILOG = """units: m, rad (degrees where an option says so), kg, N; z up.
 poses: x,y,z,roll,pitch,yaw with roll-pitch-yaw about the fixed axes x, y, z.
-exit codes: 0 success (analyze: valid; synthesize: solutions found), 1 analyze invalid, not
-certifiable or undetermined (tensions: infeasible; synthesize: no solution), 2 bad usage or input."""
+exit codes: 0 success (analyze, pave: valid; synthesize: solutions found), 1 analyze or pave
+invalid, not certifiable or undetermined (tensions: infeasible; synthesize: no solution), 2 bad usage or input,
+70 internal error (a bug)."""
+
+
+INTERNAL_ERROR = 70   # EX_SOFTWARE: never an answer, always a bug
 
 
 def _parse_region(text: str, degrees: bool) -> list[tuple[float, float]]:
@@ -403,6 +411,7 @@ def _resume_command(args: argparse.Namespace) -> str:
 
 
 def cmd_pave(args: argparse.Namespace) -> int:
+    out = output_file(args.out, (".npz",))
     robot = Robot.from_file(args.robot)
     region = _parse_region(args.region, args.deg)
     eps_pos, eps_ori = _floats(args.eps, 2, "--eps")
@@ -413,14 +422,13 @@ def cmd_pave(args: argparse.Namespace) -> int:
         result = pave(robot, constraints, region, [eps_pos, eps_ori], bisection=args.bisection,
                       traversal=args.traversal or "exhaustive", max_boxes=args.max_boxes, max_time_s=args.max_time,
                       threads=args.threads, progress=bar)
-    out = Path(args.out)
     result_file = out.with_suffix(".json")
     result.save(result_file, out, robot=robot)
     if args.json:
         print(json_text({**result.summary(), "boxes_file": str(out), "result_file": str(result_file)}))
     else:
         _report(f"pave {robot.name}", result, [result_file, out], Console(), robot=robot)
-    return 0
+    return 0 if result.verdict == "valid" else 1
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
@@ -503,7 +511,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=cmd_tensions)
 
     def run_options(p: argparse.ArgumentParser) -> None:
-        p.add_argument("--threads", type=_count, default=0, help="worker threads (default: one per core); results do not depend on it")
+        p.add_argument("--threads", type=_threads, default=0, help="worker threads (default: one per core); results do not depend on it")
         p.add_argument("--max-boxes", type=_count, help="stop after evaluating this many boxes in this run (resumable)")
         p.add_argument("--max-time", type=_seconds, help="stop after this many seconds in this run (resumable)")
         p.add_argument("--traversal", choices=["certify", "exhaustive"],
@@ -530,8 +538,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = command("pave", "pave a pose box for some constraints")
     p.add_argument("robot", help="robot file (TOML)")
     p.add_argument("--constraint", action="append", required=True, metavar="NAME[:KEY=VALUE,...]",
-                   help="cable_length, sew, wcw, secw, inclination:max_deg=45[,min_deg=0], or wfw:fx=10,...,mz=1 "
-                        "(half-widths of the applied wrench box, N and N·m); repeat for several")
+                   help="cable_length, sew, wcw, secw, inclination:max_deg=45[,min_deg=0], or wfw:wrench=[...] "
+                        "(the applied wrench box, six uncertain quantities in N and N·m, e.g. "
+                        "'wfw:wrench=[\"0 ± 10\",\"0 ± 10\",\"0 ± 10\",0,0,0]'); repeat for several")
     p.add_argument("--region", required=True, metavar="X,Y,Z,ROLL,PITCH,YAW",
                    help="six lo:hi ranges (or single values): m, and rad (degrees with --deg); write --region=... when it starts with a minus sign")
     p.add_argument("--eps", required=True, metavar="POS,ORI", help="bisection thresholds: m, and rad (degrees with --deg)")
@@ -550,9 +559,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="colour the inside boxes by this constraint's proven margin (sew, wfw: N; cable_length, "
                         "cable_obstacle: m)")
     p.add_argument("--title", help="title of the figure")
-    p.add_argument("--out", required=True, help="image file (.png, .svg, .pdf)")
+    p.add_argument("--out", required=True, help="image file: .png, .svg, .pdf (also .jpg, .eps, .ps, .tif, .webp)")
     p.set_defaults(run=cmd_plot)
     add_synthesize(command)
+    add_import(command)
     return parser
 
 
@@ -568,6 +578,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("funis: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:   # the reader of our output went away (`funis ... | head`)
+        return 0
+    except BaseException as e:   # a Rust panic arrives as a BaseException, not an Exception
+        if isinstance(e, SystemExit):
+            raise
+        print(f"funis: internal error: {type(e).__name__}: {e}\nThis is a bug of funis: please report it with the "
+              f"command and its input files (FUNIS_TRACEBACK=1 prints the traceback).", file=sys.stderr)
+        if os.environ.get("FUNIS_TRACEBACK"):
+            raise
+        return INTERNAL_ERROR
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ._files import output_file
 from .analysis import INSIDE, OUTSIDE, PENDING, POSE_NAMES, UNDETERMINED, load_boxes
 from .errors import InvalidArgumentError
 
@@ -21,6 +22,7 @@ if TYPE_CHECKING:
 COLOURS = {INSIDE: "#2e9e44", UNDETERMINED: "#f2c230", OUTSIDE: "#d9483b", PENDING: "#9aa0a6"}
 LABELS = {INSIDE: "inside", UNDETERMINED: "undetermined", OUTSIDE: "outside", PENDING: "not processed"}
 ANGLES = ("roll", "pitch", "yaw")
+IMAGE_SUFFIXES = (".png", ".svg", ".pdf", ".jpg", ".jpeg", ".eps", ".ps", ".tif", ".tiff", ".webp")
 
 
 def _parse_slice(text: str | None) -> dict[int, float]:
@@ -156,7 +158,11 @@ def _save(fig: matplotlib.figure.Figure, out: str | PathLike[str]) -> Path:
     """Write the figure atomically (a temporary file renamed) and close it."""
     import matplotlib.pyplot as plt
 
-    out = Path(out)
+    try:
+        out = output_file(out, IMAGE_SUFFIXES)
+    except InvalidArgumentError:
+        plt.close(fig)
+        raise
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
     tmp = out.with_name(f".{out.name}.tmp{out.suffix}")

@@ -10,7 +10,7 @@ from typing import Any
 
 from rich.console import Console
 
-from ._arguments import count, refine_eps, seconds
+from ._arguments import count, refine_eps, seconds, threads
 from ._files import json_text, output_lock, write_json_atomically
 from .progress import progress_bar
 from .synthesis import SynthesisJob, SynthesisResult, blame, synthesize, write_solution_robot
@@ -122,7 +122,7 @@ def add_synthesize(command: Any) -> None:
                    help="analyse every design box from the whole workspace (to measure what inheritance saves)")
     p.add_argument("--out", help="output folder (default: the job's [output] dir)")
     p.add_argument("--no-plot", action="store_true", help="do not draw design.png")
-    p.add_argument("--threads", type=count, default=0, help="worker threads (default: one per core); "
+    p.add_argument("--threads", type=threads, default=0, help="worker threads (default: one per core); "
                                                             "results do not depend on it")
     p.add_argument("--max-time", type=seconds, help="stop after this many seconds, inside an analysis too "
                                                      "(resumable with --resume)")

@@ -79,7 +79,7 @@ def test_analyze_resume_and_refine(tmp_path) -> None:
 def test_pave_and_plot(tmp_path) -> None:
     out = tmp_path / "p.npz"
     p = run("pave", "examples/thesis6/robot.toml", "--constraint", "inclination:max_deg=38", "--constraint", "cable_length",
-            "--region=-3:3,-2:-0.5,-24:-18,7.5,0,5", "--deg", "--eps", "0.2,2", "--out", str(out), check_code=0)
+            "--region=-3:3,-2:-0.5,-24:-18,7.5,0,5", "--deg", "--eps", "0.2,2", "--out", str(out), check_code=1)
     assert "pave thesis6" in p.stdout and out.is_file() and out.with_suffix(".json").is_file()
     png = tmp_path / "p.png"
     run("plot", str(out), "--slice", "z=-21", "--out", str(png), check_code=0)

@@ -104,7 +104,7 @@ def test_every_json_output_is_strict_json(tmp_path: Path) -> None:
         run("analyze", "examples/point_mass/analysis.toml", "--json", "--no-progress", "--out",
             str(tmp_path / "a"), check_code=1),
         run("pave", "examples/point_mass/robot.toml", "--constraint", "cable_length", "--region=0:4,0:3,0:2.5,0,0,0",
-            "--eps", "0.5,0.1", "--json", "--no-progress", "--out", str(tmp_path / "p.npz"), check_code=0),
+            "--eps", "0.5,0.1", "--json", "--no-progress", "--out", str(tmp_path / "p.npz"), check_code=1),
     ]
     for p in outputs:
         strict_json(p.stdout)

@@ -43,8 +43,8 @@ def test_job_file_command_line_and_python_agree(tmp_path: Path) -> None:
         from_file = funis.analyze(job)
         out = tmp_path / f"cli{k}.npz"
         subprocess.run([*funis_command(), "pave", str(robot), "--constraint", text, f"--region={region_text}",
-                        "--eps", f"{EPS[0]},{EPS[1]}", "--out", str(out), "--no-progress"], check=True,
-                       capture_output=True)
+                        "--eps", f"{EPS[0]},{EPS[1]}", "--out", str(out), "--no-progress"],
+                       capture_output=True)   # exit 0 valid, 1 otherwise: the boxes are compared below
         from_python = funis.pave(str(robot), python, REGION, EPS)
         cli = boxes_of(out)
         for a, b, c in zip((from_file.boxes.lo, from_file.boxes.hi, from_file.boxes.status),

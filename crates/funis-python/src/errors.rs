@@ -39,7 +39,8 @@ fn classify(e: &funis::Error) -> (&'static str, Vec<(&'static str, String)>) {
         }
         funis::Error::Analysis(
             funis::analysis::AnalysisError::Eps { .. }
-            | funis::analysis::AnalysisError::WorkspaceDimension { .. },
+            | funis::analysis::AnalysisError::WorkspaceDimension { .. }
+            | funis::analysis::AnalysisError::Workspace { .. },
         ) => ("InvalidArgumentError", vec![]),
         funis::Error::Checkpoint(_) | funis::Error::Mismatch(_) => ("CheckpointError", vec![]),
         funis::Error::Cable(funis::cable::CableError::NoConvergence(_)) => {

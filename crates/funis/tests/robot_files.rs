@@ -159,3 +159,48 @@ fn a_job_is_not_a_robot_and_a_robot_is_not_a_job() {
         "{e}"
     );
 }
+
+/// Issue 19 item 1: `length_unit = "mm"` reads every length of the file in
+/// millimetres; the enclosures hold the values written, in metres, and the
+/// forces and the linear mass keep their units.
+#[test]
+fn lengths_in_millimetres_are_enclosed_in_metres() {
+    let mm = r#"
+length_unit = "mm"
+[platform]
+mass = 2.0
+centre_of_mass = [0, 0, -100]
+[[cable]]
+exit_point = [1000.5, 0, 3000]
+exit_point_tolerance = 0.5
+platform_point = [100, 0, 0]
+length_max = 5000
+diameter = 4
+linear_mass = 0.064
+tension_max = 1000
+"#;
+    let robot = parse_robot(&Document::from_text(Path::new("mm.toml"), mm)).unwrap();
+    let c = &robot.cables[0];
+    assert!(c.exit_point[0].contains(1.0) && c.exit_point[0].contains(1.001));
+    assert!(c.exit_point[0].hi() - c.exit_point[0].lo() < 1.0001e-3);
+    assert!(c.exit_point[2].contains(3.0) && c.platform_point[0].contains(0.1));
+    assert!(c.length_max.contains(5.0) && c.diameter.unwrap().contains(0.004));
+    assert!(robot.platform.centre_of_mass[2].contains(-0.1));
+    assert!(c.linear_mass.unwrap().contains(0.064) && c.tension_max.unwrap().contains(1000.0));
+    let e = robot_error(&mm.replace("\"mm\"", "\"inch\""));
+    assert!(e.contains("length_unit") && e.contains("\"mm\""), "{e}");
+}
+
+/// Issue 19 item 4: `axial_stiffness = 0` was accepted by `check` and refused
+/// later without file or line (or ended in a panic of the box model); a
+/// bound without upper limit is not printed as a 309-digit float.
+#[test]
+fn a_zero_stiffness_and_a_negative_length_are_refused_where_written() {
+    let e = robot_error(&GOOD.replace("length_max = 5", "length_max = 5\naxial_stiffness = 0"));
+    assert!(
+        e.contains("bad.toml:9: `cable[0].axial_stiffness`") && e.contains("> 0 N"),
+        "{e}"
+    );
+    let e = robot_error(&GOOD.replace("length_max = 5", "length_max = -5"));
+    assert!(e.contains("must be ≥ 0.0") && e.len() < 160, "{e}");
+}

@@ -12,6 +12,30 @@ use crate::constraints::implications;
 use crate::interval::IntervalBox;
 use crate::solver::{pave_resume, Constraint, PaveSettings, Paving, Problem, Progress, Status};
 
+/// Why no paving can measure `region`, if so: a side with an infinite bound,
+/// or widths whose product (the volume every count is a share of) overflows
+/// the floats.
+pub(crate) fn workspace_problem(region: &IntervalBox) -> Option<&'static str> {
+    if region
+        .0
+        .iter()
+        .any(|x| !x.lo().is_finite() || !x.hi().is_finite())
+    {
+        Some("a side is unbounded: give finite bounds (m, rad)")
+    } else if !region
+        .0
+        .iter()
+        .map(|x| x.width())
+        .filter(|w| *w > 0.0)
+        .product::<f64>()
+        .is_finite()
+    {
+        Some("its volume overflows the floats: give the task's bounds, not ±1e300")
+    } else {
+        None
+    }
+}
+
 /// Decides `task` with `settings` (ε one per dimension of its box), from
 /// scratch or continuing `start` (a paving of the same task: the caller
 /// checks that it is).
@@ -19,7 +43,8 @@ use crate::solver::{pave_resume, Constraint, PaveSettings, Paving, Problem, Prog
 /// # Errors
 ///
 /// [`AnalysisError`] for a mesh that no longer reads, a box without the
-/// pose's dimensions or ε of the wrong length or not positive.
+/// pose's dimensions ε of the wrong length or not positive, or a
+/// workspace with an unbounded side or a volume beyond the floats.
 pub fn analyze(
     task: &Task,
     settings: &PaveSettings,
@@ -27,6 +52,18 @@ pub fn analyze(
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Result<Analysis, AnalysisError> {
     let built = task.build()?;
+    if let Some(reason) = workspace_problem(&task.region) {
+        return Err(AnalysisError::Workspace {
+            region: task
+                .region
+                .0
+                .iter()
+                .map(ToString::to_string)
+                .collect::<Vec<_>>()
+                .join(" × "),
+            reason,
+        });
+    }
     if settings.eps.len() != task.region.dim()
         || settings.eps.iter().any(|e| !e.is_finite() || *e <= 0.0)
     {

@@ -9,6 +9,7 @@ mod task;
 mod verdict;
 
 pub use analyze::analyze;
+pub(crate) use analyze::workspace_problem;
 pub use counterexample::{find_counterexample, Counterexample};
 pub use grid::{evaluate_poses, explain_pose};
 pub use margins::{inside_margins, ConstraintMargins};
@@ -41,5 +42,13 @@ pub enum AnalysisError {
         found: Vec<f64>,
         /// The box's dimension.
         dim: usize,
+    },
+    /// The workspace has an unbounded side or a volume beyond the floats.
+    #[error("the workspace {region}: {reason}")]
+    Workspace {
+        /// The workspace's bounds, as given.
+        region: String,
+        /// What is wrong and what to give instead.
+        reason: &'static str,
     },
 }

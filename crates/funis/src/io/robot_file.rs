@@ -6,7 +6,7 @@ use crate::robot::{Cable, CableModel, Platform, Robot};
 use std::path::Path;
 
 /// Keys a `[[cable]]` table and `[cable_defaults]` may hold.
-const CABLE_KEYS: [&str; 12] = [
+pub const CABLE_KEYS: [&str; 12] = [
     "exit_point",
     "platform_point",
     "exit_point_tolerance",
@@ -42,11 +42,21 @@ pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
             "name",
             "gravity",
             "cable_model",
+            "length_unit",
             "platform",
             "cable_defaults",
             "cable",
         ])?;
         let name = root.name_or_file_stem()?;
+        let per_metre = match root.get("length_unit") {
+            None => 1.0,
+            Some(v) => match v.as_str()? {
+                "m" => 1.0,
+                "cm" => 100.0,
+                "mm" => 1000.0,
+                _ => return Err(v.error("expected \"m\", \"cm\" or \"mm\": the unit of this file's lengths")),
+            },
+        };
         let gravity = match root.get("gravity") {
             None => IVec3([Interval::ZERO, Interval::ZERO, -Interval::around(9.81)]),
             Some(v) if v.as_array().is_ok() => v.as_ivec3(Interval::ZERO)?,
@@ -93,6 +103,11 @@ pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
         if cables.is_empty() {
             return Err(cables_value.error("a robot needs at least one [[cable]]"));
         }
+        let platform = Platform {
+            centre_of_mass: in_metres(platform.centre_of_mass, per_metre),
+            ..platform
+        };
+        let cables = cables.into_iter().map(|c| cable_in_metres(c, per_metre)).collect();
         let robot = Robot {
             name,
             cables,
@@ -105,6 +120,30 @@ pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
         }
         Ok(robot)
     })
+}
+
+/// `v` given in 1/`per_metre` m (e.g. mm for 1000), in m: divided with
+/// outward rounding, so the enclosure holds the value the file wrote.
+fn in_metres(v: IVec3, per_metre: f64) -> IVec3 {
+    let unit = Interval::point(per_metre);
+    IVec3([v[0] / unit, v[1] / unit, v[2] / unit])
+}
+
+/// A cable read in 1/`per_metre` m, its lengths in m (linear mass, in kg/m, and
+/// the forces are not lengths).
+fn cable_in_metres(c: Cable, per_metre: f64) -> Cable {
+    if per_metre == 1.0 {
+        return c;
+    }
+    let unit = Interval::point(per_metre);
+    Cable {
+        exit_point: in_metres(c.exit_point, per_metre),
+        platform_point: in_metres(c.platform_point, per_metre),
+        length_min: c.length_min / unit,
+        length_max: c.length_max / unit,
+        diameter: c.diameter.map(|d| d / unit),
+        ..c
+    }
 }
 
 /// A `cable_model` value: `"segment"`, `"elastic"` or `"catenary"`.
@@ -196,7 +235,18 @@ fn parse_cable(table: &Table<'_>, defaults: Option<&Table<'_>>) -> Result<Cable,
         length_min,
         length_max,
         linear_mass: optional("linear_mass", "a linear mass (kg/m)")?,
-        axial_stiffness: optional("axial_stiffness", "an axial stiffness E·S0 (N)")?,
+        axial_stiffness: match lookup("axial_stiffness") {
+            Some(v) => {
+                let k = v.as_interval_within(0.0, f64::MAX, "an axial stiffness E·S0 (N)")?;
+                if k.lo() <= 0.0 {
+                    return Err(v.error(format!(
+                        "an axial stiffness E·S0 must be > 0 N, found {k} (for an inextensible cable leave the key out)"
+                    )));
+                }
+                Some(k)
+            }
+            None => None,
+        },
         diameter: optional("diameter", "a diameter (m)")?,
         breaking_load: optional("breaking_load", "a breaking load (N)")?,
         tension_min,

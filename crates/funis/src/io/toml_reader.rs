@@ -393,7 +393,12 @@ impl<'a> Value<'a> {
     pub fn as_interval_within(&self, lo: f64, hi: f64, what: &str) -> Result<Interval, FileError> {
         let x = self.as_interval()?;
         if x.lo() < lo || x.hi() > hi {
-            return Err(self.error(format!("{what} must lie in [{lo}, {hi}], found {x}")));
+            let range = if hi == f64::MAX {
+                format!("be ≥ {lo:?}")
+            } else {
+                format!("lie in [{lo:?}, {hi:?}]")
+            };
+            return Err(self.error(format!("{what} must {range}, found {x}")));
         }
         Ok(x)
     }

@@ -2,7 +2,7 @@
 //! settings and outputs. See `docs/FORMAT.md`.
 
 use super::Job;
-use crate::analysis::Task;
+use crate::analysis::{workspace_problem, Task};
 use crate::constraints::ConstraintSpec;
 use crate::interval::{Interval, IntervalBox};
 use crate::io::{
@@ -121,7 +121,11 @@ fn parse_workspace(t: &Table<'_>) -> Result<IntervalBox, FileError> {
             .map(|a| a * degree()),
         (None, None) => [Interval::ZERO; 3],
     };
-    Ok(IntervalBox::new(vec![p[0], p[1], p[2], o[0], o[1], o[2]]))
+    let region = IntervalBox::new(vec![p[0], p[1], p[2], o[0], o[1], o[2]]);
+    if let Some(reason) = workspace_problem(&region) {
+        return Err(t.error(format!("the workspace: {reason}")));
+    }
+    Ok(region)
 }
 
 fn parse_settings(

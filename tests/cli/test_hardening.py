@@ -1,0 +1,78 @@
+"""Issue 19 item 4: the listed bad inputs end with a clean error (exit 2, what to fix, no traceback),
+and ``pave`` exits like ``analyze``."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from .test_cli import run
+
+PM = "examples/point_mass/robot.toml"
+PAVE = ["pave", PM, "--constraint", "cable_length", "--region=0:4,0:3,0:2.5,0,0,0", "--eps", "0.5,0.1", "--no-progress"]
+
+
+@pytest.fixture(scope="module")
+def boxes(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("h") / "p.npz"
+    run(*PAVE, "--out", str(out))
+    return out
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--out", "{tmp}"], "is a folder; give the name of the file"),
+    (["--out", "{tmp}/p"], "expected a file name ending in .npz"),
+    (["--out", "{tmp}/file/p.npz"], "is a file, not a folder"),
+    (["--out", "{tmp}/p.npz", "--threads", "-1"], "expected a whole number ≥ 0"),
+    (["--out", "{tmp}/p.npz", "--threads", "100000"], "at most 4096 threads"),
+    (["--out", "{tmp}/p.npz", "--max-boxes", "-1"], "expected a whole number ≥ 0"),
+    (["--out", "{tmp}/p.npz", "--max-boxes", "99999999999999999999"], "expected a whole number ≥ 0"),
+    (["--out", "{tmp}/p.npz", "--max-time", "nan"], "positive number of seconds"),
+    (["--out", "{tmp}/p.npz", "--max-time", "-1"], "positive number of seconds"),
+])
+def test_pave_options_are_checked(tmp_path: Path, args: list[str], message: str) -> None:
+    (tmp_path / "file").write_text("")
+    p = run(*PAVE, *(a.format(tmp=tmp_path) for a in args), check_code=2)
+    assert message in p.stderr and "Traceback" not in p.stderr, p.stderr
+
+
+def test_pave_exits_like_analyze(tmp_path: Path) -> None:
+    d = json.loads(run(*PAVE, "--out", str(tmp_path / "p.npz"), "--json", check_code=1).stdout)
+    assert d["verdict"] != "valid"
+    run("pave", PM, "--constraint", "cable_length", "--region=1.5:2.5,1:2,0.5:1,0,0,0", "--eps", "0.5,0.1",
+        "--no-progress", "--out", str(tmp_path / "v.npz"), check_code=0)
+
+
+def test_a_workspace_beyond_the_floats_is_refused(tmp_path: Path) -> None:
+    p = run("pave", PM, "--constraint", "cable_length", "--region=-1e300:1e300,-1e300:1e300,-1e300:1e300,0,0,0",
+            "--eps", "0.5,0.1", "--out", str(tmp_path / "p.npz"), check_code=2)
+    assert "volume overflows the floats" in p.stderr and "Traceback" not in p.stderr
+    job = tmp_path / "job.toml"
+    job.write_text(f'robot = "{Path(PM).resolve()}"\n[workspace]\nposition = [[0, 1e300], [0, 1e300], [0, 1e300]]\n'
+                   '[[constraint]]\nkind = "cable_length"\n')
+    p = run("analyze", str(job), "--out", str(tmp_path / "a"), check_code=2)
+    assert f"{job}:2: `workspace`" in p.stderr and "overflows" in p.stderr
+
+
+def test_output_folders_and_result_files_are_checked(tmp_path: Path, boxes: Path) -> None:
+    (tmp_path / "file").write_text("")
+    p = run("analyze", "examples/point_mass/analysis.toml", "--out", str(tmp_path / "file"), check_code=2)
+    assert "is a file, not a folder" in p.stderr
+    truncated = tmp_path / "t.npz"
+    truncated.write_bytes(boxes.read_bytes()[:300])
+    p = run("plot", str(truncated), "--out", str(tmp_path / "t.png"), check_code=2)
+    assert "damaged or not a .npz" in p.stderr and "Traceback" not in p.stderr
+    p = run("plot", str(boxes), "--out", str(tmp_path / "t.xyz"), check_code=2)
+    assert "ending in .png, .svg, .pdf" in p.stderr
+    p = run("plot", str(boxes), "--out", str(tmp_path), check_code=2)
+    assert "is a folder" in p.stderr
+
+
+def test_a_zero_stiffness_is_refused_by_check_where_it_is_written(tmp_path: Path) -> None:
+    robot = tmp_path / "k0.toml"
+    robot.write_text(Path("examples/cogiro/robot.toml").read_text().replace("axial_stiffness = [139486.7, 984612.0]",
+                                                                            "axial_stiffness = 0"))
+    p = run("check", str(robot), check_code=2)
+    assert f"{robot}:" in p.stderr and "axial_stiffness" in p.stderr and "> 0 N" in p.stderr, p.stderr
