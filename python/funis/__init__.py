@@ -6,7 +6,7 @@ them. Every answer is proven in interval arithmetic with outward rounding.
 
 from . import cable
 from ._core import __version__
-from .analysis import Analysis, Boxes, Job, analyze, evaluate_poses, load_boxes, pave
+from .analysis import Analysis, Boxes, Job, analyze, evaluate_poses, explain_poses, load_boxes, pave
 from .errors import (
     CheckpointError,
     ConvergenceError,
@@ -48,6 +48,7 @@ __all__ = [
     "blame",
     "cable",
     "evaluate_poses",
+    "explain_poses",
     "load_boxes",
     "pave",
     "synthesize",

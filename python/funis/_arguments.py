@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 
+from .analysis import TomlText
 from .errors import InvalidArgumentError
 
 
@@ -66,3 +67,30 @@ def refine_eps(text: str) -> tuple[float, float]:
     """``--refine-eps POS,ORI``: ε in m and degrees, returned in m and rad."""
     position, degrees = floats(text, 2, "--refine-eps")
     return position, math.radians(degrees)
+
+
+def constraint(text: str) -> tuple[str, dict[str, TomlText]]:
+    """``NAME[:KEY=VALUE,...]``, each value in TOML syntax (commas inside brackets or quotes do not
+    split): ``inclination:max_deg=38``, ``wfw:wrench=["0 ± 10",0,0,0,0,0]``."""
+    name, _, params = text.partition(":")
+    values: dict[str, TomlText] = {}
+    items, depth, quote, start = [], 0, "", 0
+    for i, ch in enumerate(params):
+        if quote:
+            quote = "" if ch == quote and params[i - 1] != "\\" else quote
+        elif ch in "\"'":
+            quote = ch
+        elif ch in "[{":
+            depth += 1
+        elif ch in "]}":
+            depth -= 1
+        elif ch == "," and depth == 0:
+            items.append(params[start:i])
+            start = i + 1
+    items.append(params[start:])
+    for item in filter(str.strip, items):
+        key, eq, value = item.partition("=")
+        if not eq or not key.strip() or not value.strip():
+            raise InvalidArgumentError(f"--constraint {text!r}: parameters are key=value, e.g. inclination:max_deg=45")
+        values[key.strip()] = TomlText(value.strip())
+    return name.strip(), values

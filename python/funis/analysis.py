@@ -117,9 +117,12 @@ class Job:
         p = [float(x) for x in pose]
         if len(p) != 6:
             raise InvalidArgumentError(f"a pose has 6 components (x, y, z, roll, pitch, yaw), got {len(p)}")
-        code, details = _core.explain_job_pose(self._native, p)
-        return STATUS_NAMES[code], [{"constraint": name, "verdict": STATUS_NAMES[c], "culprit": culprit}
-                                    for name, c, culprit in details]
+        return self.explain_poses([p])[0]
+
+    def explain_poses(self, poses: Sequence[Sequence[float]] | np.ndarray, *,
+                      threads: int = 0) -> list[tuple[str, list[dict[str, Any]]]]:
+        """:meth:`explain_pose` at each pose of an ``(n, 6)`` array (m, rad), in parallel."""
+        return _explained(_core.explain_job_poses(self._native, _poses_array(poses), threads))
 
     def with_settings(
         self,
@@ -462,6 +465,33 @@ def evaluate_poses(
     if not isinstance(robot, Robot):
         robot = Robot.from_file(robot)
     return _core.evaluate_poses(robot._native, _constraint_list(constraints), _poses_array(poses), threads)
+
+
+def explain_poses(
+    robot: Robot | str | PathLike[str],
+    constraints: str | Sequence[str | tuple[str, dict[str, Any]]],
+    poses: Sequence[Sequence[float]] | np.ndarray,
+    *,
+    threads: int = 0,
+) -> list[tuple[str, list[dict[str, Any]]]]:
+    """Point-wise verdicts as :func:`evaluate_poses`, each with every constraint's verdict and the part
+    that fails or is undecided: ``[(verdict, [{"constraint", "verdict", "culprit"}, ...]), ...]``.
+
+    Examples
+    --------
+    >>> import funis
+    >>> verdict, details = funis.explain_poses("examples/ipanema2/robot.toml", "cable_length", [[9, 0, 3, 0, 0, 0]])[0]
+    >>> verdict, details[0]["culprit"] is not None
+    ('outside', True)
+    """
+    if not isinstance(robot, Robot):
+        robot = Robot.from_file(robot)
+    return _explained(_core.explain_poses(robot._native, _constraint_list(constraints), _poses_array(poses), threads))
+
+
+def _explained(rows: list[tuple[int, list[tuple[str, int, str | None]]]]) -> list[tuple[str, list[dict[str, Any]]]]:
+    return [(STATUS_NAMES[code], [{"constraint": name, "verdict": STATUS_NAMES[c], "culprit": culprit}
+                                  for name, c, culprit in details]) for code, details in rows]
 
 
 def _poses_array(poses: Sequence[Sequence[float]] | np.ndarray) -> np.ndarray:

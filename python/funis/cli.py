@@ -26,15 +26,16 @@ from rich.console import Console
 from rich.table import Table
 
 from . import __version__
+from ._arguments import constraint, refine_eps
 from ._arguments import count as _count
 from ._arguments import floats as _floats
-from ._arguments import refine_eps
 from ._arguments import seconds as _seconds
 from ._arguments import threads as _threads
 from ._files import json_text, output_file, output_lock
-from .analysis import POSE_NAMES, Analysis, Job, TomlText, analyze, pave
+from .analysis import POSE_NAMES, Analysis, Job, analyze, pave
 from .errors import FunisError, InvalidArgumentError
 from .import_cli import add_import
+from .poses_cli import add_check_poses
 from .progress import progress_bar
 from .robot import BoxInverseModel, CatenaryEquilibrium, Robot
 from .synthesis_cli import add_synthesize
@@ -68,33 +69,6 @@ def _parse_region(text: str, degrees: bool) -> list[tuple[float, float]]:
             lo, hi = math.radians(lo), math.radians(hi)
         region.append((lo, hi))
     return region
-
-
-def _parse_constraint(text: str) -> tuple[str, dict[str, TomlText]]:
-    """``NAME[:KEY=VALUE,...]``, each value in TOML syntax (commas inside brackets or quotes do not
-    split): ``inclination:max_deg=38``, ``wfw:wrench=["0 ± 10",0,0,0,0,0]``."""
-    name, _, params = text.partition(":")
-    values: dict[str, TomlText] = {}
-    items, depth, quote, start = [], 0, "", 0
-    for i, ch in enumerate(params):
-        if quote:
-            quote = "" if ch == quote and params[i - 1] != "\\" else quote
-        elif ch in "\"'":
-            quote = ch
-        elif ch in "[{":
-            depth += 1
-        elif ch in "]}":
-            depth -= 1
-        elif ch == "," and depth == 0:
-            items.append(params[start:i])
-            start = i + 1
-    items.append(params[start:])
-    for item in filter(str.strip, items):
-        key, eq, value = item.partition("=")
-        if not eq or not key.strip() or not value.strip():
-            raise InvalidArgumentError(f"--constraint {text!r}: parameters are key=value, e.g. inclination:max_deg=45")
-        values[key.strip()] = TomlText(value.strip())
-    return name.strip(), values
 
 
 def _interval_text(x: Sequence[float | str]) -> str:
@@ -417,7 +391,7 @@ def cmd_pave(args: argparse.Namespace) -> int:
     eps_pos, eps_ori = _floats(args.eps, 2, "--eps")
     if args.deg:
         eps_ori = math.radians(eps_ori)
-    constraints = [_parse_constraint(c) for c in args.constraint]
+    constraints = [constraint(c) for c in args.constraint]
     with progress_bar(f"pave {robot.name}", enabled=not args.no_progress) as bar:
         result = pave(robot, constraints, region, [eps_pos, eps_ori], bisection=args.bisection,
                       traversal=args.traversal or "exhaustive", max_boxes=args.max_boxes, max_time_s=args.max_time,
@@ -563,6 +537,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=cmd_plot)
     add_synthesize(command)
     add_import(command)
+    add_check_poses(command)
     return parser
 
 

@@ -104,6 +104,11 @@ def command_line(tmp: Path) -> st.SearchStrategy[list[str]]:
                   st.lists(st.one_of(option("--axes", st.sampled_from(["x,z", "x", "roll,yaw", "q,x"])),
                                      option("--slice", st.sampled_from(["z=1", "z=nan", "roll=7.5deg", "w=1", "z"]))),
                            max_size=2).map(sum_lists)),
+        st.tuples(st.just(["check-poses"]), mostly(st.sampled_from(JOBS), st.sampled_from(ROBOTS + BAD_JOBS), 4)
+                  .map(lambda j: [j]), st.sampled_from([str(EX / "ipanema2" / "poses.csv"), str(tmp / "bad.csv"), "none.csv"])
+                  .map(lambda f: [f]), st.lists(CONSTRAINTS.map(lambda c: [f"--constraint={c}"]), max_size=1).map(sum_lists),
+                  flags("--deg", "--json"), st.lists(option("--out", st.sampled_from([str(tmp / "v.csv"), str(tmp / "v.json"),
+                                                                                      str(tmp / "v.x")])), max_size=1).map(sum_lists)),
         st.tuples(st.just(["import", "caspr"]), st.sampled_from([str(CASPR), str(EX), "none"]).map(lambda m: [m]),
                   option("--out", st.sampled_from([str(tmp / "c.toml"), str(tmp), str(tmp / "c.txt")])),
                   st.lists(st.one_of(option("--cable-set", st.sampled_from(["original", "x"])),
@@ -144,6 +149,7 @@ def test_generated_command_lines_end_cleanly(tmp_path_factory) -> None:
     tmp = tmp_path_factory.mktemp("fuzz")
     (tmp / "a_file").write_text("")
     (tmp / "bad.npz").write_bytes(b"PK\x03\x04 truncated")
+    (tmp / "bad.csv").write_text("x,y\n1,2,3\n0,0,3,0,0,nan\n")
     main(["pave", ROBOTS[2], "--constraint", "cable_length", "--region=0:4,0:3,0:2.5,0,0,0", "--eps", "0.5,0.1",
           "--out", str(tmp / "r.npz"), "--no-progress"])
     seen: dict[int, int] = {}

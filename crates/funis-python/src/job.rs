@@ -2,7 +2,7 @@
 
 use crate::errors::{core, invalid, to_py};
 use crate::parallel::{run_parallel, ProgressArgs};
-use crate::robot::{checked_pose, pose_rows, PyRobot};
+use crate::robot::{pose_rows, PyRobot};
 use funis::analysis::Analysis;
 use funis::constraints::ConstraintSpec;
 use funis::interval::{apply_named, Interval, IntervalBox};
@@ -268,26 +268,64 @@ pub fn evaluate_job_poses<'py>(
 /// A constraint's name, verdict code and culprit at a pose.
 type Explained = (String, i8, Option<String>);
 
-/// The conjunction's verdict code at one pose of a job, and each
-/// constraint's with the part that fails or is undecided:
+/// At each pose of an `(n, 6)` array (m, rad): the conjunction's verdict
+/// code and each constraint's with the part that fails or is undecided,
 /// `(code, [(name, code, culprit or None)])`.
+fn explained<'py>(
+    py: Python<'py>,
+    robot: &Robot,
+    specs: &[ConstraintSpec],
+    poses: &numpy::PyReadonlyArray2<'py, f64>,
+    threads: usize,
+) -> PyResult<Vec<(i8, Vec<Explained>)>> {
+    let rows = pose_rows(poses)?;
+    let explained = run_parallel::<_, crate::parallel::Counts>(py, threads, None, |_| {
+        funis::analysis::explain_poses(robot, specs, &rows)
+    })?;
+    Ok(core(explained)?
+        .into_iter()
+        .map(|verdicts| {
+            let all = Verdict::all(verdicts.iter().map(|(v, _)| *v));
+            let details = specs
+                .iter()
+                .zip(verdicts)
+                .map(|(c, (v, culprit))| (c.name().to_string(), verdict_code(v), culprit))
+                .collect();
+            (verdict_code(all), details)
+        })
+        .collect())
+}
+
+/// [`explained`] for a robot and constraints given as for `pave`.
 #[pyfunction]
-pub fn explain_job_pose(job: &PyJob, pose: [f64; 6]) -> PyResult<(i8, Vec<Explained>)> {
-    let task = &job.0.task;
-    let pose = checked_pose(pose, "pose")?;
-    let explained = core(funis::analysis::explain_pose(
-        &task.robot,
-        &task.constraints,
-        pose,
-    ))?;
-    let all = Verdict::all(explained.iter().map(|(v, _)| *v));
-    let details = task
-        .constraints
-        .iter()
-        .zip(explained)
-        .map(|(c, (v, culprit))| (c.name().to_string(), verdict_code(v), culprit))
-        .collect();
-    Ok((verdict_code(all), details))
+#[pyo3(signature = (robot, constraints, poses, threads=0))]
+pub fn explain_poses<'py>(
+    py: Python<'py>,
+    robot: &PyRobot,
+    constraints: Vec<(String, Vec<(String, String)>)>,
+    poses: numpy::PyReadonlyArray2<'py, f64>,
+    threads: usize,
+) -> PyResult<Vec<(i8, Vec<Explained>)>> {
+    let specs = constraint_specs(&constraints)?;
+    explained(py, &robot.0, &specs, &poses, threads)
+}
+
+/// [`explained`] with a job's robot and constraints (meshes included).
+#[pyfunction]
+#[pyo3(signature = (job, poses, threads=0))]
+pub fn explain_job_poses<'py>(
+    py: Python<'py>,
+    job: &PyJob,
+    poses: numpy::PyReadonlyArray2<'py, f64>,
+    threads: usize,
+) -> PyResult<Vec<(i8, Vec<Explained>)>> {
+    explained(
+        py,
+        &job.0.task.robot,
+        &job.0.task.constraints,
+        &poses,
+        threads,
+    )
 }
 
 /// An interval operation by name on `[lo, hi]` pairs (for cross-checks

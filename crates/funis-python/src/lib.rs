@@ -27,7 +27,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(job::interval_op, m)?)?;
     m.add_function(wrap_pyfunction!(job::evaluate_poses, m)?)?;
     m.add_function(wrap_pyfunction!(job::evaluate_job_poses, m)?)?;
-    m.add_function(wrap_pyfunction!(job::explain_job_pose, m)?)?;
+    m.add_function(wrap_pyfunction!(job::explain_job_poses, m)?)?;
+    m.add_function(wrap_pyfunction!(job::explain_poses, m)?)?;
     m.add_class::<synthesis::PySynthesisJob>()?;
     m.add_class::<synthesis::PySynthesis>()?;
     m.add_function(wrap_pyfunction!(synthesis::read_synthesis_job, m)?)?;

@@ -35,29 +35,39 @@ pub fn evaluate_poses(
         .collect())
 }
 
-/// Each constraint's verdict at the float pose (m, rad) with every
+/// Each constraint's verdict at each float pose (m, rad) with every
 /// tolerance of the robot, and which part of it fails or is undecided, in
-/// the order of `constraints`: a single-pose report (`funis collide`).
+/// the order of `constraints`: single-pose reports (`funis collide`) and pose
+/// lists (`funis check-poses`). Each constraint is built once; poses are
+/// decided in parallel, the result in the order of `poses`.
 ///
 /// # Errors
 ///
 /// [`AnalysisError`] if a constraint cannot be built.
-pub fn explain_pose(
+pub fn explain_poses(
     robot: &Robot,
     constraints: &[ConstraintSpec],
-    pose: [f64; 6],
-) -> Result<Vec<(Verdict, Option<String>)>, AnalysisError> {
-    constraints
+    poses: &[[f64; 6]],
+) -> Result<Vec<Vec<(Verdict, Option<String>)>>, AnalysisError> {
+    let built = constraints
         .iter()
-        .map(|c| {
-            let built = c.build(robot)?;
-            let mut region: Vec<Interval> = pose.iter().map(|&x| Interval::point(x)).collect();
-            let verdict = evaluate_unsplit(built.as_ref(), &mut region);
-            let culprit = match verdict {
-                Verdict::Inside => None,
-                _ => built.culprit(&region),
-            };
-            Ok((verdict, culprit))
+        .map(|c| c.build(robot))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(poses
+        .par_iter()
+        .map(|pose| {
+            built
+                .iter()
+                .map(|b| {
+                    let mut region = pose.map(Interval::point);
+                    let verdict = evaluate_unsplit(b.as_ref(), &mut region);
+                    let culprit = match verdict {
+                        Verdict::Inside => None,
+                        _ => b.culprit(&region),
+                    };
+                    (verdict, culprit)
+                })
+                .collect()
         })
-        .collect()
+        .collect())
 }

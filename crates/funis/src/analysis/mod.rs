@@ -11,7 +11,7 @@ mod verdict;
 pub use analyze::analyze;
 pub(crate) use analyze::workspace_problem;
 pub use counterexample::{find_counterexample, Counterexample};
-pub use grid::{evaluate_poses, explain_pose};
+pub use grid::{evaluate_poses, explain_poses};
 pub use margins::{inside_margins, ConstraintMargins};
 pub use task::Task;
 pub use verdict::{

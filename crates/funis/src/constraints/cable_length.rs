@@ -128,6 +128,43 @@ impl Constraint for CableLength {
         }
     }
 
+    /// The first cable proven too long or too short over the box, with its
+    /// chord length and limit (m), else the cables not proven within their
+    /// limits.
+    fn culprit(&self, region: &[Interval]) -> Option<String> {
+        let angles = orientation(region);
+        let mut open = Vec::new();
+        for (i, cable) in self.cables.iter().enumerate() {
+            let offset = chord_offset(&angles, &cable.exit_point, &cable.platform_point);
+            let length = self
+                .squared_length
+                .eval(&Self::inputs(region, &offset))
+                .sqrt();
+            let (min, max) = (cable.min_sq.sqrt(), cable.max_sq.sqrt());
+            if length.lo() > max.hi() {
+                return Some(format!(
+                    "cable {} is too long: {:.6} m > length_max {:.6} m",
+                    i + 1,
+                    length.lo(),
+                    max.hi()
+                ));
+            }
+            if length.hi() < min.lo() {
+                return Some(format!(
+                    "cable {} is too short: {:.6} m < length_min {:.6} m",
+                    i + 1,
+                    length.hi(),
+                    min.lo()
+                ));
+            }
+            if length.lo() < min.hi() || length.hi() > max.lo() {
+                open.push((i + 1).to_string());
+            }
+        }
+        (!open.is_empty())
+            .then(|| format!("cables {} not proven within their limits", open.join(", ")))
+    }
+
     fn functions(&self, region: &[Interval], out: &mut Vec<Interval>) {
         let angles = orientation(region);
         for cable in &self.cables {
