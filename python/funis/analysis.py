@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import zipfile
@@ -15,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._files import output_lock, write_json_atomically, write_npz_atomically
+from ._files import json_text, output_lock, write_json_atomically, write_npz_atomically
 from ._names import Bisection, Traversal
 from .errors import InvalidArgumentError, ResultFileError
 from .robot import Robot
@@ -95,6 +96,11 @@ class Job:
     def to_dict(self) -> dict[str, Any]:
         """The resolved job (robot, workspace, constraints, settings)."""
         return self._native.to_dict()
+
+    def inputs(self) -> dict[str, Any]:
+        """What decides the job's boxes, as :func:`describe_inputs` records it in result files."""
+        d = self.to_dict()
+        return describe_inputs(d["task"]["robot"], d["task"]["region"], d["task"]["constraints"], d["settings"])
 
     def evaluate_poses(self, poses: Sequence[Sequence[float]] | np.ndarray, *, threads: int = 0) -> np.ndarray:
         """Point-wise verdicts of the job's constraints (meshes included) at float poses, each a
@@ -196,6 +202,14 @@ class Analysis:
         name (with ``_<index>`` where two constraints have the same name).
     margin_units : dict of str to str
         The unit of each, by the same keys.
+    diagnosis : dict or None
+        With undetermined boxes, what left them undecided and what would likely decide them:
+        ``undecided_volume`` (per constraint, ``[name, volume]``: the undetermined boxes it is not
+        proven on), the ``constraint`` with the most, its boxes' median ``box_widths`` (m, rad), and
+        at ``sampled`` box centres how many are ``proven_at_centre`` (a smaller ε would decide),
+        ``proven_with_narrower_tolerances`` (with the median ``tolerance_factor`` that proves them)
+        or ``nominal_not_proven`` (a borderline constraint), and the ``advice`` in words. Advice,
+        not a proof.
     """
 
     verdict: str
@@ -211,6 +225,7 @@ class Analysis:
     margins: list[dict[str, Any]] = field(default_factory=list)
     inside_margins: dict[str, np.ndarray] = field(default_factory=dict)
     margin_units: dict[str, str] = field(default_factory=dict)
+    diagnosis: dict[str, Any] | None = None
     extra: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
@@ -221,18 +236,27 @@ class Analysis:
             verdict=s["verdict"], witness=s["witness"], status=s["status"], counts=s["counts"],
             volumes=s["volumes"], time_s=s["time_s"], constraints=s["constraints"],
             boxes=Boxes(lo, hi, status, constraint), design=s["design"], counterexample=s["counterexample"],
-            margins=s["margins"],
+            margins=s["margins"], diagnosis=s["diagnosis"],
             inside_margins={_margin_key(s["constraints"], k): values for k, _, values in native.margins()},
             margin_units={_margin_key(s["constraints"], k): unit for k, unit, _ in native.margins()},
         )
 
     @property
     def undetermined_fraction(self) -> float:
-        """Volume of the undetermined and pending boxes over the total volume."""
+        """Volume of the boxes decided undetermined (at ε) over the total volume; the boxes a stopped
+        run has not processed are :attr:`pending_fraction`."""
+        return self._fraction("undetermined")
+
+    @property
+    def pending_fraction(self) -> float:
+        """Volume of the boxes not processed yet (a run stopped by a budget) over the total volume."""
+        return self._fraction("pending")
+
+    def _fraction(self, status: str) -> float:
         total = self.volumes["total"]
-        if total <= 0:
-            return 0.0 if self.verdict == "valid" else 1.0
-        return (self.volumes["undetermined"] + self.volumes["pending"]) / total
+        if total <= 0:   # a workspace of no volume: the verdict says all
+            return 0.0 if self.verdict == "valid" or status == "pending" else 1.0
+        return self.volumes[status] / total
 
     def summary(self) -> dict[str, Any]:
         """The JSON-ready summary (without the boxes)."""
@@ -243,22 +267,26 @@ class Analysis:
             "counts": self.counts,
             "volumes": self.volumes,
             "undetermined_fraction": self.undetermined_fraction,
+            "pending_fraction": self.pending_fraction,
             "time_s": self.time_s,
             "constraints": self.constraints,
             "design": self.design,
             "counterexample": self.counterexample,
             "margins": self.margins,
+            "diagnosis": self.diagnosis,
             **self.extra,
         }
 
     def save(self, result_file: str | PathLike[str], boxes_file: str | PathLike[str],
-             robot: Robot | None = None) -> None:
+             robot: Robot | None = None, inputs: dict[str, Any] | None = None) -> None:
         """Write the summary (JSON) and every box (NPZ), each atomically.
 
         The NPZ holds ``lo``, ``hi``, ``status``, ``constraint``, ``constraint_names``, a
         ``margin_<constraint>`` array per constraint with margins (one value per box, NaN where the
-        box is not inside; ``margin_units`` holds ``"<constraint>:<unit>"``) and, with a robot, its
-        nominal ``exit_points`` (for plots); the JSON names it as ``boxes_file``.
+        box is not inside; ``margin_units`` holds ``"<constraint>:<unit>"``), with a robot its
+        nominal ``exit_points`` (for plots), and with ``inputs`` (:func:`describe_inputs`) their JSON
+        text as ``inputs``; the JSON names it as ``boxes_file`` and holds ``inputs`` and their
+        ``fingerprint``.
         """
         arrays: dict[str, np.ndarray] = {
             "lo": self.boxes.lo, "hi": self.boxes.hi, "status": self.boxes.status,
@@ -271,8 +299,27 @@ class Analysis:
         arrays["margin_units"] = np.array([f"{name}:{unit}" for name, unit in self.margin_units.items()])
         if robot is not None:
             arrays["exit_points"] = robot.nominal_points()[0]
+        described = {} if inputs is None else {"fingerprint": inputs["fingerprint"], "inputs": inputs}
+        if inputs is not None:
+            arrays["inputs"] = np.array(json_text(inputs))
         write_npz_atomically(Path(boxes_file), **arrays)
-        write_json_atomically(Path(result_file), {**self.summary(), "boxes_file": str(boxes_file)})
+        write_json_atomically(Path(result_file), {**self.summary(), "boxes_file": str(boxes_file), **described})
+
+
+UNITS = {"position": "m", "orientation": "rad", "volume": "m^k·rad^j over the workspace's k position and j "
+         "orientation dimensions of non-zero width", "force": "N", "moment": "N·m", "mass": "kg",
+         "margins": "per constraint, in margin_units"}
+
+
+def describe_inputs(robot: dict[str, Any], workspace: Any, constraints: list[Any], settings: dict[str, Any]) -> dict[str, Any]:
+    """The inputs that decide a paving's boxes — the resolved robot (every parameter ``[lo, hi]``),
+    the workspace (six ``[lo, hi]``, m and rad), every constraint with its parameters (meshes by
+    SHA-256), ε and the settings that shape the boxes — with the units and a SHA-256
+    ``fingerprint`` of all of them (two results with the same fingerprint answer the same question)."""
+    described = {"robot": robot, "workspace": workspace, "constraints": constraints, "settings": settings,
+                 "units": UNITS}
+    canonical = json.dumps(json.loads(json_text(described)), sort_keys=True, separators=(",", ":"))
+    return {**described, "fingerprint": hashlib.sha256(canonical.encode()).hexdigest()}
 
 
 def load_boxes(path: str | PathLike[str]) -> dict[str, np.ndarray]:

@@ -32,7 +32,7 @@ from ._arguments import floats as _floats
 from ._arguments import seconds as _seconds
 from ._arguments import threads as _threads
 from ._files import json_text, output_file, output_lock
-from .analysis import POSE_NAMES, Analysis, Job, analyze, pave
+from .analysis import POSE_NAMES, Analysis, Job, analyze, describe_inputs, pave
 from .errors import FunisError, InvalidArgumentError
 from .import_cli import add_import
 from .poses_cli import add_check_poses
@@ -83,6 +83,10 @@ def cmd_check(args: argparse.Namespace) -> int:
     robot = Robot.from_file(args.robot)
     data = robot.to_dict()
     if args.json:
+        # The documented defaults, not null: tension_min 0 N (tension_max, linear_mass, axial_stiffness,
+        # diameter, breaking_load: none, null).
+        for c in data["cables"]:
+            c["tension_min"] = c["tension_min"] if c["tension_min"] is not None else [0.0, 0.0]
         print(json_text(data, indent=2))
         return 0
     console = Console()
@@ -328,7 +332,8 @@ def _report(name: str, result: Analysis, files: list[Path], console: Console, ro
     if v["total"] > 0:
         pct = lambda x: 100.0 * x / v["total"]
         console.print(f"  volume: {pct(v['inside']):.2f}% inside · {pct(v['outside']):.2f}% outside · "
-                      f"{pct(v['undetermined'] + v['pending']):.2f}% undetermined")
+                      f"{pct(v['undetermined']):.2f}% undetermined"
+                      + (f" · {pct(v['pending']):.2f}% pending (not processed: resume to decide them)" if v["pending"] else ""))
     if result.witness:
         w = result.witness
         box = ", ".join(f"{n} ∈ [{lo:.6g}, {hi:.6g}]" for n, (lo, hi) in zip(POSE_NAMES, w["region"], strict=True))
@@ -341,6 +346,12 @@ def _report(name: str, result: Analysis, files: list[Path], console: Console, ro
         console.print(f"  margin: [green]{m['constraint']}[/green] keeps the {what} by at least "
                       f"{m['min']:.4g} {m['unit']} over every inside box, {m['median']:.4g} {m['unit']} "
                       "over half their volume")
+    if result.diagnosis and result.verdict != "valid":
+        g = result.diagnosis
+        widths = ", ".join(f"{w:.3g}" for w in g["box_widths"])
+        console.print(f"  undetermined: [yellow]{g['constraint']}[/yellow] leaves the most volume open, in boxes "
+                      f"of widths ({widths}) m, rad")
+        console.print(f"    likely remedy: {g['advice']}")
     for d in result.design:
         what = d["kind"].replace("workspace", "required workspace").replace("exit_point", "exit-point box")
         where = "".join([f" of cable {d['cable'] + 1}" if d["cable"] is not None else "",
@@ -364,7 +375,7 @@ def cmd_analyze(args: argparse.Namespace) -> int:
         with progress_bar(job.name, enabled=not args.no_progress) as bar:
             result = analyze(job, threads=args.threads, progress=bar, resume=args.resume or bool(args.refine_eps),
                              refine=bool(args.refine_eps))
-        result.save(result_file, boxes_file, robot=job.robot)
+        result.save(result_file, boxes_file, robot=job.robot, inputs=job.inputs())
     if args.json:
         print(json_text({**result.summary(), "boxes_file": str(boxes_file), "result_file": str(result_file)}))
     else:
@@ -397,7 +408,10 @@ def cmd_pave(args: argparse.Namespace) -> int:
                       traversal=args.traversal or "exhaustive", max_boxes=args.max_boxes, max_time_s=args.max_time,
                       threads=args.threads, progress=bar)
     result_file = out.with_suffix(".json")
-    result.save(result_file, out, robot=robot)
+    settings = {"eps": [eps_pos] * 3 + [eps_ori] * 3, "bisection": args.bisection,
+                "traversal": args.traversal or "exhaustive"}
+    inputs = describe_inputs(robot.to_dict(), region, [{"kind": k, **p} for k, p in constraints], settings)
+    result.save(result_file, out, robot=robot, inputs=inputs)
     if args.json:
         print(json_text({**result.summary(), "boxes_file": str(out), "result_file": str(result_file)}))
     else:

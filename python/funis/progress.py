@@ -8,7 +8,7 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 
 from rich.console import Console
-from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 
 @contextmanager
@@ -18,7 +18,9 @@ def progress_bar(label: str, enabled: bool = True, unit: str = "pose") -> Iterat
     ``unit="design"`` draws a synthesis's progress: design boxes analysed and the shares of the
     design space in solutions, rejected and undetermined.
 
-    The bar is drawn only on a terminal; it is refreshed at most ten times a second.
+    The bar is drawn only on a terminal; it is refreshed at most ten times a second. Its ETA
+    extrapolates the rate at which the volume gets decided, which slows down near the boundary of
+    the workspace: a rough guide, often optimistic.
     """
     console = Console(stderr=True)
     if not enabled or not console.is_terminal:
@@ -27,7 +29,7 @@ def progress_bar(label: str, enabled: bool = True, unit: str = "pose") -> Iterat
     what = "volume" if unit == "pose" else "design space"
     columns = (
         TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.percentage:>5.1f}% of the " + what),
-        TextColumn("{task.fields[boxes]}"), TimeElapsedColumn(),
+        TextColumn("{task.fields[boxes]}"), TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),
     )
     with Progress(*columns, console=console, transient=False) as bar:
         task = bar.add_task(label, total=1.0, boxes="")

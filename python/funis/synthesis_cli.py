@@ -26,8 +26,9 @@ def _report(result: SynthesisResult, files: list[Path], blamed: list[dict[str, A
     console.print(f"[bold]{result.name}[/bold]: {found} (variables: "
                   f"{', '.join(x['name'] for x in result.variables)}; constraints: {', '.join(result.constraints)}; "
                   f"run {result.status.replace('_', ' ')})")
+    pending = f" · {c['pending']:,} pending" if c["pending"] else ""
     console.print(f"  design boxes: {c['solution']:,} solutions · {c['rejected']:,} rejected · "
-                  f"{c['not_certifiable']:,} not certifiable · {c['undetermined'] + c['pending']:,} undetermined "
+                  f"{c['not_certifiable']:,} not certifiable · {c['undetermined']:,} undetermined{pending} "
                   f"({s['time_s']:.2f} s)")
     console.print(f"  design volume: {pct(v['solution']):.2f}% solutions · {pct(v['rejected']):.2f}% rejected · "
                   f"{pct(v['undetermined']):.2f}% undetermined · completeness {100 * result.completeness:.1f}%")

@@ -48,12 +48,15 @@ def test_pave_exits_like_analyze(tmp_path: Path) -> None:
 def test_a_workspace_beyond_the_floats_is_refused(tmp_path: Path) -> None:
     p = run("pave", PM, "--constraint", "cable_length", "--region=-1e300:1e300,-1e300:1e300,-1e300:1e300,0,0,0",
             "--eps", "0.5,0.1", "--out", str(tmp_path / "p.npz"), check_code=2)
-    assert "volume overflows the floats" in p.stderr and "Traceback" not in p.stderr
+    assert "x reaches beyond ±1e6 m" in p.stderr and "Traceback" not in p.stderr
+    p = run("pave", PM, "--constraint", "cable_length", "--region=0:1,0:1,0:1,0,0,-1e300:1e300", "--deg",
+            "--eps", "0.5,1", "--out", str(tmp_path / "p.npz"), check_code=2)   # was a run that never ended
+    assert "yaw reaches beyond ±360°" in p.stderr
     job = tmp_path / "job.toml"
     job.write_text(f'robot = "{Path(PM).resolve()}"\n[workspace]\nposition = [[0, 1e300], [0, 1e300], [0, 1e300]]\n'
                    '[[constraint]]\nkind = "cable_length"\n')
     p = run("analyze", str(job), "--out", str(tmp_path / "a"), check_code=2)
-    assert f"{job}:2: `workspace`" in p.stderr and "overflows" in p.stderr
+    assert f"{job}:2: `workspace`" in p.stderr and "beyond ±1e6 m" in p.stderr
 
 
 def test_output_folders_and_result_files_are_checked(tmp_path: Path, boxes: Path) -> None:
@@ -76,3 +79,37 @@ def test_a_zero_stiffness_is_refused_by_check_where_it_is_written(tmp_path: Path
                                                                             "axial_stiffness = 0"))
     p = run("check", str(robot), check_code=2)
     assert f"{robot}:" in p.stderr and "axial_stiffness" in p.stderr and "> 0 N" in p.stderr, p.stderr
+
+
+def test_results_describe_themselves(tmp_path: Path) -> None:
+    """Issue 19 item 5: the inputs (constraint parameters, ε, units) and their fingerprint in result.json and
+    the boxes file; undetermined and pending volumes apart; check --json with the documented defaults."""
+    import funis
+
+    def pave(max_deg: str, name: str) -> dict:
+        run("pave", PM, "--constraint", f"inclination:max_deg={max_deg}", "--region=0:4,0:3,0:2.5,0,0,0", "--eps", "0.5,0.1",
+            "--no-progress", "--out", str(tmp_path / f"{name}.npz"))
+        return json.loads((tmp_path / f"{name}.json").read_text())
+
+    a, b, c = pave("40", "a"), pave("40", "b"), pave("41", "c")
+    assert a["fingerprint"] == b["fingerprint"] != c["fingerprint"]
+    assert a["inputs"]["constraints"] == [{"kind": "inclination", "max_deg": "40"}]
+    assert a["inputs"]["settings"]["eps"] == [0.5] * 3 + [0.1] * 3 and a["inputs"]["units"]["position"] == "m"
+    assert json.loads(str(funis.load_boxes(tmp_path / "a.npz")["inputs"]))["fingerprint"] == a["fingerprint"]
+    d = json.loads(run("analyze", "examples/ipanema2/wcw.toml", "--max-boxes", "300", "--json", "--no-progress",
+                       "--out", str(tmp_path / "w"), check_code=1).stdout)
+    assert d["pending_fraction"] > 0 and d["undetermined_fraction"] < d["pending_fraction"]
+    v = d["volumes"]
+    assert abs(d["undetermined_fraction"] - v["undetermined"] / v["total"]) < 1e-12
+    saved = json.loads((tmp_path / "w" / "result.json").read_text())
+    assert saved["inputs"]["constraints"][0]["kind"] == "wcw" and len(saved["fingerprint"]) == 64
+    robot = json.loads(run("check", PM, "--json", check_code=0).stdout)
+    assert robot["cables"][0]["tension_min"] == [0.0, 0.0]
+
+
+def test_the_api_checks_its_thread_count() -> None:
+    import funis
+
+    for threads in (-1, 5000):
+        with pytest.raises(funis.InvalidArgumentError, match="threads: expected 0"):
+            funis.evaluate_poses(PM, "cable_length", [[2, 1.5, 1, 0, 0, 0]], threads=threads)

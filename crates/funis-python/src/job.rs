@@ -152,7 +152,7 @@ pub fn run_analysis(
     job: &PyJob,
     resume: Option<PathBuf>,
     refine: bool,
-    threads: usize,
+    threads: i64,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<PyAnalysis> {
     let start = resume.map(|p| core(read_checkpoint(&p))).transpose()?;
@@ -193,7 +193,7 @@ pub fn pave(
     max_boxes: Option<u64>,
     max_time_s: Option<f64>,
     checkpoint: Option<PathBuf>,
-    threads: usize,
+    threads: i64,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<PyAnalysis> {
     let specs = constraint_specs(&constraints)?;
@@ -222,7 +222,7 @@ fn verdict_codes<'py>(
     robot: &Robot,
     specs: &[ConstraintSpec],
     poses: &numpy::PyReadonlyArray2<'py, f64>,
-    threads: usize,
+    threads: i64,
 ) -> PyResult<Bound<'py, PyArray1<i8>>> {
     let rows = pose_rows(poses)?;
     let verdicts = run_parallel::<_, crate::parallel::Counts>(py, threads, None, |_| {
@@ -241,7 +241,7 @@ pub fn evaluate_poses<'py>(
     robot: &PyRobot,
     constraints: Vec<(String, Vec<(String, String)>)>,
     poses: numpy::PyReadonlyArray2<'py, f64>,
-    threads: usize,
+    threads: i64,
 ) -> PyResult<Bound<'py, PyArray1<i8>>> {
     let specs = constraint_specs(&constraints)?;
     verdict_codes(py, &robot.0, &specs, &poses, threads)
@@ -254,7 +254,7 @@ pub fn evaluate_job_poses<'py>(
     py: Python<'py>,
     job: &PyJob,
     poses: numpy::PyReadonlyArray2<'py, f64>,
-    threads: usize,
+    threads: i64,
 ) -> PyResult<Bound<'py, PyArray1<i8>>> {
     verdict_codes(
         py,
@@ -276,7 +276,7 @@ fn explained<'py>(
     robot: &Robot,
     specs: &[ConstraintSpec],
     poses: &numpy::PyReadonlyArray2<'py, f64>,
-    threads: usize,
+    threads: i64,
 ) -> PyResult<Vec<(i8, Vec<Explained>)>> {
     let rows = pose_rows(poses)?;
     let explained = run_parallel::<_, crate::parallel::Counts>(py, threads, None, |_| {
@@ -304,7 +304,7 @@ pub fn explain_poses<'py>(
     robot: &PyRobot,
     constraints: Vec<(String, Vec<(String, String)>)>,
     poses: numpy::PyReadonlyArray2<'py, f64>,
-    threads: usize,
+    threads: i64,
 ) -> PyResult<Vec<(i8, Vec<Explained>)>> {
     let specs = constraint_specs(&constraints)?;
     explained(py, &robot.0, &specs, &poses, threads)
@@ -317,7 +317,7 @@ pub fn explain_job_poses<'py>(
     py: Python<'py>,
     job: &PyJob,
     poses: numpy::PyReadonlyArray2<'py, f64>,
-    threads: usize,
+    threads: i64,
 ) -> PyResult<Vec<(i8, Vec<Explained>)>> {
     explained(
         py,

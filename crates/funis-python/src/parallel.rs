@@ -51,6 +51,9 @@ impl ProgressArgs for SynthesisProgress<'_> {
     }
 }
 
+/// The most worker threads a run may ask for.
+const MAX_THREADS: usize = 4096;
+
 /// Runs `f` without the GIL on a pool of `threads` threads (0: all cores),
 /// calling the Python `progress(*args) -> bool` after every batch with what
 /// `f` reports ([`Counts`] for analyses, [`Shares`] for syntheses). The calling (main) thread stays
@@ -59,10 +62,18 @@ impl ProgressArgs for SynthesisProgress<'_> {
 /// (status `interrupted`, checkpoint written) instead of raising.
 pub fn run_parallel<T: Send, A: Send + for<'py> pyo3::call::PyCallArgs<'py>>(
     py: Python<'_>,
-    threads: usize,
+    threads: i64,
     progress: Option<Py<PyAny>>,
     f: impl FnOnce(&mut dyn FnMut(A) -> bool) -> T + Send,
 ) -> PyResult<T> {
+    let threads = usize::try_from(threads)
+        .ok()
+        .filter(|n| *n <= MAX_THREADS)
+        .ok_or_else(|| {
+            crate::errors::invalid(format!(
+                "threads: expected 0 (one per core) to {MAX_THREADS}, got {threads}"
+            ))
+        })?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

@@ -208,7 +208,7 @@ pub fn run_synthesis(
     job: &PySynthesisJob,
     resume: bool,
     refine: bool,
-    threads: usize,
+    threads: i64,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<PySynthesis> {
     let job = &job.0;
@@ -229,7 +229,7 @@ pub fn run_blame<'py>(
     py: Python<'py>,
     job: &PySynthesisJob,
     mode: &str,
-    threads: usize,
+    threads: i64,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let mode = match mode {

@@ -6,34 +6,37 @@
 //! (`crate::job`) writes checkpoints and results.
 
 use super::{
-    conclude, find_counterexample, inside_margins, Analysis, AnalysisError, AnalysisVerdict, Task,
+    conclude, diagnose, find_counterexample, inside_margins, Analysis, AnalysisError,
+    AnalysisVerdict, Task,
 };
 use crate::constraints::implications;
 use crate::interval::IntervalBox;
+use crate::robot::{MAX_POSITION, POSE_DIM, POSE_NAMES};
 use crate::solver::{pave_resume, Constraint, PaveSettings, Paving, Problem, Progress, Status};
 
-/// Why no paving can measure `region`, if so: a side with an infinite bound,
-/// or widths whose product (the volume every count is a share of) overflows
-/// the floats.
-pub(crate) fn workspace_problem(region: &IntervalBox) -> Option<&'static str> {
-    if region
-        .0
-        .iter()
-        .any(|x| !x.lo().is_finite() || !x.hi().is_finite())
-    {
-        Some("a side is unbounded: give finite bounds (m, rad)")
-    } else if !region
-        .0
-        .iter()
-        .map(|x| x.width())
-        .filter(|w| *w > 0.0)
-        .product::<f64>()
-        .is_finite()
-    {
-        Some("its volume overflows the floats: give the task's bounds, not ±1e300")
-    } else {
-        None
+/// Why no paving can measure `region`, if so: a side with an infinite
+/// bound, a position beyond ±[`MAX_POSITION`] m or an angle beyond ±2π (one
+/// turn: wider ranges repeat the same orientations, and bisecting them never
+/// ends), or widths whose product (the volume every count is a share of)
+/// overflows the floats.
+pub(crate) fn workspace_problem(region: &IntervalBox) -> Option<String> {
+    for (k, x) in region.0.iter().enumerate() {
+        let name = POSE_NAMES.get(k).copied().unwrap_or("an extra coordinate");
+        if !x.lo().is_finite() || !x.hi().is_finite() {
+            return Some(format!("{name} is unbounded: give finite bounds (m, rad)"));
+        }
+        if k < 3 && x.mag() > MAX_POSITION {
+            return Some(format!("{name} reaches beyond ±{MAX_POSITION:e} m"));
+        }
+        if (3..POSE_DIM).contains(&k) && x.mag() > 2.0 * std::f64::consts::PI + 1e-9 {
+            return Some(format!(
+                "{name} reaches beyond ±360° (one turn: a wider range repeats the same orientations)"
+            ));
+        }
     }
+    let widths = region.0.iter().map(|x| x.width()).filter(|w| *w > 0.0);
+    (!widths.product::<f64>().is_finite())
+        .then(|| "its volume overflows the floats: give the task's bounds, not ±1e300".to_string())
 }
 
 /// Decides `task` with `settings` (ε one per dimension of its box), from
@@ -53,16 +56,7 @@ pub fn analyze(
 ) -> Result<Analysis, AnalysisError> {
     let built = task.build()?;
     if let Some(reason) = workspace_problem(&task.region) {
-        return Err(AnalysisError::Workspace {
-            region: task
-                .region
-                .0
-                .iter()
-                .map(ToString::to_string)
-                .collect::<Vec<_>>()
-                .join(" × "),
-            reason,
-        });
+        return Err(AnalysisError::Workspace { reason });
     }
     if settings.eps.len() != task.region.dim()
         || settings.eps.iter().any(|e| !e.is_finite() || *e <= 0.0)
@@ -103,6 +97,9 @@ pub fn analyze(
         if analysis.counterexample.is_some() {
             analysis.verdict = AnalysisVerdict::NotCertifiable;
         }
+    }
+    if analysis.paving.status != Status::Interrupted {
+        analysis.diagnosis = diagnose(task, &analysis.paving);
     }
     Ok(analysis)
 }

@@ -35,6 +35,9 @@ pub fn evaluate_poses(
         .collect())
 }
 
+/// A constraint's verdict at a pose and the part that fails or is undecided.
+pub type Explained = (Verdict, Option<String>);
+
 /// Each constraint's verdict at each float pose (m, rad) with every
 /// tolerance of the robot, and which part of it fails or is undecided, in
 /// the order of `constraints`: single-pose reports (`funis collide`) and pose
@@ -48,7 +51,7 @@ pub fn explain_poses(
     robot: &Robot,
     constraints: &[ConstraintSpec],
     poses: &[[f64; 6]],
-) -> Result<Vec<Vec<(Verdict, Option<String>)>>, AnalysisError> {
+) -> Result<Vec<Vec<Explained>>, AnalysisError> {
     let built = constraints
         .iter()
         .map(|c| c.build(robot))

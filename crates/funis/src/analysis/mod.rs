@@ -3,6 +3,7 @@
 
 mod analyze;
 mod counterexample;
+mod diagnosis;
 mod grid;
 mod margins;
 mod task;
@@ -11,7 +12,8 @@ mod verdict;
 pub use analyze::analyze;
 pub(crate) use analyze::workspace_problem;
 pub use counterexample::{find_counterexample, Counterexample};
-pub use grid::{evaluate_poses, explain_poses};
+pub use diagnosis::{diagnose, with_tolerances_scaled, Diagnosis};
+pub use grid::{evaluate_poses, explain_poses, Explained};
 pub use margins::{inside_margins, ConstraintMargins};
 pub use task::Task;
 pub use verdict::{
@@ -43,12 +45,11 @@ pub enum AnalysisError {
         /// The box's dimension.
         dim: usize,
     },
-    /// The workspace has an unbounded side or a volume beyond the floats.
-    #[error("the workspace {region}: {reason}")]
+    /// The workspace has an unbounded side, a position or an angle out of
+    /// range, or a volume beyond the floats.
+    #[error("the workspace: {reason}")]
     Workspace {
-        /// The workspace's bounds, as given.
-        region: String,
         /// What is wrong and what to give instead.
-        reason: &'static str,
+        reason: String,
     },
 }

@@ -43,6 +43,10 @@ pub struct Analysis {
     /// The margins of the inside boxes, per constraint that reports them.
     #[serde(default)]
     pub margins: Vec<super::ConstraintMargins>,
+    /// What left boxes undetermined and what would likely decide them, if
+    /// some are.
+    #[serde(default)]
+    pub diagnosis: Option<super::Diagnosis>,
     /// Every box with its status.
     pub paving: Paving,
 }
@@ -74,6 +78,8 @@ pub struct Summary {
     /// The smallest margin over the inside boxes, per constraint that
     /// reports one and has inside boxes.
     pub margins: Vec<MarginSummary>,
+    /// What left boxes undetermined, if some are.
+    pub diagnosis: Option<super::Diagnosis>,
 }
 
 /// A guaranteed lower bound of a constraint's margin over every inside box.
@@ -148,6 +154,7 @@ impl Analysis {
                     })
                 })
                 .collect(),
+            diagnosis: self.diagnosis.clone(),
         }
     }
 }
@@ -182,6 +189,7 @@ pub fn conclude(paving: Paving, design: Vec<crate::collision::DesignClash>) -> A
         design,
         counterexample: None,
         margins: Vec::new(),
+        diagnosis: None,
         paving,
     }
 }
