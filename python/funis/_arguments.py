@@ -63,10 +63,34 @@ def length(text: str) -> float:
     return _positive(text, "length in m")
 
 
-def refine_eps(text: str) -> tuple[float, float]:
-    """``--refine-eps POS,ORI``: ε in m and degrees, returned in m and rad."""
-    position, degrees = floats(text, 2, "--refine-eps")
-    return position, math.radians(degrees)
+#: The largest bare angle --refine-eps takes as radians: a larger one is the degrees it meant before
+#: (until issue 19 it took degrees), refused rather than read as a coarser ε that refines nothing.
+PLAUSIBLE_RAD = 0.5
+
+
+def eps(text: str, what: str, degrees: bool) -> tuple[float, float]:
+    """``POS,ORI``: ε in m and an angle in rad — or degrees with ``degrees`` (the command's ``--deg``)
+    or a unit suffix (``2deg``, ``2°``, ``0.03rad``) — returned in m and rad, both positive."""
+    parts = text.split(",")
+    angle = parts[-1].strip() if len(parts) == 2 else ""
+    unit = next((u for u in ("deg", "°", "rad") if angle.endswith(u)), "")
+    position, value = floats(",".join([parts[0], angle.removesuffix(unit)]) if len(parts) == 2 else text, 2, what)
+    in_degrees = unit in ("deg", "°") or (degrees and not unit)
+    ori = math.radians(value) if in_degrees else value
+    if position <= 0 or ori <= 0:
+        raise InvalidArgumentError(f"{what}: expected two positive thresholds POS (m), ORI, got {text!r}")
+    return position, ori
+
+
+def refine_eps(text: str, degrees: bool) -> tuple[float, float]:
+    """``--refine-eps POS,ORI`` as :func:`eps`, refusing a bare angle above 0.5 rad (29°), which is
+    the degrees it took before (say ``1deg`` or add ``--deg``)."""
+    position, ori = eps(text, "--refine-eps", degrees)
+    bare = not any(text.strip().endswith(u) for u in ("deg", "°", "rad"))
+    if bare and not degrees and ori > PLAUSIBLE_RAD:
+        raise InvalidArgumentError(f"--refine-eps {text}: {ori:g} rad is {math.degrees(ori):.3g}°; for degrees write "
+                                   f"{text.strip()}deg or add --deg (the angle is in rad, as for pave --eps)")
+    return position, ori
 
 
 def constraint(text: str) -> tuple[str, dict[str, TomlText]]:

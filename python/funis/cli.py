@@ -26,7 +26,7 @@ from rich.console import Console
 from rich.table import Table
 
 from . import __version__
-from ._arguments import constraint, refine_eps
+from ._arguments import constraint, eps, refine_eps
 from ._arguments import count as _count
 from ._arguments import floats as _floats
 from ._arguments import seconds as _seconds
@@ -364,7 +364,7 @@ def _report(name: str, result: Analysis, files: list[Path], console: Console, ro
 
 def cmd_analyze(args: argparse.Namespace) -> int:
     job = Job.from_file(args.job)
-    eps_pos, eps_ori = refine_eps(args.refine_eps) if args.refine_eps else (None, None)
+    eps_pos, eps_ori = refine_eps(args.refine_eps, args.deg) if args.refine_eps else (None, None)
     job = job.with_settings(eps_position=eps_pos, eps_orientation=eps_ori, max_boxes=args.max_boxes,
                             max_time_s=args.max_time, traversal=args.traversal,
                             counterexamples=args.counterexamples,
@@ -391,7 +391,8 @@ def _resume_command(args: argparse.Namespace) -> str:
     words = ["funis", "analyze", shlex.quote(str(args.job))]
     if args.out:
         words += ["--out", shlex.quote(str(args.out))]
-    words += ["--refine-eps", shlex.quote(args.refine_eps)] if args.refine_eps else ["--resume"]
+    words += ["--refine-eps", shlex.quote(args.refine_eps)] + (["--deg"] if args.deg else []) if args.refine_eps \
+        else ["--resume"]
     return " ".join(words)
 
 
@@ -399,9 +400,7 @@ def cmd_pave(args: argparse.Namespace) -> int:
     out = output_file(args.out, (".npz",))
     robot = Robot.from_file(args.robot)
     region = _parse_region(args.region, args.deg)
-    eps_pos, eps_ori = _floats(args.eps, 2, "--eps")
-    if args.deg:
-        eps_ori = math.radians(eps_ori)
+    eps_pos, eps_ori = eps(args.eps, "--eps", args.deg)
     constraints = [constraint(c) for c in args.constraint]
     with progress_bar(f"pave {robot.name}", enabled=not args.no_progress) as bar:
         result = pave(robot, constraints, region, [eps_pos, eps_ori], bisection=args.bisection,
@@ -511,7 +510,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("job", help="job file (TOML)")
     p.add_argument("--resume", action="store_true", help="continue from the job's checkpoint")
     p.add_argument("--refine-eps", metavar="POS,ORI",
-                   help="resume and bisect the undetermined boxes further down to ε = POS m, ORI degrees")
+                   help="resume and bisect the undetermined boxes further down to ε = POS m, ORI rad (degrees "
+                        "with --deg, or a unit: 0.05,1deg)")
+    p.add_argument("--deg", action="store_true", help="the angle of --refine-eps is in degrees")
     p.add_argument("--out", help="output folder (default: the job's [output] dir)")
     p.add_argument("--counterexamples", type=_count, metavar="N",
                    help="when undetermined, try N robots within the tolerances and poses as proven counterexamples "
@@ -531,7 +532,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "'wfw:wrench=[\"0 ± 10\",\"0 ± 10\",\"0 ± 10\",0,0,0]'); repeat for several")
     p.add_argument("--region", required=True, metavar="X,Y,Z,ROLL,PITCH,YAW",
                    help="six lo:hi ranges (or single values): m, and rad (degrees with --deg); write --region=... when it starts with a minus sign")
-    p.add_argument("--eps", required=True, metavar="POS,ORI", help="bisection thresholds: m, and rad (degrees with --deg)")
+    p.add_argument("--eps", required=True, metavar="POS,ORI", help="bisection thresholds: m, and rad (degrees with --deg, or a unit: 0.1,2deg)")
     p.add_argument("--deg", action="store_true", help="angles of --region and --eps are in degrees")
     p.add_argument("--bisection", default="largest-first", choices=["largest-first", "round-robin", "smear"])
     p.add_argument("--out", required=True, help="boxes file (.npz); the summary goes beside it (.json)")

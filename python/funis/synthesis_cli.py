@@ -67,7 +67,7 @@ def _report(result: SynthesisResult, files: list[Path], blamed: list[dict[str, A
 
 def cmd_synthesize(args: argparse.Namespace) -> int:
     job = SynthesisJob.from_file(args.job)
-    eps_pos, eps_ori = refine_eps(args.refine_eps) if args.refine_eps else (None, None)
+    eps_pos, eps_ori = refine_eps(args.refine_eps, args.deg) if args.refine_eps else (None, None)
     job = job.with_settings(steps=args.steps, max_time_s=args.max_time, output_dir=args.out,
                             inherit=False if args.no_inheritance else None, eps_position=eps_pos,
                             eps_orientation=eps_ori)
@@ -112,7 +112,9 @@ def add_synthesize(command: Any) -> None:
     p.add_argument("--resume", action="store_true", help="continue from the job's checkpoint (it must match the job)")
     p.add_argument("--refine-eps", metavar="POS,ORI",
                    help="continue a finished synthesis: its undetermined design boxes analysed again with "
-                        "the pose ε = POS m, ORI degrees (the min widths stay)")
+                        "the pose ε = POS m, ORI rad (degrees with --deg, or a unit: 0.025,1deg; the min widths "
+                        "stay)")
+    p.add_argument("--deg", action="store_true", help="the angle of --refine-eps is in degrees")
     p.add_argument("--steps", type=count, help="steps of the ε-schedule (default: the job's, or 3): step k bisects "
                                                "designs down to min_width·2^(steps−1−k), poses to ε·2^(steps−1−k)")
     p.add_argument("--blame", nargs="?", const="incremental", choices=["incremental", "concurrent"],

@@ -72,7 +72,7 @@ def test_analyze_resume_and_refine(tmp_path) -> None:
     d = json.loads(run("analyze", "examples/point_mass/analysis.toml", "--json", "--out", out, "--resume").stdout)
     assert d["status"] == "complete"
     d2 = json.loads(run("analyze", "examples/point_mass/analysis.toml", "--json", "--out", out,
-                        "--refine-eps", "0.025,1").stdout)
+                        "--refine-eps", "0.025,1deg").stdout)
     assert d2["volumes"]["undetermined"] < d["volumes"]["undetermined"]
 
 

@@ -113,3 +113,18 @@ def test_the_api_checks_its_thread_count() -> None:
     for threads in (-1, 5000):
         with pytest.raises(funis.InvalidArgumentError, match="threads: expected 0"):
             funis.evaluate_poses(PM, "cable_length", [[2, 1.5, 1, 0, 0, 0]], threads=threads)
+
+
+def test_angles_of_eps_options_have_one_rule(tmp_path: Path) -> None:
+    """Issue 19 item 5: --eps and --refine-eps read a bare angle in rad (degrees with --deg), and either takes a
+    unit; a bare --refine-eps angle above 0.5 rad is refused (it took degrees until this issue)."""
+    common = ["--constraint", "cable_length", "--no-progress", "--json"]
+    rad, deg = ["--region=0:4,0:3,0:2.5,0,0,-0.5:0.5", *common], ["--region=0:4,0:3,0:2.5,0,0,-28.64788975654116:28.64788975654116", "--deg", *common]
+    a = json.loads(run("pave", PM, *rad, "--eps", "0.5,10deg", "--out", str(tmp_path / "a.npz")).stdout)
+    b = json.loads(run("pave", PM, *deg, "--eps", "0.5,10", "--out", str(tmp_path / "b.npz")).stdout)
+    c = json.loads(run("pave", PM, *rad, "--eps", "0.5,0.17453292519943295", "--out", str(tmp_path / "c.npz")).stdout)
+    assert a["counts"] == b["counts"] == c["counts"]
+    p = run("analyze", "examples/point_mass/analysis.toml", "--out", str(tmp_path / "r"), "--refine-eps", "0.05,1",
+            check_code=2)
+    assert "1 rad is 57.3°" in p.stderr and "1deg or add --deg" in p.stderr
+    run("pave", PM, *rad, "--eps", "0.5,-1deg", "--out", str(tmp_path / "d.npz"), check_code=2)

@@ -187,13 +187,13 @@ def test_one_run_per_output_folder_and_the_resume_hint_keeps_it(tmp_path: Path) 
         assert "another funis run" in p.stderr, p.stderr
     run("analyze", str(job), "--out", str(out), "--no-progress", check_code=1)
     # A refinement interrupted with Ctrl-C: the hint repeats the output folder and ε.
-    proc = subprocess.Popen([*funis_command(), "analyze", str(job), "--out", str(out), "--refine-eps", "0.1,2",
+    proc = subprocess.Popen([*funis_command(), "analyze", str(job), "--out", str(out), "--refine-eps", "0.1,2deg",
                              "--no-progress"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             env={**os.environ, "PYTHONUNBUFFERED": "1"})
     time.sleep(3)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=120)
-    assert f"--out {out} --refine-eps 0.1,2" in err, err
+    assert f"--out {out} --refine-eps 0.1,2deg" in err, err
 
 
 def test_check_given_a_job_file_says_a_robot_file_is_expected() -> None:

@@ -48,7 +48,7 @@ def test_an_interrupted_synthesis_resumes(tmp_path) -> None:
     p = run("synthesize", str(tmp_path / "other.toml"), "--out", str(out), "--resume", check_code=2)
     assert "min_width" in p.stderr and "Traceback" not in p.stderr
     # A finished synthesis refined at a smaller pose ε: the same solutions and more.
-    refined = json.loads(run("synthesize", PLANAR, "--out", str(out), "--refine-eps", "0.025,1", "--json",
+    refined = json.loads(run("synthesize", PLANAR, "--out", str(out), "--refine-eps", "0.025,1", "--deg", "--json",
                              "--no-progress", "--no-plot", check_code=0).stdout)
     assert refined["steps"][-1]["pose_eps"][0] == 0.025
     assert refined["volumes"]["solution"] >= full["volumes"]["solution"]
