@@ -33,6 +33,7 @@ def read_poses(path: str | Path, degrees: bool) -> tuple[list[list[float]], list
         raise InputFileError(f"{file}: cannot read the poses file ({e})", file=str(file)) from None
     poses: list[list[float]] = []
     written: list[list[float]] = []
+    header = False
     for line, row in enumerate(csv.reader(io.StringIO(text)), start=1):
         cells = [c.strip() for c in row]
         if not cells or not any(cells) or cells[0].startswith("#"):
@@ -40,7 +41,8 @@ def read_poses(path: str | Path, degrees: bool) -> tuple[list[list[float]], list
         try:
             values = [float(c) for c in cells]
         except ValueError:
-            if not poses and line == 1:   # a header
+            if not poses and not header:   # the first row that is not a comment may be a header
+                header = True
                 continue
             raise InputFileError(f"{file}:{line}: expected 6 numbers x,y,z,roll,pitch,yaw, got {','.join(cells)!r}",
                                  file=str(file), line=str(line)) from None

@@ -21,7 +21,7 @@ def test_check_poses_agrees_with_grid_mode_and_names_the_culprit(tmp_path: Path)
                              rng.uniform(-10, 10, (300, 3))])
     poses[0] = [9, 0, 3, 0, 0, 0]   # cable 1 too long
     file = tmp_path / "poses.csv"
-    file.write_text("x,y,z,roll,pitch,yaw\n# a comment\n" + "\n".join(",".join(map(repr, p)) for p in poses.tolist()) + "\n")
+    file.write_text("# a comment\nx,y,z,roll,pitch,yaw\n" + "\n".join(",".join(map(repr, p)) for p in poses.tolist()) + "\n")
     out = tmp_path / "verdicts.csv"
     p = run("check-poses", IPANEMA2, str(file), "--constraint", "cable_length", "--constraint", "wcw", "--deg",
             "--out", str(out), check_code=1)
