@@ -311,13 +311,15 @@ UNITS = {"position": "m", "orientation": "rad", "volume": "m^k·rad^j over the w
          "margins": "per constraint, in margin_units"}
 
 
-def describe_inputs(robot: dict[str, Any], workspace: Any, constraints: list[Any], settings: dict[str, Any]) -> dict[str, Any]:
+def describe_inputs(robot: dict[str, Any], workspace: Any, constraints: list[Any], settings: dict[str, Any],
+                    **more: Any) -> dict[str, Any]:
     """The inputs that decide a paving's boxes — the resolved robot (every parameter ``[lo, hi]``),
     the workspace (six ``[lo, hi]``, m and rad), every constraint with its parameters (meshes by
-    SHA-256), ε and the settings that shape the boxes — with the units and a SHA-256
-    ``fingerprint`` of all of them (two results with the same fingerprint answer the same question)."""
+    SHA-256), ε and the settings that shape the boxes, and ``more`` (a synthesis's design variables) —
+    with the units and a SHA-256 ``fingerprint`` of all of them (two results with the same
+    fingerprint answer the same question)."""
     described = {"robot": robot, "workspace": workspace, "constraints": constraints, "settings": settings,
-                 "units": UNITS}
+                 **more, "units": UNITS}
     canonical = json.dumps(json.loads(json_text(described)), sort_keys=True, separators=(",", ":"))
     return {**described, "fingerprint": hashlib.sha256(canonical.encode()).hexdigest()}
 

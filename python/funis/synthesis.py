@@ -17,8 +17,8 @@ from typing import Any, Literal
 import numpy as np
 
 from . import _core
-from ._files import output_lock, write_bytes_atomically, write_json_atomically, write_npz_atomically
-from .analysis import INSIDE, OUTSIDE, PENDING, UNDETERMINED, Boxes
+from ._files import json_text, output_lock, write_bytes_atomically, write_json_atomically, write_npz_atomically
+from .analysis import INSIDE, OUTSIDE, PENDING, UNDETERMINED, Boxes, describe_inputs
 from .robot import Robot
 
 #: Status code of a design box at its minimal widths holding a design proven to fail.
@@ -72,6 +72,14 @@ class SynthesisJob:
     def to_dict(self) -> dict[str, Any]:
         """The job: robot, workspace, constraints, variables (with the parameters they set), settings."""
         return dict(self._native.to_dict())
+
+    def inputs(self) -> dict[str, Any]:
+        """What decides the design boxes, as :func:`funis.analysis.describe_inputs` records it (with the
+        design ``variables``) in result files."""
+        d = self.to_dict()
+        task = d["problem"]["task"]
+        return describe_inputs(task["robot"], task["region"], task["constraints"], d["settings"],
+                               variables=d["problem"]["variables"])
 
     def with_settings(self, *, steps: int | None = None, max_time_s: float | None = None,
                       inherit: bool | None = None, eps_position: float | None = None,
@@ -162,12 +170,13 @@ class SynthesisResult:
         return [{"values": dict(zip(names, n["values"], strict=True)), "status": n["status"],
                  "solution": n["solution"]} for n in self.state.get("nodes", [])]
 
-    def save(self, result_file: str | PathLike[str], boxes_file: str | PathLike[str]) -> None:
+    def save(self, result_file: str | PathLike[str], boxes_file: str | PathLike[str],
+             inputs: dict[str, Any] | None = None) -> None:
         """Write the summary (JSON) and every design box (NPZ: ``lo``, ``hi``, ``status``,
         ``constraint``, ``variable_names``, ``min_widths``, ``constraint_names``; for discrete
         variables ``node_variables``, ``node_values`` and ``node_status``: 1 valid, 0 invalid,
-        2 undetermined),
-        atomically."""
+        2 undetermined; with ``inputs`` (:meth:`SynthesisJob.inputs`) their JSON text), atomically;
+        the JSON holds ``inputs`` and their ``fingerprint`` too."""
         nodes = self.nodes()
         codes = {"valid": 1, "invalid": 0, "undetermined": 2}
         write_npz_atomically(Path(boxes_file), lo=self.boxes.lo, hi=self.boxes.hi, status=self.boxes.status,
@@ -177,8 +186,10 @@ class SynthesisResult:
                              constraint_names=np.array(self.constraints),
                              node_variables=np.array([v["name"] for v in self.variables if v["nodes"]]),
                              node_values=np.array([list(n["values"].values()) for n in nodes], dtype=float),
-                             node_status=np.array([codes[n["status"]] for n in nodes], dtype=np.int8))
-        write_json_atomically(Path(result_file), {**self.summary(), "boxes_file": str(boxes_file)})
+                             node_status=np.array([codes[n["status"]] for n in nodes], dtype=np.int8),
+                             **({} if inputs is None else {"inputs": np.array(json_text(inputs))}))
+        described = {} if inputs is None else {"fingerprint": inputs["fingerprint"], "inputs": inputs}
+        write_json_atomically(Path(result_file), {**self.summary(), "boxes_file": str(boxes_file), **described})
 
 
 def synthesize(job: SynthesisJob | str | PathLike[str], *, threads: int = 0,

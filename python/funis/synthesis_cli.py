@@ -78,7 +78,7 @@ def cmd_synthesize(args: argparse.Namespace) -> int:
         with progress_bar(f"synthesize {job.name}", enabled=not args.no_progress, unit="design") as bar:
             result = synthesize(job, threads=args.threads, progress=bar, resume=args.resume,
                                 refine=bool(args.refine_eps))
-        result.save(files["result"], files["boxes"])
+        result.save(files["result"], files["boxes"], inputs=job.inputs())
         written = [files["result"], files["boxes"]]
         if write_solution_robot(job, result, files["robot"]):
             written.append(files["robot"])

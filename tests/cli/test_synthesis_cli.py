@@ -23,6 +23,9 @@ def test_synthesize_writes_results_a_robot_and_a_plot(tmp_path) -> None:
         assert (out / name).is_file(), name
     with np.load(out / "design_boxes.npz") as boxes:
         assert list(boxes["variable_names"]) == ["a", "b"] and boxes["lo"].shape[1] == 2
+        inputs = json.loads(str(boxes["inputs"]))   # issue 19 item 5: the results describe themselves
+    saved = json.loads((out / "synthesis.json").read_text())
+    assert saved["fingerprint"] == inputs["fingerprint"] and [v["name"] for v in inputs["variables"]] == ["a", "b"]
     text = run("synthesize", PLANAR, "--out", str(out), "--no-progress", check_code=0).stdout
     assert "SOLUTIONS FOUND" in text and "most robust solution" in text and "completeness" in text
     # The solution's robot file re-verifies with `funis check`.
