@@ -14,7 +14,10 @@
 //! * the constraint is borderline — even the nominal robot is not proven at
 //!   the centre.
 //!
-//! This is advice, not a proof: nothing here decides a box.
+//! This is advice, not a proof: nothing here decides a box. At most 32
+//! centres are tried, for about 2 s (a catenary constraint's point-wise test
+//! may take a second): on a slow constraint the number tried may vary from
+//! run to run, the boxes never do.
 
 use super::Task;
 use crate::interval::{IVec3, Interval};
@@ -24,6 +27,10 @@ use serde::{Deserialize, Serialize};
 
 /// Undetermined boxes whose centres are tried (spread over the list).
 const SAMPLES: usize = 32;
+
+/// Wall time after which no further centre is tried (s): a catenary
+/// constraint's point-wise test may take a second, and this is advice.
+const BUDGET_S: f64 = 2.0;
 
 /// The tolerance factors tried, largest first (0: the nominal robot).
 const FACTORS: [f64; 7] = [0.5, 0.25, 0.125, 0.0625, 0.03125, 0.015625, 0.0];
@@ -131,8 +138,13 @@ pub fn diagnose(task: &Task, paving: &Paving) -> Option<Diagnosis> {
             .ok()
             .is_some_and(|c| evaluate_unsplit(c.as_ref(), &mut centre.to_vec()) == Verdict::Inside)
     };
-    let sampled: Vec<_> = open.iter().step_by(step).collect();
-    for b in &sampled {
+    let start = std::time::Instant::now();
+    let mut n = 0;
+    for b in open.iter().step_by(step) {
+        if n > 0 && start.elapsed().as_secs_f64() > BUDGET_S {
+            break;
+        }
+        n += 1;
         let centre: Vec<Interval> = b
             .region
             .0
@@ -151,7 +163,6 @@ pub fn diagnose(task: &Task, paving: &Paving) -> Option<Diagnosis> {
             borderline += 1;
         }
     }
-    let n = sampled.len();
     let name = &names[k];
     let factor = median(factors);
     let advice = if at_centre >= narrower && at_centre >= borderline {
