@@ -46,8 +46,8 @@ pub(crate) fn workspace_problem(region: &IntervalBox) -> Option<String> {
 /// # Errors
 ///
 /// [`AnalysisError`] for a mesh that no longer reads, a box without the
-/// pose's dimensions ε of the wrong length or not positive, or a
-/// workspace with an unbounded side or a volume beyond the floats.
+/// pose's dimensions, ε of the wrong length or not positive, or a workspace
+/// that no paving can measure ([`workspace_problem`]).
 pub fn analyze(
     task: &Task,
     settings: &PaveSettings,
