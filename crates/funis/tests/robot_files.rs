@@ -187,6 +187,9 @@ tension_max = 1000
     assert!(c.length_max.contains(5.0) && c.diameter.unwrap().contains(0.004));
     assert!(robot.platform.centre_of_mass[2].contains(-0.1));
     assert!(c.linear_mass.unwrap().contains(0.064) && c.tension_max.unwrap().contains(1000.0));
+    // Exact zeros stay exact (a point mass's structure depends on them).
+    assert!(c.platform_point[1] == funis::interval::Interval::ZERO);
+    assert!(robot.platform.centre_of_mass[0] == funis::interval::Interval::ZERO);
     let e = robot_error(&mm.replace("\"mm\"", "\"inch\""));
     assert!(e.contains("length_unit") && e.contains("\"mm\""), "{e}");
 }

@@ -122,26 +122,32 @@ pub fn parse_robot(doc: &Document) -> Result<Robot, FileError> {
     })
 }
 
-/// `v` given in 1/`per_metre` m (e.g. mm for 1000), in m: divided with
-/// outward rounding, so the enclosure holds the value the file wrote.
+/// `x` given in 1/`per_metre` m (e.g. mm for 1000), in m: divided with
+/// outward rounding, so the enclosure holds the value the file wrote. An
+/// exact zero stays exact (a point mass's zero platform points and centre of
+/// mass are structural, and the statics constraints use that), and so does
+/// everything in metres.
+fn metres(x: Interval, per_metre: f64) -> Interval {
+    if per_metre == 1.0 || x == Interval::ZERO {
+        x
+    } else {
+        x / Interval::point(per_metre)
+    }
+}
+
 fn in_metres(v: IVec3, per_metre: f64) -> IVec3 {
-    let unit = Interval::point(per_metre);
-    IVec3([v[0] / unit, v[1] / unit, v[2] / unit])
+    IVec3(v.0.map(|x| metres(x, per_metre)))
 }
 
 /// A cable read in 1/`per_metre` m, its lengths in m (linear mass, in kg/m, and
 /// the forces are not lengths).
 fn cable_in_metres(c: Cable, per_metre: f64) -> Cable {
-    if per_metre == 1.0 {
-        return c;
-    }
-    let unit = Interval::point(per_metre);
     Cable {
         exit_point: in_metres(c.exit_point, per_metre),
         platform_point: in_metres(c.platform_point, per_metre),
-        length_min: c.length_min / unit,
-        length_max: c.length_max / unit,
-        diameter: c.diameter.map(|d| d / unit),
+        length_min: metres(c.length_min, per_metre),
+        length_max: metres(c.length_max, per_metre),
+        diameter: c.diameter.map(|d| metres(d, per_metre)),
         ..c
     }
 }
