@@ -71,10 +71,9 @@ PLAUSIBLE_RAD = 0.5
 def eps(text: str, what: str, degrees: bool) -> tuple[float, float]:
     """``POS,ORI``: ε in m and an angle in rad — or degrees with ``degrees`` (the command's ``--deg``)
     or a unit suffix (``2deg``, ``2°``, ``0.03rad``) — returned in m and rad, both positive."""
-    parts = text.split(",")
-    angle = parts[-1].strip() if len(parts) == 2 else ""
-    unit = next((u for u in ("deg", "°", "rad") if angle.endswith(u)), "")
-    position, value = floats(",".join([parts[0], angle.removesuffix(unit)]) if len(parts) == 2 else text, 2, what)
+    *rest, angle = text.split(",")
+    unit = next((u for u in ("deg", "°", "rad") if angle.strip().endswith(u)), "")
+    position, value = floats(",".join([*rest, angle.strip().removesuffix(unit)]), 2, what)
     in_degrees = unit in ("deg", "°") or (degrees and not unit)
     ori = math.radians(value) if in_degrees else value
     if position <= 0 or ori <= 0:

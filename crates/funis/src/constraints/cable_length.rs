@@ -62,6 +62,22 @@ impl CableLength {
             region[0], region[1], region[2], offset[0], offset[1], offset[2],
         ]
     }
+
+    /// Each cable with the enclosure of its squared chord length over the
+    /// box (the tight `R·B_i − A_i`), the rotation enclosed once.
+    fn squared_lengths<'a>(
+        &'a self,
+        region: &'a [Interval],
+    ) -> impl Iterator<Item = (&'a CableData, Interval)> + 'a {
+        let angles = orientation(region);
+        self.cables.iter().map(move |cable| {
+            let offset = chord_offset(&angles, &cable.exit_point, &cable.platform_point);
+            (
+                cable,
+                self.squared_length.eval(&Self::inputs(region, &offset)),
+            )
+        })
+    }
 }
 
 impl Constraint for CableLength {
@@ -76,17 +92,14 @@ impl Constraint for CableLength {
     /// The smallest distance (m) of a chord length to its limits over the
     /// box.
     fn margin(&self, region: &[Interval]) -> Option<f64> {
-        let angles = orientation(region);
-        let margin = self.cables.iter().fold(f64::INFINITY, |acc, cable| {
-            let offset = chord_offset(&angles, &cable.exit_point, &cable.platform_point);
-            let length = self
-                .squared_length
-                .eval(&Self::inputs(region, &offset))
-                .sqrt();
-            let below = length - cable.min_sq.sqrt();
-            let above = cable.max_sq.sqrt() - length;
-            acc.min(below.lo()).min(above.lo())
-        });
+        let margin = self
+            .squared_lengths(region)
+            .fold(f64::INFINITY, |acc, (cable, sq)| {
+                let length = sq.sqrt();
+                let below = length - cable.min_sq.sqrt();
+                let above = cable.max_sq.sqrt() - length;
+                acc.min(below.lo()).min(above.lo())
+            });
         Some(margin.max(0.0))
     }
 
@@ -132,14 +145,9 @@ impl Constraint for CableLength {
     /// chord length and limit (m), else the cables not proven within their
     /// limits.
     fn culprit(&self, region: &[Interval]) -> Option<String> {
-        let angles = orientation(region);
         let mut open = Vec::new();
-        for (i, cable) in self.cables.iter().enumerate() {
-            let offset = chord_offset(&angles, &cable.exit_point, &cable.platform_point);
-            let length = self
-                .squared_length
-                .eval(&Self::inputs(region, &offset))
-                .sqrt();
+        for (i, (cable, sq)) in self.squared_lengths(region).enumerate() {
+            let length = sq.sqrt();
             let (min, max) = (cable.min_sq.sqrt(), cable.max_sq.sqrt());
             if length.lo() > max.hi() {
                 return Some(format!(
@@ -166,10 +174,6 @@ impl Constraint for CableLength {
     }
 
     fn functions(&self, region: &[Interval], out: &mut Vec<Interval>) {
-        let angles = orientation(region);
-        for cable in &self.cables {
-            let offset = chord_offset(&angles, &cable.exit_point, &cable.platform_point);
-            out.push(self.squared_length.eval(&Self::inputs(region, &offset)));
-        }
+        out.extend(self.squared_lengths(region).map(|(_, sq)| sq));
     }
 }

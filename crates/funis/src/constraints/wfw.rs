@@ -297,6 +297,12 @@ impl WrenchFeasible {
         (0..6).map(|k| -(statics.weight[k].mid() + v[k])).collect()
     }
 
+    /// The enclosure over the box of the right-hand side of the wrench
+    /// vertex `v`: `−(w_weight + v)`.
+    fn vertex_rhs_enclosure(statics: &BoxStatics, v: &[f64; 6]) -> [Interval; 6] {
+        std::array::from_fn(|k| -(statics.weight[k] + Interval::point(v[k])))
+    }
+
     /// Whether the wrench vertex `v` is balanced over the box within the
     /// `narrow` limits, by tensions proven from the float guess `t`: the
     /// Jansson check (more than six cables), then the centred one.
@@ -308,12 +314,8 @@ impl WrenchFeasible {
         v: &[f64; 6],
         t: &[f64],
     ) -> bool {
-        let BoxStatics {
-            columns,
-            weight,
-            mid,
-        } = statics;
-        let rhs: [Interval; 6] = std::array::from_fn(|k| -(weight[k] + Interval::point(v[k])));
+        let rhs = Self::vertex_rhs_enclosure(statics, v);
+        let BoxStatics { columns, mid, .. } = statics;
         let of = ResidualOf {
             robot: &self.robot,
             region,
@@ -354,8 +356,7 @@ impl WrenchFeasible {
         narrow: &[(f64, f64)],
         v: &[f64; 6],
     ) -> bool {
-        let rhs: [Interval; 6] =
-            std::array::from_fn(|k| -(statics.weight[k] + Interval::point(v[k])));
+        let rhs = Self::vertex_rhs_enclosure(statics, v);
         let Some(t_hat) = self.vertex_guess(statics, narrow, v) else {
             return false;
         };
