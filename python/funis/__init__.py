@@ -4,12 +4,13 @@ The package's interface: read robots and jobs, run analyses and pavings, plot
 them. Every answer is proven in interval arithmetic with outward rounding.
 """
 
-from . import cable
+from . import cable, distributed
 from ._core import __version__
 from .analysis import Analysis, Boxes, Job, analyze, evaluate_poses, explain_poses, load_boxes, pave
 from .errors import (
     CheckpointError,
     ConvergenceError,
+    DistributedError,
     FunisError,
     InputFileError,
     InvalidArgumentError,
@@ -32,6 +33,7 @@ __all__ = [
     "CatenaryEquilibrium",
     "CheckpointError",
     "ConvergenceError",
+    "DistributedError",
     "FunisError",
     "InputFileError",
     "InvalidArgumentError",
@@ -47,6 +49,7 @@ __all__ = [
     "analyze",
     "blame",
     "cable",
+    "distributed",
     "evaluate_poses",
     "explain_poses",
     "load_boxes",

@@ -43,6 +43,14 @@ def threads(text: str) -> int:
     return n
 
 
+def workers(text: str) -> int:
+    """An argparse type: a number of local worker processes, 1 to 256."""
+    n = count(text)
+    if not 1 <= n <= 256:
+        raise argparse.ArgumentTypeError(f"expected 1 to 256 worker processes, got {text!r}")
+    return n
+
+
 def _positive(text: str, what: str) -> float:
     try:
         x = float(text)

@@ -8,7 +8,7 @@ from typing import Any, Literal, final
 import numpy as np
 import numpy.typing as npt
 
-from funis._names import Bisection, CableModel, TensionMethod, Traversal
+from funis._names import Bisection, CableModel, Evaluator, TensionMethod, Traversal
 
 __version__: str
 INSIDE: int
@@ -21,6 +21,7 @@ ProgressCallback = Callable[[int, float, int, int, int], bool]
 # A synthesis's: analyses, share decided, shares in solutions, rejected, undetermined.
 SharesCallback = Callable[[int, float, float, float, float], bool]
 Floats = npt.NDArray[np.float64]
+
 # A constraint for the registry: its kind and (parameter, value in TOML syntax) pairs.
 ConstraintPairs = list[tuple[str, list[tuple[str, str]]]]
 
@@ -117,6 +118,12 @@ class Analysis:
     def margins(self) -> list[tuple[int, str, Floats]]: ...
 
 @final
+class Worker:
+    """A worker's side of a distributed run: a job built once from its payload."""
+    def __init__(self, payload: bytes) -> None: ...
+    def evaluate(self, chunk: bytes, expand: int = 1, threads: int = 1) -> bytes: ...
+
+@final
 class SynthesisJob:
     """A synthesis job: an analysis job's task, design variables, the search's settings."""
     @property
@@ -170,6 +177,7 @@ def run_analysis(
     refine: bool = False,
     threads: int = 0,
     progress: ProgressCallback | None = None,
+    evaluate: Evaluator | None = None,
 ) -> Analysis: ...
 def pave(
     robot: Robot,
@@ -184,6 +192,7 @@ def pave(
     checkpoint: str | None = None,
     threads: int = 0,
     progress: ProgressCallback | None = None,
+    evaluate: Evaluator | None = None,
 ) -> Analysis: ...
 def evaluate_poses(
     robot: Robot, constraints: ConstraintPairs, poses: Floats, threads: int = 0

@@ -1,10 +1,25 @@
-"""The names of options, as the core spells them (one definition for the API and the stub)."""
+"""The names of options, as the core spells them, and the protocol of a distributed run's evaluator (one
+definition for the API and the stub)."""
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, Protocol
 
 CableModel = Literal["segment", "elastic", "catenary"]
 TensionMethod = Literal["min-norm", "closed-form", "lp-sum", "lp-max"]
 Bisection = Literal["largest-first", "round-robin", "smear"]
 Traversal = Literal["certify", "exhaustive"]
+
+
+
+class Evaluator(Protocol):
+    """What evaluates a distributed run's batches (:class:`funis.distributed.DaskEvaluator`)."""
+
+    expand: int
+    max_kept: int
+
+    def chunks(self) -> int:
+        """How many chunks to send at a time."""
+
+    def __call__(self, payload: bytes, chunks: list[bytes], expand: int) -> list[bytes]:
+        """One answer per chunk."""

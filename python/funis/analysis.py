@@ -352,6 +352,7 @@ def analyze(
     progress: ProgressCallback | None = None,
     resume: bool = False,
     refine: bool = False,
+    client: Any = None,
 ) -> Analysis:
     """Run the analysis of a job: is its workspace valid for every robot within the tolerances?
 
@@ -368,6 +369,9 @@ def analyze(
     refine : bool
         With ``resume``: bisect the checkpoint's undetermined boxes further, at the job's ε
         (set a smaller one with :meth:`Job.with_settings`); decided boxes are kept as they are.
+    client : dask.distributed.Client, optional
+        Evaluate the boxes on this Dask cluster's workers (see :mod:`funis.distributed`): the
+        same result as a local run, whatever the number of workers.
 
     Returns
     -------
@@ -388,7 +392,7 @@ def analyze(
             raise InvalidArgumentError(
                 f"no checkpoint to resume: {checkpoint} does not exist (run without --resume first)")
         native = _core.run_analysis(job._native, None if checkpoint is None else str(checkpoint), refine, threads,
-                                    progress)
+                                    progress, _evaluator(client))
     return Analysis._from_native(native)
 
 
@@ -444,6 +448,7 @@ def pave(
     max_time_s: float | None = None,
     threads: int = 0,
     progress: ProgressCallback | None = None,
+    client: Any = None,
 ) -> Analysis:
     """Pave a pose box for one or more constraints.
 
@@ -458,6 +463,8 @@ def pave(
         Bisection thresholds.
     bisection : {"largest-first", "round-robin", "smear"}
     traversal : {"exhaustive", "certify"}
+    client : dask.distributed.Client, optional
+        Evaluate the boxes on this Dask cluster's workers, as for :func:`analyze`.
 
     Examples
     --------
@@ -478,9 +485,17 @@ def pave(
     native = _core.pave(
         robot._native, _constraint_list(constraints), [r[0] for r in region], [r[1] for r in region], eps,
         bisection=bisection, traversal=traversal, max_boxes=max_boxes, max_time_s=max_time_s,
-        threads=threads, progress=progress,
+        threads=threads, progress=progress, evaluate=_evaluator(client),
     )
     return Analysis._from_native(native)
+
+
+def _evaluator(client: Any) -> Any:
+    """The batch evaluator of a Dask client (None: evaluate here)."""
+    if client is None:
+        return None
+    from .distributed import DaskEvaluator
+    return DaskEvaluator(client)
 
 
 def evaluate_poses(

@@ -31,8 +31,10 @@ from ._arguments import count as _count
 from ._arguments import floats as _floats
 from ._arguments import seconds as _seconds
 from ._arguments import threads as _threads
+from ._arguments import workers as _workers
 from ._files import json_text, output_file, output_lock
 from .analysis import POSE_NAMES, Analysis, Job, analyze, describe_inputs, pave
+from .distributed import optional_cluster
 from .errors import FunisError, InvalidArgumentError
 from .import_cli import add_import
 from .poses_cli import add_check_poses
@@ -372,9 +374,10 @@ def cmd_analyze(args: argparse.Namespace) -> int:
     result_file, boxes_file = job.output_dir / "result.json", job.output_dir / "boxes.npz"
     # One run at a time per output folder, from the checkpoint to the result files.
     with output_lock(job.output_dir):
-        with progress_bar(job.name, enabled=not args.no_progress) as bar:
+        with optional_cluster(args.scheduler, args.workers) as client, \
+                progress_bar(job.name, enabled=not args.no_progress) as bar:
             result = analyze(job, threads=args.threads, progress=bar, resume=args.resume or bool(args.refine_eps),
-                             refine=bool(args.refine_eps))
+                             refine=bool(args.refine_eps), client=client)
         result.save(result_file, boxes_file, robot=job.robot, inputs=job.inputs())
     if args.json:
         print(json_text({**result.summary(), "boxes_file": str(boxes_file), "result_file": str(result_file)}))
@@ -402,10 +405,11 @@ def cmd_pave(args: argparse.Namespace) -> int:
     region = _parse_region(args.region, args.deg)
     eps_pos, eps_ori = eps(args.eps, "--eps", args.deg)
     constraints = [constraint(c) for c in args.constraint]
-    with progress_bar(f"pave {robot.name}", enabled=not args.no_progress) as bar:
+    with optional_cluster(args.scheduler, args.workers) as client, \
+            progress_bar(f"pave {robot.name}", enabled=not args.no_progress) as bar:
         result = pave(robot, constraints, region, [eps_pos, eps_ori], bisection=args.bisection,
                       traversal=args.traversal or "exhaustive", max_boxes=args.max_boxes, max_time_s=args.max_time,
-                      threads=args.threads, progress=bar)
+                      threads=args.threads, progress=bar, client=client)
     result_file = out.with_suffix(".json")
     settings = {"eps": [eps_pos] * 3 + [eps_ori] * 3, "bisection": args.bisection,
                 "traversal": args.traversal or "exhaustive"}
@@ -499,6 +503,14 @@ def build_parser() -> argparse.ArgumentParser:
 
     def run_options(p: argparse.ArgumentParser) -> None:
         p.add_argument("--threads", type=_threads, default=0, help="worker threads (default: one per core); results do not depend on it")
+        where = p.add_mutually_exclusive_group()
+        where.add_argument("--workers", type=_workers, metavar="N",
+                           help="evaluate the boxes on a local Dask cluster of N single-threaded worker processes "
+                                "(on loopback); the same result as without")
+        where.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                           help="evaluate the boxes on the workers of this Dask scheduler (each needs funis, the "
+                                "same version, and the job's mesh files at the same paths); the same result as "
+                                "without")
         p.add_argument("--max-boxes", type=_count, help="stop after evaluating this many boxes in this run (resumable)")
         p.add_argument("--max-time", type=_seconds, help="stop after this many seconds in this run (resumable)")
         p.add_argument("--traversal", choices=["certify", "exhaustive"],

@@ -42,5 +42,10 @@ class CheckpointError(FunisError, OSError):
     """A checkpoint could not be written or read."""
 
 
+class DistributedError(FunisError, RuntimeError):
+    """The workers of a distributed run failed (or returned outcomes that do not check). The job's
+    checkpoint holds the paving up to the failure: resume it."""
+
+
 class ResultFileError(FunisError, ValueError):
     """A result file (``boxes.npz``) is missing or not a funis result."""

@@ -1,5 +1,5 @@
 """The type stub `funis/_core.pyi` against the built module (issue 13): every class, function,
-method, property and constant it declares exists, with the same parameters in the same order, and
+method, property, constructor and constant it declares exists, with the same parameters in the same order, and
 the module has nothing it does not declare."""
 
 from __future__ import annotations
@@ -34,10 +34,13 @@ def test_the_stub_declares_the_module() -> None:
         elif isinstance(node, ast.ClassDef):
             declared.add(node.name)
             cls = getattr(_core, node.name)
-            members = {m.name for m in node.body if isinstance(m, ast.FunctionDef)}
+            members = {m.name for m in node.body if isinstance(m, ast.FunctionDef) and m.name != "__init__"}
             assert members == {n for n in dir(cls) if not n.startswith("_")}, node.name
             for item in node.body:
                 if not isinstance(item, ast.FunctionDef):
+                    continue
+                if item.name == "__init__":    # a constructor: the class's own signature
+                    assert parameters(item) == native_parameters(cls), f"{node.name}()"
                     continue
                 member = getattr(cls, item.name)
                 is_property = any(isinstance(d, ast.Name) and d.id == "property" for d in item.decorator_list)

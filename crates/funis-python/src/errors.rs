@@ -42,6 +42,9 @@ fn classify(e: &funis::Error) -> (&'static str, Vec<(&'static str, String)>) {
             | funis::analysis::AnalysisError::WorkspaceDimension { .. }
             | funis::analysis::AnalysisError::Workspace { .. },
         ) => ("InvalidArgumentError", vec![]),
+        funis::Error::Analysis(funis::analysis::AnalysisError::Remote { .. }) => {
+            ("DistributedError", vec![])
+        }
         funis::Error::Checkpoint(_) | funis::Error::Mismatch(_) => ("CheckpointError", vec![]),
         funis::Error::Cable(funis::cable::CableError::NoConvergence(_)) => {
             ("ConvergenceError", vec![])
@@ -56,7 +59,16 @@ fn classify(e: &funis::Error) -> (&'static str, Vec<(&'static str, String)>) {
 /// The `funis.errors` exception of a core error.
 pub fn to_py_err(e: funis::Error) -> PyErr {
     let (class, details) = classify(&e);
-    let message = e.to_string();
+    raise_as(class, e.to_string(), details)
+}
+
+/// A failure of a distributed run's workers (the message says what).
+pub fn distributed(message: String) -> PyErr {
+    raise_as("DistributedError", message, vec![])
+}
+
+/// The `funis.errors` exception `class` with `message` and attributes.
+fn raise_as(class: &str, message: String, details: Vec<(&'static str, String)>) -> PyErr {
     Python::attach(|py| {
         let build = || -> PyResult<PyErr> {
             let errors = py.import("funis.errors")?;

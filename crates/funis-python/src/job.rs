@@ -1,7 +1,8 @@
 //! `funis._core.Job`, `Analysis` and the runs: analyses, pavings, poses.
 
+use crate::distributed::run_job;
 use crate::errors::{core, invalid, to_py};
-use crate::parallel::{run_parallel, ProgressArgs};
+use crate::parallel::run_parallel;
 use crate::robot::{pose_rows, PyRobot};
 use funis::analysis::Analysis;
 use funis::constraints::ConstraintSpec;
@@ -145,8 +146,10 @@ pub fn read_job(path: PathBuf) -> PyResult<PyJob> {
 
 /// Runs a job's analysis; `resume` names a checkpoint to continue, `refine`
 /// re-opens its undetermined boxes at the job's (smaller) ε.
+/// With `evaluate`, the batches are evaluated by that Python call (workers
+/// of a cluster: `funis.distributed`).
 #[pyfunction]
-#[pyo3(signature = (job, resume=None, refine=false, threads=0, progress=None))]
+#[pyo3(signature = (job, resume=None, refine=false, threads=0, progress=None, evaluate=None))]
 pub fn run_analysis(
     py: Python<'_>,
     job: &PyJob,
@@ -154,13 +157,10 @@ pub fn run_analysis(
     refine: bool,
     threads: i64,
     progress: Option<Py<PyAny>>,
+    evaluate: Option<Py<PyAny>>,
 ) -> PyResult<PyAnalysis> {
     let start = resume.map(|p| core(read_checkpoint(&p))).transpose()?;
-    let job = &job.0;
-    let out = run_parallel(py, threads, progress, |cb| {
-        job.run(start, refine, &mut |p| cb(p.args()))
-    })?;
-    core(out).map(PyAnalysis)
+    run_job(py, &job.0, start, refine, threads, progress, evaluate).map(PyAnalysis)
 }
 
 /// Constraints given as `(kind, [(parameter, value in TOML syntax)])`,
@@ -177,9 +177,10 @@ fn constraint_specs(
 }
 
 /// Paves `region` (`lo`, `hi` of the pose box, m and rad) for a robot and
-/// constraints given as `(kind, [(parameter, value in TOML syntax)])`.
+/// constraints given as `(kind, [(parameter, value in TOML syntax)])`;
+/// `evaluate` as for `run_analysis`.
 #[pyfunction]
-#[pyo3(signature = (robot, constraints, lo, hi, eps, bisection="largest-first", traversal="exhaustive", max_boxes=None, max_time_s=None, checkpoint=None, threads=0, progress=None))]
+#[pyo3(signature = (robot, constraints, lo, hi, eps, bisection="largest-first", traversal="exhaustive", max_boxes=None, max_time_s=None, checkpoint=None, threads=0, progress=None, evaluate=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn pave(
     py: Python<'_>,
@@ -195,6 +196,7 @@ pub fn pave(
     checkpoint: Option<PathBuf>,
     threads: i64,
     progress: Option<Py<PyAny>>,
+    evaluate: Option<Py<PyAny>>,
 ) -> PyResult<PyAnalysis> {
     let specs = constraint_specs(&constraints)?;
     let region = core(IntervalBox::from_bounds(&lo, &hi))?;
@@ -203,10 +205,7 @@ pub fn pave(
     ))?;
     let mut job = Job::for_region(robot.0.clone(), specs, region, settings);
     job.checkpoint = checkpoint;
-    let out = run_parallel(py, threads, progress, |cb| {
-        job.run(None, false, &mut |p| cb(p.args()))
-    })?;
-    core(out).map(PyAnalysis)
+    run_job(py, &job, None, false, threads, progress, evaluate).map(PyAnalysis)
 }
 
 fn verdict_code(v: Verdict) -> i8 {

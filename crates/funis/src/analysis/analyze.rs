@@ -7,12 +7,11 @@
 
 use super::{
     conclude, diagnose, find_counterexample, inside_margins, Analysis, AnalysisError,
-    AnalysisVerdict, Task,
+    AnalysisVerdict, PreparedTask, Task,
 };
-use crate::constraints::implications;
 use crate::interval::IntervalBox;
 use crate::robot::{MAX_POSITION, POSE_DIM, POSE_NAMES};
-use crate::solver::{pave_resume, Constraint, PaveSettings, Paving, Problem, Progress, Status};
+use crate::solver::{pave_resume_with, PaveSettings, Paving, Progress, RemoteEvaluator, Status};
 
 /// Why no paving can measure `region`, if so: a side with an infinite
 /// bound, a position beyond ±[`MAX_POSITION`] m or an angle beyond ±2π (one
@@ -54,7 +53,26 @@ pub fn analyze(
     start: Option<Paving>,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Result<Analysis, AnalysisError> {
-    let built = task.build()?;
+    analyze_with(task, settings, start, progress, None)
+}
+
+/// [`analyze`], with the paving's batches evaluated by `remote` if given
+/// (workers of a cluster, `remote.rs`): the same paving and verdict as a
+/// local run. The counterexample search, the margins and the diagnosis run
+/// here.
+///
+/// # Errors
+///
+/// Those of [`analyze`], and [`AnalysisError::Remote`] if the workers
+/// failed, with the paving so far.
+pub fn analyze_with(
+    task: &Task,
+    settings: &PaveSettings,
+    start: Option<Paving>,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+    remote: Option<&mut RemoteEvaluator<'_>>,
+) -> Result<Analysis, AnalysisError> {
+    let prepared = PreparedTask::new(task)?;
     if let Some(reason) = workspace_problem(&task.region) {
         return Err(AnalysisError::Workspace { reason });
     }
@@ -66,21 +84,26 @@ pub fn analyze(
             dim: task.region.dim(),
         });
     }
-    let problem = Problem::new(built.iter().map(|b| b.as_ref()).collect())
-        .with_implications(&implications(&task.constraints, &task.robot));
+    let problem = prepared.problem();
     let paving =
         start.unwrap_or_else(|| Paving::start(task.region.clone(), problem.names().to_vec()));
     let design = task.design_clashes()?;
-    let paving = pave_resume(&problem, settings, paving, progress);
+    let (paving, failure) = pave_resume_with(&problem, settings, paving, progress, remote);
+    if let Some(reason) = failure {
+        return Err(AnalysisError::Remote {
+            reason,
+            paving: Box::new(paving),
+        });
+    }
     let mut analysis = conclude(paving, design);
+    let constraints = prepared.constraints();
     if settings.margins && analysis.paving.status != Status::Interrupted {
-        let constraints: Vec<&dyn Constraint> = built.iter().map(|b| b.as_ref()).collect();
         analysis.margins = inside_margins(&constraints, &analysis.paving);
     }
     analysis.culprit = analysis
         .witness
         .as_ref()
-        .and_then(|w| built[w.constraint].culprit(&w.region.0));
+        .and_then(|w| constraints[w.constraint].culprit(&w.region.0));
     // Not proven either way for every robot: look for one that fails (not
     // after a request to stop: the search may take seconds).
     if analysis.verdict == AnalysisVerdict::Undetermined

@@ -6,16 +6,18 @@ mod counterexample;
 mod diagnosis;
 mod grid;
 mod margins;
+mod remote;
 mod task;
 mod verdict;
 
-pub use analyze::analyze;
 pub(crate) use analyze::workspace_problem;
+pub use analyze::{analyze, analyze_with};
 pub use counterexample::{find_counterexample, Counterexample};
 pub use diagnosis::{diagnose, with_tolerances_scaled, Diagnosis};
 pub use grid::{evaluate_poses, explain_poses, Explained};
 pub use margins::{inside_margins, ConstraintMargins};
-pub use task::Task;
+pub use remote::{encode_chunk, worker_payload, Dispatcher, SendChunks, Worker};
+pub use task::{PreparedTask, Task};
 pub use verdict::{
     conclude, Analysis, AnalysisVerdict, CounterexampleSummary, MarginSummary, Summary,
     WitnessSummary,
@@ -44,6 +46,16 @@ pub enum AnalysisError {
         found: Vec<f64>,
         /// The box's dimension.
         dim: usize,
+    },
+    /// The workers of a distributed run failed, or returned outcomes that
+    /// do not check.
+    #[error("the distributed evaluation failed: {reason}")]
+    Remote {
+        /// What failed.
+        reason: String,
+        /// The paving when it failed (the failed batch pending again): what
+        /// a job checkpoints before it reports the error.
+        paving: Box<crate::solver::Paving>,
     },
     /// The workspace has an unbounded side, a position or an angle out of
     /// range, or a volume beyond the floats.

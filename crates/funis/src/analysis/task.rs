@@ -7,10 +7,11 @@
 
 use super::AnalysisError;
 use crate::collision::{design_clashes, DesignClash, Mesh};
+use crate::constraints::implications;
 use crate::constraints::ConstraintSpec;
 use crate::interval::IntervalBox;
 use crate::robot::{position, Robot, POSE_DIM};
-use crate::solver::Constraint;
+use crate::solver::{Constraint, Problem};
 use serde::{Deserialize, Serialize};
 
 /// A robot, a box and constraints to decide over it.
@@ -70,5 +71,40 @@ impl Task {
             &position(&self.region.0),
             &obstacles,
         ))
+    }
+}
+
+/// A task's constraints built once (meshes read), with what each proves of
+/// the others: the paver's problem, on the machine that runs the analysis
+/// or on a worker of a distributed one (`remote.rs`).
+pub struct PreparedTask {
+    built: Vec<Box<dyn Constraint>>,
+    implications: Vec<(usize, usize)>,
+}
+
+impl PreparedTask {
+    /// Builds `task`'s constraints ([`Task::build`]) and their implications
+    /// (`crate::constraints::implications`).
+    ///
+    /// # Errors
+    ///
+    /// Those of [`Task::build`].
+    pub fn new(task: &Task) -> Result<PreparedTask, AnalysisError> {
+        Ok(PreparedTask {
+            built: task.build()?,
+            implications: implications(&task.constraints, &task.robot),
+        })
+    }
+
+    /// The constraints in the task's order.
+    #[must_use]
+    pub fn constraints(&self) -> Vec<&dyn Constraint> {
+        self.built.iter().map(AsRef::as_ref).collect()
+    }
+
+    /// The paver's problem: the constraints with their implications.
+    #[must_use]
+    pub fn problem(&self) -> Problem<'_> {
+        Problem::new(self.constraints()).with_implications(&self.implications)
     }
 }

@@ -15,11 +15,11 @@ pub use job_file::{parse_job, read_job};
 pub(crate) use resume::first_difference;
 pub use resume::{resumed_paving, DEFAULT_CHECKPOINT_EVERY_S};
 
-use crate::analysis::{analyze, Analysis, AnalysisError, Task};
+use crate::analysis::{analyze_with, Analysis, AnalysisError, Task};
 use crate::constraints::ConstraintSpec;
 use crate::interval::IntervalBox;
 use crate::robot::Robot;
-use crate::solver::{PaveSettings, Progress, Traversal};
+use crate::solver::{PaveSettings, Progress, RemoteEvaluator, Traversal};
 use resume::Checkpointer;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
@@ -144,18 +144,46 @@ impl Job {
         refine: bool,
         progress: &mut dyn FnMut(&Progress) -> bool,
     ) -> Result<Analysis, JobError> {
+        self.run_with(resume, refine, progress, None)
+    }
+
+    /// [`Job::run`], with the paving's batches evaluated by `remote` if
+    /// given (`crate::analysis::analyze_with`). If the workers fail, the
+    /// paving so far is checkpointed before the error is returned: a run
+    /// resumed from it loses nothing.
+    ///
+    /// # Errors
+    ///
+    /// Those of [`Job::run`], and [`AnalysisError::Remote`].
+    pub fn run_with(
+        &self,
+        resume: Option<Checkpoint>,
+        refine: bool,
+        progress: &mut dyn FnMut(&Progress) -> bool,
+        remote: Option<&mut RemoteEvaluator<'_>>,
+    ) -> Result<Analysis, JobError> {
         let start = resume
             .map(|checkpoint| resumed_paving(self, checkpoint, refine))
             .transpose()?;
         let mut checkpointer = Checkpointer::new(self);
         let mut failure = None;
-        let analysis = analyze(&self.task, &self.settings, start, &mut |p| {
-            if let Err(e) = checkpointer.maybe_save(p.paving) {
-                failure = Some(e);
-                return false;
-            }
-            progress(p)
-        })?;
+        let run = analyze_with(
+            &self.task,
+            &self.settings,
+            start,
+            &mut |p| {
+                if let Err(e) = checkpointer.maybe_save(p.paving) {
+                    failure = Some(e);
+                    return false;
+                }
+                progress(p)
+            },
+            remote,
+        );
+        if let Err(AnalysisError::Remote { paving, .. }) = &run {
+            checkpointer.save(paving)?;
+        }
+        let analysis = run?;
         if let Some(e) = failure {
             return Err(e.into());
         }

@@ -1,0 +1,146 @@
+"""Analyses and pavings on a Dask cluster (issue 17).
+
+The client — the process that calls :func:`funis.analyze` or :func:`funis.pave` — keeps the
+paving: its paver picks every batch of boxes and applies the outcomes in batch order, exactly as a
+local run does. Only the evaluation of a batch moves: :class:`DaskEvaluator` splits it into one
+chunk per worker and the workers evaluate the chunks with the Rust core. A worker receives the
+job (robot, workspace, constraints, settings) once — scattered to every worker, then built once per
+worker process — and its meshes are read there by path and checked against their SHA-256, so the
+mesh files must be readable on every worker (a shared folder).
+
+Because a box's outcome depends on the box and the job only, and the client applies outcomes in
+its own order, the result is the local run's — same boxes, verdict, witness and counts — whatever
+the number of workers, the chunk sizes or the order in which they answer. A worker that dies
+mid-run changes nothing: Dask runs its chunks again elsewhere. The client's checkpoints are those
+of a local run, so a client that is killed resumes from its checkpoint (``--resume``).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import time
+from collections.abc import Iterator
+from typing import Any
+
+from . import _core
+from .errors import DistributedError, InvalidArgumentError
+
+# A worker process's built jobs, by the SHA-256 of their payload (a few at most: one per run).
+_WORKERS: dict[bytes, _core.Worker] = {}
+_KEEP = 4
+
+
+def evaluate_on_worker(payload: bytes, chunk: bytes, expand: int = 1) -> bytes:
+    """The answer to a chunk of boxes on a worker (run by Dask): their outcomes and those of
+    descendants evaluated ahead (``expand`` evaluations per box in all). The job is built on the
+    first chunk this process sees and reused for the next ones."""
+    key = hashlib.sha256(payload).digest()
+    worker = _WORKERS.get(key)
+    if worker is None:
+        if len(_WORKERS) >= _KEEP:
+            _WORKERS.clear()
+        worker = _WORKERS[key] = _core.Worker(payload)
+    return worker.evaluate(chunk, expand=expand, threads=1)
+
+
+class DaskEvaluator:
+    """Evaluates the paver's batches on the workers of a ``dask.distributed.Client``.
+
+    The core sends the boxes of a batch whose outcomes it does not have yet in :meth:`chunks`
+    chunks (``chunks_per_worker`` per worker), submitted at once and gathered. Each worker also
+    evaluates the descendants of its boxes, ``expand`` evaluations per box in all, and returns their
+    outcomes: the core keeps them (at most ``max_kept``) for the batches its paver takes next, so
+    that one round trip to the cluster serves several batches. An outcome depends on its box alone,
+    so this changes the cost, never the result. The number of workers is read again every few
+    seconds, so workers that join or leave mid-run are used or skipped. After a run,
+    ``round_trips``, ``sent`` (boxes sent) and ``kept_hits`` (outcomes used from earlier answers)
+    say what it cost.
+    """
+
+    def __init__(self, client: Any, *, chunks_per_worker: int = 1, expand: int = 16,
+                 max_kept: int = 200_000) -> None:
+        for name, value in (("chunks_per_worker", chunks_per_worker), ("expand", expand), ("max_kept", max_kept)):
+            if value < 1:
+                raise InvalidArgumentError(f"{name}: expected at least 1, got {value}")
+        self.client = client
+        self.chunks_per_worker = chunks_per_worker
+        self.expand = expand
+        self.max_kept = max_kept
+        self._payload: bytes | None = None
+        self._scattered: Any = None
+        self._workers = 0
+        self._counted_at = -1e9
+        self.round_trips = self.sent = self.kept_hits = self.tasks = 0
+
+    def chunks(self) -> int:
+        """How many chunks to send at a time: ``chunks_per_worker`` per worker."""
+        now = time.monotonic()
+        if now - self._counted_at > 2.0:
+            self._workers = len(self.client.nthreads())
+            self._counted_at = now
+        if self._workers == 0:
+            raise DistributedError("the Dask cluster has no worker")
+        return self._workers * self.chunks_per_worker
+
+    def __call__(self, payload: bytes, chunks: list[bytes], expand: int) -> list[bytes]:
+        if payload is not self._payload:
+            # Sent once to every worker (and to workers that join later, on demand).
+            [self._scattered] = self.client.scatter([payload], broadcast=True, hash=False)
+            self._payload = payload
+        futures = self.client.map(evaluate_on_worker, [self._scattered] * len(chunks), chunks,
+                                  [expand] * len(chunks), pure=False)
+        self.tasks += len(chunks)
+        answers: list[bytes] = self.client.gather(futures)
+        return answers
+
+
+@contextlib.contextmanager
+def optional_cluster(scheduler: str | None, workers: int | None) -> Iterator[Any]:
+    """:func:`cluster` if a scheduler or a number of workers is given (the command line's
+    ``--scheduler`` and ``--workers``), else None: a local run."""
+    if scheduler is None and workers is None:
+        yield None
+    else:
+        with cluster(scheduler=scheduler, workers=workers) as client:
+            yield client
+
+
+@contextlib.contextmanager
+def cluster(*, scheduler: str | None = None, workers: int | None = None,
+            timeout_s: float = 10.0) -> Iterator[Any]:
+    """A ``dask.distributed.Client``: connected to ``scheduler`` (``tcp://HOST:PORT``), or to a
+    local cluster of ``workers`` single-threaded worker processes on loopback, closed on exit.
+
+    Raises
+    ------
+    DistributedError
+        Dask is not installed, or the scheduler does not answer within ``timeout_s``.
+    """
+    if (scheduler is None) == (workers is None):
+        raise InvalidArgumentError("give either a scheduler address or a number of workers")
+    if workers is not None and workers < 1:
+        raise InvalidArgumentError(f"workers: expected at least 1, got {workers}")
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError:
+        raise DistributedError("distributed runs need Dask: pip install 'dask[distributed]'") from None
+    with contextlib.ExitStack() as stack:
+        if workers is not None:
+            local = stack.enter_context(LocalCluster(
+                n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+                dashboard_address=":0", silence_logs=40))
+            address: Any = local
+        else:
+            address = scheduler
+        try:
+            client = stack.enter_context(Client(address, timeout=timeout_s))
+        except (OSError, TimeoutError, ValueError) as e:
+            raise DistributedError(f"cannot reach the Dask scheduler {scheduler}: {e}") from None
+        if workers is None and not client.nthreads():
+            try:
+                client.wait_for_workers(1, timeout=timeout_s)
+            except TimeoutError:
+                raise DistributedError(f"the Dask scheduler {scheduler} has no worker after {timeout_s:g} s") \
+                    from None
+        yield client

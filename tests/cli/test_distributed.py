@@ -1,0 +1,157 @@
+"""Issue 17: analyses and pavings on a real Dask cluster (a scheduler and worker processes started
+here, on loopback) give the local run's result — same boxes, verdict, witness and counts — whatever
+the number of workers and chunks, a worker killed mid-run, or a client killed with SIGKILL and
+resumed from its checkpoint."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import threading
+import time
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import funis
+import numpy as np
+import pytest
+from funis.distributed import DaskEvaluator, cluster
+from funis.errors import DistributedError
+
+from tests.conftest import EXAMPLES, funis_command
+
+pytest.importorskip("dask.distributed")
+
+
+@pytest.fixture(scope="module")
+def client() -> Iterator[Any]:
+    with cluster(workers=2) as c:
+        yield c
+
+
+def _same(a: funis.Analysis, b: funis.Analysis) -> None:
+    sa, sb = a.summary(), b.summary()
+    for key in ("verdict", "status", "counts", "volumes", "witness", "counterexample"):
+        assert sa.get(key) == sb.get(key), key
+    for key in ("lo", "hi", "status", "constraint"):
+        assert np.array_equal(getattr(a.boxes, key), getattr(b.boxes, key)), key
+    assert a.margins == b.margins and a.inside_margins.keys() == b.inside_margins.keys()
+    for key, m in a.inside_margins.items():
+        assert np.array_equal(m, b.inside_margins[key], equal_nan=True), key
+
+
+def _job(name: str, out: Path, **settings: Any) -> funis.Job:
+    return funis.Job.from_file(EXAMPLES / name).with_settings(output_dir=out, **settings)
+
+
+@pytest.mark.parametrize("name, settings", [
+    ("thesis6/sew.toml", {}),                                   # undetermined: not certifiable search, margins
+    ("ipanema2/wcw.toml", {"traversal": "certify"}),            # a witness
+    ("cogiro/wfw.toml", {"max_boxes": 600, "margins": False}),  # stopped by a budget
+])
+def test_analyses_on_a_cluster_are_the_local_ones(client: Any, tmp_path: Path, name: str,
+                                                   settings: dict[str, Any]) -> None:
+    local = funis.analyze(_job(name, tmp_path / "local", **settings), threads=1)
+    remote = funis.analyze(_job(name, tmp_path / "dask", **settings), client=client)
+    _same(local, remote)
+    assert local.counts["evaluated"] > 1
+
+
+def test_chunks_and_expansion_change_the_cost_not_the_paving(client: Any, tmp_path: Path) -> None:
+    job = _job("thesis6/sew.toml", tmp_path / "a", margins=False, counterexamples=0)
+    local = funis.analyze(job, threads=2)
+    for chunks, expand in ((1, 1), (3, 5), (8, 64)):
+        ev = DaskEvaluator(client, chunks_per_worker=chunks, expand=expand)
+        native = funis._core.run_analysis(job._native, None, False, 1, None, ev)
+        _same(local, funis.Analysis._from_native(native))
+        assert ev.sent + ev.kept_hits == local.counts["evaluated"]
+        assert (ev.kept_hits > 0) == (expand > 1)
+
+
+def test_a_paving_on_a_cluster_is_the_local_one(client: Any) -> None:
+    args = (EXAMPLES / "thesis6/robot.toml", "cable_length",
+            [(-4, 4), (-4, 4), (-26, -16), (0, 0.2), (-0.1, 0.1), (0, 0.1)], [0.5, 0.1])
+    local = funis.pave(*args, threads=1)
+    _same(local, funis.pave(*args, client=client))
+    assert local.counts["evaluated"] > 10_000
+
+
+def test_a_worker_killed_mid_run_changes_nothing(tmp_path: Path) -> None:
+    job = _job("ipanema2/wcw.toml", tmp_path / "local", margins=False, counterexamples=0, eps_position=0.2)
+    local = funis.analyze(job, threads=2)
+    with cluster(workers=2) as c:
+        pids: dict[str, int] = c.run(os.getpid)
+        ev = DaskEvaluator(c, chunks_per_worker=2, expand=4)
+        killed: list[float] = []
+
+        def kill_one() -> None:
+            while ev.tasks < 6:    # the run is under way
+                time.sleep(0.02)
+            os.kill(next(iter(pids.values())), signal.SIGKILL)
+            killed.append(time.monotonic())
+
+        killer = threading.Thread(target=kill_one, daemon=True)
+        killer.start()
+        native = funis._core.run_analysis(job.with_settings(output_dir=tmp_path / "dask")._native, None, False, 1,
+                                          None, ev)
+        ended = time.monotonic()
+        killer.join(5)
+        assert killed and killed[0] < ended, "the worker was killed before the run ended"
+        assert set(c.run(os.getpid).values()) != set(pids.values())    # the nanny started another one
+    _same(local, funis.Analysis._from_native(native))
+
+
+def _job_file(tmp_path: Path) -> Path:
+    """IPAnema 2's WCW at 0.2 m with a checkpoint every 0.2 s, results under tmp_path."""
+    text = (EXAMPLES / "ipanema2/wcw.toml").read_text()
+    text = text.replace('robot = "robot.toml"', f'robot = "{EXAMPLES / "ipanema2/robot.toml"}"')
+    text = text.replace("eps_position = 0.1", "eps_position = 0.2")
+    text = text.split("[output]")[0] + f'[output]\ndir = "{tmp_path / "out"}"\ncheckpoint_every_s = 0.2\n'
+    path = tmp_path / "wcw.toml"
+    path.write_text(text)
+    return path
+
+
+def test_a_client_killed_with_sigkill_resumes_from_its_checkpoint(tmp_path: Path) -> None:
+    job = _job_file(tmp_path)
+    analyze = [*funis_command(), "analyze", str(job), "--json", "--no-progress", "--no-margins",
+               "--counterexamples", "0"]
+    checkpoint = tmp_path / "out" / "checkpoint.json"
+    run = subprocess.Popen([*analyze, "--workers", "2"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                           start_new_session=True)
+    try:
+        deadline = time.monotonic() + 120
+        while not (checkpoint.is_file() and json.loads(checkpoint.read_text())["body"]["paving"]["evaluated"] > 0):
+            assert run.poll() is None, "the run ended before a checkpoint was written"
+            assert time.monotonic() < deadline
+            time.sleep(0.1)
+    finally:
+        os.killpg(run.pid, signal.SIGKILL)    # the client and its cluster, at once
+        run.wait()
+    at_kill = json.loads(checkpoint.read_text())["body"]["paving"]
+    assert at_kill["pending"], "killed mid-run"
+    resumed = subprocess.run([*analyze, "--workers", "2", "--resume"], capture_output=True, text=True, timeout=300)
+    assert resumed.returncode in (0, 1), resumed.stderr
+    whole = subprocess.run([*analyze, "--threads", "1", "--out", str(tmp_path / "whole")], capture_output=True,
+                           text=True, timeout=300)
+    assert whole.returncode in (0, 1), whole.stderr
+    a, b = json.loads(resumed.stdout), json.loads(whole.stdout)
+    for key in ("verdict", "status", "counts", "volumes", "witness"):
+        assert a[key] == b[key], key
+    x, y = np.load(a["boxes_file"]), np.load(b["boxes_file"])
+    for key in ("lo", "hi", "status", "constraint"):
+        assert np.array_equal(x[key], y[key]), key
+
+
+def test_an_unreachable_scheduler_is_an_error_not_a_hang(tmp_path: Path) -> None:
+    started = time.monotonic()
+    with pytest.raises(DistributedError, match="cannot reach the Dask scheduler"):
+        with cluster(scheduler="tcp://127.0.0.1:9", timeout_s=2):
+            pass
+    assert time.monotonic() - started < 60
+    r = subprocess.run([*funis_command(), "analyze", str(EXAMPLES / "thesis6/sew.toml"), "--out", str(tmp_path),
+                        "--scheduler", "tcp://127.0.0.1:9"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "cannot reach the Dask scheduler" in r.stderr and "Traceback" not in r.stderr
