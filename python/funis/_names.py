@@ -13,13 +13,17 @@ Traversal = Literal["certify", "exhaustive"]
 
 
 class Evaluator(Protocol):
-    """What evaluates a distributed run's batches (:class:`funis.distributed.DaskEvaluator`)."""
+    """What a distributed run's batches are sent through (:class:`funis.distributed.DaskEvaluator`)."""
 
     expand: int
     max_kept: int
+    ahead: int
 
     def chunks(self) -> int:
-        """How many chunks to send at a time."""
+        """How many chunks to split a submission into."""
 
-    def __call__(self, payload: bytes, chunks: list[bytes], expand: int) -> list[bytes]:
+    def submit(self, payload: bytes, chunks: list[bytes], expand: int, urgent: bool) -> int:
+        """Starts their evaluation; the submission's number."""
+
+    def wait(self, submission: int) -> list[bytes]:
         """One answer per chunk."""

@@ -45,36 +45,42 @@ def evaluate_on_worker(payload: bytes, chunk: bytes, expand: int = 1) -> bytes:
 
 
 class DaskEvaluator:
-    """Evaluates the paver's batches on the workers of a ``dask.distributed.Client``.
+    """The transport of the core's dispatcher to the workers of a ``dask.distributed.Client``.
 
-    The core sends the boxes of a batch whose outcomes it does not have yet in :meth:`chunks`
-    chunks (``chunks_per_worker`` per worker), submitted at once and gathered. Each worker also
-    evaluates the descendants of its boxes, ``expand`` evaluations per box in all, and returns their
-    outcomes: the core keeps them (at most ``max_kept``) for the batches its paver takes next, so
-    that one round trip to the cluster serves several batches. An outcome depends on its box alone,
-    so this changes the cost, never the result. The number of workers is read again every few
-    seconds, so workers that join or leave mid-run are used or skipped. After a run,
-    ``round_trips``, ``sent`` (boxes sent) and ``kept_hits`` (outcomes used from earlier answers)
-    say what it cost.
+    The core (``analysis/dispatcher.rs``) sends the boxes of a batch whose outcomes it does not have
+    yet, and the pending boxes of the next batches (at most ``ahead`` in flight), without waiting for
+    the latter; each worker evaluates a chunk and descendants of its boxes, ``expand`` evaluations per
+    box in all, and the core keeps what comes back (at most ``max_kept`` outcomes) until its paver
+    takes those boxes. So the workers stay busy while the client applies outcomes, and one round trip
+    serves several batches. An outcome depends on its box alone: this changes the cost, never the
+    result. Chunks of a batch the paver waits for go ahead of those sent for later batches (Dask
+    priorities). A submission is split into ``chunks_per_worker`` chunks per worker; the number of
+    workers is read again every few seconds, so workers that join or leave mid-run are used or
+    skipped. After a run, ``round_trips`` (waits for the cluster), ``sent`` (boxes sent) and
+    ``kept_hits`` (boxes of batches already answered) say what it cost.
     """
 
-    def __init__(self, client: Any, *, chunks_per_worker: int = 1, expand: int = 16,
-                 max_kept: int = 200_000) -> None:
-        for name, value in (("chunks_per_worker", chunks_per_worker), ("expand", expand), ("max_kept", max_kept)):
-            if value < 1:
-                raise InvalidArgumentError(f"{name}: expected at least 1, got {value}")
+    def __init__(self, client: Any, *, chunks_per_worker: int = 1, expand: int = 64,
+                 ahead: int = 1024, max_kept: int = 200_000) -> None:
+        for name, value, least in (("chunks_per_worker", chunks_per_worker, 1), ("expand", expand, 1),
+                                   ("ahead", ahead, 0), ("max_kept", max_kept, 0)):
+            if value < least:
+                raise InvalidArgumentError(f"{name}: expected at least {least}, got {value}")
         self.client = client
         self.chunks_per_worker = chunks_per_worker
         self.expand = expand
+        self.ahead = ahead
         self.max_kept = max_kept
         self._payload: bytes | None = None
         self._scattered: Any = None
         self._workers = 0
         self._counted_at = -1e9
+        self._submitted: dict[int, list[Any]] = {}
+        self._next = 0
         self.round_trips = self.sent = self.kept_hits = self.tasks = 0
 
     def chunks(self) -> int:
-        """How many chunks to send at a time: ``chunks_per_worker`` per worker."""
+        """How many chunks to split a submission into: ``chunks_per_worker`` per worker."""
         now = time.monotonic()
         if now - self._counted_at > 2.0:
             self._workers = len(self.client.nthreads())
@@ -83,15 +89,23 @@ class DaskEvaluator:
             raise DistributedError("the Dask cluster has no worker")
         return self._workers * self.chunks_per_worker
 
-    def __call__(self, payload: bytes, chunks: list[bytes], expand: int) -> list[bytes]:
+    def submit(self, payload: bytes, chunks: list[bytes], expand: int, urgent: bool) -> int:
+        """Starts the evaluation of chunks of boxes; returns the submission's number."""
         if payload is not self._payload:
             # Sent once to every worker (and to workers that join later, on demand).
             [self._scattered] = self.client.scatter([payload], broadcast=True, hash=False)
             self._payload = payload
+            self._submitted.clear()
         futures = self.client.map(evaluate_on_worker, [self._scattered] * len(chunks), chunks,
-                                  [expand] * len(chunks), pure=False)
+                                  [expand] * len(chunks), pure=False, priority=1 if urgent else 0)
         self.tasks += len(chunks)
-        answers: list[bytes] = self.client.gather(futures)
+        self._next += 1
+        self._submitted[self._next] = futures
+        return self._next
+
+    def wait(self, submission: int) -> list[bytes]:
+        """The answers of a submission, one per chunk in order."""
+        answers: list[bytes] = self.client.gather(self._submitted.pop(submission))
         return answers
 
 

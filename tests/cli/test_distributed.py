@@ -63,12 +63,13 @@ def test_analyses_on_a_cluster_are_the_local_ones(client: Any, tmp_path: Path, n
 def test_chunks_and_expansion_change_the_cost_not_the_paving(client: Any, tmp_path: Path) -> None:
     job = _job("thesis6/sew.toml", tmp_path / "a", margins=False, counterexamples=0)
     local = funis.analyze(job, threads=2)
-    for chunks, expand in ((1, 1), (3, 5), (8, 64)):
-        ev = DaskEvaluator(client, chunks_per_worker=chunks, expand=expand)
+    for chunks, expand, ahead in ((1, 1, 0), (3, 5, 0), (1, 1, 300), (8, 64, 1024)):
+        ev = DaskEvaluator(client, chunks_per_worker=chunks, expand=expand, ahead=ahead)
         native = funis._core.run_analysis(job._native, None, False, 1, None, ev)
         _same(local, funis.Analysis._from_native(native))
-        assert ev.sent + ev.kept_hits == local.counts["evaluated"]
-        assert (ev.kept_hits > 0) == (expand > 1)
+        assert ev.sent + ev.kept_hits >= local.counts["evaluated"]
+        if ahead == 0:
+            assert (ev.kept_hits > 0) == (expand > 1)
 
 
 def test_a_paving_on_a_cluster_is_the_local_one(client: Any) -> None:

@@ -3,20 +3,58 @@
 
 use crate::errors::{core, distributed};
 use crate::parallel::{run_parallel, ProgressArgs};
-use funis::analysis::{worker_payload, Analysis, Dispatcher, Worker};
+use funis::analysis::{worker_payload, Analysis, Dispatcher, Transport, Worker};
 use funis::job::{Checkpoint, Job};
-use funis::solver::{Outcome, PendingBox};
+use funis::solver::PendingBox;
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 
+/// The Python evaluator as the dispatcher's transport: its methods
+/// `submit(payload, chunks, expand, urgent) -> int`, `wait(int) -> [bytes]`
+/// and `chunks() -> int`.
+struct PyTransport<'a> {
+    evaluator: &'a Py<PyAny>,
+    payload: &'a Py<PyBytes>,
+}
+
+impl Transport for PyTransport<'_> {
+    fn submit(&mut self, chunks: Vec<Vec<u8>>, expand: usize, urgent: bool) -> Result<u64, String> {
+        Python::attach(|py| -> PyResult<u64> {
+            let chunks: Vec<Bound<'_, PyBytes>> =
+                chunks.iter().map(|c| PyBytes::new(py, c)).collect();
+            self.evaluator
+                .call_method1(
+                    py,
+                    "submit",
+                    (self.payload.bind(py), chunks, expand, urgent),
+                )?
+                .extract(py)
+        })
+        .map_err(|e| e.to_string())
+    }
+
+    fn wait(&mut self, submission: u64) -> Result<Vec<Vec<u8>>, String> {
+        Python::attach(|py| -> PyResult<Vec<Vec<u8>>> {
+            self.evaluator
+                .call_method1(py, "wait", (submission,))?
+                .extract(py)
+        })
+        .map_err(|e| e.to_string())
+    }
+
+    fn chunks(&mut self) -> Result<usize, String> {
+        Python::attach(|py| -> PyResult<usize> {
+            self.evaluator.call_method0(py, "chunks")?.extract(py)
+        })
+        .map_err(|e| e.to_string())
+    }
+}
+
 /// Runs `job` (`Job::run_with`) on `threads` threads; with `evaluate`, the
 /// batches are evaluated on workers through that Python object
-/// (`funis.distributed.DaskEvaluator`): its attributes `expand` and
-/// `max_kept` set the [`Dispatcher`], `chunks()` says how many chunks to
-/// send at a time, and `evaluate(payload, chunks, expand)` returns one
-/// answer per chunk (bytes: the job's worker payload, the chunks' texts, the
-/// answers' texts). The dispatcher's counts are set on it after the run
-/// (`round_trips`, `sent`, `kept_hits`).
+/// (`funis.distributed.DaskEvaluator`, the [`PyTransport`]); its attributes
+/// `expand`, `max_kept` and `ahead` set the [`Dispatcher`], whose counts are
+/// set on it after the run (`round_trips`, `sent`, `kept_hits`).
 pub fn run_job(
     py: Python<'_>,
     job: &Job,
@@ -36,22 +74,16 @@ pub fn run_job(
     let mut dispatcher = Dispatcher::new(
         e.getattr("expand")?.extract()?,
         e.getattr("max_kept")?.extract()?,
+        e.getattr("ahead")?.extract()?,
     );
     let payload = PyBytes::new(py, &worker_payload(&job.task, &job.settings)).unbind();
+    let mut transport = PyTransport {
+        evaluator: &evaluate,
+        payload: &payload,
+    };
     let out = run_parallel(py, threads, progress, |cb| {
-        let mut remote = |batch: &[PendingBox]| -> Result<Vec<Outcome>, String> {
-            let chunks = Python::attach(|py| evaluate.call_method0(py, "chunks")?.extract(py))
-                .map_err(|e: PyErr| e.to_string())?;
-            dispatcher.evaluate(batch, chunks, &mut |texts, expand| {
-                Python::attach(|py| -> PyResult<Vec<Vec<u8>>> {
-                    let texts: Vec<Bound<'_, PyBytes>> =
-                        texts.iter().map(|t| PyBytes::new(py, t)).collect();
-                    evaluate
-                        .call1(py, (payload.bind(py), texts, expand))?
-                        .extract(py)
-                })
-                .map_err(|e| e.to_string())
-            })
+        let mut remote = |batch: &[PendingBox], upcoming: &mut dyn Iterator<Item = &PendingBox>| {
+            dispatcher.evaluate(batch, upcoming, &mut transport)
         };
         job.run_with(start, refine, &mut |p| cb(p.args()), Some(&mut remote))
     })?;

@@ -10,35 +10,56 @@ mod common;
 
 use common::{example, Rng};
 use funis::analysis::{
-    analyze, analyze_with, worker_payload, Analysis, AnalysisError, Dispatcher, Worker,
+    analyze, analyze_with, worker_payload, Analysis, AnalysisError, Dispatcher, Transport, Worker,
 };
 use funis::job::read_job;
 use funis::solver::{Outcome, PaveSettings, PendingBox, Traversal};
+use std::collections::HashMap;
 
-/// Evaluates a batch as a cluster would: the dispatcher's chunks (a random
-/// number of them) evaluated by a worker built from the payload, in a
-/// random order.
-fn cluster(
-    payload: &[u8],
-    rng: &mut Rng,
-    dispatcher: &mut Dispatcher,
-    batch: &[PendingBox],
-) -> Result<Vec<Outcome>, String> {
-    let worker = Worker::new(payload)?;
-    let chunks = 1 + rng.index(5);
-    let mut order_rng = Rng(rng.0 ^ 0x9e37);
-    rng.next_f64();
-    dispatcher.evaluate(batch, chunks, &mut |texts, expand| {
-        let mut order: Vec<usize> = (0..texts.len()).collect();
-        for k in (1..order.len()).rev() {
-            order.swap(k, order_rng.index(k + 1));
+/// A cluster in this process: a worker built from the payload evaluates
+/// each submission when it is waited for, its chunks (a random number of
+/// them) in a random order.
+struct Cluster {
+    worker: Worker,
+    rng: Rng,
+    submitted: HashMap<u64, (Vec<Vec<u8>>, usize)>,
+    next: u64,
+}
+
+impl Cluster {
+    fn new(payload: &[u8], seed: u64) -> Cluster {
+        Cluster {
+            worker: Worker::new(payload).unwrap(),
+            rng: Rng(seed),
+            submitted: HashMap::new(),
+            next: 0,
         }
-        let mut answers = vec![Vec::new(); texts.len()];
+    }
+}
+
+impl Transport for Cluster {
+    fn submit(&mut self, chunks: Vec<Vec<u8>>, expand: usize, _: bool) -> Result<u64, String> {
+        self.next += 1;
+        self.submitted.insert(self.next, (chunks, expand));
+        Ok(self.next)
+    }
+
+    fn wait(&mut self, submission: u64) -> Result<Vec<Vec<u8>>, String> {
+        let (chunks, expand) = self.submitted.remove(&submission).unwrap();
+        let mut order: Vec<usize> = (0..chunks.len()).collect();
+        for k in (1..order.len()).rev() {
+            order.swap(k, self.rng.index(k + 1));
+        }
+        let mut answers = vec![Vec::new(); chunks.len()];
         for k in order {
-            answers[k] = worker.evaluate(&texts[k], expand)?;
+            answers[k] = self.worker.evaluate(&chunks[k], expand)?;
         }
         Ok(answers)
-    })
+    }
+
+    fn chunks(&mut self) -> Result<usize, String> {
+        Ok(1 + self.rng.index(5))
+    }
 }
 
 fn settings_of(job: &str, traversal: Traversal) -> (funis::analysis::Task, PaveSettings) {
@@ -80,14 +101,19 @@ fn workers_give_the_local_paving() {
         }
         let local = analyze(&task, &settings, None, &mut |_| true).unwrap();
         let payload = worker_payload(&task, &settings);
-        for expand in [1, 3, 8] {
-            let (mut rng, mut dispatcher) = (Rng(17), Dispatcher::new(expand, 1000));
-            let mut remote = |b: &[PendingBox]| cluster(&payload, &mut rng, &mut dispatcher, b);
+        for (expand, ahead) in [(1, 0), (3, 0), (1, 100), (8, 1000)] {
+            let mut cluster = Cluster::new(&payload, 17);
+            let mut dispatcher = Dispatcher::new(expand, 100_000, ahead);
+            let mut remote = |b: &[PendingBox], upcoming: &mut dyn Iterator<Item = &PendingBox>| {
+                dispatcher.evaluate(b, upcoming, &mut cluster)
+            };
             let distributed =
                 analyze_with(&task, &settings, None, &mut |_| true, Some(&mut remote)).unwrap();
             same(&local, &distributed);
             let kept = dispatcher.kept_hits;
-            assert_eq!(expand == 1, kept == 0, "{job}: {kept} outcomes kept ahead");
+            assert_eq!(expand == 1, kept == 0, "{job}: {kept} outcomes kept");
+            // Every box evaluated was sent, or kept from a worker's answer.
+            assert!(dispatcher.sent + kept >= distributed.paving.evaluated);
         }
         assert!(local.paving.evaluated >= 3, "{job}: more than one batch");
     }
@@ -97,12 +123,13 @@ fn workers_give_the_local_paving() {
 fn outcomes_of_other_boxes_stop_the_run_with_the_paving_intact() {
     let (task, settings) = settings_of("thesis6/sew.toml", Traversal::Exhaustive);
     let payload = worker_payload(&task, &settings);
-    let (mut rng, mut dispatcher) = (Rng(3), Dispatcher::new(1, 0));
+    let mut cluster = Cluster::new(&payload, 3);
+    let mut dispatcher = Dispatcher::new(1, 0, 0);
     let (mut calls, mut before) = (0, 0);
     // The fourth batch's outcomes come back in the wrong order.
-    let mut remote = |b: &[PendingBox]| {
+    let mut remote = |b: &[PendingBox], upcoming: &mut dyn Iterator<Item = &PendingBox>| {
         calls += 1;
-        let mut outcomes = cluster(&payload, &mut rng, &mut dispatcher, b)?;
+        let mut outcomes = dispatcher.evaluate(b, upcoming, &mut cluster)?;
         if calls == 4 {
             outcomes.reverse();
         } else {
@@ -127,7 +154,9 @@ fn outcomes_of_other_boxes_stop_the_run_with_the_paving_intact() {
         .collect();
     funis::solver::check_partition(&paving.initial, &boxes).unwrap();
 
-    let failing = |_: &[PendingBox]| Err::<Vec<Outcome>, _>("connection lost".to_string());
+    let failing = |_: &[PendingBox], _: &mut dyn Iterator<Item = &PendingBox>| {
+        Err::<Vec<Outcome>, _>("connection lost".to_string())
+    };
     let mut failing = failing;
     let Err(AnalysisError::Remote { reason, .. }) =
         analyze_with(&task, &settings, None, &mut |_| true, Some(&mut failing))

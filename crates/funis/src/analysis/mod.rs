@@ -4,6 +4,7 @@
 mod analyze;
 mod counterexample;
 mod diagnosis;
+mod dispatcher;
 mod grid;
 mod margins;
 mod remote;
@@ -14,9 +15,10 @@ pub(crate) use analyze::workspace_problem;
 pub use analyze::{analyze, analyze_with};
 pub use counterexample::{find_counterexample, Counterexample};
 pub use diagnosis::{diagnose, with_tolerances_scaled, Diagnosis};
+pub use dispatcher::{Dispatcher, Transport};
 pub use grid::{evaluate_poses, explain_poses, Explained};
 pub use margins::{inside_margins, ConstraintMargins};
-pub use remote::{encode_chunk, worker_payload, Dispatcher, SendChunks, Worker};
+pub use remote::{encode_chunk, worker_payload, Worker};
 pub use task::{PreparedTask, Task};
 pub use verdict::{
     conclude, Analysis, AnalysisVerdict, CounterexampleSummary, MarginSummary, Summary,

@@ -71,8 +71,11 @@ pub fn pave_resume(
 
 /// Evaluates a batch of boxes elsewhere (worker processes, other machines):
 /// the outcomes of [`super::evaluate_batch`] for the same problem and
-/// settings, in the batch's order, or why it could not.
-pub type RemoteEvaluator<'e> = dyn FnMut(&[PendingBox]) -> Result<Vec<Outcome>, String> + 'e;
+/// settings, in the batch's order, or why it could not. The second argument
+/// runs over the pending boxes in the order the paver takes them after this
+/// batch (before the halves it adds), for an evaluator that works ahead.
+pub type RemoteEvaluator<'e> = dyn FnMut(&[PendingBox], &mut dyn Iterator<Item = &PendingBox>) -> Result<Vec<Outcome>, String>
+    + 'e;
 
 /// [`pave_resume`], with every batch evaluated by `remote` if given. The
 /// outcomes it returns are checked before they are applied (one per box,
@@ -124,7 +127,12 @@ pub fn pave_resume_with(
             } else {
                 paving.pending.drain(len - take..).rev().collect()
             };
-            match checked(remote(&batch), &batch) {
+            let evaluated = if breadth_first {
+                remote(&batch, &mut paving.pending.iter())
+            } else {
+                remote(&batch, &mut paving.pending.iter().rev())
+            };
+            match checked(evaluated, &batch) {
                 Ok(outcomes) => outcomes,
                 Err(reason) => {
                     put_back(&mut paving, batch, breadth_first);
