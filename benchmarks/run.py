@@ -34,6 +34,7 @@ from pathlib import Path
 import funis
 
 from .collision_tables import collision_section, criterion_results
+from .distributed_bench import distributed_benchmark
 from .gw_codac import codac_gw, in_child, random_robots_section
 from .sheath_tightness import sheath_tightness_benchmark
 from .synthesis_bench import synthesis_benchmark
@@ -460,6 +461,8 @@ def main() -> None:
     inverse_model = inverse_model_benchmark()
     print("case: synthesis", file=sys.stderr)
     synthesis = synthesis_benchmark()
+    print("case: distributed runs", file=sys.stderr)
+    distributed = distributed_benchmark(0.1 if args.quick else 0.05)
     print("case: cables near an obstacle", file=sys.stderr)
     sheath = sheath_tightness_benchmark(tmp, args.baseline, n=150 if args.quick else 600)
     crit = criterion_results()
@@ -500,6 +503,7 @@ def main() -> None:
     lines += collision_section(crit)
     lines += sheath
     lines += synthesis
+    lines += distributed
     if crit:
         lines += ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",
                   "| bench | mean time | per item |", "|---|---|---|"]

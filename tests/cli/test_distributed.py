@@ -116,12 +116,13 @@ def _job_file(tmp_path: Path) -> Path:
     return path
 
 
-def test_a_client_killed_with_sigkill_resumes_from_its_checkpoint(tmp_path: Path) -> None:
+@pytest.mark.parametrize("where", [["--workers", "2"], ["--threads", "2"]], ids=["on a cluster", "locally"])
+def test_a_client_killed_with_sigkill_resumes_from_its_checkpoint(tmp_path: Path, where: list[str]) -> None:
     job = _job_file(tmp_path)
     analyze = [*funis_command(), "analyze", str(job), "--json", "--no-progress", "--no-margins",
                "--counterexamples", "0"]
     checkpoint = tmp_path / "out" / "checkpoint.json"
-    run = subprocess.Popen([*analyze, "--workers", "2"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    run = subprocess.Popen([*analyze, *where], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                            start_new_session=True)
     try:
         deadline = time.monotonic() + 120
@@ -130,11 +131,11 @@ def test_a_client_killed_with_sigkill_resumes_from_its_checkpoint(tmp_path: Path
             assert time.monotonic() < deadline
             time.sleep(0.1)
     finally:
-        os.killpg(run.pid, signal.SIGKILL)    # the client and its cluster, at once
+        os.killpg(run.pid, signal.SIGKILL)    # the client (and its cluster), at once
         run.wait()
     at_kill = json.loads(checkpoint.read_text())["body"]["paving"]
     assert at_kill["pending"], "killed mid-run"
-    resumed = subprocess.run([*analyze, "--workers", "2", "--resume"], capture_output=True, text=True, timeout=300)
+    resumed = subprocess.run([*analyze, *where, "--resume"], capture_output=True, text=True, timeout=300)
     assert resumed.returncode in (0, 1), resumed.stderr
     whole = subprocess.run([*analyze, "--threads", "1", "--out", str(tmp_path / "whole")], capture_output=True,
                            text=True, timeout=300)
@@ -156,3 +157,37 @@ def test_an_unreachable_scheduler_is_an_error_not_a_hang(tmp_path: Path) -> None
     r = subprocess.run([*funis_command(), "analyze", str(EXAMPLES / "thesis6/sew.toml"), "--out", str(tmp_path),
                         "--scheduler", "tcp://127.0.0.1:9"], capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and "cannot reach the Dask scheduler" in r.stderr and "Traceback" not in r.stderr
+
+
+class _FailingCluster:
+    """A transport whose fourth wait fails, as a lost connection would (boxes evaluated here)."""
+
+    expand, max_kept, ahead = 1, 0, 0
+
+    def __init__(self) -> None:
+        self.submitted: dict[int, tuple[bytes, list[bytes]]] = {}
+        self.waits = 0
+
+    def chunks(self) -> int:
+        return 2
+
+    def submit(self, payload: bytes, chunks: list[bytes], expand: int, urgent: bool) -> int:
+        self.submitted[len(self.submitted)] = (payload, chunks)
+        return len(self.submitted) - 1
+
+    def wait(self, submission: int) -> list[bytes]:
+        self.waits += 1
+        if self.waits == 4:
+            raise ConnectionError("the scheduler went away")
+        payload, chunks = self.submitted.pop(submission)
+        return [funis.distributed.evaluate_on_worker(payload, c) for c in chunks]
+
+
+def test_a_failed_cluster_checkpoints_the_paving_and_says_so(tmp_path: Path) -> None:
+    job = _job("thesis6/sew.toml", tmp_path / "out", margins=False, counterexamples=0)
+    with pytest.raises(DistributedError, match="the scheduler went away"):
+        funis._core.run_analysis(job._native, None, False, 1, None, _FailingCluster())
+    assert job.checkpoint is not None and job.checkpoint.is_file()
+    resumed = funis.analyze(job, threads=1, resume=True)
+    _same(funis.analyze(_job("thesis6/sew.toml", tmp_path / "whole", margins=False, counterexamples=0),
+                        threads=1), resumed)
