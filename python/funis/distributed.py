@@ -56,12 +56,13 @@ class DaskEvaluator:
     result. Chunks of a batch the paver waits for go ahead of those sent for later batches (Dask
     priorities). A submission is split into ``chunks_per_worker`` chunks per worker; the number of
     workers is read again every few seconds, so workers that join or leave mid-run are used or
-    skipped. After a run, ``round_trips`` (waits for the cluster), ``sent`` (boxes sent) and
+    skipped; a cluster left without any worker for ``no_worker_timeout_s`` stops the run with an
+    error instead of waiting for ever. After a run, ``round_trips`` (waits for the cluster), ``sent`` (boxes sent) and
     ``kept_hits`` (boxes of batches already answered) say what it cost.
     """
 
     def __init__(self, client: Any, *, chunks_per_worker: int = 1, expand: int = 64,
-                 ahead: int = 1024, max_kept: int = 200_000) -> None:
+                 ahead: int = 1024, max_kept: int = 200_000, no_worker_timeout_s: float = 60.0) -> None:
         for name, value, least in (("chunks_per_worker", chunks_per_worker, 1), ("expand", expand, 1),
                                    ("ahead", ahead, 0), ("max_kept", max_kept, 0)):
             if value < least:
@@ -71,6 +72,7 @@ class DaskEvaluator:
         self.expand = expand
         self.ahead = ahead
         self.max_kept = max_kept
+        self.no_worker_timeout_s = no_worker_timeout_s
         self._payload: bytes | None = None
         self._scattered: Any = None
         self._workers = 0
@@ -93,7 +95,12 @@ class DaskEvaluator:
         """Starts the evaluation of chunks of boxes; returns the submission's number."""
         if payload is not self._payload:
             # Sent once to every worker (and to workers that join later, on demand).
-            [self._scattered] = self.client.scatter([payload], broadcast=True, hash=False)
+            try:
+                if not self.client.nthreads():
+                    raise TimeoutError
+                [self._scattered] = self.client.scatter([payload], broadcast=True, hash=False)
+            except TimeoutError:
+                raise DistributedError("the Dask cluster has no worker to send the job to") from None
             self._payload = payload
             self._submitted.clear()
         futures = self.client.map(evaluate_on_worker, [self._scattered] * len(chunks), chunks,
@@ -104,8 +111,31 @@ class DaskEvaluator:
         return self._next
 
     def wait(self, submission: int) -> list[bytes]:
-        """The answers of a submission, one per chunk in order."""
-        answers: list[bytes] = self.client.gather(self._submitted.pop(submission))
+        """The answers of a submission, one per chunk in order.
+
+        Raises
+        ------
+        DistributedError
+            The cluster has had no worker for ``no_worker_timeout_s`` (the run would never end).
+        """
+        from dask.distributed import wait
+
+        futures = self._submitted.pop(submission)
+        idle_since: float | None = None
+        while True:
+            try:
+                wait(futures, timeout=2.0)
+                break
+            except TimeoutError:
+                if self.client.nthreads():
+                    idle_since = None
+                    continue
+                now = time.monotonic()
+                idle_since = now if idle_since is None else idle_since
+                if now - idle_since > self.no_worker_timeout_s:
+                    raise DistributedError(f"the Dask cluster has had no worker for {self.no_worker_timeout_s:g} s: "
+                                           "the job's checkpoint holds the paving so far") from None
+        answers: list[bytes] = self.client.gather(futures)
         return answers
 
 

@@ -191,3 +191,19 @@ def test_a_failed_cluster_checkpoints_the_paving_and_says_so(tmp_path: Path) -> 
     resumed = funis.analyze(job, threads=1, resume=True)
     _same(funis.analyze(_job("thesis6/sew.toml", tmp_path / "whole", margins=False, counterexamples=0),
                         threads=1), resumed)
+
+
+def test_a_cluster_without_workers_is_an_error_not_a_hang() -> None:
+    from dask.distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=0, processes=False, dashboard_address=":0") as empty, Client(empty) as c:
+        ev = DaskEvaluator(c, no_worker_timeout_s=1)
+        with pytest.raises(DistributedError, match="no worker"):
+            ev.chunks()
+        with pytest.raises(DistributedError, match="no worker to send the job to"):
+            ev.submit(b"{}", [b""], 1, True)
+        # Workers gone once the job is sent: the wait gives up.
+        ev._payload = ev._scattered = b"{}"
+        submission = ev.submit(b"{}", [b""], 1, True)
+        with pytest.raises(DistributedError, match="no worker for 1 s"):
+            ev.wait(submission)
