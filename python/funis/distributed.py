@@ -2,8 +2,9 @@
 
 The client — the process that calls :func:`funis.analyze` or :func:`funis.pave` — keeps the
 paving: its paver picks every batch of boxes and applies the outcomes in batch order, exactly as a
-local run does. Only the evaluation of a batch moves: :class:`DaskEvaluator` splits it into one
-chunk per worker and the workers evaluate the chunks with the Rust core. A worker receives the
+local run does. Only the evaluation of a batch moves: the core's dispatcher sends chunks of boxes
+(those of the batch in hand, and ahead of it) through :class:`DaskEvaluator`, and the workers
+evaluate them with the Rust core, with descendants of their boxes. A worker receives the
 job (robot, workspace, constraints, settings) once — scattered to every worker, then built once per
 worker process — and its meshes are read there by path and checked against their SHA-256, so the
 mesh files must be readable on every worker (a shared folder).
@@ -54,11 +55,12 @@ class DaskEvaluator:
     takes those boxes. So the workers stay busy while the client applies outcomes, and one round trip
     serves several batches. An outcome depends on its box alone: this changes the cost, never the
     result. Chunks of a batch the paver waits for go ahead of those sent for later batches (Dask
-    priorities). A submission is split into ``chunks_per_worker`` chunks per worker; the number of
-    workers is read again every few seconds, so workers that join or leave mid-run are used or
-    skipped; a cluster left without any worker for ``no_worker_timeout_s`` stops the run with an
-    error instead of waiting for ever. After a run, ``round_trips`` (waits for the cluster), ``sent`` (boxes sent) and
-    ``kept_hits`` (boxes of batches already answered) say what it cost.
+    priorities). The boxes of the batch in hand go in ``chunks_per_worker`` chunks per worker, those
+    sent ahead in chunks of 32 boxes (at least as many); the number of workers is read again every
+    few seconds, so workers that join or leave mid-run are used or skipped; a cluster left without
+    any worker for ``no_worker_timeout_s`` stops the run with an error instead of waiting for ever.
+    After a run, ``round_trips`` (waits for the cluster), ``sent`` (boxes sent) and ``kept_hits``
+    (boxes of batches already answered) say what it cost.
     """
 
     def __init__(self, client: Any, *, chunks_per_worker: int = 1, expand: int = 64,
