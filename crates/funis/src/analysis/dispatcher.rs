@@ -7,7 +7,8 @@
 //! paver: each box it sends is evaluated with its descendants (the boxes
 //! the paver takes next in depth-first order), and with every batch it sends
 //! the pending boxes the paver takes after it (the next batches in
-//! breadth-first order) without waiting for them. It waits only for the
+//! breadth-first order) and the boxes where the outcomes it keeps below
+//! them end, without waiting for them. It waits only for the
 //! boxes of the batch in hand. An outcome depends on its box alone, so what
 //! is kept, sent ahead or answered in which order changes the cost, never
 //! the result.
@@ -71,7 +72,8 @@ pub struct Dispatcher {
     pub ahead: usize,
     kept: HashMap<Vec<u64>, Outcome>,
     in_flight: HashMap<Vec<u64>, u64>,
-    submissions: HashMap<u64, Vec<Vec<PendingBox>>>,
+    /// Per submission in flight, the keys of its chunks' boxes.
+    submissions: HashMap<u64, Vec<Vec<Vec<u64>>>>,
     /// Submissions waited for so far (the paver's waits for the cluster).
     pub round_trips: u64,
     /// Boxes sent to the workers so far.
@@ -207,11 +209,12 @@ impl Dispatcher {
             .collect();
         let texts = chunks.iter().map(|c| encode_chunk(c)).collect();
         let submission = transport.submit(texts, self.expand, urgent)?;
-        for b in chunks.iter().flatten() {
-            self.in_flight.insert(key(b), submission);
+        let keys: Vec<Vec<Vec<u64>>> = chunks.iter().map(|c| c.iter().map(key).collect()).collect();
+        for k in keys.iter().flatten() {
+            self.in_flight.insert(k.clone(), submission);
         }
         self.sent += len as u64;
-        self.submissions.insert(submission, chunks);
+        self.submissions.insert(submission, keys);
         Ok(submission)
     }
 
@@ -239,8 +242,7 @@ impl Dispatcher {
                     chunk.len()
                 ));
             }
-            for (b, o) in chunk.iter().zip(answer.outcomes) {
-                let k = key(b);
+            for (k, o) in chunk.into_iter().zip(answer.outcomes) {
                 self.in_flight.remove(&k);
                 self.kept.insert(k, o);
             }
