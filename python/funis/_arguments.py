@@ -51,6 +51,17 @@ def workers(text: str) -> int:
     return n
 
 
+def add_cluster_options(p: argparse.ArgumentParser) -> None:
+    """``--workers N`` or ``--scheduler ADDRESS``: where a run's evaluations go."""
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=workers, metavar="N",
+                       help="evaluate on a local Dask cluster of N single-threaded worker processes (on loopback); "
+                            "the same result as without")
+    where.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                       help="evaluate on the workers of this Dask scheduler (each needs funis, the same version, and "
+                            "the job's mesh files at the same paths); the same result as without")
+
+
 def _positive(text: str, what: str) -> float:
     try:
         x = float(text)

@@ -108,6 +108,7 @@ class Job:
         counterexamples: int | None = None,
         margins: bool | None = None,
         output_dir: str | None = None,
+        boxes_in_memory: int | None = None,
     ) -> Job: ...
 
 @final
@@ -122,6 +123,12 @@ class Worker:
     """A worker's side of a distributed run: a job built once from its payload."""
     def __init__(self, payload: bytes) -> None: ...
     def evaluate(self, chunk: bytes, expand: int = 1, threads: int = 1) -> bytes: ...
+
+@final
+class DesignWorker:
+    """A worker's side of a distributed synthesis: its task built once from its payload."""
+    def __init__(self, payload: bytes) -> None: ...
+    def evaluate(self, request: bytes, threads: int = 1) -> bytes: ...
 
 @final
 class SynthesisJob:
@@ -162,6 +169,7 @@ def run_synthesis(
     refine: bool = False,
     threads: int = 0,
     progress: SharesCallback | None = None,
+    evaluate: Evaluator | None = None,
 ) -> Synthesis: ...
 def run_blame(
     job: SynthesisJob,

@@ -27,3 +27,6 @@ class Evaluator(Protocol):
 
     def wait(self, submission: int) -> list[bytes]:
         """One answer per chunk."""
+
+    def designs(self, payload: bytes, requests: list[bytes]) -> list[bytes]:
+        """One answer per design box of a synthesis."""

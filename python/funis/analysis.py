@@ -18,6 +18,7 @@ import numpy as np
 from . import _core
 from ._files import json_text, output_lock, write_json_atomically, write_npz_atomically
 from ._names import Bisection, Traversal
+from .boxes import PARTS_DIR, Boxes, StoredBoxes
 from .errors import InvalidArgumentError, ResultFileError
 from .robot import Robot
 
@@ -28,29 +29,6 @@ POSE_NAMES = ("x", "y", "z", "roll", "pitch", "yaw")
 
 #: ``progress(evaluated, fraction_done, inside, outside, undetermined) -> bool``; False stops the run.
 ProgressCallback = Callable[[int, float, int, int, int], bool]
-
-
-@dataclass(frozen=True)
-class Boxes:
-    """Every box of a paving.
-
-    Attributes
-    ----------
-    lo, hi : numpy.ndarray
-        ``(n, 6)`` bounds of each pose box (m, rad).
-    status : numpy.ndarray
-        ``(n,)`` int8: 1 inside, 0 outside, 2 undetermined, 3 pending.
-    constraint : numpy.ndarray
-        ``(n,)`` int16: index of the violated constraint for outside boxes, −1 otherwise.
-    """
-
-    lo: np.ndarray
-    hi: np.ndarray
-    status: np.ndarray
-    constraint: np.ndarray
-
-    def __len__(self) -> int:
-        return len(self.status)
 
 
 class Job:
@@ -141,14 +119,16 @@ class Job:
         counterexamples: int | None = None,
         margins: bool | None = None,
         output_dir: str | PathLike[str] | None = None,
+        boxes_in_memory: int | None = None,
     ) -> Job:
         """A copy with other settings (ε in m and rad, budgets, ``"certify"``/``"exhaustive"``, the
         candidates of the counterexample search, whether to bound the margins of the inside boxes,
-        output folder)."""
+        output folder, decided boxes held in memory before they go to Parquet parts:
+        :mod:`funis.boxes`)."""
         return Job(
             self._native.with_settings(
                 eps_position, eps_orientation, max_boxes, max_time_s, traversal, counterexamples,
-                margins, None if output_dir is None else str(output_dir),
+                margins, None if output_dir is None else str(output_dir), boxes_in_memory,
             )
         )
 
@@ -184,8 +164,14 @@ class Analysis:
         Wall time of the run (s), over every resumed part.
     constraints : list of str
         Constraint names; ``boxes.constraint`` indexes this list.
-    boxes : Boxes
-        Every box with its status.
+    boxes : Boxes or StoredBoxes
+        Every box with its status. A paving that decided more boxes than its job's
+        ``boxes_in_memory`` has them in Parquet parts (:class:`funis.boxes.StoredBoxes`, read a part
+        at a time); its margins per box and diagnosis are then not computed.
+    parts : list of dict
+        Those parts (``name``, ``inside``, ``outside``, ``undetermined``, ``sha256``), if any.
+    writing_s : float
+        Seconds of this run spent writing its checkpoints and parts (part of ``time_s``).
     design : list of dict
         The design checks not proven apart (thesis 4.2.5): ``{"kind": "obstacle/workspace" |
         "obstacle/exit_point" | "workspace/exit_point", "cable": i or None (0-based), "constraint":
@@ -219,23 +205,30 @@ class Analysis:
     volumes: dict[str, float]
     time_s: float
     constraints: list[str]
-    boxes: Boxes
+    boxes: Boxes | StoredBoxes
     design: list[dict[str, Any]] = field(default_factory=list)
     counterexample: dict[str, Any] | None = None
     margins: list[dict[str, Any]] = field(default_factory=list)
     inside_margins: dict[str, np.ndarray] = field(default_factory=dict)
     margin_units: dict[str, str] = field(default_factory=dict)
     diagnosis: dict[str, Any] | None = None
+    parts: list[dict[str, Any]] = field(default_factory=list)
+    writing_s: float = 0.0
     extra: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
-    def _from_native(cls, native: _core.Analysis) -> Analysis:
+    def _from_native(cls, native: _core.Analysis, output_dir: Path | None = None) -> Analysis:
         s = native.summary()
         lo, hi, status, constraint = native.boxes()
+        in_memory = Boxes(lo, hi, status, constraint)
+        boxes: Boxes | StoredBoxes = in_memory
+        if s["parts"]:
+            boxes = StoredBoxes(Path(output_dir or ".") / PARTS_DIR, s["parts"], lo.shape[1], rest=in_memory)
         return cls(
             verdict=s["verdict"], witness=s["witness"], status=s["status"], counts=s["counts"],
-            volumes=s["volumes"], time_s=s["time_s"], constraints=s["constraints"],
-            boxes=Boxes(lo, hi, status, constraint), design=s["design"], counterexample=s["counterexample"],
+            volumes=s["volumes"], time_s=s["time_s"], constraints=s["constraints"], parts=s["parts"],
+            writing_s=s["writing_s"],
+            boxes=boxes, design=s["design"], counterexample=s["counterexample"],
             margins=s["margins"], diagnosis=s["diagnosis"],
             inside_margins={_margin_key(s["constraints"], k): values for k, _, values in native.margins()},
             margin_units={_margin_key(s["constraints"], k): unit for k, unit, _ in native.margins()},
@@ -269,11 +262,13 @@ class Analysis:
             "undetermined_fraction": self.undetermined_fraction,
             "pending_fraction": self.pending_fraction,
             "time_s": self.time_s,
+            "writing_s": self.writing_s,
             "constraints": self.constraints,
             "design": self.design,
             "counterexample": self.counterexample,
             "margins": self.margins,
             "diagnosis": self.diagnosis,
+            **({"parts": self.parts} if self.parts else {}),
             **self.extra,
         }
 
@@ -286,8 +281,16 @@ class Analysis:
         box is not inside; ``margin_units`` holds ``"<constraint>:<unit>"``), with a robot its
         nominal ``exit_points`` (for plots), and with ``inputs`` (:func:`describe_inputs`) their JSON
         text as ``inputs``; the JSON names it as ``boxes_file`` and holds ``inputs`` and their
-        ``fingerprint``.
+        ``fingerprint``. A paving whose boxes are in Parquet parts (:attr:`parts`) has no NPZ: the
+        JSON names their folder as ``boxes_dir`` (beside it) and holds the ``exit_points``.
         """
+        described = {} if inputs is None else {"fingerprint": inputs["fingerprint"], "inputs": inputs}
+        if isinstance(self.boxes, StoredBoxes):
+            Path(boxes_file).unlink(missing_ok=True)   # an earlier, smaller run's
+            exit_points = {} if robot is None else {"exit_points": robot.nominal_points()[0].tolist()}
+            write_json_atomically(Path(result_file), {**self.summary(), "boxes_dir": str(self.boxes.folder),
+                                                      "dim": self.boxes.dim, **exit_points, **described})
+            return
         arrays: dict[str, np.ndarray] = {
             "lo": self.boxes.lo, "hi": self.boxes.hi, "status": self.boxes.status,
             "constraint": self.boxes.constraint, "constraint_names": np.array(self.constraints),
@@ -299,7 +302,6 @@ class Analysis:
         arrays["margin_units"] = np.array([f"{name}:{unit}" for name, unit in self.margin_units.items()])
         if robot is not None:
             arrays["exit_points"] = robot.nominal_points()[0]
-        described = {} if inputs is None else {"fingerprint": inputs["fingerprint"], "inputs": inputs}
         if inputs is not None:
             arrays["inputs"] = np.array(json_text(inputs))
         write_npz_atomically(Path(boxes_file), **arrays)
@@ -324,15 +326,22 @@ def describe_inputs(robot: dict[str, Any], workspace: Any, constraints: list[Any
     return {**described, "fingerprint": hashlib.sha256(canonical.encode()).hexdigest()}
 
 
-def load_boxes(path: str | PathLike[str]) -> dict[str, np.ndarray]:
-    """Read a ``boxes.npz`` written by :meth:`Analysis.save` (or the folder holding it)."""
+def load_boxes(path: str | PathLike[str]) -> dict[str, Any]:
+    """Read the boxes of a result written by :meth:`Analysis.save`: a ``boxes.npz``, a
+    ``result.json`` or the folder holding them. The arrays of the NPZ; for a paving in Parquet
+    parts, ``{"stored": StoredBoxes, "exit_points": ...}`` (nothing loaded yet)."""
     path = Path(path)
     if path.is_dir():
-        path = path / "boxes.npz"
+        path = path / ("result.json" if not (path / "boxes.npz").is_file() else "boxes.npz")
     if path.suffix == ".json":
         try:
-            path = Path(json.loads(path.read_text())["boxes_file"])
-        except (OSError, KeyError, ValueError) as e:
+            result = json.loads(path.read_text())
+            if "boxes_dir" in result:
+                stored = StoredBoxes(path.parent / Path(result["boxes_dir"]).name, result["parts"], result["dim"])
+                points = {"exit_points": np.array(result["exit_points"])} if "exit_points" in result else {}
+                return {"stored": stored, **points}
+            path = Path(result["boxes_file"])
+        except (OSError, KeyError, ValueError, TypeError) as e:
             raise ResultFileError(f"{path}: not a funis result.json ({e})") from None
     try:
         with np.load(path, allow_pickle=False) as data:
@@ -393,7 +402,7 @@ def analyze(
                 f"no checkpoint to resume: {checkpoint} does not exist (run without --resume first)")
         native = _core.run_analysis(job._native, None if checkpoint is None else str(checkpoint), refine, threads,
                                     progress, _evaluator(client))
-    return Analysis._from_native(native)
+    return Analysis._from_native(native, job.output_dir)
 
 
 class TomlText(str):

@@ -19,26 +19,24 @@ import os
 import shlex
 import sys
 from collections.abc import Sequence
-from pathlib import Path
-from typing import Any
 
 from rich.console import Console
 from rich.table import Table
 
 from . import __version__
-from ._arguments import constraint, eps, refine_eps
+from ._arguments import add_cluster_options, constraint, eps, refine_eps
 from ._arguments import count as _count
 from ._arguments import floats as _floats
 from ._arguments import seconds as _seconds
 from ._arguments import threads as _threads
-from ._arguments import workers as _workers
 from ._files import json_text, output_file, output_lock
-from .analysis import POSE_NAMES, Analysis, Job, analyze, describe_inputs, pave
+from .analysis import POSE_NAMES, Job, analyze, describe_inputs, pave
 from .distributed import optional_cluster
 from .errors import FunisError, InvalidArgumentError
 from .import_cli import add_import
 from .poses_cli import add_check_poses
 from .progress import progress_bar
+from .report_text import report as _report
 from .robot import BoxInverseModel, CatenaryEquilibrium, Robot
 from .synthesis_cli import add_synthesize
 
@@ -160,10 +158,6 @@ def _print_catenaries(robot: Robot, eq: CatenaryEquilibrium, title: str, as_json
 
 
 #: What each constraint's margin measures, for the summary (statics constraints: tensions).
-_MARGIN_WHAT = {"cable_length": "chord lengths from their limits",
-                "cable_obstacle": "cables clear of the obstacle beyond their radius and its profile error"}
-
-
 def _pose_title(robot: Robot, pose: Sequence[float]) -> str:
     return (f"{robot.name} at x,y,z = {pose[0]:g}, {pose[1]:g}, {pose[2]:g} m; "
             f"roll,pitch,yaw = {', '.join(f'{math.degrees(a):g}' for a in pose[3:])}°")
@@ -300,77 +294,14 @@ def cmd_tensions(args: argparse.Namespace) -> int:
     return 0 if d.feasible else 1
 
 
-def _report_counterexample(ce: dict[str, Any], robot: Robot | None, console: Console) -> None:
-    """The counterexample robot and pose, and how far its parameters lie from the nominal robot's."""
-    pose = ce["pose"]
-    where = ", ".join(f"{n} = {x:.6g}" for n, x in zip(POSE_NAMES[:3], pose[:3], strict=True))
-    angles = ", ".join(f"{n} = {math.degrees(x):.4g}°" for n, x in zip(POSE_NAMES[3:], pose[3:6], strict=True))
-    console.print(f"  counterexample: a robot within the tolerances fails [red]{ce['constraint']}[/red] at "
-                  f"{where} m, {angles}" + (f": {ce['culprit']}" if ce.get("culprit") else "") + " (proven)")
-    if robot is None:
-        return
-    nominal = robot.to_dict()["cables"]
-    shown = False
-    for i, (c, n) in enumerate(zip(ce["robot"]["cables"], nominal, strict=True)):
-        moved = [[1e3 * (float(p[j][0]) - 0.5 * (float(q[j][0]) + float(q[j][1]))) for j in range(3)]
-                 for p, q in ((c["exit_point"], n["exit_point"]), (c["platform_point"], n["platform_point"]))]
-        if any(abs(x) >= 0.05 for m in moved for x in m):  # mm, as printed
-            shown = True
-            console.print(f"    cable {i + 1}: A moved by ({', '.join(f'{x + 0.0:+.1f}' for x in moved[0])}) mm, "
-                          f"B by ({', '.join(f'{x + 0.0:+.1f}' for x in moved[1])}) mm from nominal")
-    if not shown:
-        console.print("    exit and platform points at their nominal values (to 0.05 mm)")
-    console.print("    the full robot is in the JSON result (counterexample.robot); shrink the tolerances or the task")
-
-
-def _report(name: str, result: Analysis, files: list[Path], console: Console, robot: Robot | None = None) -> None:
-    colour = {"valid": "green", "invalid": "red", "not_certifiable": "red", "undetermined": "yellow"}[result.verdict]
-    console.print(f"[bold]{name}[/bold]: [bold {colour}]{result.verdict.replace('_', ' ').upper()}[/bold {colour}] "
-                  f"(constraints: {', '.join(result.constraints)}; run {result.status.replace('_', ' ')})")
-    c, v = result.counts, result.volumes
-    console.print(f"  boxes: {c['inside']:,} inside · {c['outside']:,} outside · {c['undetermined']:,} undetermined"
-                  + (f" · {c['pending']:,} pending" if c["pending"] else "")
-                  + f"  ({c['evaluated']:,} evaluated in {result.time_s:.2f} s)")
-    if v["total"] > 0:
-        pct = lambda x: 100.0 * x / v["total"]
-        console.print(f"  volume: {pct(v['inside']):.2f}% inside · {pct(v['outside']):.2f}% outside · "
-                      f"{pct(v['undetermined']):.2f}% undetermined"
-                      + (f" · {pct(v['pending']):.2f}% pending (not processed: resume to decide them)" if v["pending"] else ""))
-    if result.witness:
-        w = result.witness
-        box = ", ".join(f"{n} ∈ [{lo:.6g}, {hi:.6g}]" for n, (lo, hi) in zip(POSE_NAMES, w["region"], strict=True))
-        console.print(f"  witness: [red]{w['constraint']}[/red] fails everywhere in {box} (angles in rad)"
-                      + (f": {w['culprit']}" if w.get("culprit") else ""))
-    if result.counterexample:
-        _report_counterexample(result.counterexample, robot, console)
-    for m in result.margins:
-        what = _MARGIN_WHAT.get(m["constraint"], "tensions from their limits")
-        console.print(f"  margin: [green]{m['constraint']}[/green] keeps the {what} by at least "
-                      f"{m['min']:.4g} {m['unit']} over every inside box, {m['median']:.4g} {m['unit']} "
-                      "over half their volume")
-    if result.diagnosis and result.verdict != "valid":
-        g = result.diagnosis
-        widths = ", ".join(f"{w:.3g}" for w in g["box_widths"])
-        console.print(f"  undetermined: [yellow]{g['constraint']}[/yellow] leaves the most volume open, in boxes "
-                      f"of widths ({widths}) m, rad")
-        console.print(f"    likely remedy: {g['advice']}")
-    for d in result.design:
-        what = d["kind"].replace("workspace", "required workspace").replace("exit_point", "exit-point box")
-        where = "".join([f" of cable {d['cable'] + 1}" if d["cable"] is not None else "",
-                         f" (obstacle of constraint {d['constraint'] + 1})" if d["constraint"] is not None else ""])
-        verb = "[red]meet[/red]" if d["contact"] == "meets" else "[yellow]may meet[/yellow]"
-        console.print(f"  design: {what}{where} {verb}")
-    for f in files:
-        console.print(f"  wrote {f}")
-
-
 def cmd_analyze(args: argparse.Namespace) -> int:
     job = Job.from_file(args.job)
     eps_pos, eps_ori = refine_eps(args.refine_eps, args.deg) if args.refine_eps else (None, None)
     job = job.with_settings(eps_position=eps_pos, eps_orientation=eps_ori, max_boxes=args.max_boxes,
                             max_time_s=args.max_time, traversal=args.traversal,
                             counterexamples=args.counterexamples,
-                            margins=False if args.no_margins else None, output_dir=args.out)
+                            margins=False if args.no_margins else None, output_dir=args.out,
+                            boxes_in_memory=args.boxes_in_memory)
     result_file, boxes_file = job.output_dir / "result.json", job.output_dir / "boxes.npz"
     # One run at a time per output folder, from the checkpoint to the result files.
     with output_lock(job.output_dir):
@@ -379,10 +310,11 @@ def cmd_analyze(args: argparse.Namespace) -> int:
             result = analyze(job, threads=args.threads, progress=bar, resume=args.resume or bool(args.refine_eps),
                              refine=bool(args.refine_eps), client=client)
         result.save(result_file, boxes_file, robot=job.robot, inputs=job.inputs())
+    boxes = ("boxes_dir", job.output_dir / "boxes") if result.parts else ("boxes_file", boxes_file)
     if args.json:
-        print(json_text({**result.summary(), "boxes_file": str(boxes_file), "result_file": str(result_file)}))
+        print(json_text({**result.summary(), boxes[0]: str(boxes[1]), "result_file": str(result_file)}))
     else:
-        _report(job.name, result, [result_file, boxes_file], Console(), robot=job.robot)
+        _report(job.name, result, [result_file, boxes[1]], Console(), robot=job.robot)
         if result.status == "interrupted":
             # Plain text: a command to copy must not be wrapped.
             print(f"interrupted: resume with  {_resume_command(args)}", file=sys.stderr)
@@ -503,14 +435,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     def run_options(p: argparse.ArgumentParser) -> None:
         p.add_argument("--threads", type=_threads, default=0, help="worker threads (default: one per core); results do not depend on it")
-        where = p.add_mutually_exclusive_group()
-        where.add_argument("--workers", type=_workers, metavar="N",
-                           help="evaluate the boxes on a local Dask cluster of N single-threaded worker processes "
-                                "(on loopback); the same result as without")
-        where.add_argument("--scheduler", metavar="tcp://HOST:PORT",
-                           help="evaluate the boxes on the workers of this Dask scheduler (each needs funis, the "
-                                "same version, and the job's mesh files at the same paths); the same result as "
-                                "without")
+        add_cluster_options(p)
         p.add_argument("--max-boxes", type=_count, help="stop after evaluating this many boxes in this run (resumable)")
         p.add_argument("--max-time", type=_seconds, help="stop after this many seconds in this run (resumable)")
         p.add_argument("--traversal", choices=["certify", "exhaustive"],
@@ -533,6 +458,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="do not bound the margins of the inside boxes (tensions from their limits, N; chord "
                         "lengths from theirs and cables' clearance from obstacles, m): about one more "
                         "evaluation per inside box")
+    p.add_argument("--boxes-in-memory", type=_count, metavar="N",
+                   help="decided boxes held in memory (default 1048576, about 250 MB): beyond, they go to Parquet "
+                        "parts in the output folder's boxes/ (bounded memory; no margins per box nor diagnosis)")
     run_options(p)
     p.set_defaults(run=cmd_analyze)
 

@@ -1,4 +1,4 @@
-"""Analyses and pavings on a Dask cluster (issue 17).
+"""Analyses, pavings and syntheses on a Dask cluster (issue 17).
 
 The client — the process that calls :func:`funis.analyze` or :func:`funis.pave` — keeps the
 paving: its paver picks every batch of boxes and applies the outcomes in batch order, exactly as a
@@ -14,6 +14,10 @@ its own order, the result is the local run's — same boxes, verdict, witness an
 the number of workers, the chunk sizes or the order in which they answer. A worker that dies
 mid-run changes nothing: Dask runs its chunks again elsewhere. The client's checkpoints are those
 of a local run, so a client that is killed resumes from its checkpoint (``--resume``).
+
+A synthesis (:func:`funis.synthesize` with ``client=``) sends the analysis of each design box of a
+batch as one task (:meth:`DaskEvaluator.designs`); the client applies their outcomes in batch order,
+so its design boxes, blame and counterexamples are the local run's too.
 """
 
 from __future__ import annotations
@@ -27,22 +31,33 @@ from typing import Any
 from . import _core
 from .errors import DistributedError, InvalidArgumentError
 
-# A worker process's built jobs, by the SHA-256 of their payload (a few at most: one per run).
-_WORKERS: dict[bytes, _core.Worker] = {}
+# A worker process's built jobs, by their kind and the SHA-256 of their payload (a few at most: one
+# per run).
+_WORKERS: dict[tuple[str, bytes], Any] = {}
 _KEEP = 4
 
 
-def evaluate_on_worker(payload: bytes, chunk: bytes, expand: int = 1) -> bytes:
-    """The answer to a chunk of boxes on a worker (run by Dask): their outcomes and those of
-    descendants evaluated ahead (``expand`` evaluations per box in all). The job is built on the
-    first chunk this process sees and reused for the next ones."""
-    key = hashlib.sha256(payload).digest()
+def _worker(kind: str, payload: bytes) -> Any:
+    """The job of ``payload`` built in this process (``_core.Worker`` or ``_core.DesignWorker``):
+    once, on the first task that needs it."""
+    key = (kind, hashlib.sha256(payload).digest())
     worker = _WORKERS.get(key)
     if worker is None:
         if len(_WORKERS) >= _KEEP:
             _WORKERS.clear()
-        worker = _WORKERS[key] = _core.Worker(payload)
-    return worker.evaluate(chunk, expand=expand, threads=1)
+        worker = _WORKERS[key] = _core.Worker(payload) if kind == "boxes" else _core.DesignWorker(payload)
+    return worker
+
+
+def evaluate_on_worker(payload: bytes, chunk: bytes, expand: int = 1) -> bytes:
+    """The answer to a chunk of boxes on a worker (run by Dask): their outcomes and those of
+    descendants evaluated ahead (``expand`` evaluations per box in all)."""
+    return _worker("boxes", payload).evaluate(chunk, expand=expand, threads=1)
+
+
+def evaluate_design_on_worker(payload: bytes, request: bytes) -> bytes:
+    """The answer to one design box of a synthesis on a worker (run by Dask): its analysis."""
+    return _worker("designs", payload).evaluate(request, threads=1)
 
 
 class DaskEvaluator:
@@ -93,10 +108,10 @@ class DaskEvaluator:
             raise DistributedError("the Dask cluster has no worker")
         return self._workers * self.chunks_per_worker
 
-    def submit(self, payload: bytes, chunks: list[bytes], expand: int, urgent: bool) -> int:
-        """Starts the evaluation of chunks of boxes; returns the submission's number."""
+    def _send(self, payload: bytes) -> Any:
+        """The job on the cluster: sent once to every worker (and to workers that join later, on
+        demand)."""
         if payload is not self._payload:
-            # Sent once to every worker (and to workers that join later, on demand).
             try:
                 if not self.client.nthreads():
                     raise TimeoutError
@@ -105,7 +120,20 @@ class DaskEvaluator:
                 raise DistributedError("the Dask cluster has no worker to send the job to") from None
             self._payload = payload
             self._submitted.clear()
-        futures = self.client.map(evaluate_on_worker, [self._scattered] * len(chunks), chunks,
+        return self._scattered
+
+    def designs(self, payload: bytes, requests: list[bytes]) -> list[bytes]:
+        """The answers to the design boxes of a synthesis batch, one task each, in order."""
+        job = self._send(payload)
+        futures = self.client.map(evaluate_design_on_worker, [job] * len(requests), requests, pure=False)
+        self.tasks += len(requests)
+        self.round_trips += 1
+        return self._gathered(futures)
+
+    def submit(self, payload: bytes, chunks: list[bytes], expand: int, urgent: bool) -> int:
+        """Starts the evaluation of chunks of boxes; returns the submission's number."""
+        job = self._send(payload)
+        futures = self.client.map(evaluate_on_worker, [job] * len(chunks), chunks,
                                   [expand] * len(chunks), pure=False, priority=1 if urgent else 0)
         self.tasks += len(chunks)
         self._next += 1
@@ -120,9 +148,12 @@ class DaskEvaluator:
         DistributedError
             The cluster has had no worker for ``no_worker_timeout_s`` (the run would never end).
         """
+        return self._gathered(self._submitted.pop(submission))
+
+    def _gathered(self, futures: list[Any]) -> list[bytes]:
+        """The results of ``futures``, in order, once they are all done (see :meth:`wait`)."""
         from dask.distributed import wait
 
-        futures = self._submitted.pop(submission)
         idle_since: float | None = None
         while True:
             try:

@@ -83,23 +83,38 @@ def plot_paving(
     from matplotlib.patches import Patch, Rectangle
 
     data = load_boxes(result)
+    names = [a.strip() for a in axes.split(",")]
+    if len(names) != 2 or any(n not in POSE_NAMES for n in names) or names[0] == names[1]:
+        raise InvalidArgumentError(f"--axes: two different names among {', '.join(POSE_NAMES)}, got {axes!r}")
+    a, b = (POSE_NAMES.index(n) for n in names)
+    # The slice: the middle of the paved box, or where asked.
+    stored = data.get("stored")
+    low, high = stored.bounds() if stored is not None else (data["lo"].min(axis=0, initial=np.inf),
+                                                            data["hi"].max(axis=0, initial=-np.inf))
+    cut = {d: 0.5 * (low[d] + high[d]) for d in range(len(low)) if d not in (a, b) and low[d] <= high[d]}
+    cut.update({d: v for d, v in _parse_slice(slice_at).items() if d not in (a, b)})
+
+    def meets(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+        keep = np.ones(len(lo), dtype=bool)
+        for d, v in cut.items():
+            keep &= (lo[:, d] <= v) & (v <= hi[:, d])
+        return keep
+
+    if stored is not None:   # a paving in Parquet parts: only the boxes that meet the slice are loaded
+        met = stored.select(lambda c: meets(c.lo, c.hi))
+        data = {**data, "lo": met.lo, "hi": met.hi, "status": met.status}
     lo, hi, status = data["lo"], data["hi"], data["status"]
     shade = None
+    if margin is not None and stored is not None:
+        raise InvalidArgumentError(f"--margin: {result} is a paving in Parquet parts, whose boxes have no margins "
+                                   "(analyze with a larger --boxes-in-memory to keep them)")
     if margin is not None:
         saved = sorted(k.removeprefix("margin_") for k in data if k.startswith("margin_") and k != "margin_units")
         if f"margin_{margin}" not in data:
             raise InvalidArgumentError(f"--margin: no margins of {margin!r} in {result} (saved: "
                                        f"{', '.join(saved) or 'none: analyze with margins'})")
         shade = data[f"margin_{margin}"]
-    names = [a.strip() for a in axes.split(",")]
-    if len(names) != 2 or any(n not in POSE_NAMES for n in names) or names[0] == names[1]:
-        raise InvalidArgumentError(f"--axes: two different names among {', '.join(POSE_NAMES)}, got {axes!r}")
-    a, b = (POSE_NAMES.index(n) for n in names)
-    cut = {d: 0.5 * (lo[:, d].min() + hi[:, d].max()) for d in range(lo.shape[1]) if d not in (a, b)} if len(lo) else {}
-    cut.update({d: v for d, v in _parse_slice(slice_at).items() if d not in (a, b)})
-    keep = np.ones(len(status), dtype=bool)
-    for d, v in cut.items():
-        keep &= (lo[:, d] <= v) & (v <= hi[:, d])
+    keep = meets(lo, hi)
     scale = [180.0 / math.pi if POSE_NAMES[d] in ANGLES else 1.0 for d in (a, b)]
 
     fig, ax = plt.subplots(figsize=(9.5, 6.5), dpi=120)

@@ -194,12 +194,14 @@ class SynthesisResult:
 
 def synthesize(job: SynthesisJob | str | PathLike[str], *, threads: int = 0,
                progress: SynthesisProgressCallback | None = None, resume: bool = False,
-               refine: bool = False) -> SynthesisResult:
+               refine: bool = False, client: Any = None) -> SynthesisResult:
     """Run a synthesis job (from scratch, or with ``resume`` from its checkpoint, which must
     match the job; with ``refine``, a finished one whose undetermined design boxes are analysed
     again at the job's pose ε, which may be smaller). ``progress(analyses, fraction_decided,
     solution, rejected, undetermined)`` — the last three shares of the design volume — is called
-    after every batch of design boxes; returning False stops the run (resumable).
+    after every batch of design boxes; returning False stops the run (resumable). With ``client``
+    (a ``dask.distributed.Client``), the design boxes are analysed on its workers, one task each
+    (:mod:`funis.distributed`): the same result.
 
     Examples
     --------
@@ -211,8 +213,12 @@ def synthesize(job: SynthesisJob | str | PathLike[str], *, threads: int = 0,
     if not isinstance(job, SynthesisJob):
         job = SynthesisJob.from_file(job)
     with output_lock(job.output_dir):
+        evaluate = None
+        if client is not None:
+            from .distributed import DaskEvaluator
+            evaluate = DaskEvaluator(client)
         native = _core.run_synthesis(job._native, resume=resume or refine, refine=refine, threads=threads,
-                                     progress=progress)
+                                     progress=progress, evaluate=evaluate)
     lo, hi, status, constraint = native.boxes()
     spec = job.to_dict()
     variables = [{"name": v["name"], "range": [float(v["range"][0]), float(v["range"][1])],

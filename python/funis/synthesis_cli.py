@@ -10,8 +10,9 @@ from typing import Any
 
 from rich.console import Console
 
-from ._arguments import count, refine_eps, seconds, threads
+from ._arguments import add_cluster_options, count, refine_eps, seconds, threads
 from ._files import json_text, output_lock, write_json_atomically
+from .distributed import optional_cluster
 from .progress import progress_bar
 from .synthesis import SynthesisJob, SynthesisResult, blame, synthesize, write_solution_robot
 
@@ -75,9 +76,10 @@ def cmd_synthesize(args: argparse.Namespace) -> int:
     files = {"result": out / "synthesis.json", "boxes": out / "design_boxes.npz",
              "robot": out / "solution_robot.toml", "plot": out / "design.png", "blame": out / "blame.json"}
     with output_lock(out):
-        with progress_bar(f"synthesize {job.name}", enabled=not args.no_progress, unit="design") as bar:
+        with optional_cluster(args.scheduler, args.workers) as client, \
+                progress_bar(f"synthesize {job.name}", enabled=not args.no_progress, unit="design") as bar:
             result = synthesize(job, threads=args.threads, progress=bar, resume=args.resume,
-                                refine=bool(args.refine_eps))
+                                refine=bool(args.refine_eps), client=client)
         result.save(files["result"], files["boxes"], inputs=job.inputs())
         written = [files["result"], files["boxes"]]
         if write_solution_robot(job, result, files["robot"]):
@@ -127,6 +129,7 @@ def add_synthesize(command: Any) -> None:
     p.add_argument("--no-plot", action="store_true", help="do not draw design.png")
     p.add_argument("--threads", type=threads, default=0, help="worker threads (default: one per core); "
                                                             "results do not depend on it")
+    add_cluster_options(p)
     p.add_argument("--max-time", type=seconds, help="stop after this many seconds, inside an analysis too "
                                                      "(resumable with --resume)")
     p.add_argument("--json", action="store_true", help="print one JSON object on standard output")

@@ -51,6 +51,7 @@ def _job(name: str, out: Path, **settings: Any) -> funis.Job:
     ("thesis6/sew.toml", {}),                                   # undetermined: not certifiable search, margins
     ("ipanema2/wcw.toml", {"traversal": "certify"}),            # a witness
     ("cogiro/wfw.toml", {"max_boxes": 600, "margins": False}),  # stopped by a budget
+    ("thesis6/sew_tolerances.toml", {"boxes_in_memory": 500}),  # decided boxes in Parquet parts
 ])
 def test_analyses_on_a_cluster_are_the_local_ones(client: Any, tmp_path: Path, name: str,
                                                    settings: dict[str, Any]) -> None:
@@ -78,6 +79,25 @@ def test_a_paving_on_a_cluster_is_the_local_one(client: Any) -> None:
     local = funis.pave(*args, threads=1)
     _same(local, funis.pave(*args, client=client))
     assert local.counts["evaluated"] > 10_000
+
+
+def test_a_synthesis_on_a_cluster_is_the_local_one(client: Any, tmp_path: Path) -> None:
+    job = funis.SynthesisJob.from_file(EXAMPLES / "synthesis/planar.toml")
+    local = funis.synthesize(job.with_settings(output_dir=tmp_path / "local"), threads=1)
+    remote = funis.synthesize(job.with_settings(output_dir=tmp_path / "dask"), client=client)
+    sa, sb = local.summary(), remote.summary()
+    for key in ("status", "counts", "volumes", "rejected_volume_by_constraint", "not_certifiable", "nodes"):
+        assert sa[key] == sb[key], key
+    for a, b in zip(sa["steps"], sb["steps"], strict=True):   # all but their times
+        assert {k: v for k, v in a.items() if k != "elapsed_s"} == {k: v for k, v in b.items() if k != "elapsed_s"}
+    assert local.state["rejected"] == remote.state["rejected"]
+    evaluator = DaskEvaluator(client)   # the design boxes did go to the workers
+    native = funis._core.run_synthesis(job.with_settings(output_dir=tmp_path / "n")._native, evaluate=evaluator)
+    assert evaluator.tasks == sum(s["analyses"] for s in sa["steps"])
+    assert native.volumes()[0] == remote.volumes["solution"]
+    for key in ("lo", "hi", "status", "constraint"):
+        assert np.array_equal(getattr(local.boxes, key), getattr(remote.boxes, key)), key
+    assert local.volumes["solution"] > 0
 
 
 def test_a_worker_killed_mid_run_changes_nothing(tmp_path: Path) -> None:
@@ -116,7 +136,21 @@ def _job_file(tmp_path: Path) -> Path:
     return path
 
 
-@pytest.mark.parametrize("where", [["--workers", "2"], ["--threads", "2"]], ids=["on a cluster", "locally"])
+def _rows(result: dict[str, Any]) -> np.ndarray:
+    """The boxes of a result (its NPZ or its Parquet parts), one row each (bounds, status,
+    constraint), sorted: the same rows whatever the order of the boxes in the files."""
+    if "boxes_dir" in result:
+        boxes = funis.analysis.load_boxes(Path(result["boxes_dir"]).parent)["stored"]
+        lo, hi, status, constraint = boxes.lo, boxes.hi, boxes.status, boxes.constraint
+    else:
+        data = np.load(result["boxes_file"])
+        lo, hi, status, constraint = data["lo"], data["hi"], data["status"], data["constraint"]
+    rows = np.column_stack([lo, hi, status, constraint])
+    return rows[np.lexsort(rows.T[::-1])]
+
+
+@pytest.mark.parametrize("where", [["--workers", "2"], ["--threads", "2"], ["--boxes-in-memory", "1500"]],
+                         ids=["on a cluster", "locally", "locally, boxes in parts"])
 def test_a_client_killed_with_sigkill_resumes_from_its_checkpoint(tmp_path: Path, where: list[str]) -> None:
     job = _job_file(tmp_path)
     analyze = [*funis_command(), "analyze", str(job), "--json", "--no-progress", "--no-margins",
@@ -126,7 +160,9 @@ def test_a_client_killed_with_sigkill_resumes_from_its_checkpoint(tmp_path: Path
                            start_new_session=True)
     try:
         deadline = time.monotonic() + 120
-        while not (checkpoint.is_file() and json.loads(checkpoint.read_text())["body"]["paving"]["evaluated"] > 0):
+        # Killed once a checkpoint has boxes decided (and, with parts, parts written).
+        wanted = "stored" if "--boxes-in-memory" in where else "evaluated"
+        while not (checkpoint.is_file() and json.loads(checkpoint.read_text())["body"]["paving"].get(wanted)):
             assert run.poll() is None, "the run ended before a checkpoint was written"
             assert time.monotonic() < deadline
             time.sleep(0.1)
@@ -141,11 +177,17 @@ def test_a_client_killed_with_sigkill_resumes_from_its_checkpoint(tmp_path: Path
                            text=True, timeout=300)
     assert whole.returncode in (0, 1), whole.stderr
     a, b = json.loads(resumed.stdout), json.loads(whole.stdout)
-    for key in ("verdict", "status", "counts", "volumes", "witness"):
+    for key in ("verdict", "status", "counts", "witness"):
         assert a[key] == b[key], key
-    x, y = np.load(a["boxes_file"]), np.load(b["boxes_file"])
-    for key in ("lo", "hi", "status", "constraint"):
-        assert np.array_equal(x[key], y[key]), key
+    assert a["volumes"] == pytest.approx(b["volumes"], rel=1e-12)
+    assert ("parts" in a) == ("--boxes-in-memory" in where)
+    if "parts" in a:
+        assert at_kill.get("stored"), "the run was killed once it had parts"
+        assert np.array_equal(_rows(a), _rows(b))
+    else:
+        x, y = np.load(a["boxes_file"]), np.load(b["boxes_file"])
+        for key in ("lo", "hi", "status", "constraint"):
+            assert np.array_equal(x[key], y[key]), key
 
 
 def test_an_unreachable_scheduler_is_an_error_not_a_hang(tmp_path: Path) -> None:

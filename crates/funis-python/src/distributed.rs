@@ -1,11 +1,16 @@
 //! Runs of a job whose batches a Python evaluator sends to workers
-//! (`funis.distributed`, Dask), and `funis._core.Worker`, the workers' side.
+//! (`funis.distributed`, Dask), and `funis._core.Worker`, the workers' side;
+//! the same for the design boxes of a synthesis (`DesignWorker`).
 
 use crate::errors::{core, distributed};
 use crate::parallel::{run_parallel, ProgressArgs};
 use funis::analysis::{worker_payload, Analysis, Dispatcher, Transport, Worker};
 use funis::job::{Checkpoint, Job};
 use funis::solver::PendingBox;
+use funis::synthesis::{
+    decode_answer, encode_request, synthesis_payload, DesignAnswer, DesignRequest, DesignWorker,
+    Synthesis, SynthesisJob,
+};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 
@@ -121,6 +126,65 @@ impl PyWorker {
     ) -> PyResult<Py<PyBytes>> {
         let answer = run_parallel::<_, crate::parallel::Counts>(py, threads, None, |_| {
             self.0.evaluate(&chunk, expand)
+        })?
+        .map_err(distributed)?;
+        Ok(PyBytes::new(py, &answer).unbind())
+    }
+}
+
+/// Runs a synthesis job (`SynthesisJob::run_with`) on `threads` threads,
+/// the analyses of its design boxes made by the Python object `evaluate`
+/// (`funis.distributed.DaskEvaluator`): its method
+/// `designs(payload, requests) -> [answer]` takes and returns MessagePack
+/// bytes, one per design box, in order.
+pub fn run_synthesis_job(
+    py: Python<'_>,
+    job: &SynthesisJob,
+    start: Option<Synthesis>,
+    threads: i64,
+    progress: Option<Py<PyAny>>,
+    evaluate: &Py<PyAny>,
+) -> PyResult<Result<Synthesis, funis::synthesis::SynthesisError>> {
+    let payload = PyBytes::new(py, &synthesis_payload(&job.problem)).unbind();
+    run_parallel(py, threads, progress, |cb| {
+        let mut remote = |requests: &[DesignRequest]| -> Result<Vec<DesignAnswer>, String> {
+            let answers = Python::attach(|py| -> PyResult<Vec<Vec<u8>>> {
+                let requests: Vec<Bound<'_, PyBytes>> = requests
+                    .iter()
+                    .map(|r| PyBytes::new(py, &encode_request(r)))
+                    .collect();
+                evaluate
+                    .call_method1(py, "designs", (payload.bind(py), requests))?
+                    .extract(py)
+            })
+            .map_err(|e| e.to_string())?;
+            answers.iter().map(|a| decode_answer(a)).collect()
+        };
+        job.run_with(start, &mut |p| cb(p.args()), Some(&mut remote))
+    })
+}
+
+/// A worker's side of a distributed synthesis: the task (meshes checked
+/// once), then the analyses of design boxes.
+#[pyclass(name = "DesignWorker", module = "funis._core", frozen)]
+pub struct PyDesignWorker(DesignWorker);
+
+#[pymethods]
+impl PyDesignWorker {
+    /// The worker of a synthesis payload sent by the client.
+    #[new]
+    fn new(payload: &[u8]) -> PyResult<PyDesignWorker> {
+        DesignWorker::new(payload)
+            .map(PyDesignWorker)
+            .map_err(distributed)
+    }
+
+    /// The answer to one design box's request, its analysis on `threads`
+    /// threads without the GIL.
+    #[pyo3(signature = (request, threads=1))]
+    fn evaluate(&self, py: Python<'_>, request: Vec<u8>, threads: i64) -> PyResult<Py<PyBytes>> {
+        let answer = run_parallel::<_, crate::parallel::Counts>(py, threads, None, |_| {
+            self.0.evaluate(&request)
         })?
         .map_err(distributed)?;
         Ok(PyBytes::new(py, &answer).unbind())

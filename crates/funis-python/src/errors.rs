@@ -42,10 +42,13 @@ fn classify(e: &funis::Error) -> (&'static str, Vec<(&'static str, String)>) {
             | funis::analysis::AnalysisError::WorkspaceDimension { .. }
             | funis::analysis::AnalysisError::Workspace { .. },
         ) => ("InvalidArgumentError", vec![]),
-        funis::Error::Analysis(funis::analysis::AnalysisError::Remote { .. }) => {
-            ("DistributedError", vec![])
+        funis::Error::Analysis(funis::analysis::AnalysisError::Remote { .. })
+        | funis::Error::Distributed(_) => ("DistributedError", vec![]),
+        funis::Error::Checkpoint(_)
+        | funis::Error::Mismatch(_)
+        | funis::Error::Analysis(funis::analysis::AnalysisError::Stored { .. }) => {
+            ("CheckpointError", vec![])
         }
-        funis::Error::Checkpoint(_) | funis::Error::Mismatch(_) => ("CheckpointError", vec![]),
         funis::Error::Cable(funis::cable::CableError::NoConvergence(_)) => {
             ("ConvergenceError", vec![])
         }

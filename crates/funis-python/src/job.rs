@@ -51,8 +51,9 @@ impl PyJob {
 
     /// A copy with other settings: ε (`eps_position` m, `eps_orientation`
     /// rad), box and time budgets, traversal, candidates of the
-    /// counterexample search, margins of the inside boxes, output folder.
-    #[pyo3(signature = (eps_position=None, eps_orientation=None, max_boxes=None, max_time_s=None, traversal=None, counterexamples=None, margins=None, output_dir=None))]
+    /// counterexample search, margins of the inside boxes, output folder,
+    /// decided boxes held in memory before they go to Parquet parts.
+    #[pyo3(signature = (eps_position=None, eps_orientation=None, max_boxes=None, max_time_s=None, traversal=None, counterexamples=None, margins=None, output_dir=None, boxes_in_memory=None))]
     #[allow(clippy::too_many_arguments)] // Python's keyword arguments, one per setting
     fn with_settings(
         &self,
@@ -64,6 +65,7 @@ impl PyJob {
         counterexamples: Option<u32>,
         margins: Option<bool>,
         output_dir: Option<PathBuf>,
+        boxes_in_memory: Option<u64>,
     ) -> PyResult<PyJob> {
         let traversal = traversal
             .map(|t| core(Traversal::from_name(t)))
@@ -77,6 +79,7 @@ impl PyJob {
             counterexamples,
             margins,
             output_dir,
+            boxes_in_memory,
         })))
     }
 }

@@ -22,6 +22,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<job::PyJob>()?;
     m.add_class::<job::PyAnalysis>()?;
     m.add_class::<distributed::PyWorker>()?;
+    m.add_class::<distributed::PyDesignWorker>()?;
     m.add_function(wrap_pyfunction!(robot::read_robot, m)?)?;
     m.add_function(wrap_pyfunction!(job::read_job, m)?)?;
     m.add_function(wrap_pyfunction!(job::run_analysis, m)?)?;

@@ -201,8 +201,10 @@ pub fn read_synthesis_job(path: PathBuf) -> PyResult<PySynthesisJob> {
 /// Runs a synthesis job; with `resume`, from its checkpoint (checked
 /// against the job); with `refine` too, its undetermined design boxes
 /// analysed again at the job's (smaller) pose ε.
+/// With `evaluate`, the design boxes are analysed by that Python object's
+/// workers (`funis.distributed`).
 #[pyfunction]
-#[pyo3(signature = (job, resume=false, refine=false, threads=0, progress=None))]
+#[pyo3(signature = (job, resume=false, refine=false, threads=0, progress=None, evaluate=None))]
 pub fn run_synthesis(
     py: Python<'_>,
     job: &PySynthesisJob,
@@ -210,14 +212,18 @@ pub fn run_synthesis(
     refine: bool,
     threads: i64,
     progress: Option<Py<PyAny>>,
+    evaluate: Option<Py<PyAny>>,
 ) -> PyResult<PySynthesis> {
     let job = &job.0;
     let start = resume
         .then(|| core(job.read_checkpoint(refine)))
         .transpose()?;
-    let out = run_parallel(py, threads, progress, |cb| {
-        job.run(start, &mut |p| cb(p.args()))
-    })?;
+    let out = match &evaluate {
+        Some(e) => crate::distributed::run_synthesis_job(py, job, start, threads, progress, e)?,
+        None => run_parallel(py, threads, progress, |cb| {
+            job.run(start, &mut |p| cb(p.args()))
+        })?,
+    };
     core(out).map(PySynthesis)
 }
 

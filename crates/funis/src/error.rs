@@ -41,6 +41,9 @@ pub enum Error {
     /// An argument of an API call is invalid (the message says which and why).
     #[error("{0}")]
     InvalidArgument(String),
+    /// The workers of a distributed synthesis failed.
+    #[error(transparent)]
+    Distributed(SynthesisError),
 }
 
 impl From<SynthesisError> for Error {
@@ -49,6 +52,7 @@ impl From<SynthesisError> for Error {
             SynthesisError::Analysis(e) => Error::Analysis(e),
             SynthesisError::Checkpoint(e) => Error::Checkpoint(e),
             SynthesisError::Mismatch(m) => Error::Mismatch(m),
+            e @ SynthesisError::Remote(_) => Error::Distributed(e),
         }
     }
 }

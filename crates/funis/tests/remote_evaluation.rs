@@ -107,8 +107,15 @@ fn workers_give_the_local_paving() {
             let mut remote = |b: &[PendingBox], upcoming: &mut dyn Iterator<Item = &PendingBox>| {
                 dispatcher.evaluate(b, upcoming, &mut cluster)
             };
-            let distributed =
-                analyze_with(&task, &settings, None, &mut |_| true, Some(&mut remote)).unwrap();
+            let distributed = analyze_with(
+                &task,
+                &settings,
+                None,
+                &mut |_| true,
+                Some(&mut remote),
+                None,
+            )
+            .unwrap();
             same(&local, &distributed);
             let kept = dispatcher.kept_hits;
             assert_eq!(expand == 1, kept == 0, "{job}: {kept} outcomes kept");
@@ -137,9 +144,14 @@ fn outcomes_of_other_boxes_stop_the_run_with_the_paving_intact() {
         }
         Ok(outcomes)
     };
-    let Err(AnalysisError::Remote { reason, paving }) =
-        analyze_with(&task, &settings, None, &mut |_| true, Some(&mut remote))
-    else {
+    let Err(AnalysisError::Remote { reason, paving }) = analyze_with(
+        &task,
+        &settings,
+        None,
+        &mut |_| true,
+        Some(&mut remote),
+        None,
+    ) else {
         panic!("mismatched outcomes must stop the run");
     };
     assert!(reason.contains("does not lie in its box"), "{reason}");
@@ -158,9 +170,14 @@ fn outcomes_of_other_boxes_stop_the_run_with_the_paving_intact() {
         Err::<Vec<Outcome>, _>("connection lost".to_string())
     };
     let mut failing = failing;
-    let Err(AnalysisError::Remote { reason, .. }) =
-        analyze_with(&task, &settings, None, &mut |_| true, Some(&mut failing))
-    else {
+    let Err(AnalysisError::Remote { reason, .. }) = analyze_with(
+        &task,
+        &settings,
+        None,
+        &mut |_| true,
+        Some(&mut failing),
+        None,
+    ) else {
         panic!("a failed evaluation must stop the run");
     };
     assert_eq!(reason, "connection lost");

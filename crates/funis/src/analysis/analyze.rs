@@ -6,12 +6,15 @@
 //! (`crate::job`) writes checkpoints and results.
 
 use super::{
-    conclude, diagnose, find_counterexample, inside_margins, Analysis, AnalysisError,
-    AnalysisVerdict, PreparedTask, Task,
+    candidate_stride, conclude, diagnose, find_counterexample, inside_margins, Analysis,
+    AnalysisError, AnalysisVerdict, PreparedTask, Task,
 };
 use crate::interval::IntervalBox;
 use crate::robot::{MAX_POSITION, POSE_DIM, POSE_NAMES};
-use crate::solver::{pave_resume_with, PaveSettings, Paving, Progress, RemoteEvaluator, Status};
+use crate::solver::{
+    pave_resume_with, Failure, LeafStore, PaveSettings, Paving, PendingBox, Progress,
+    RemoteEvaluator, Status,
+};
 
 /// Why no paving can measure `region`, if so: a side with an infinite
 /// bound, a position beyond ±[`MAX_POSITION`] m or an angle beyond ±2π (one
@@ -53,24 +56,31 @@ pub fn analyze(
     start: Option<Paving>,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Result<Analysis, AnalysisError> {
-    analyze_with(task, settings, start, progress, None)
+    analyze_with(task, settings, start, progress, None, None)
 }
 
 /// [`analyze`], with the paving's batches evaluated by `remote` if given
 /// (workers of a cluster, `remote.rs`): the same paving and verdict as a
 /// local run. The counterexample search, the margins and the diagnosis run
-/// here.
+/// here. With a `store`, the decided boxes leave memory when it says so
+/// (`crate::solver::LeafStore`): the verdict, counts, volumes, witness and
+/// counterexample are those of the same run in memory (the search reads
+/// the stored undetermined boxes back, one part at a time); the margins of
+/// the inside boxes and the diagnosis, which need every box at once, are
+/// not computed if any box was stored.
 ///
 /// # Errors
 ///
-/// Those of [`analyze`], and [`AnalysisError::Remote`] if the workers
-/// failed, with the paving so far.
+/// Those of [`analyze`], [`AnalysisError::Remote`] if the workers failed,
+/// with the paving so far, and [`AnalysisError::Stored`] if the store
+/// failed.
 pub fn analyze_with(
     task: &Task,
     settings: &PaveSettings,
     start: Option<Paving>,
     progress: &mut dyn FnMut(&Progress) -> bool,
     remote: Option<&mut RemoteEvaluator<'_>>,
+    mut store: Option<&mut (dyn LeafStore + '_)>,
 ) -> Result<Analysis, AnalysisError> {
     let prepared = PreparedTask::new(task)?;
     if let Some(reason) = workspace_problem(&task.region) {
@@ -88,16 +98,28 @@ pub fn analyze_with(
     let paving =
         start.unwrap_or_else(|| Paving::start(task.region.clone(), problem.names().to_vec()));
     let design = task.design_clashes()?;
-    let (paving, failure) = pave_resume_with(&problem, settings, paving, progress, remote);
-    if let Some(reason) = failure {
-        return Err(AnalysisError::Remote {
-            reason,
-            paving: Box::new(paving),
-        });
+    let (paving, failure) = pave_resume_with(
+        &problem,
+        settings,
+        paving,
+        progress,
+        remote,
+        store.as_deref_mut(),
+    );
+    match failure {
+        Some(Failure::Remote(reason)) => {
+            return Err(AnalysisError::Remote {
+                reason,
+                paving: Box::new(paving),
+            })
+        }
+        Some(Failure::Store(reason)) => return Err(AnalysisError::Stored { reason }),
+        None => {}
     }
     let mut analysis = conclude(paving, design);
     let constraints = prepared.constraints();
-    if settings.margins && analysis.paving.status != Status::Interrupted {
+    let in_memory = analysis.paving.stored.is_empty();
+    if settings.margins && in_memory && analysis.paving.status != Status::Interrupted {
         analysis.margins = inside_margins(&constraints, &analysis.paving);
     }
     analysis.culprit = analysis
@@ -110,19 +132,52 @@ pub fn analyze_with(
         && analysis.paving.status != Status::Interrupted
     {
         let p = &analysis.paving;
-        let open: Vec<&IntervalBox> = p
-            .undetermined
-            .iter()
-            .chain(&p.pending)
-            .map(|b| &b.region)
-            .collect();
+        let stored = if in_memory {
+            Vec::new()
+        } else {
+            let store = store.as_deref().map(|s| s as &dyn LeafStore);
+            searched_boxes(p, store, settings.counterexamples)?
+        };
+        let open: Vec<&IntervalBox> = if in_memory {
+            let open = p.undetermined.iter().chain(&p.pending);
+            open.map(|b| &b.region).collect()
+        } else {
+            stored.iter().collect()
+        };
         analysis.counterexample = find_counterexample(task, &open, settings.counterexamples)?;
         if analysis.counterexample.is_some() {
             analysis.verdict = AnalysisVerdict::NotCertifiable;
         }
     }
-    if analysis.paving.status != Status::Interrupted {
+    if in_memory && analysis.paving.status != Status::Interrupted {
         analysis.diagnosis = diagnose(task, &analysis.paving);
     }
     Ok(analysis)
+}
+
+/// The open boxes (undetermined, then pending) of a paving with stored boxes
+/// that the counterexample search with `candidates` candidates looks in:
+/// those it would take of them all in memory, read back one part at a time.
+fn searched_boxes(
+    paving: &Paving,
+    store: Option<&dyn LeafStore>,
+    candidates: u32,
+) -> Result<Vec<IntervalBox>, AnalysisError> {
+    let n = paving.counts().undetermined as usize + paving.pending.len();
+    let Some(stride) = candidate_stride(n, candidates) else {
+        return Ok(Vec::new());
+    };
+    let mut k = 0usize;
+    let mut chosen = Vec::new();
+    let mut take = |b: &PendingBox| {
+        if k % stride == 0 {
+            chosen.push(b.region.clone());
+        }
+        k += 1;
+    };
+    paving
+        .for_each_undetermined(store, &mut take)
+        .map_err(|reason| AnalysisError::Stored { reason })?;
+    paving.pending.iter().for_each(take);
+    Ok(chosen)
 }

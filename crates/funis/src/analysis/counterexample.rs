@@ -116,6 +116,20 @@ fn candidate_pose(region: &IntervalBox, seed: u64, k: u64) -> Vec<f64> {
         .collect()
 }
 
+/// Which of `n` boxes the search with `candidates` candidates looks in:
+/// every `stride`-th from the first (none if `None`). A caller that holds
+/// the boxes elsewhere gives [`find_counterexample`] those alone, and the
+/// search is the same.
+#[must_use]
+pub fn candidate_stride(n: usize, candidates: u32) -> Option<usize> {
+    let per_box = PER_BOX.min(candidates as usize);
+    if n == 0 || per_box == 0 {
+        return None;
+    }
+    let wanted = (candidates as usize / per_box).max(1);
+    Some(n.div_ceil(wanted).max(1))
+}
+
 /// The first counterexample of the search (module documentation) among
 /// `candidates` candidates over `boxes` (16 per box, the boxes spread over
 /// those given), if any.
@@ -128,12 +142,10 @@ pub fn find_counterexample(
     boxes: &[&IntervalBox],
     candidates: u32,
 ) -> Result<Option<Counterexample>, AnalysisError> {
-    let per_box = PER_BOX.min(candidates as usize);
-    if boxes.is_empty() || per_box == 0 {
+    let Some(stride) = candidate_stride(boxes.len(), candidates) else {
         return Ok(None);
-    }
-    let wanted = (candidates as usize / per_box).max(1);
-    let stride = boxes.len().div_ceil(wanted).max(1);
+    };
+    let per_box = PER_BOX.min(candidates as usize);
     let chosen: Vec<(usize, &IntervalBox)> =
         boxes.iter().copied().step_by(stride).enumerate().collect();
     let candidates: Vec<(u64, u64, &IntervalBox)> = chosen

@@ -13,7 +13,7 @@ mod verdict;
 
 pub(crate) use analyze::workspace_problem;
 pub use analyze::{analyze, analyze_with};
-pub use counterexample::{find_counterexample, Counterexample};
+pub use counterexample::{candidate_stride, find_counterexample, Counterexample};
 pub use diagnosis::{diagnose, with_tolerances_scaled, Diagnosis};
 pub use dispatcher::{Dispatcher, Transport};
 pub use grid::{evaluate_poses, explain_poses, Explained};
@@ -58,6 +58,13 @@ pub enum AnalysisError {
         /// The paving when it failed (the failed batch pending again): what
         /// a job checkpoints before it reports the error.
         paving: Box<crate::solver::Paving>,
+    },
+    /// The paving's boxes stored out of memory could not be written or read
+    /// back.
+    #[error("the paving's stored boxes: {reason}")]
+    Stored {
+        /// What failed.
+        reason: String,
     },
     /// The workspace has an unbounded side, a position or an angle out of
     /// range, or a volume beyond the floats.

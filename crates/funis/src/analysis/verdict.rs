@@ -47,6 +47,10 @@ pub struct Analysis {
     /// some are.
     #[serde(default)]
     pub diagnosis: Option<super::Diagnosis>,
+    /// Seconds of this run spent writing the paving's parts and checkpoints
+    /// (set by the job layer).
+    #[serde(default)]
+    pub writing_s: f64,
     /// Every box with its status.
     pub paving: Paving,
 }
@@ -80,6 +84,11 @@ pub struct Summary {
     pub margins: Vec<MarginSummary>,
     /// What left boxes undetermined, if some are.
     pub diagnosis: Option<super::Diagnosis>,
+    /// The parts holding the decided boxes of a paving too large for
+    /// memory, in order (none if they are all in memory).
+    pub parts: Vec<crate::solver::StoredPart>,
+    /// Seconds of this run spent writing parts and checkpoints.
+    pub writing_s: f64,
 }
 
 /// A guaranteed lower bound of a constraint's margin over every inside box.
@@ -155,6 +164,8 @@ impl Analysis {
                 })
                 .collect(),
             diagnosis: self.diagnosis.clone(),
+            parts: self.paving.stored.parts.clone(),
+            writing_s: self.writing_s,
         }
     }
 }
@@ -167,7 +178,7 @@ pub fn conclude(paving: Paving, design: Vec<crate::collision::DesignClash>) -> A
     let witness = paving
         .witness
         .clone()
-        .or_else(|| paving.outside.first().cloned());
+        .or_else(|| paving.first_outside().cloned());
     let verdict = if witness.is_some()
         || design
             .iter()
@@ -175,7 +186,7 @@ pub fn conclude(paving: Paving, design: Vec<crate::collision::DesignClash>) -> A
     {
         AnalysisVerdict::Invalid
     } else if paving.status == Status::Complete
-        && paving.undetermined.is_empty()
+        && paving.counts().undetermined == 0
         && design.is_empty()
     {
         AnalysisVerdict::Valid
@@ -190,6 +201,7 @@ pub fn conclude(paving: Paving, design: Vec<crate::collision::DesignClash>) -> A
         counterexample: None,
         margins: Vec::new(),
         diagnosis: None,
+        writing_s: 0.0,
         paving,
     }
 }

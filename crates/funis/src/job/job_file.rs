@@ -88,7 +88,7 @@ pub(crate) fn parse_job_with(doc: &Document, synthesis: bool) -> Result<Job, Fil
         let solver = solver_value.as_ref().map(|v| v.as_table()).transpose()?;
         let output_value = root.get("output");
         let output = output_value.as_ref().map(|v| v.as_table()).transpose()?;
-        let (settings, output_dir, checkpoint_every_s) =
+        let (settings, output_dir, checkpoint_every_s, boxes_in_memory) =
             parse_settings(solver.as_ref(), output.as_ref(), &name)?;
         Ok(Job {
             name,
@@ -101,6 +101,7 @@ pub(crate) fn parse_job_with(doc: &Document, synthesis: bool) -> Result<Job, Fil
             settings,
             checkpoint: Some(output_dir.join("checkpoint.json")),
             checkpoint_every_s,
+            boxes_in_memory,
             output_dir,
         })
     })
@@ -132,7 +133,7 @@ fn parse_settings(
     solver: Option<&Table<'_>>,
     output: Option<&Table<'_>>,
     name: &str,
-) -> Result<(PaveSettings, PathBuf, f64), FileError> {
+) -> Result<(PaveSettings, PathBuf, f64, u64), FileError> {
     let mut eps_position = 0.05;
     let mut eps_orientation = 2.0f64.to_radians();
     let mut s = PaveSettings::new(Vec::new());
@@ -201,8 +202,15 @@ fn parse_settings(
     ];
     let mut dir = PathBuf::from("funis-out").join(name);
     let mut checkpoint_every_s = super::DEFAULT_CHECKPOINT_EVERY_S;
+    let mut boxes_in_memory = super::DEFAULT_BOXES_IN_MEMORY;
     if let Some(t) = output {
-        t.deny_unknown(&["dir", "checkpoint_every_s"])?;
+        t.deny_unknown(&["dir", "checkpoint_every_s", "boxes_in_memory"])?;
+        if let Some(v) = t.get("boxes_in_memory") {
+            boxes_in_memory = v.as_u64()?;
+            if boxes_in_memory == 0 {
+                return Err(v.error("boxes_in_memory must be at least 1"));
+            }
+        }
         if let Some(v) = t.get("dir") {
             dir = PathBuf::from(v.as_str()?);
         }
@@ -210,7 +218,7 @@ fn parse_settings(
             checkpoint_every_s = positive(&v)?;
         }
     }
-    Ok((s, dir, checkpoint_every_s))
+    Ok((s, dir, checkpoint_every_s, boxes_in_memory))
 }
 
 fn positive(v: &Value<'_>) -> Result<f64, FileError> {

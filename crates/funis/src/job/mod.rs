@@ -2,10 +2,14 @@
 //! — job files, checkpoints and the run that writes them. The analysis
 //! below knows nothing of files.
 
+mod box_parts;
 mod checkpoint;
 mod job_file;
 mod resume;
 
+pub use box_parts::{
+    decode_part, encode_part, parts_dir, PartStore, DEFAULT_BOXES_IN_MEMORY, PARTS_DIR,
+};
 pub use checkpoint::{
     read_checkpoint, read_digested, write_atomically, write_checkpoint, write_digested, Checkpoint,
     CheckpointError,
@@ -19,7 +23,7 @@ use crate::analysis::{analyze_with, Analysis, AnalysisError, Task};
 use crate::constraints::ConstraintSpec;
 use crate::interval::IntervalBox;
 use crate::robot::Robot;
-use crate::solver::{PaveSettings, Progress, RemoteEvaluator, Traversal};
+use crate::solver::{LeafStore, PaveSettings, Paving, Progress, RemoteEvaluator, Traversal};
 use resume::Checkpointer;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
@@ -44,6 +48,8 @@ pub struct SettingsChange {
     pub margins: Option<bool>,
     /// The output folder (and the checkpoint in it).
     pub output_dir: Option<PathBuf>,
+    /// Decided boxes held in memory before they are written to a part.
+    pub boxes_in_memory: Option<u64>,
 }
 
 /// An analysis job: a task, where it came from, its settings and outputs.
@@ -64,6 +70,15 @@ pub struct Job {
     pub checkpoint: Option<PathBuf>,
     /// Seconds between checkpoints.
     pub checkpoint_every_s: f64,
+    /// Decided boxes held in memory: beyond, they are written to Parquet
+    /// parts in the output folder (`box_parts.rs`), if the job has a
+    /// checkpoint file.
+    #[serde(default = "default_boxes_in_memory")]
+    pub boxes_in_memory: u64,
+}
+
+fn default_boxes_in_memory() -> u64 {
+    DEFAULT_BOXES_IN_MEMORY
 }
 
 /// Errors of a job's run.
@@ -101,6 +116,7 @@ impl Job {
             output_dir: PathBuf::from("."),
             checkpoint: None,
             checkpoint_every_s: DEFAULT_CHECKPOINT_EVERY_S,
+            boxes_in_memory: DEFAULT_BOXES_IN_MEMORY,
         }
     }
 
@@ -121,6 +137,7 @@ impl Job {
         s.traversal = change.traversal.unwrap_or(s.traversal);
         s.counterexamples = change.counterexamples.unwrap_or(s.counterexamples);
         s.margins = change.margins.unwrap_or(s.margins);
+        job.boxes_in_memory = change.boxes_in_memory.unwrap_or(job.boxes_in_memory);
         if let Some(dir) = change.output_dir {
             job.checkpoint = Some(dir.join("checkpoint.json"));
             job.output_dir = dir;
@@ -152,9 +169,15 @@ impl Job {
     /// paving so far is checkpointed before the error is returned: a run
     /// resumed from it loses nothing.
     ///
+    /// A job with a checkpoint file keeps at most `boxes_in_memory` decided
+    /// boxes in memory: beyond, they go to Parquet parts in its output
+    /// folder ([`PartStore`]), and once a paving has parts, all its decided
+    /// boxes do by the end of the run.
+    ///
     /// # Errors
     ///
-    /// Those of [`Job::run`], and [`AnalysisError::Remote`].
+    /// Those of [`Job::run`], [`AnalysisError::Remote`], and
+    /// [`JobError::Mismatch`] for a refinement of a paving with parts.
     pub fn run_with(
         &self,
         resume: Option<Checkpoint>,
@@ -162,9 +185,30 @@ impl Job {
         progress: &mut dyn FnMut(&Progress) -> bool,
         remote: Option<&mut RemoteEvaluator<'_>>,
     ) -> Result<Analysis, JobError> {
+        if refine && resume.as_ref().is_some_and(|c| !c.paving.stored.is_empty()) {
+            return Err(JobError::Mismatch(format!(
+                "the checkpoint's boxes are stored in parts ({}), which a refinement cannot \
+                 reopen: run the job again at the smaller ε",
+                parts_dir(&self.output_dir).display()
+            )));
+        }
         let start = resume
             .map(|checkpoint| resumed_paving(self, checkpoint, refine))
             .transpose()?;
+        let mut store = self.checkpoint.as_ref().map(|_| {
+            PartStore::new(
+                parts_dir(&self.output_dir),
+                self.task.region.dim(),
+                self.boxes_in_memory,
+                self.checkpoint_every_s,
+            )
+        });
+        if let Some(store) = &store {
+            let empty = Paving::start(self.task.region.clone(), Vec::new());
+            store
+                .adopt(start.as_ref().unwrap_or(&empty))
+                .map_err(|reason| AnalysisError::Stored { reason })?;
+        }
         let mut checkpointer = Checkpointer::new(self);
         let mut failure = None;
         let run = analyze_with(
@@ -179,15 +223,27 @@ impl Job {
                 progress(p)
             },
             remote,
+            store.as_mut().map(|s| s as &mut dyn LeafStore),
         );
         if let Err(AnalysisError::Remote { paving, .. }) = &run {
             checkpointer.save(paving)?;
         }
-        let analysis = run?;
+        let mut analysis = run?;
         if let Some(e) = failure {
             return Err(e.into());
         }
+        if let Some(store) = store
+            .as_mut()
+            .filter(|_| !analysis.paving.stored.is_empty())
+        {
+            let paving = &mut analysis.paving;
+            paving
+                .store_leaves(store)
+                .and_then(|()| store.settle(paving, true))
+                .map_err(|reason| AnalysisError::Stored { reason })?;
+        }
         checkpointer.save(&analysis.paving)?;
+        analysis.writing_s = checkpointer.writing_s + store.map_or(0.0, |s| s.waited_s());
         Ok(analysis)
     }
 }

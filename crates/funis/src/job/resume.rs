@@ -134,12 +134,19 @@ pub fn resumed_paving(job: &Job, checkpoint: Checkpoint, refine: bool) -> Result
 
 /// Writes a job's checkpoints during a run: at most every
 /// `checkpoint_every_s`, and never more than a tenth of the time in
-/// writing (large pavings make large files).
+/// writing (large pavings make large files). A paving with parts waits,
+/// once that time has passed, for its next part (the parts store writes
+/// one at least that often): its checkpoint then holds only the pending
+/// boxes and the list of parts, and a run resumed from it redoes at most
+/// the boxes decided since (the parts written after it are removed).
 pub(super) struct Checkpointer<'a> {
     job: &'a Job,
     inputs: Value,
     last: Instant,
     last_write_s: f64,
+    parts: usize,
+    /// Seconds spent writing checkpoints so far.
+    pub(super) writing_s: f64,
 }
 
 impl<'a> Checkpointer<'a> {
@@ -149,13 +156,17 @@ impl<'a> Checkpointer<'a> {
             inputs: job.inputs(),
             last: Instant::now(),
             last_write_s: 0.0,
+            parts: 0,
+            writing_s: 0.0,
         }
     }
 
     /// Writes a checkpoint of `paving` if it is time to.
     pub(super) fn maybe_save(&mut self, paving: &Paving) -> Result<(), CheckpointError> {
+        let parts = paving.stored.parts.len();
         let every = self.job.checkpoint_every_s.max(10.0 * self.last_write_s);
-        if self.last.elapsed().as_secs_f64() >= every {
+        let listed = parts != self.parts && paving.stored.settled();
+        if self.last.elapsed().as_secs_f64() >= every && (parts == 0 || listed) {
             self.save(paving)?;
         }
         Ok(())
@@ -167,7 +178,9 @@ impl<'a> Checkpointer<'a> {
             let t = Instant::now();
             write_checkpoint(path, &self.inputs, &self.job.settings, paving)?;
             self.last_write_s = t.elapsed().as_secs_f64();
+            self.writing_s += self.last_write_s;
             self.last = Instant::now();
+            self.parts = paving.stored.parts.len();
         }
         Ok(())
     }

@@ -23,11 +23,14 @@
 //!
 //! The paver computes; it stores nothing. Its caller sees the paving after
 //! every batch ([`Progress::paving`]) and writes checkpoints if it wants
-//! to (the job layer does, `workspace::analysis`).
+//! to (the job layer does, `crate::job`), and may give it a [`LeafStore`]
+//! that takes the decided boxes out of memory between batches (the job
+//! layer writes them to files), so that a paving of any size runs in
+//! bounded memory: the pending boxes are bounded by the frontier.
 
 use super::{
     decide::{process, Kind},
-    Outcome, PaveSettings, Paving, PendingBox, Problem, Status, Traversal,
+    LeafStore, Outcome, PaveSettings, Paving, PendingBox, Problem, Status, Traversal,
 };
 use crate::interval::IntervalBox;
 use rayon::prelude::*;
@@ -66,7 +69,19 @@ pub fn pave_resume(
     paving: Paving,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Paving {
-    pave_resume_with(problem, settings, paving, progress, None).0
+    pave_resume_with(problem, settings, paving, progress, None, None).0
+}
+
+/// Why a run with a remote evaluator or a leaf store stopped before its
+/// end.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Failure {
+    /// The remote evaluator failed, or returned outcomes that do not check
+    /// (the paving is whole: its batch is pending again).
+    Remote(String),
+    /// The leaf store could not store the decided boxes (the paving may
+    /// have lost some: resume from the last checkpoint).
+    Store(String),
 }
 
 /// Evaluates a batch of boxes elsewhere (worker processes, other machines):
@@ -77,18 +92,46 @@ pub fn pave_resume(
 pub type RemoteEvaluator<'e> = dyn FnMut(&[PendingBox], &mut dyn Iterator<Item = &PendingBox>) -> Result<Vec<Outcome>, String>
     + 'e;
 
-/// [`pave_resume`], with every batch evaluated by `remote` if given. The
-/// outcomes it returns are checked before they are applied (one per box,
-/// each lying in its box); if it fails or they do not check, the run stops
-/// with [`Status::Interrupted`], the batch pending again (the paving is
-/// still an exact partition, resumable), and the reason is returned.
+/// [`pave_resume`], with every batch evaluated by `remote` if given, and
+/// the decided boxes moved to `store` when it says so (after a batch,
+/// before the progress callback sees the paving; every part is settled
+/// before this returns). The outcomes `remote` returns are checked before
+/// they are applied (one per box, each lying in its box); if it fails or
+/// they do not check, the run stops with [`Status::Interrupted`], the batch
+/// pending again (the paving is still an exact partition, resumable). If
+/// the store fails, the run stops too, and the paving is not to be
+/// checkpointed (see [`Failure::Store`]). Either way the reason is
+/// returned.
 pub fn pave_resume_with(
+    problem: &Problem<'_>,
+    settings: &PaveSettings,
+    paving: Paving,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+    remote: Option<&mut RemoteEvaluator<'_>>,
+    mut store: Option<&mut (dyn LeafStore + '_)>,
+) -> (Paving, Option<Failure>) {
+    let (mut paving, failure) = pave_loop(
+        problem,
+        settings,
+        paving,
+        progress,
+        remote,
+        store.as_deref_mut(),
+    );
+    match store.map(|s| s.settle(&mut paving, true)) {
+        Some(Err(reason)) if failure.is_none() => (paving, Some(Failure::Store(reason))),
+        _ => (paving, failure),
+    }
+}
+
+fn pave_loop(
     problem: &Problem<'_>,
     settings: &PaveSettings,
     mut paving: Paving,
     progress: &mut dyn FnMut(&Progress) -> bool,
     mut remote: Option<&mut RemoteEvaluator<'_>>,
-) -> (Paving, Option<String>) {
+    mut store: Option<&mut (dyn LeafStore + '_)>,
+) -> (Paving, Option<Failure>) {
     let start = Instant::now();
     let elapsed_before = paving.elapsed_s;
     let active = paving.active_dimensions();
@@ -138,7 +181,7 @@ pub fn pave_resume_with(
                     put_back(&mut paving, batch, breadth_first);
                     paving.status = Status::Interrupted;
                     paving.elapsed_s = elapsed_before + start.elapsed().as_secs_f64();
-                    return (paving, Some(reason));
+                    return (paving, Some(Failure::Remote(reason)));
                 }
             }
         } else if breadth_first {
@@ -199,6 +242,14 @@ pub fn pave_resume_with(
             paving.status = Status::WitnessFound;
             break;
         }
+        if let Some(store) = store.as_deref_mut() {
+            if let Err(reason) = paving.store_leaves_if_due(store) {
+                paving.status = Status::Interrupted;
+                paving.elapsed_s = elapsed_before + start.elapsed().as_secs_f64();
+                return (paving, Some(Failure::Store(reason)));
+            }
+        }
+        let counts = paving.counts();
         let report = Progress {
             evaluated: paving.evaluated,
             fraction_done: if total > 0.0 {
@@ -206,9 +257,9 @@ pub fn pave_resume_with(
             } else {
                 0.0
             },
-            inside: paving.inside.len() as u64,
-            outside: paving.outside.len() as u64,
-            undetermined: paving.undetermined.len() as u64,
+            inside: counts.inside,
+            outside: counts.outside,
+            undetermined: counts.undetermined,
             paving: &paving,
         };
         if !progress(&report) {
@@ -288,7 +339,8 @@ pub fn pave(
 
 /// Prepares a finished paving for refinement at a smaller ε (SPEC 2.4): its
 /// undetermined boxes become pending again; inside and outside boxes are kept
-/// and never re-evaluated.
+/// and never re-evaluated. Only its boxes in memory: the caller refuses to
+/// refine a paving with stored boxes.
 #[must_use]
 pub fn refine(mut paving: Paving) -> Paving {
     let boxes = std::mem::take(&mut paving.undetermined);

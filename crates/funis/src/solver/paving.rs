@@ -1,6 +1,7 @@
 //! Pavings: the result of a branch-and-prune run (SPEC 1, "paving"), with
 //! enough state to resume it (SPEC 2.4).
 
+use super::StoredLeaves;
 use crate::interval::IntervalBox;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -80,12 +81,17 @@ pub struct Paving {
     pub initial: IntervalBox,
     /// Names of the constraints, in the order of their indices.
     pub constraint_names: Vec<String>,
-    /// Boxes proven inside every constraint.
+    /// Boxes proven inside every constraint (those in memory: see `stored`).
     pub inside: Vec<IntervalBox>,
-    /// Boxes proven outside a constraint.
+    /// Boxes proven outside a constraint (in memory).
     pub outside: Vec<OutsideBox>,
-    /// Boxes smaller than ε that could not be decided (kept for refinement).
+    /// Boxes smaller than ε that could not be decided (kept for refinement;
+    /// in memory).
     pub undetermined: Vec<PendingBox>,
+    /// Decided boxes taken out of memory by the caller ([`super::LeafStore`]),
+    /// decided before those in memory.
+    #[serde(default, skip_serializing_if = "StoredLeaves::is_empty")]
+    pub stored: StoredLeaves,
     /// Boxes not processed yet: a queue (processed from the front) while
     /// fewer than the paver's frontier, a stack (from the back) beyond.
     pub pending: VecDeque<PendingBox>,
@@ -114,6 +120,7 @@ impl Paving {
             inside: Vec::new(),
             outside: Vec::new(),
             undetermined: Vec::new(),
+            stored: StoredLeaves::default(),
             pending: VecDeque::from([root]),
             witness: None,
             status: Status::Interrupted,
@@ -122,13 +129,14 @@ impl Paving {
         }
     }
 
-    /// Box counts.
+    /// Box counts, stored boxes included.
     #[must_use]
     pub fn counts(&self) -> Counts {
+        let (inside, outside, undetermined) = self.stored.counts();
         Counts {
-            inside: self.inside.len() as u64,
-            outside: self.outside.len() as u64,
-            undetermined: self.undetermined.len() as u64,
+            inside: inside + self.inside.len() as u64,
+            outside: outside + self.outside.len() as u64,
+            undetermined: undetermined + self.undetermined.len() as u64,
             pending: self.pending.len() as u64,
             evaluated: self.evaluated,
         }
@@ -138,7 +146,11 @@ impl Paving {
     /// every kind partition the initial box exactly
     /// ([`super::check_partition`]), every constraint index and every
     /// proven bit refers to one of its constraints, and the witness is one
-    /// of its outside boxes.
+    /// of its outside boxes. With boxes stored out of memory, the partition
+    /// cannot be checked exactly without reading them all: the volumes of
+    /// every kind must then add up to the initial box's (to 10⁻⁶ of it: a
+    /// sum of 10⁸ volumes rounds), and
+    /// the stored parts are for the store to check (by their digests).
     ///
     /// # Errors
     ///
@@ -166,9 +178,20 @@ impl Paving {
             ));
         }
         if let Some(w) = &self.witness {
-            if !self.outside.contains(w) {
+            if self.stored.is_empty() && !self.outside.contains(w) {
                 return Err("the witness is not one of the outside boxes".into());
             }
+        }
+        if !self.stored.is_empty() {
+            let v = self.volumes();
+            let sum = v.inside + v.outside + v.undetermined + v.pending;
+            if (sum - v.total).abs() > 1e-6 * v.total {
+                return Err(format!(
+                    "its boxes' volumes add up to {sum}, not to the initial box's {}",
+                    v.total
+                ));
+            }
+            return Ok(());
         }
         let boxes: Vec<&IntervalBox> = self
             .inside
@@ -186,17 +209,20 @@ impl Paving {
         self.initial.0.iter().map(|x| x.width() > 0.0).collect()
     }
 
-    /// Volumes of each kind of box, in the active dimensions.
+    /// Volumes of each kind of box, in the active dimensions, stored boxes
+    /// included.
     #[must_use]
     pub fn volumes(&self) -> Volumes {
         let active = self.active_dimensions();
         let sum = |it: &mut dyn Iterator<Item = &IntervalBox>| {
             it.map(|b| b.volume_in(&active)).fold(0.0, |a, b| a + b)
         };
+        let s = &self.stored;
         Volumes {
-            inside: sum(&mut self.inside.iter()),
-            outside: sum(&mut self.outside.iter().map(|b| &b.region)),
-            undetermined: sum(&mut self.undetermined.iter().map(|b| &b.region)),
+            inside: s.inside_volume + sum(&mut self.inside.iter()),
+            outside: s.outside_volume + sum(&mut self.outside.iter().map(|b| &b.region)),
+            undetermined: s.undetermined_volume
+                + sum(&mut self.undetermined.iter().map(|b| &b.region)),
             pending: sum(&mut self.pending.iter().map(|b| &b.region)),
             total: self.initial.volume_in(&active),
         }
@@ -240,7 +266,7 @@ impl BoxTable {
 }
 
 impl Paving {
-    /// Every box with its status.
+    /// Every box in memory with its status (not those stored out of memory).
     #[must_use]
     pub fn box_table(&self) -> BoxTable {
         let dim = self.initial.dim();

@@ -6,7 +6,7 @@
 //! order of its lists and, in a certify run, which outside box was found
 //! first depend on the grouping — [`Paving::canonical`] removes that.
 
-use super::{OutsideBox, Paving, PendingBox, Status};
+use super::{OutsideBox, Paving, PendingBox, Status, StoredLeaves};
 use crate::interval::IntervalBox;
 use std::cmp::Ordering;
 
@@ -45,6 +45,7 @@ impl Paving {
             inside: Vec::new(),
             outside: Vec::new(),
             undetermined: Vec::new(),
+            stored: StoredLeaves::default(),
             pending: pending.into(),
             witness: None,
             status: Status::Interrupted,

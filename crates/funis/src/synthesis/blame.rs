@@ -16,9 +16,8 @@
 //! intersection (the job's synthesis) is small. Slower: every search starts
 //! from the whole space.
 
-use super::search::{
-    synthesize_resume, Synthesis, SynthesisProgress, SynthesisSettings, SynthesisTask,
-};
+use super::decide::SynthesisTask;
+use super::search::{synthesize_resume, Synthesis, SynthesisProgress, SynthesisSettings};
 use super::variables::design_space;
 use super::SynthesisError;
 use serde::{Deserialize, Serialize};

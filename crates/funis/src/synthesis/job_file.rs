@@ -2,7 +2,8 @@
 //! workspace, constraints, solver and output tables, plus `[[variable]]`
 //! tables and an optional `[synthesis]` table.
 
-use super::search::{SynthesisSettings, SynthesisTask};
+use super::decide::SynthesisTask;
+use super::search::SynthesisSettings;
 use super::variables::{node_box, DesignVariable, Parameter, Target, PARAMETER_NAMES};
 use crate::interval::Interval;
 use crate::io::{Document, FileError, Table, Value};

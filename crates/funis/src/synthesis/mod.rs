@@ -5,18 +5,25 @@
 //! the blame of each constraint when there are few solutions or none.
 
 mod blame;
+mod decide;
 mod job_file;
 mod nodes;
+mod remote;
 mod run;
 mod search;
 mod variables;
 
 pub use blame::{blame, BlameEntry, BlameMode};
+pub use decide::{DesignBox, Outcome, Rejection, SynthesisTask};
 pub use job_file::{parse_synthesis_job, read_synthesis_job, SynthesisJob};
 pub use nodes::{decide_nodes, MAX_COMBINATIONS};
+pub use remote::{
+    decode_answer, encode_request, synthesis_payload, DesignAnswer, DesignRequest, DesignWorker,
+    RemoteDesigns,
+};
 pub use search::{
-    synthesize_resume, DesignBox, DesignVolumes, NotCertifiable, Rejection, StepReport, Synthesis,
-    SynthesisProgress, SynthesisSettings, SynthesisTask,
+    synthesize_resume, synthesize_resume_with, DesignVolumes, NotCertifiable, StepReport,
+    Synthesis, SynthesisProgress, SynthesisSettings,
 };
 pub use variables::{
     design_robot, design_space, CableQuantity, DesignVariable, NodeResult, NodeStatus, Parameter,
@@ -38,4 +45,10 @@ pub enum SynthesisError {
     /// A checkpoint does not belong to this job.
     #[error("the checkpoint does not match this synthesis job: {0}")]
     Mismatch(String),
+    /// The workers of a distributed run failed, or answered with outcomes
+    /// that do not check (the last checkpoint holds the run so far).
+    #[error(
+        "the distributed evaluation failed: {0} (resume from the last checkpoint with --resume)"
+    )]
+    Remote(String),
 }

@@ -18,7 +18,8 @@
 //! reported is a solution design box (discrete variables at the node's
 //! uncertainty).
 
-use super::search::{synthesize_resume, Synthesis, SynthesisSettings, SynthesisTask};
+use super::decide::SynthesisTask;
+use super::search::{synthesize_resume, Synthesis, SynthesisSettings};
 use super::variables::{NodeResult, NodeStatus};
 use super::SynthesisError;
 use crate::interval::IntervalBox;

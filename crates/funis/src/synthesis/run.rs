@@ -6,7 +6,8 @@
 //! folder are not inputs: a run may resume with more time.
 
 use super::nodes::decide_nodes;
-use super::search::{synthesize_resume, Synthesis, SynthesisProgress};
+use super::remote::RemoteDesigns;
+use super::search::{synthesize_resume_with, Synthesis, SynthesisProgress};
 use super::variables::design_space;
 use super::{SynthesisError, SynthesisJob};
 use crate::job::{first_difference, read_digested, write_digested, Job};
@@ -115,6 +116,21 @@ impl SynthesisJob {
         resume: Option<Synthesis>,
         progress: &mut dyn FnMut(&SynthesisProgress) -> bool,
     ) -> Result<Synthesis, SynthesisError> {
+        self.run_with(resume, progress, None)
+    }
+
+    /// [`SynthesisJob::run`], with the analyses of the design boxes made
+    /// by `remote` if given (workers of a cluster; the same result).
+    ///
+    /// # Errors
+    ///
+    /// Those of [`SynthesisJob::run`], and [`SynthesisError::Remote`].
+    pub fn run_with(
+        &self,
+        resume: Option<Synthesis>,
+        progress: &mut dyn FnMut(&SynthesisProgress) -> bool,
+        remote: Option<&mut RemoteDesigns<'_>>,
+    ) -> Result<Synthesis, SynthesisError> {
         let space = design_space(&self.problem.variables);
         let state = resume.unwrap_or_else(|| {
             Synthesis::start(space.clone(), vec![space], &self.problem.task.region)
@@ -123,7 +139,7 @@ impl SynthesisJob {
         let path = self.checkpoint();
         let mut last = Instant::now();
         let mut failure = None;
-        let result = synthesize_resume(&self.problem, &self.settings, state, &mut |p| {
+        let mut checkpointed = |p: &SynthesisProgress| {
             if last.elapsed().as_secs_f64() >= self.checkpoint_every_s {
                 if let Err(e) = save(&path, &inputs, p.synthesis) {
                     failure = Some(e);
@@ -132,7 +148,14 @@ impl SynthesisJob {
                 last = Instant::now();
             }
             progress(p)
-        })?;
+        };
+        let result = synthesize_resume_with(
+            &self.problem,
+            &self.settings,
+            state,
+            &mut checkpointed,
+            remote,
+        )?;
         if let Some(e) = failure {
             return Err(e);
         }

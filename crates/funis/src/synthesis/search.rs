@@ -19,13 +19,13 @@
 //! applied in batch order, each analysis deterministic: results do not
 //! depend on the number of threads.
 
-use super::variables::{design_robot, DesignVariable, NodeResult};
+use super::decide::{decide, widest, DesignBox, Outcome, Rejection, SynthesisTask};
+use super::remote::{DesignAnswer, DesignRequest, RemoteDesigns};
+use super::variables::{design_robot, NodeResult};
 use super::SynthesisError;
 use crate::analysis::{find_counterexample, Counterexample, Task};
-use crate::collision::{Contact, DesignClash};
-use crate::constraints::implications;
 use crate::interval::{Interval, IntervalBox};
-use crate::solver::{pave_resume, PaveSettings, Paving, PendingBox, Problem, Status, Traversal};
+use crate::solver::{PaveSettings, PendingBox, Status, Traversal};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
@@ -33,17 +33,6 @@ use std::time::Instant;
 /// Design boxes decided per batch (fixed: the batches, and so a run stopped
 /// by its time budget, do not depend on the number of threads).
 const BATCH: usize = 8;
-
-/// What a synthesis decides: a robot whose parameters the variables set, a
-/// workspace, constraints.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct SynthesisTask {
-    /// The robot (its other parameters, and the tolerances kept about the
-    /// design values), the workspace (a pose box) and the constraints.
-    pub task: Task,
-    /// The design variables.
-    pub variables: Vec<DesignVariable>,
-}
 
 /// How a synthesis searches.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -67,34 +56,6 @@ pub struct SynthesisSettings {
     /// not solutions of their own (they are narrower than the minimal
     /// widths); they only prove their box.
     pub part_splits: u32,
-}
-
-/// A design box still to decide, with the pose boxes its analysis starts
-/// from.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct DesignBox {
-    /// The design box (one interval per variable).
-    pub region: IntervalBox,
-    /// The pose boxes not proven inside for an ancestor (with the
-    /// constraints proven on them).
-    pub open: Vec<PendingBox>,
-}
-
-/// A design box every robot of which fails: at a pose box, or a design
-/// check (an exit-point box proven inside an obstacle or the workspace, an
-/// obstacle proven to meet the workspace).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Rejection {
-    /// The design box.
-    pub region: IntervalBox,
-    /// The constraint violated (for a design check, the one holding the
-    /// obstacle, if any).
-    pub constraint: Option<usize>,
-    /// The pose box where every robot of the design box violates it (none
-    /// for a design check).
-    pub pose: Option<IntervalBox>,
-    /// The design check proven to meet, if that is what rejects it.
-    pub clash: Option<DesignClash>,
 }
 
 /// A design box at its minimal widths holding a design proven to fail.
@@ -269,14 +230,6 @@ impl SynthesisProgress<'_> {
     }
 }
 
-enum Outcome {
-    Solution,
-    Rejected(Rejection),
-    Open(Vec<PendingBox>),
-    /// The time budget ran out during its analysis.
-    Unfinished,
-}
-
 /// The thresholds of step `k` of `steps`: `last·2^(steps−1−k)`.
 fn scaled(last: &[f64], steps: u32, k: u32) -> Vec<f64> {
     let f = f64::powi(2.0, (steps - 1 - k.min(steps - 1)) as i32);
@@ -289,19 +242,6 @@ fn split_dimension(region: &IntervalBox, eps: &[f64]) -> Option<usize> {
     widest(region, eps, |width, e| width * 0.5 >= e * (1.0 - 1e-9))
 }
 
-/// The widest dimension of `region` relative to `eps` among those `keep`
-/// accepts (given the width and the threshold).
-fn widest(region: &IntervalBox, eps: &[f64], keep: impl Fn(f64, f64) -> bool) -> Option<usize> {
-    region
-        .0
-        .iter()
-        .zip(eps)
-        .enumerate()
-        .filter(|(_, (x, e))| keep(x.width(), **e))
-        .max_by(|(_, (a, ea)), (_, (b, eb))| (a.width() / **ea).total_cmp(&(b.width() / **eb)))
-        .map(|(k, _)| k)
-}
-
 /// Runs (or resumes) `state` until every step is done or the time budget
 /// runs out; `progress` returning `false` stops it (status interrupted).
 ///
@@ -312,8 +252,28 @@ fn widest(region: &IntervalBox, eps: &[f64], keep: impl Fn(f64, f64) -> bool) ->
 pub fn synthesize_resume(
     problem: &SynthesisTask,
     settings: &SynthesisSettings,
+    state: Synthesis,
+    progress: &mut dyn FnMut(&SynthesisProgress) -> bool,
+) -> Result<Synthesis, SynthesisError> {
+    synthesize_resume_with(problem, settings, state, progress, None)
+}
+
+/// [`synthesize_resume`], with the analyses of each batch of design boxes
+/// made by `remote` if given (workers of a cluster: `remote.rs`): the same
+/// result, since each outcome is the one this machine would find. Each
+/// answer is checked before it is applied (one per box; a rejection names
+/// its box).
+///
+/// # Errors
+///
+/// Those of [`synthesize_resume`], and [`SynthesisError::Remote`] if the
+/// workers failed (the run so far is in the last checkpoint).
+pub fn synthesize_resume_with(
+    problem: &SynthesisTask,
+    settings: &SynthesisSettings,
     mut state: Synthesis,
     progress: &mut dyn FnMut(&SynthesisProgress) -> bool,
+    mut remote: Option<&mut RemoteDesigns<'_>>,
 ) -> Result<Synthesis, SynthesisError> {
     let start = Instant::now();
     let elapsed_before = state.elapsed_s;
@@ -350,15 +310,28 @@ pub fn synthesize_resume(
             budgeted.max_time_s = settings
                 .max_time_s
                 .map(|t| (t - start.elapsed().as_secs_f64()).max(1e-3));
-            let outcomes = batch
-                .par_iter()
-                .map(|d| {
-                    // At its minimal widths in the last step: analysed in parts.
-                    let parts = (last && split_dimension(&d.region, &design_eps).is_none())
-                        .then_some(settings.part_splits);
-                    decide(problem, &budgeted, settings.inherit, d, parts)
-                })
-                .collect::<Result<Vec<_>, _>>()?;
+            // At its minimal widths in the last step: analysed in parts.
+            let parts = |d: &DesignBox| {
+                (last && split_dimension(&d.region, &design_eps).is_none())
+                    .then_some(settings.part_splits)
+            };
+            let outcomes = if let Some(remote) = remote.as_deref_mut() {
+                let requests: Vec<DesignRequest> = batch
+                    .iter()
+                    .map(|d| DesignRequest {
+                        design: d.clone(),
+                        pose: budgeted.clone(),
+                        inherit: settings.inherit,
+                        parts: parts(d),
+                    })
+                    .collect();
+                checked(remote(&requests), &batch).map_err(SynthesisError::Remote)?
+            } else {
+                batch
+                    .par_iter()
+                    .map(|d| decide(problem, &budgeted, settings.inherit, d, parts(d)))
+                    .collect::<Result<Vec<_>, _>>()?
+            };
             if outcomes
                 .iter()
                 .any(|(o, _)| matches!(o, Outcome::Unfinished))
@@ -428,111 +401,36 @@ pub fn synthesize_resume(
     Ok(state)
 }
 
+/// The outcomes of a remote evaluation of `batch` if they are one per box
+/// and each rejection names its box.
+fn checked(
+    answers: Result<Vec<DesignAnswer>, String>,
+    batch: &[DesignBox],
+) -> Result<Vec<(Outcome, u64)>, String> {
+    let answers = answers?;
+    if answers.len() != batch.len() {
+        return Err(format!(
+            "the workers returned {} answers for {} design boxes",
+            answers.len(),
+            batch.len()
+        ));
+    }
+    let wrong = |(a, d): (&DesignAnswer, &DesignBox)| matches!(&a.outcome, Outcome::Rejected(r) if r.region != d.region);
+    if answers.iter().zip(batch).any(wrong) {
+        return Err("a worker's rejection names another design box".into());
+    }
+    Ok(answers
+        .into_iter()
+        .map(|a| (a.outcome, a.evaluated))
+        .collect())
+}
+
 fn store_report(state: &mut Synthesis, k: u32, report: StepReport) {
     if let Some(r) = state.steps.get_mut(k as usize) {
         *r = report;
     } else {
         state.steps.push(report);
     }
-}
-
-/// The analysis of one design box: its outcome and the pose boxes
-/// evaluated; with `parts`, an open box is then analysed in parts
-/// ([`parts_hold`]).
-fn decide(
-    problem: &SynthesisTask,
-    pose: &PaveSettings,
-    inherit: bool,
-    d: &DesignBox,
-    parts: Option<u32>,
-) -> Result<(Outcome, u64), SynthesisError> {
-    let task = Task {
-        robot: design_robot(&problem.task.robot, &problem.variables, &d.region.0),
-        region: problem.task.region.clone(),
-        constraints: problem.task.constraints.clone(),
-    };
-    // The design checks of the analysis (thesis 4.2.5): one proven to meet
-    // rejects the box, one not proven apart keeps it from being a solution.
-    let clashes = task.design_clashes()?;
-    if let Some(c) = clashes.iter().find(|c| c.contact == Contact::Meets) {
-        let r = Rejection {
-            region: d.region.clone(),
-            constraint: c.constraint,
-            pose: None,
-            clash: Some(c.clone()),
-        };
-        return Ok((Outcome::Rejected(r), 0));
-    }
-    let built = task.build()?;
-    let pave_problem = Problem::new(built.iter().map(|b| b.as_ref()).collect())
-        .with_implications(&implications(&task.constraints, &task.robot));
-    let mut paving = Paving::start(task.region.clone(), pave_problem.names().to_vec());
-    if inherit {
-        paving.pending = d.open.iter().cloned().collect();
-    }
-    let paving = pave_resume(&pave_problem, pose, paving, &mut |_| true);
-    let evaluated = paving.evaluated;
-    let outcome = match (paving.status, paving.witness) {
-        (Status::TimedOut, _) => Outcome::Unfinished,
-        (Status::WitnessFound, Some(w)) => Outcome::Rejected(Rejection {
-            region: d.region.clone(),
-            constraint: Some(w.constraint),
-            pose: Some(w.region),
-            clash: None,
-        }),
-        _ if paving.undetermined.is_empty() && paving.pending.is_empty() && clashes.is_empty() => {
-            Outcome::Solution
-        }
-        _ => Outcome::Open(paving.undetermined),
-    };
-    match (outcome, parts) {
-        (Outcome::Open(open), Some(splits)) => {
-            let (holds, more) = parts_hold(problem, pose, inherit, &d.region, &open, splits)?;
-            let outcome = match holds {
-                None => Outcome::Unfinished,
-                Some(true) => Outcome::Solution,
-                Some(false) => Outcome::Open(open),
-            };
-            Ok((outcome, evaluated + more))
-        }
-        (outcome, _) => Ok((outcome, evaluated)),
-    }
-}
-
-/// Whether every part of `region` (bisected `splits` times, each half
-/// along its widest dimension relative to the variables' minimal widths,
-/// its analysis starting from `open`) is proven a solution, stopping at the
-/// first part that is not (`None`: the time budget ran out first); and the
-/// pose boxes evaluated.
-fn parts_hold(
-    problem: &SynthesisTask,
-    pose: &PaveSettings,
-    inherit: bool,
-    region: &IntervalBox,
-    open: &[PendingBox],
-    splits: u32,
-) -> Result<(Option<bool>, u64), SynthesisError> {
-    let widths: Vec<f64> = problem.variables.iter().map(|v| v.min_width).collect();
-    let dim = widest(region, &widths, |width, _| width > 0.0);
-    let Some(dim) = dim.filter(|_| splits > 0) else {
-        return Ok((Some(false), 0));
-    };
-    let (a, b) = region.bisect(dim);
-    let mut evaluated = 0;
-    for half in [a, b] {
-        let part = DesignBox {
-            region: half,
-            open: open.to_vec(),
-        };
-        let (outcome, n) = decide(problem, pose, inherit, &part, Some(splits - 1))?;
-        evaluated += n;
-        match outcome {
-            Outcome::Solution => {}
-            Outcome::Unfinished => return Ok((None, evaluated)),
-            _ => return Ok((Some(false), evaluated)),
-        }
-    }
-    Ok((Some(true), evaluated))
 }
 
 /// Design points tried for a counterexample in a box: its centre and
