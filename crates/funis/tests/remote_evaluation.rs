@@ -71,6 +71,15 @@ fn settings_of(job: &str, traversal: Traversal) -> (funis::analysis::Task, PaveS
     (job.task, settings)
 }
 
+/// The analysis of `task` with its batches evaluated by `remote`.
+fn remotely(
+    task: &funis::analysis::Task,
+    settings: &PaveSettings,
+    remote: &mut funis::solver::RemoteEvaluator<'_>,
+) -> Result<Analysis, AnalysisError> {
+    analyze_with(task, settings, None, &mut |_| true, Some(remote), None)
+}
+
 fn same(a: &Analysis, b: &Analysis) {
     assert_eq!(a.verdict, b.verdict);
     assert_eq!(a.paving.inside, b.paving.inside);
@@ -107,15 +116,7 @@ fn workers_give_the_local_paving() {
             let mut remote = |b: &[PendingBox], upcoming: &mut dyn Iterator<Item = &PendingBox>| {
                 dispatcher.evaluate(b, upcoming, &mut cluster)
             };
-            let distributed = analyze_with(
-                &task,
-                &settings,
-                None,
-                &mut |_| true,
-                Some(&mut remote),
-                None,
-            )
-            .unwrap();
+            let distributed = remotely(&task, &settings, &mut remote).unwrap();
             same(&local, &distributed);
             let kept = dispatcher.kept_hits;
             assert_eq!(expand == 1, kept == 0, "{job}: {kept} outcomes kept");
@@ -144,14 +145,8 @@ fn outcomes_of_other_boxes_stop_the_run_with_the_paving_intact() {
         }
         Ok(outcomes)
     };
-    let Err(AnalysisError::Remote { reason, paving }) = analyze_with(
-        &task,
-        &settings,
-        None,
-        &mut |_| true,
-        Some(&mut remote),
-        None,
-    ) else {
+    let Err(AnalysisError::Remote { reason, paving }) = remotely(&task, &settings, &mut remote)
+    else {
         panic!("mismatched outcomes must stop the run");
     };
     assert!(reason.contains("does not lie in its box"), "{reason}");
@@ -170,14 +165,7 @@ fn outcomes_of_other_boxes_stop_the_run_with_the_paving_intact() {
         Err::<Vec<Outcome>, _>("connection lost".to_string())
     };
     let mut failing = failing;
-    let Err(AnalysisError::Remote { reason, .. }) = analyze_with(
-        &task,
-        &settings,
-        None,
-        &mut |_| true,
-        Some(&mut failing),
-        None,
-    ) else {
+    let Err(AnalysisError::Remote { reason, .. }) = remotely(&task, &settings, &mut failing) else {
         panic!("a failed evaluation must stop the run");
     };
     assert_eq!(reason, "connection lost");

@@ -18,7 +18,7 @@ pub use diagnosis::{diagnose, with_tolerances_scaled, Diagnosis};
 pub use dispatcher::{Dispatcher, Transport};
 pub use grid::{evaluate_poses, explain_poses, Explained};
 pub use margins::{inside_margins, ConstraintMargins};
-pub use remote::{encode_chunk, worker_payload, Worker};
+pub use remote::{encode_chunk, same_version, worker_payload, Worker};
 pub use task::{PreparedTask, Task};
 pub use verdict::{
     conclude, Analysis, AnalysisVerdict, CounterexampleSummary, MarginSummary, Summary,

@@ -43,6 +43,22 @@ pub fn worker_payload(task: &Task, settings: &PaveSettings) -> Vec<u8> {
     serde_json::to_vec(&payload).expect("a task and settings encode as JSON")
 }
 
+/// Whether a client that runs funis `client` may use this worker: the
+/// same version only (each side runs the code the other would).
+///
+/// # Errors
+///
+/// The two versions, in words.
+pub fn same_version(client: &str) -> Result<(), String> {
+    if client == env!("CARGO_PKG_VERSION") {
+        return Ok(());
+    }
+    Err(format!(
+        "the client runs funis {client} and this worker funis {}: install the same version on both",
+        env!("CARGO_PKG_VERSION")
+    ))
+}
+
 /// A chunk of boxes as a worker reads it (MessagePack).
 ///
 /// # Panics
@@ -81,13 +97,7 @@ impl Worker {
     pub fn new(payload: &[u8]) -> Result<Worker, String> {
         let p: WorkerPayload = serde_json::from_slice(payload)
             .map_err(|e| format!("the task sent to a worker does not decode: {e}"))?;
-        if p.funis != env!("CARGO_PKG_VERSION") {
-            return Err(format!(
-                "the client runs funis {} and this worker funis {}: install the same version on both",
-                p.funis,
-                env!("CARGO_PKG_VERSION")
-            ));
-        }
+        same_version(&p.funis)?;
         let prepared = PreparedTask::new(&p.task).map_err(|e| format!("on a worker: {e}"))?;
         Ok(Worker {
             prepared,

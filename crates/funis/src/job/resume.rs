@@ -165,7 +165,10 @@ impl<'a> Checkpointer<'a> {
     pub(super) fn maybe_save(&mut self, paving: &Paving) -> Result<(), CheckpointError> {
         let parts = paving.stored.parts.len();
         let every = self.job.checkpoint_every_s.max(10.0 * self.last_write_s);
-        let listed = parts != self.parts && paving.stored.settled();
+        // With parts: once every part is written, and a new one is listed or
+        // no decided box waits in memory (a run that only bisects for a while).
+        let held = paving.inside.len() + paving.outside.len() + paving.undetermined.len();
+        let listed = paving.stored.settled() && (parts != self.parts || held == 0);
         if self.last.elapsed().as_secs_f64() >= every && (parts == 0 || listed) {
             self.save(paving)?;
         }

@@ -7,7 +7,7 @@
 //! as one request (MessagePack, exact floats), answered by its outcome.
 
 use super::decide::{decide, DesignBox, Outcome, SynthesisTask};
-use crate::analysis::PreparedTask;
+use crate::analysis::{same_version, PreparedTask};
 use crate::solver::PaveSettings;
 use serde::{Deserialize, Serialize};
 
@@ -92,13 +92,7 @@ impl DesignWorker {
     pub fn new(payload: &[u8]) -> Result<DesignWorker, String> {
         let p: Payload = serde_json::from_slice(payload)
             .map_err(|e| format!("the synthesis sent to a worker does not decode: {e}"))?;
-        if p.funis != env!("CARGO_PKG_VERSION") {
-            return Err(format!(
-                "the client runs funis {} and this worker funis {}: install the same version on both",
-                p.funis,
-                env!("CARGO_PKG_VERSION")
-            ));
-        }
+        same_version(&p.funis)?;
         PreparedTask::new(&p.problem.task).map_err(|e| format!("on a worker: {e}"))?;
         Ok(DesignWorker { problem: p.problem })
     }
