@@ -125,6 +125,32 @@ def test_a_worker_killed_mid_run_changes_nothing(tmp_path: Path) -> None:
     _same(local, funis.Analysis._from_native(native))
 
 
+def test_a_worker_killed_mid_synthesis_changes_nothing(tmp_path: Path) -> None:
+    job = funis.SynthesisJob.from_file(EXAMPLES / "synthesis/planar.toml")
+    local = funis.synthesize(job.with_settings(output_dir=tmp_path / "local"), threads=1)
+    with cluster(workers=2) as c:
+        pids: dict[str, int] = c.run(os.getpid)
+        ev = DaskEvaluator(c)
+        killed: list[float] = []
+
+        def kill_one() -> None:
+            while ev.tasks < 9:    # the second batch of design boxes is under way
+                time.sleep(0.005)
+            os.kill(next(iter(pids.values())), signal.SIGKILL)
+            killed.append(time.monotonic())
+
+        killer = threading.Thread(target=kill_one, daemon=True)
+        killer.start()
+        native = funis._core.run_synthesis(job.with_settings(output_dir=tmp_path / "dask")._native, evaluate=ev)
+        ended = time.monotonic()
+        killer.join(5)
+        assert killed and killed[0] < ended, "the worker was killed before the run ended"
+    for a, b in zip(native.boxes(), (local.boxes.lo, local.boxes.hi, local.boxes.status, local.boxes.constraint),
+                    strict=True):
+        assert np.array_equal(a, b)
+    assert native.volumes()[0] == local.volumes["solution"]
+
+
 def _job_file(tmp_path: Path) -> Path:
     """IPAnema 2's WCW at 0.2 m with a checkpoint every 0.2 s, results under tmp_path."""
     text = (EXAMPLES / "ipanema2/wcw.toml").read_text()
