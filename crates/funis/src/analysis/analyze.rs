@@ -131,19 +131,9 @@ pub fn analyze_with(
     if analysis.verdict == AnalysisVerdict::Undetermined
         && analysis.paving.status != Status::Interrupted
     {
-        let p = &analysis.paving;
-        let stored = if in_memory {
-            Vec::new()
-        } else {
-            let store = store.as_deref().map(|s| s as &dyn LeafStore);
-            searched_boxes(p, store, settings.counterexamples)?
-        };
-        let open: Vec<&IntervalBox> = if in_memory {
-            let open = p.undetermined.iter().chain(&p.pending);
-            open.map(|b| &b.region).collect()
-        } else {
-            stored.iter().collect()
-        };
+        let store = store.as_deref().map(|s| s as &dyn LeafStore);
+        let searched = searched_boxes(&analysis.paving, store, settings.counterexamples)?;
+        let open: Vec<&IntervalBox> = searched.iter().collect();
         analysis.counterexample = find_counterexample(task, &open, settings.counterexamples)?;
         if analysis.counterexample.is_some() {
             analysis.verdict = AnalysisVerdict::NotCertifiable;
@@ -155,9 +145,10 @@ pub fn analyze_with(
     Ok(analysis)
 }
 
-/// The open boxes (undetermined, then pending) of a paving with stored boxes
-/// that the counterexample search with `candidates` candidates looks in:
-/// those it would take of them all in memory, read back one part at a time.
+/// The open boxes (undetermined, then pending) of a paving that the
+/// counterexample search with `candidates` candidates looks in: those it
+/// would take of them all ([`candidate_stride`]), the stored ones read back
+/// one part at a time. Given these alone, the search is the same.
 fn searched_boxes(
     paving: &Paving,
     store: Option<&dyn LeafStore>,

@@ -20,7 +20,7 @@
 //! dimensions takes about a fifth of its JSON.
 
 use crate::interval::{Interval, IntervalBox};
-use crate::solver::{LeafStore, Leaves, OutsideBox, Paving, PendingBox, StoredPart};
+use crate::solver::{BoxTable, LeafStore, Leaves, OutsideBox, Paving, PendingBox, StoredPart};
 use parquet::basic::{Compression, Encoding, ZstdLevel};
 use parquet::column::reader::{ColumnReader, ColumnReaderImpl};
 use parquet::data_type::{DataType, DoubleType, Int32Type, Int64Type};
@@ -41,9 +41,10 @@ pub const DEFAULT_BOXES_IN_MEMORY: u64 = 1 << 20;
 /// The folder of a job's parts, in its output folder.
 pub const PARTS_DIR: &str = "boxes";
 
-const STATUS_OUTSIDE: i32 = 0;
-const STATUS_INSIDE: i32 = 1;
-const STATUS_UNDETERMINED: i32 = 2;
+// The status codes of the paving's box tables (and of NumPy results).
+const STATUS_OUTSIDE: i32 = BoxTable::OUTSIDE as i32;
+const STATUS_INSIDE: i32 = BoxTable::INSIDE as i32;
+const STATUS_UNDETERMINED: i32 = BoxTable::UNDETERMINED as i32;
 
 /// The name of the part that follows `n` parts.
 fn part_name(n: usize) -> String {
@@ -325,7 +326,7 @@ fn write_part(path: &Path, leaves: &Leaves, dim: usize) -> Result<String, String
 
 impl LeafStore for PartStore {
     fn due(&mut self, paving: &Paving) -> bool {
-        let held = (paving.inside.len() + paving.outside.len() + paving.undetermined.len()) as u64;
+        let held = paving.leaves_held() as u64;
         held >= self.boxes_in_memory
             || (held > 0
                 && !paving.stored.is_empty()

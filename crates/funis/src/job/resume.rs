@@ -167,8 +167,7 @@ impl<'a> Checkpointer<'a> {
         let every = self.job.checkpoint_every_s.max(10.0 * self.last_write_s);
         // With parts: once every part is written, and a new one is listed or
         // no decided box waits in memory (a run that only bisects for a while).
-        let held = paving.inside.len() + paving.outside.len() + paving.undetermined.len();
-        let listed = paving.stored.settled() && (parts != self.parts || held == 0);
+        let listed = paving.stored.settled() && (parts != self.parts || paving.leaves_held() == 0);
         if self.last.elapsed().as_secs_f64() >= every && (parts == 0 || listed) {
             self.save(paving)?;
         }

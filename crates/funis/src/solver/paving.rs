@@ -270,8 +270,7 @@ impl Paving {
     #[must_use]
     pub fn box_table(&self) -> BoxTable {
         let dim = self.initial.dim();
-        let n =
-            self.inside.len() + self.outside.len() + self.undetermined.len() + self.pending.len();
+        let n = self.leaves_held() + self.pending.len();
         let mut t = BoxTable {
             dim,
             lo: Vec::with_capacity(n * dim),

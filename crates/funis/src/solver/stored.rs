@@ -142,41 +142,39 @@ impl Paving {
         self.store_leaves(store)
     }
 
-    /// Moves the paving's leaves to `store` (nothing if it holds none).
+    /// Moves the paving's leaves to `store` (nothing if it holds none),
+    /// once the part written before is settled.
     ///
     /// # Errors
     ///
     /// The store's (see [`LeafStore::store`]).
     pub fn store_leaves(&mut self, store: &mut dyn LeafStore) -> Result<(), String> {
+        if self.leaves_held() == 0 {
+            return Ok(());
+        }
+        store.settle(self, true)?;
+        // Once every leaf is stored, the stored totals are the paving's.
+        let totals = self.volumes();
+        let first_outside = self.first_outside().cloned();
         let leaves = Leaves {
             inside: std::mem::take(&mut self.inside),
             outside: std::mem::take(&mut self.outside),
             undetermined: std::mem::take(&mut self.undetermined),
         };
-        if leaves.is_empty() {
-            return Ok(());
-        }
-        let active = self.active_dimensions();
-        let volume = |it: &mut dyn Iterator<Item = &IntervalBox>| {
-            it.map(|b| b.volume_in(&active)).fold(0.0, |a, b| a + b)
-        };
-        let volumes = [
-            volume(&mut leaves.inside.iter()),
-            volume(&mut leaves.outside.iter().map(|b| &b.region)),
-            volume(&mut leaves.undetermined.iter().map(|b| &b.region)),
-        ];
-        let first_outside = leaves.outside.first().cloned();
-        store.settle(self, true)?;
         let part = store.store(self, leaves)?;
         let s = &mut self.stored;
-        s.inside_volume += volumes[0];
-        s.outside_volume += volumes[1];
-        s.undetermined_volume += volumes[2];
-        if s.first_outside.is_none() {
-            s.first_outside = first_outside;
-        }
+        s.inside_volume = totals.inside;
+        s.outside_volume = totals.outside;
+        s.undetermined_volume = totals.undetermined;
+        s.first_outside = first_outside;
         s.parts.push(part);
         Ok(())
+    }
+
+    /// Decided boxes held in memory (not yet stored).
+    #[must_use]
+    pub fn leaves_held(&self) -> usize {
+        self.inside.len() + self.outside.len() + self.undetermined.len()
     }
 
     /// The paving's first outside box, stored or in memory.
