@@ -25,6 +25,7 @@ from .robot import (
     WeakConfiguration,
 )
 from .synthesis import SynthesisJob, SynthesisResult, blame, synthesize
+from .trajectory import TrajectoryJob, TrajectoryResult, check_trajectory
 
 __all__ = [
     "Analysis",
@@ -44,11 +45,14 @@ __all__ = [
     "SynthesisJob",
     "SynthesisResult",
     "TensionDistribution",
+    "TrajectoryJob",
+    "TrajectoryResult",
     "WeakConfiguration",
     "__version__",
     "analyze",
     "blame",
     "cable",
+    "check_trajectory",
     "distributed",
     "evaluate_poses",
     "explain_poses",

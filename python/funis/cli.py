@@ -39,6 +39,7 @@ from .progress import progress_bar
 from .report_text import report as _report
 from .robot import BoxInverseModel, CatenaryEquilibrium, Robot
 from .synthesis_cli import add_synthesize
+from .trajectory_cli import add_trajectory
 
 EPILOG = """units: m, rad (degrees where an option says so), kg, N; z up.
 poses: x,y,z,roll,pitch,yaw with roll-pitch-yaw about the fixed axes x, y, z.
@@ -491,6 +492,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="image file: .png, .svg, .pdf (also .jpg, .eps, .ps, .tif, .webp)")
     p.set_defaults(run=cmd_plot)
     add_synthesize(command)
+    add_trajectory(command)
     add_import(command)
     add_check_poses(command)
     return parser

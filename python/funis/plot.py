@@ -1,5 +1,6 @@
 """Pictures of pavings (the boxes that meet a plane of the pose space, coloured by status), of
-synthesis results (design boxes projected on pairs of variables) and of catenary cables."""
+synthesis results (design boxes projected on pairs of variables), of catenary cables and of
+trajectory checks."""
 
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ if TYPE_CHECKING:
     import matplotlib.figure
 
     from .robot import CatenaryEquilibrium
+    from .trajectory import TrajectoryJob, TrajectoryResult
 
 COLOURS = {INSIDE: "#2e9e44", UNDETERMINED: "#f2c230", OUTSIDE: "#d9483b", PENDING: "#9aa0a6"}
 LABELS = {INSIDE: "inside", UNDETERMINED: "undetermined", OUTSIDE: "outside", PENDING: "not processed"}
@@ -301,4 +303,74 @@ def plot_design(boxes_file: str | PathLike[str], out: str | PathLike[str], *, ti
     grid.flat[0].legend(handles=[Patch(color=colours[c], label=DESIGN_STATUS_NAMES[c]) for c in present] + markers,
                         loc="best", fontsize=8, framealpha=0.9)
     fig.suptitle((title + ": " if title else "") + "design boxes projected on pairs of variables", fontsize=10)
+    return _save(fig, out)
+
+
+def plot_trajectory(result: TrajectoryResult, job: TrajectoryJob, out: str | PathLike[str]) -> Path:
+    """Draw a trajectory check: its time intervals by status (top), the commanded position (m) and
+    orientation (degrees) against time over the intervals' colours (left), and the path seen from
+    above, coloured by the status of its time, with the nominal exit points (right).
+
+    Examples
+    --------
+    >>> import funis, tempfile, pathlib
+    >>> from funis.plot import plot_trajectory
+    >>> job = funis.TrajectoryJob.from_file("examples/trajectory/pillar_close.toml")
+    >>> r = funis.check_trajectory(job)
+    >>> plot_trajectory(r, job, pathlib.Path(tempfile.mkdtemp()) / "trajectory.png").is_file()
+    True
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Patch
+
+    b = result.intervals
+    order = np.argsort(b.lo[:, 0])
+    lo, hi, status = b.lo[order, 0], b.hi[order, 0], b.status[order]
+    t = np.linspace(*result.span, 1201)
+    poses = job.path_at(t)
+    at = status[np.clip(np.searchsorted(lo, t, side="right") - 1, 0, len(lo) - 1)]
+    fig = plt.figure(figsize=(13, 7), dpi=120)
+    grid = fig.add_gridspec(3, 2, height_ratios=(0.35, 1, 1), width_ratios=(1.5, 1))
+    strip = fig.add_subplot(grid[0, 0])
+    position = fig.add_subplot(grid[1, 0], sharex=strip)
+    angles = fig.add_subplot(grid[2, 0], sharex=strip)
+    top = fig.add_subplot(grid[:, 1])
+    for code in (INSIDE, UNDETERMINED, OUTSIDE, PENDING):
+        k = status == code
+        if k.any():
+            strip.broken_barh(list(zip(lo[k], hi[k] - lo[k], strict=True)), (0, 1), facecolors=COLOURS[code])
+            for ax in (position, angles):
+                for a, w in zip(lo[k], hi[k], strict=True):
+                    if code != INSIDE:
+                        ax.axvspan(a, w, color=COLOURS[code], alpha=0.35, linewidth=0)
+    strip.set_yticks([])
+    strip.set_title(f"{result.name}: {result.verdict.replace('_', ' ')}, proven safe "
+                    f"{100 * result.safe_share:.1f} % of the time", fontsize=10)
+    for k, name in enumerate(POSE_NAMES[:3]):
+        position.plot(t, poses[:, k], label=name)
+    for k, name in enumerate(ANGLES):
+        angles.plot(t, np.degrees(poses[:, 3 + k]), label=name)
+    position.set_ylabel("position (m)")
+    angles.set_ylabel("orientation (°)")
+    angles.set_xlabel("time (s)")
+    for ax in (position, angles):
+        ax.legend(fontsize=7, loc="upper right")
+        ax.grid(True, linewidth=0.3, alpha=0.5)
+    exits = job.robot.nominal_points()[0]
+    top.scatter(exits[:, 0], exits[:, 1], marker="^", color="black", s=25, label="exit points")
+    for code in (INSIDE, UNDETERMINED, OUTSIDE, PENDING):
+        k = at == code
+        if k.any():
+            top.scatter(poses[k, 0], poses[k, 1], s=4, color=COLOURS[code])
+    top.set_aspect("equal", adjustable="datalim")
+    top.set_xlabel("x (m)")
+    top.set_ylabel("y (m)")
+    top.set_title("path from above", fontsize=10)
+    top.grid(True, linewidth=0.3, alpha=0.5)
+    present = [c for c in (INSIDE, UNDETERMINED, OUTSIDE, PENDING) if (status == c).any()]
+    handles, _ = top.get_legend_handles_labels()
+    top.legend(handles=[Patch(color=COLOURS[c], label=LABELS[c]) for c in present] + handles, fontsize=8)
     return _save(fig, out)

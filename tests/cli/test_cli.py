@@ -146,6 +146,8 @@ def test_every_bundled_job_and_robot_file_reads() -> None:
     for path in jobs:
         if path.parent.name == "synthesis":
             funis.SynthesisJob.from_file(path)
+        elif path.parent.name == "trajectory":
+            funis.TrajectoryJob.from_file(path)
         else:
             funis.Job.from_file(path)
     for path in robots:

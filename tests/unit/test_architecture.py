@@ -12,7 +12,7 @@ SRC = Path(__file__).resolve().parents[2] / "crates" / "funis" / "src"
 # Lowest first; a module may use its own layer and the ones before it. lib.rs and error.rs (the one
 # error over every layer's) are the top.
 LAYERS = [["interval"], ["solver"], ["robot"], ["io"], ["statics"], ["cable"], ["collision"], ["constraints"],
-          ["analysis"], ["job"], ["synthesis"], ["error", "lib"]]
+          ["analysis"], ["job"], ["trajectory"], ["synthesis"], ["error", "lib"]]
 RANK = {name: k for k, layer in enumerate(LAYERS) for name in layer}
 
 

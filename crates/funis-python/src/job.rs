@@ -92,6 +92,24 @@ pub type BoxArrays<'py> = (
     Bound<'py, PyArray1<i16>>,
 );
 
+/// A paving's box table as arrays, `lo` and `hi` of shape `(n, dim)`.
+pub fn box_arrays(py: Python<'_>, table: BoxTable) -> PyResult<BoxArrays<'_>> {
+    let BoxTable {
+        dim,
+        lo,
+        hi,
+        status,
+        constraint,
+    } = table;
+    let n = status.len();
+    Ok((
+        PyArray1::from_vec(py, lo).reshape([n, dim])?,
+        PyArray1::from_vec(py, hi).reshape([n, dim])?,
+        PyArray1::from_vec(py, status),
+        PyArray1::from_vec(py, constraint),
+    ))
+}
+
 /// The result of an analysis or a paving (see `funis.Analysis`).
 #[pyclass(name = "Analysis", module = "funis._core", frozen)]
 pub struct PyAnalysis(Analysis);
@@ -108,20 +126,7 @@ impl PyAnalysis {
     /// `(n, dim)`; status `INSIDE`, `OUTSIDE`, `UNDETERMINED` or `PENDING`;
     /// `constraint` the violated constraint of outside boxes (−1 otherwise).
     fn boxes<'py>(&self, py: Python<'py>) -> PyResult<BoxArrays<'py>> {
-        let BoxTable {
-            dim,
-            lo,
-            hi,
-            status,
-            constraint,
-        } = self.0.paving.box_table();
-        let n = status.len();
-        Ok((
-            PyArray1::from_vec(py, lo).reshape([n, dim])?,
-            PyArray1::from_vec(py, hi).reshape([n, dim])?,
-            PyArray1::from_vec(py, status),
-            PyArray1::from_vec(py, constraint),
-        ))
+        box_arrays(py, self.0.paving.box_table())
     }
 
     /// The margins of the inside boxes: `[(constraint index, unit, values)]`,
@@ -219,7 +224,7 @@ fn verdict_code(v: Verdict) -> i8 {
     }
 }
 
-fn verdict_codes<'py>(
+pub(crate) fn verdict_codes<'py>(
     py: Python<'py>,
     robot: &Robot,
     specs: &[ConstraintSpec],

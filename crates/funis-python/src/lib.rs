@@ -10,6 +10,7 @@ mod job;
 mod parallel;
 mod robot;
 mod synthesis;
+mod trajectory;
 
 use funis::solver::BoxTable;
 use pyo3::prelude::*;
@@ -37,6 +38,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(synthesis::read_synthesis_job, m)?)?;
     m.add_function(wrap_pyfunction!(synthesis::run_synthesis, m)?)?;
     m.add_function(wrap_pyfunction!(synthesis::run_blame, m)?)?;
+    m.add_class::<trajectory::PyTrajectoryJob>()?;
+    m.add_class::<trajectory::PyTrajectoryCheck>()?;
+    m.add_function(wrap_pyfunction!(trajectory::read_trajectory_job_file, m)?)?;
+    m.add_function(wrap_pyfunction!(trajectory::run_trajectory, m)?)?;
+    m.add_function(wrap_pyfunction!(trajectory::evaluate_trajectory_poses, m)?)?;
     m.add_function(wrap_pyfunction!(cable::catenary_end_forces, m)?)?;
     m.add_function(wrap_pyfunction!(cable::catenary_profile, m)?)?;
     m.add_function(wrap_pyfunction!(cable::catenary_length, m)?)?;

@@ -11,7 +11,9 @@
 //! 6. [`constraints`] — one per kind, their registry and conjunction;
 //! 7. [`analysis`] — tasks, the analysis process, grid mode;
 //! 8. [`job`] — job files, checkpoints, runs;
-//! 9. [`synthesis`] — design variables, the synthesis process, blame;
+//! 9. [`trajectory`] — paths with a tracking error, checked by bisecting
+//!    time;
+//! 10. [`synthesis`] — design variables, the synthesis process, blame;
 //!
 //! and the one [`Error`] over every layer's, for the binding.
 //!
@@ -31,5 +33,6 @@ pub mod robot;
 pub mod solver;
 pub mod statics;
 pub mod synthesis;
+pub mod trajectory;
 
 pub use error::Error;

@@ -102,6 +102,13 @@ impl PreparedTask {
         self.built.iter().map(AsRef::as_ref).collect()
     }
 
+    /// What each constraint proves of another: `(i, j)` where `i` inside
+    /// proves `j` inside (`crate::constraints::implications`).
+    #[must_use]
+    pub fn implications(&self) -> &[(usize, usize)] {
+        &self.implications
+    }
+
     /// The paver's problem: the constraints with their implications.
     #[must_use]
     pub fn problem(&self) -> Problem<'_> {

@@ -20,20 +20,51 @@ pub fn read_job(path: &Path) -> Result<Job, FileError> {
 /// Validates the job described by `doc` (the robot path is relative to the
 /// job file's folder).
 pub fn parse_job(doc: &Document) -> Result<Job, FileError> {
-    parse_job_with(doc, false)
+    parse_job_with(doc, JobKind::Analysis)
 }
 
 /// The keys of a synthesis job beyond an analysis job's.
 pub(crate) const SYNTHESIS_KEYS: [&str; 2] = ["variable", "synthesis"];
 
-/// [`parse_job`], accepting the synthesis keys when `synthesis` (which the
-/// synthesis job reads itself) and refusing them with a hint otherwise.
-pub(crate) fn parse_job_with(doc: &Document, synthesis: bool) -> Result<Job, FileError> {
+/// The kinds of job files, which share an analysis job's tables.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum JobKind {
+    /// `[workspace]` and constraints.
+    Analysis,
+    /// An analysis job's tables and `[[variable]]`, `[synthesis]`.
+    Synthesis,
+    /// `[trajectory]` instead of `[workspace]`.
+    Trajectory,
+}
+
+/// [`parse_job`] for a job of `kind`: the keys of a synthesis job or of a
+/// trajectory job are accepted (their own parsers read them) when it is
+/// one, and refused with a hint otherwise. A trajectory job has no
+/// workspace: its task's box is left as the zero pose, for its parser to
+/// set.
+pub(crate) fn parse_job_with(doc: &Document, kind: JobKind) -> Result<Job, FileError> {
     doc.with_root(|root| {
-        if let Some(v) = SYNTHESIS_KEYS.iter().find_map(|k| root.get(k)).filter(|_| !synthesis) {
+        if let Some(v) = SYNTHESIS_KEYS
+            .iter()
+            .find_map(|k| root.get(k))
+            .filter(|_| kind != JobKind::Synthesis)
+        {
             return Err(v.error(
                 "this is a synthesis job (it has [[variable]] or [synthesis]): run it with `funis synthesize`",
             ));
+        }
+        match (root.get("trajectory"), root.get("workspace")) {
+            (Some(v), _) if kind != JobKind::Trajectory => {
+                return Err(v.error(
+                    "this is a trajectory job (it has [trajectory]): run it with `funis trajectory`",
+                ))
+            }
+            (_, Some(v)) if kind == JobKind::Trajectory => {
+                return Err(v.error(
+                    "a trajectory job has no [workspace]: the poses are those of its [trajectory] (waypoints and tracking error)",
+                ))
+            }
+            _ => {}
         }
         if let Some(v) = ["platform", "cable", "cable_defaults"]
             .iter()
@@ -52,8 +83,10 @@ pub(crate) fn parse_job_with(doc: &Document, synthesis: bool) -> Result<Job, Fil
             "solver",
             "output",
         ];
-        if synthesis {
-            allowed.extend(SYNTHESIS_KEYS);
+        match kind {
+            JobKind::Analysis => {}
+            JobKind::Synthesis => allowed.extend(SYNTHESIS_KEYS),
+            JobKind::Trajectory => allowed.push("trajectory"),
         }
         root.deny_unknown(&allowed)?;
         let robot_value =
@@ -71,11 +104,15 @@ pub(crate) fn parse_job_with(doc: &Document, synthesis: bool) -> Result<Job, Fil
             }
         }
         let name = root.name_or_file_stem()?;
-        let ws_value = root.required(
-            "workspace",
-            "a [workspace] table with position and orientation boxes",
-        )?;
-        let workspace = parse_workspace(&ws_value.as_table()?)?;
+        let workspace = if kind == JobKind::Trajectory {
+            IntervalBox::new(vec![Interval::ZERO; 6])
+        } else {
+            let ws_value = root.required(
+                "workspace",
+                "a [workspace] table with position and orientation boxes",
+            )?;
+            parse_workspace(&ws_value.as_table()?)?
+        };
         let constraints_value = root.required("constraint", "one or more [[constraint]] tables")?;
         let mut constraints = Vec::new();
         for item in constraints_value.as_array()? {

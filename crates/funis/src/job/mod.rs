@@ -14,8 +14,8 @@ pub use checkpoint::{
     read_checkpoint, read_digested, write_atomically, write_checkpoint, write_digested, Checkpoint,
     CheckpointError,
 };
-pub(crate) use job_file::parse_job_with;
 pub use job_file::{parse_job, read_job};
+pub(crate) use job_file::{parse_job_with, JobKind};
 pub(crate) use resume::first_difference;
 pub use resume::{resumed_paving, DEFAULT_CHECKPOINT_EVERY_S};
 

@@ -7,7 +7,7 @@ use super::search::SynthesisSettings;
 use super::variables::{node_box, DesignVariable, Parameter, Target, PARAMETER_NAMES};
 use crate::interval::Interval;
 use crate::io::{Document, FileError, Table, Value};
-use crate::job::{parse_job_with, Job};
+use crate::job::{parse_job_with, Job, JobKind};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -54,7 +54,7 @@ pub fn parse_synthesis_job(doc: &Document) -> Result<SynthesisJob, FileError> {
         output_dir,
         checkpoint_every_s,
         ..
-    } = parse_job_with(doc, true)?;
+    } = parse_job_with(doc, JobKind::Synthesis)?;
     doc.with_root(|root| {
         let n_cables = task.robot.n_cables();
         let list = root.required(
