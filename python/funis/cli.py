@@ -36,6 +36,7 @@ from .errors import FunisError, InvalidArgumentError
 from .import_cli import add_import
 from .poses_cli import add_check_poses
 from .progress import progress_bar
+from .report_cli import add_report
 from .report_text import report as _report
 from .robot import BoxInverseModel, CatenaryEquilibrium, Robot
 from .synthesis_cli import add_synthesize
@@ -493,6 +494,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=cmd_plot)
     add_synthesize(command)
     add_trajectory(command)
+    add_report(command)
     add_import(command)
     add_check_poses(command)
     return parser

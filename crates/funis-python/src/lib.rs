@@ -25,6 +25,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<distributed::PyWorker>()?;
     m.add_class::<distributed::PyDesignWorker>()?;
     m.add_function(wrap_pyfunction!(robot::read_robot, m)?)?;
+    m.add_function(wrap_pyfunction!(robot::mesh_surface, m)?)?;
+    m.add_function(wrap_pyfunction!(robot::robot_from_json, m)?)?;
     m.add_function(wrap_pyfunction!(job::read_job, m)?)?;
     m.add_function(wrap_pyfunction!(job::run_analysis, m)?)?;
     m.add_function(wrap_pyfunction!(job::pave, m)?)?;
@@ -43,6 +45,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(trajectory::read_trajectory_job_file, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory::run_trajectory, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory::evaluate_trajectory_poses, m)?)?;
+    m.add_function(wrap_pyfunction!(trajectory::path_poses, m)?)?;
     m.add_function(wrap_pyfunction!(cable::catenary_end_forces, m)?)?;
     m.add_function(wrap_pyfunction!(cable::catenary_profile, m)?)?;
     m.add_function(wrap_pyfunction!(cable::catenary_length, m)?)?;

@@ -312,3 +312,31 @@ pub fn pose_rows(poses: &numpy::PyReadonlyArray2<'_, f64>) -> PyResult<Vec<[f64;
         .map(|(i, r)| checked_pose(std::array::from_fn(|k| r[k]), &format!("pose {}", i + 1)))
         .collect()
 }
+
+/// A mesh's vertices and triangles.
+type Surface<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<u32>>);
+
+/// `(vertices (n, 3) m after placement, triangles (m, 3))` of a job's mesh
+/// as a result records it (the JSON of its `file`, `sha256`, `placement`,
+/// `profile_error`): read again and checked against its SHA-256, for
+/// pictures.
+#[pyfunction]
+pub fn mesh_surface<'py>(py: Python<'py>, source: &str) -> PyResult<Surface<'py>> {
+    let source: funis::collision::MeshSource = serde_json::from_str(source)
+        .map_err(|e| invalid(format!("not a mesh as a result records it: {e}")))?;
+    let mesh = core(source.mesh())?;
+    let flat: Vec<u32> = mesh.triangles.iter().flatten().copied().collect();
+    Ok((
+        array2(py, &mesh.vertices)?,
+        PyArray1::from_vec(py, flat).reshape([mesh.triangles.len(), 3])?,
+    ))
+}
+
+/// The robot of a result (its `inputs.robot`, as JSON text: every
+/// parameter `[lo, hi]`), for pictures and reports.
+#[pyfunction]
+pub fn robot_from_json(text: &str) -> PyResult<PyRobot> {
+    serde_json::from_str(text)
+        .map(PyRobot)
+        .map_err(|e| invalid(format!("not a robot as a result records it: {e}")))
+}

@@ -81,9 +81,7 @@ impl PyTrajectoryJob {
         py: Python<'py>,
         times: Vec<f64>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let n = times.len();
-        let rows: Vec<f64> = times.iter().flat_map(|&t| self.0.task.path.at(t)).collect();
-        PyArray1::from_vec(py, rows).reshape([n, 6])
+        poses_at(py, &self.0.task.path, &times)
     }
 
     /// The poses the platform may take during `[t_lo, t_hi]` (s): `(lo, hi)`
@@ -167,4 +165,27 @@ pub fn evaluate_trajectory_poses<'py>(
         &poses,
         threads,
     )
+}
+
+/// The commanded poses at `times` (s) of a path as a result records it
+/// (the JSON of `inputs.workspace.path`), `(n, 6)` (m, rad; floats, for
+/// pictures).
+#[pyfunction]
+pub fn path_poses<'py>(
+    py: Python<'py>,
+    path: &str,
+    times: Vec<f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let path: funis::trajectory::Path = serde_json::from_str(path)
+        .map_err(|e| invalid(format!("not a path as a result records it: {e}")))?;
+    poses_at(py, &path, &times)
+}
+
+fn poses_at<'py>(
+    py: Python<'py>,
+    path: &funis::trajectory::Path,
+    times: &[f64],
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let rows: Vec<f64> = times.iter().flat_map(|&t| path.at(t)).collect();
+    PyArray1::from_vec(py, rows).reshape([times.len(), 6])
 }
