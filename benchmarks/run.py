@@ -37,6 +37,7 @@ from .collision_tables import collision_section, criterion_results
 from .distributed_bench import distributed_benchmark
 from .gw_codac import codac_gw, in_child, random_robots_section
 from .large_paving import large_paving_section
+from .report_size import report_section
 from .sheath_tightness import sheath_tightness_benchmark
 from .synthesis_bench import synthesis_benchmark
 
@@ -466,6 +467,8 @@ def main() -> None:
     distributed = distributed_benchmark(0.1 if args.quick else 0.05)
     print("case: pavings larger than memory", file=sys.stderr)
     large = large_paving_section(ROOT / "target" / "bench-large", args.quick)
+    print("case: a report of a large paving", file=sys.stderr)
+    report = report_section(ROOT / "target" / "bench-report", args.quick)
     print("case: cables near an obstacle", file=sys.stderr)
     sheath = sheath_tightness_benchmark(tmp, args.baseline, n=150 if args.quick else 600)
     crit = criterion_results()
@@ -508,6 +511,7 @@ def main() -> None:
     lines += synthesis
     lines += distributed
     lines += large
+    lines += report
     if crit:
         lines += ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",
                   "| bench | mean time | per item |", "|---|---|---|"]

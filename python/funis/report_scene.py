@@ -229,24 +229,18 @@ class CellGrid:
         winner = best[used]
         centres = self.lo + (np.stack(np.unravel_index(used, tuple(self.n)), axis=1) + 0.5) * self.size
         percent = 100 * self.shares[used] / total[used, None]
-        pure = percent.max(axis=1, initial=0.0) >= 99.5
+        # Every status's share of a cell in its hover label, from numbers (no text per cell).
+        template = "<br>".join(f"{LABELS[code]} %{{customdata[{c}]:.0f}} %" for c, code in enumerate(STATUS_ORDER))
         traces = []
         for c, code in enumerate(STATUS_ORDER):
-            marker = {"size": 3 if code == INSIDE else 4, "color": COLOURS[code],
-                      "opacity": 0.25 if code == INSIDE else 0.6, "symbol": "square"}
-            for alone in (True, False):
-                keep = (winner == c) & (pure == alone)
-                if not keep.any():
-                    continue
-                # A cell of one status shares its trace's hover text; a mixed one has its own.
-                text: str | list[str] = f"{LABELS[code]} 100 %" if alone else [
-                    " · ".join(f"{LABELS[s]} {p:.0f} %" for s, p in zip(STATUS_ORDER, row, strict=True) if p >= 0.5)
-                    for row in percent[keep]]
+            keep = winner == c
+            if keep.any():
                 xyz = centres[keep].astype(np.float32)
                 traces.append({"type": "scatter3d", "mode": "markers", "x": xyz[:, 0], "y": xyz[:, 1], "z": xyz[:, 2],
-                               "name": f"cells mostly {LABELS[code]}", "legendgroup": f"cells {code}",
-                               "showlegend": alone or not ((winner == c) & pure).any(), "hovertext": text,
-                               "hoverinfo": "text", "marker": marker})
+                               "name": f"cells mostly {LABELS[code]}", "customdata": percent[keep].astype(np.float32),
+                               "hovertemplate": template + "<extra></extra>",
+                               "marker": {"size": 3 if code == INSIDE else 4, "color": COLOURS[code],
+                                          "opacity": 0.25 if code == INSIDE else 0.6, "symbol": "square"}})
         n = self.n
         how = (f"{self.boxes:,} boxes aggregated into {len(occupied):,} cells of a {n[0]}×{n[1]}×{n[2]} grid over "
                f"the positions (cells of {' × '.join(f'{s:.3g}' for s in self.size)} m): each cell has the colour of "
