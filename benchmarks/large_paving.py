@@ -115,19 +115,23 @@ def large_paving_section(work: Path, quick: bool) -> list[str]:
     return lines
 
 
+def rewrite_section(path: Path, heading: str, lines: list[str]) -> None:
+    """Replace the section of ``path`` (a Markdown file) that starts at ``heading`` by ``lines``, or
+    append them; print them."""
+    text = path.read_text() if path.is_file() else ""
+    section = "\n".join(lines)
+    pattern = re.compile(re.escape(heading) + r".*?(?=\n## |\Z)", re.S)
+    text = pattern.sub(lambda _: section.rstrip("\n"), text) if pattern.search(text) else text.rstrip("\n") + "\n\n" + section
+    path.write_text(text.rstrip("\n") + "\n")
+    print(section)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="0.2 m / 4° only (a smoke run)")
     parser.add_argument("--out", default=str(ROOT / "docs" / "BENCHMARKS.md"))
     args = parser.parse_args()
-    lines = large_paving_section(ROOT / "target" / "bench-large", args.quick)
-    path = Path(args.out)
-    text = path.read_text() if path.is_file() else ""
-    section = "\n".join(lines)
-    pattern = re.compile(re.escape(HEADING) + r".*?(?=\n## |\Z)", re.S)
-    text = pattern.sub(lambda _: section.rstrip("\n"), text) if pattern.search(text) else text.rstrip("\n") + "\n\n" + section
-    path.write_text(text.rstrip("\n") + "\n")
-    print(section)
+    rewrite_section(Path(args.out), HEADING, large_paving_section(ROOT / "target" / "bench-large", args.quick))
 
 
 if __name__ == "__main__":

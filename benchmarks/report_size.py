@@ -10,7 +10,6 @@ Parquet parts (the report reads them a part at a time).
 from __future__ import annotations
 
 import argparse
-import re
 import shutil
 import statistics
 import subprocess
@@ -20,7 +19,7 @@ from pathlib import Path
 
 import plotly.offline
 
-from .large_paving import job_file, run
+from .large_paving import job_file, rewrite_section, run
 
 ROOT = Path(__file__).resolve().parent.parent
 HEADING = "## A report of a paving of 10⁶ boxes (issue 18)"
@@ -149,15 +148,7 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="0.2 m / 4° (a smoke run)")
     parser.add_argument("--out", default=str(ROOT / "docs" / "BENCHMARKS.md"))
     args = parser.parse_args()
-    lines = report_section(ROOT / "target" / "bench-report", args.quick)
-    path = Path(args.out)
-    text = path.read_text() if path.is_file() else ""
-    section = "\n".join(lines)
-    pattern = re.compile(re.escape(HEADING) + r".*?(?=\n## |\Z)", re.S)
-    text = pattern.sub(lambda _: section.rstrip("\n"), text) if pattern.search(text) else text.rstrip("\n") + "\n\n" + section
-    path.write_text(text.rstrip("\n") + "\n")
-    print(section)
-
+    rewrite_section(Path(args.out), HEADING, report_section(ROOT / "target" / "bench-report", args.quick))
 
 if __name__ == "__main__":
     main()

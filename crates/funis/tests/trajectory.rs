@@ -152,6 +152,8 @@ kind = "sew"
     )
 }
 
+const NO_TRACKING: &str = "tracking_position = 0\ntracking_orientation = 0";
+
 #[test]
 fn a_robot_within_the_tolerances_that_fails_on_the_path_is_a_counterexample_at_a_time() {
     let dir = folder("thesis6");
@@ -172,7 +174,7 @@ fn a_robot_within_the_tolerances_that_fails_on_the_path_is_a_counterexample_at_a
     }
     // Without a tracking error no pose but the commanded one may stand for
     // it, and no float is known to be that one: no counterexample.
-    let exact = run(&parse(&dir, &thesis6_path("")).unwrap());
+    let exact = run(&parse(&dir, &thesis6_path(NO_TRACKING)).unwrap());
     assert_eq!(exact.analysis.verdict, AnalysisVerdict::Undetermined);
     assert!(exact.analysis.counterexample.is_none());
 }
@@ -180,7 +182,7 @@ fn a_robot_within_the_tolerances_that_fails_on_the_path_is_a_counterexample_at_a
 #[test]
 fn job_files_are_refused_with_what_to_fix() {
     let dir = folder("errors");
-    let base = thesis6_path("");
+    let base = thesis6_path(NO_TRACKING);
     let cases = [
         (
             base.replace(
@@ -200,7 +202,7 @@ fn job_files_are_refused_with_what_to_fix() {
             "\"linear\" or \"cubic\"",
         ),
         (
-            base.replace("eps_time = 0.05", "tracking_position = -1"),
+            base.replace("tracking_position = 0", "tracking_position = -1"),
             "≥ 0",
         ),
         (
@@ -208,6 +210,7 @@ fn job_files_are_refused_with_what_to_fix() {
             "eps_time (s)",
         ),
         (base.replace("waypoints", "points"), "unknown key"),
+        (base.replace("tracking_orientation = 0", ""), "missing key `tracking_orientation`"),
     ];
     for (text, expected) in cases {
         let e = parse(&dir, &text).unwrap_err();

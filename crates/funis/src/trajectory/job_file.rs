@@ -140,12 +140,14 @@ pub fn parse_trajectory_job(doc: &Document) -> Result<TrajectoryJob, FileError> 
 }
 
 /// A tracking error's half-widths from `key` (a number for the three axes,
-/// or three numbers; zero if absent), times `scale` (for angles), each the
-/// upper bound of its enclosure.
+/// or three numbers; required: 0 is a choice, with its consequence), times
+/// `scale` (for angles), each the upper bound of its enclosure.
 fn half_widths(t: &Table<'_>, key: &str, scale: Interval) -> Result<[f64; 3], FileError> {
-    let Some(v) = t.get(key) else {
-        return Ok([0.0; 3]);
-    };
+    let v = t.required(
+        key,
+        "the half-width of the box of poses around each commanded one (one number or three; 0 for none, \
+         and then no robot can be proven to fail: no float pose is known to be the commanded one)",
+    )?;
     let read = |item: &Value<'_>| -> Result<f64, FileError> {
         let x = item.as_number()?;
         if x.lo() < 0.0 {
