@@ -210,7 +210,10 @@ fn job_files_are_refused_with_what_to_fix() {
             "eps_time (s)",
         ),
         (base.replace("waypoints", "points"), "unknown key"),
-        (base.replace("tracking_orientation = 0", ""), "missing key `tracking_orientation`"),
+        (
+            base.replace("tracking_orientation = 0", ""),
+            "missing key `tracking_orientation`",
+        ),
     ];
     for (text, expected) in cases {
         let e = parse(&dir, &text).unwrap_err();
