@@ -100,3 +100,14 @@ def test_report_errors_are_clear(tmp_path) -> None:
     assert "not a readable funis result" in p.stderr
     p = run("report", str(tmp_path / "result.json"), "--out", str(tmp_path / "r.txt"), check_code=2)
     assert ".html" in p.stderr
+
+
+def test_a_report_of_a_paving_in_parts_reads_them(tmp_path) -> None:
+    # A paving whose decided boxes went to Parquet parts (issue 17) is read a part at a time.
+    job = funis.Job.from_file("examples/thesis6/sew.toml").with_settings(output_dir=tmp_path, boxes_in_memory=500)
+    result = funis.analyze(job)
+    assert result.parts, "the paving should be in parts"
+    result.save(tmp_path / "result.json", tmp_path / "boxes.npz", robot=job.robot, inputs=job.inputs())
+    page = write_report(tmp_path, tmp_path / "report.html").read_text()
+    total = sum(result.counts[k] for k in ("inside", "outside", "undetermined"))
+    assert f"{total:,} boxes aggregated" in page and f">{result.verdict.upper()}</h2>" in page
