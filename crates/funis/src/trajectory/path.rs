@@ -209,9 +209,12 @@ impl Path {
     #[must_use]
     pub fn enclose(&self, t: Interval) -> Pose {
         let mut out = [Interval::EMPTY; POSE_DIM];
-        for seg in &self.segments {
-            if t.hi() < seg.start.lo() || t.lo() > seg.end.hi() {
-                continue;
+        // The segments are in time order: those `t` meets follow the first
+        // that ends at or after its start.
+        let first = self.segments.partition_point(|seg| seg.end.hi() < t.lo());
+        for seg in &self.segments[first..] {
+            if seg.start.lo() > t.hi() {
+                break;
             }
             let s = ((t - seg.start) / (seg.end - seg.start)).intersect(Interval::new(0.0, 1.0));
             if s.is_empty() {
