@@ -113,9 +113,13 @@ def _analysis(data: dict[str, Any], path: Path, robot: Robot, platform: Any) -> 
     return traces, notes
 
 
-def _trajectory(data: dict[str, Any], robot: Robot, platform: Any) -> tuple[list[dict[str, Any]], list[dict[str, Any]], dict[str, Any]]:
-    """The path coloured by the status of its times, and the platform and cables along it: the
-    moving traces, the frames of the slider and the slider."""
+Traces = list[dict[str, Any]]
+
+
+def _trajectory(data: dict[str, Any], robot: Robot, platform: Any) -> tuple[Traces, Traces, Traces, dict[str, Any]]:
+    """The path coloured by the status of its times and the platform at the witness time; the
+    platform and cables that move along it (at its start), the frames of the slider (their data at
+    each step) and the slider."""
     path = json.dumps(data["inputs"]["workspace"]["path"])
     start, end = data["span"]
     t = np.linspace(start, end, 600)
@@ -149,7 +153,7 @@ def _trajectory(data: dict[str, Any], robot: Robot, platform: Any) -> tuple[list
               "steps": [{"label": f"{s:.2f}", "method": "animate",
                          "args": [[f"{s:.3f}"], {"mode": "immediate", "frame": {"duration": 0, "redraw": True},
                                                   "transition": {"duration": 0}}]} for s in steps_t]}
-    return traces, [*moving, *frames], slider
+    return traces, moving, frames, slider
 
 
 def _design_figure(folder: Path, data: dict[str, Any]) -> tuple[dict[str, Any], str] | None:
@@ -330,10 +334,10 @@ def write_report(result: str | PathLike[str], out: str | PathLike[str], png: str
         traces += more
         notes += extra
     elif kind == "trajectory":
-        path_traces, moving_and_frames, slider = _trajectory(data, robot, platform)
-        traces += path_traces + moving_and_frames[:2]
-        frames = [{"name": f["name"], "data": f["data"], "traces": [len(traces) - 2, len(traces) - 1]}
-                  for f in moving_and_frames[2:]]
+        path_traces, moving, steps, slider = _trajectory(data, robot, platform)
+        traces += path_traces + moving
+        # Each frame replaces the data of the moving traces, the last ones.
+        frames = [{**f, "traces": list(range(len(traces) - len(moving), len(traces)))} for f in steps]
         layout["sliders"] = [slider]
     else:
         traces.append(_workspace_box(data["inputs"]["workspace"]))
