@@ -24,8 +24,8 @@ from .robot import Robot
 
 #: Most cells the decided boxes are aggregated into (a 40³ grid at most).
 MAX_CELLS = 40**3
-#: Most cell memberships computed before the grid is made coarser (boxes wider than a cell
-#: belong to every cell they cover).
+#: Most cell memberships computed at once (a box wider than a cell belongs to every cell it meets;
+#: boxes are added in slices of at most this many memberships).
 MAX_MEMBERSHIPS = 20_000_000
 STATUS_ORDER = (INSIDE, UNDETERMINED, OUTSIDE, PENDING)   # the columns of a cell's shares
 
