@@ -10,7 +10,6 @@ Parquet parts (the report reads them a part at a time).
 from __future__ import annotations
 
 import argparse
-import shutil
 import statistics
 import subprocess
 import sys
@@ -18,69 +17,21 @@ import time
 from pathlib import Path
 
 import plotly.offline
+from funis._browser import CHROMIUM, Browser
 
 from .large_paving import job_file, rewrite_section, run
 
 ROOT = Path(__file__).resolve().parent.parent
 HEADING = "## A report of a paving of 10⁶ boxes (issue 18)"
-CHROMIUM = next((p for p in map(shutil.which, ("chromium", "chromium-browser", "google-chrome")) if p), None)
 
 
 def browse(page: Path) -> tuple[float, float | None, bool]:
-    """Open the page in headless Chromium driven through its DevTools protocol (real time, no
-    virtual clock): the wall time from the navigation to the end of the page's drawing (its
-    ``data-rendered-ms`` set), the drawing time the page measured itself (s), and whether its error
-    box stayed hidden."""
-    import json
-    import tempfile
-
-    from tornado.ioloop import IOLoop
-    from tornado.websocket import websocket_connect
-
-    profile = Path(tempfile.mkdtemp())
-    browser = subprocess.Popen([CHROMIUM, "--headless", "--no-sandbox", "--enable-unsafe-swiftshader",
-                                "--use-angle=swiftshader", "--window-size=1400,1200", "--remote-debugging-port=0",
-                                f"--user-data-dir={profile}", "--host-resolver-rules=MAP * ~NOTFOUND", "about:blank"],
-                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    try:
-        port_file = profile / "DevToolsActivePort"
-        for _ in range(300):
-            if port_file.is_file() and len(port_file.read_text().split()) == 2:
-                break
-            time.sleep(0.05)
-        port = port_file.read_text().split()[0]
-        targets = json.loads(subprocess.run(["curl", "-s", f"http://127.0.0.1:{port}/json/list"], capture_output=True,
-                                            text=True, timeout=30).stdout)
-        url = next(t["webSocketDebuggerUrl"] for t in targets if t["type"] == "page")
-
-        async def drive() -> tuple[float, float | None, bool]:
-            socket = await websocket_connect(url, max_message_size=1 << 30)
-            counter = iter(range(1, 1 << 30))
-
-            async def call(method: str, **params: object) -> dict:
-                k = next(counter)
-                await socket.write_message(json.dumps({"id": k, "method": method, "params": params}))
-                while True:
-                    message = json.loads(await socket.read_message())
-                    if message.get("id") == k:
-                        return message.get("result", {})
-
-            probe = ("[document.body && document.body.dataset.renderedMs, "
-                     "document.getElementById('errors') && document.getElementById('errors').hidden]")
-            t = time.perf_counter()
-            await call("Page.navigate", url=page.as_uri())
-            while time.perf_counter() - t < 120:
-                value = (await call("Runtime.evaluate", expression=probe, returnByValue=True))["result"].get("value")
-                if value and value[0] is not None:
-                    return time.perf_counter() - t, int(value[0]) / 1000, bool(value[1])
-                await __import__("asyncio").sleep(0.05)
-            return time.perf_counter() - t, None, False
-
-        return IOLoop.current().run_sync(drive)
-    finally:
-        browser.kill()
-        browser.wait()
-        shutil.rmtree(profile, ignore_errors=True)
+    """Open the page in a fresh headless Chromium driven through its DevTools protocol (real time,
+    no virtual clock): the wall time from the navigation to the end of the page's drawing, the
+    drawing time the page measured itself (s), and whether it showed no error."""
+    with Browser() as browser:
+        v = browser.visit(page, screenshot=False)
+    return v.wall_s, v.drawn_s, v.errors_hidden and not v.console_errors
 
 
 RUNS = 3
@@ -118,7 +69,8 @@ def report_section(work: Path, quick: bool) -> list[str]:
              f"The crossing-limits case of the sections above at {eps * 1000:.0f} mm / {deg:g}° (nominal geometry), "
              f"`funis analyze` with its decided boxes in Parquet parts (2¹⁸ held in memory), then `funis report` "
              "on its output folder, then the page in headless Chromium (SwiftShader's software WebGL; Debian's "
-             "`chromium`, driven through its DevTools protocol in real time): the wall time from the navigation to "
+             "`chromium`, a 1400 × 1200 viewport, driven through its DevTools protocol in real time): the wall time "
+             "from the navigation to "
              "the end of the drawing, and the drawing time the page measures itself (from its script's start to "
              "the end of `Plotly.newPlot`). "
              "The report aggregates the boxes into at most 40³ cells of the position space and draws the cells "

@@ -5,35 +5,40 @@ canvas with the expected colours, the verdict in the summary."""
 from __future__ import annotations
 
 import re
-import shutil
-import subprocess
+from collections.abc import Iterator
 from pathlib import Path
 
 import funis
 import numpy as np
 import pytest
+from funis._browser import CHROMIUM, Browser
 from funis.plot import COLOURS
 from funis.report import write_report
 
 from .test_cli import run
 
-CHROMIUM = next((p for p in map(shutil.which, ("chromium", "chromium-browser", "google-chrome")) if p), None)
 needs_browser = pytest.mark.skipif(
     CHROMIUM is None, reason="no headless Chromium here: install Debian's `chromium` package (make's set-up does "
                              "where apt-get may run) to run the browser tests")
 
 
+@pytest.fixture(scope="module")
+def browser() -> Iterator[Browser]:
+    with Browser() as b:
+        yield b
+
+
 def _analyse(job_file: Path, out: Path) -> None:
-    """Run an example job of any kind with a small time budget and save its result in ``out``."""
+    """Run an example job of any kind with a small time budget (1 s) and save its result in ``out``."""
     if job_file.parent.name == "synthesis":
-        job = funis.SynthesisJob.from_file(job_file).with_settings(max_time_s=2, output_dir=out)
+        job = funis.SynthesisJob.from_file(job_file).with_settings(max_time_s=1, output_dir=out)
         result = funis.synthesize(job)
         result.save(out / "synthesis.json", out / "design_boxes.npz", inputs=job.inputs())
     elif job_file.parent.name == "trajectory":
-        tj = funis.TrajectoryJob.from_file(job_file).with_settings(max_time_s=2, output_dir=out)
+        tj = funis.TrajectoryJob.from_file(job_file).with_settings(max_time_s=1, output_dir=out)
         funis.check_trajectory(tj).save(out / "trajectory.json", inputs=tj.inputs())
     else:
-        aj = funis.Job.from_file(job_file).with_settings(max_time_s=2, output_dir=out)
+        aj = funis.Job.from_file(job_file).with_settings(max_time_s=1, output_dir=out)
         funis.analyze(aj).save(out / "result.json", out / "boxes.npz", robot=aj.robot, inputs=aj.inputs())
 
 
@@ -49,19 +54,6 @@ def test_every_example_result_has_a_report(tmp_path) -> None:
         assert not re.search(r"<script[^>]+src=|<link[^>]+href=", page), job_file
 
 
-def _browse(page: Path, tmp: Path) -> tuple[str, str, np.ndarray]:
-    """The DOM after the page's scripts ran, the browser's log and a screenshot (RGB array)."""
-    common = [CHROMIUM, "--headless", "--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
-              "--window-size=1400,1200", "--virtual-time-budget=15000", "--enable-logging=stderr", "--v=0",
-              "--host-resolver-rules=MAP * ~NOTFOUND"]
-    dom = subprocess.run([*common, "--dump-dom", page.as_uri()], capture_output=True, text=True, timeout=120)
-    shot = tmp / f"{page.stem}.png"
-    subprocess.run([*common, f"--screenshot={shot}", page.as_uri()], capture_output=True, timeout=120, check=True)
-    import matplotlib.image
-
-    return dom.stdout, dom.stderr, matplotlib.image.imread(shot)[:, :, :3]
-
-
 def _share_near(image: np.ndarray, colour: str, tolerance: float = 0.06) -> float:
     rgb = np.array([int(colour[k:k + 2], 16) / 255 for k in (1, 3, 5)])
     return float(np.mean(np.all(np.abs(image - rgb) < tolerance, axis=-1)))
@@ -70,20 +62,20 @@ def _share_near(image: np.ndarray, colour: str, tolerance: float = 0.06) -> floa
 @needs_browser
 @pytest.mark.parametrize("job", ["examples/trajectory/pillar_close.toml", "examples/obstacle/cables.toml",
                                  "examples/synthesis/planar.toml"])
-def test_a_report_renders_in_a_browser(job: str, tmp_path) -> None:
+def test_a_report_renders_in_a_browser(job: str, browser: Browser, tmp_path) -> None:
     out = tmp_path / "out"
     _analyse(Path(job), out)
     page = write_report(out, tmp_path / "report.html")
-    dom, log, image = _browse(page, tmp_path)
-    console = [line for line in log.splitlines() if "CONSOLE" in line]
-    errors = [line for line in console if re.search(r"Uncaught|Error|error", line) and "willReadFrequently" not in line]
-    assert not errors, errors
-    assert re.search(r'<div id="errors" hidden', dom), "the page reported an error"
-    assert re.search(r'data-rendered-ms="\d+"', dom), "the 3-D view did not finish drawing"
-    verdict = re.search(r'<h2 id="verdict"[^>]*>([^<]+)</h2>', dom)
-    assert verdict, dom[:2000]
+    visit = browser.visit(page)
+    assert not visit.console_errors, visit.console_errors
+    assert visit.errors_hidden, "the page reported an error"
+    assert visit.drawn_s is not None, "the 3-D view did not finish drawing"
     expected = {"pillar_close": "INVALID", "cables": "VALID", "planar": "SOLUTIONS FOUND"}[Path(job).stem]
-    assert verdict.group(1) == expected
+    assert visit.verdict == expected
+    (tmp_path / "screenshot.png").write_bytes(visit.png)
+    import matplotlib.image
+
+    image = matplotlib.image.imread(tmp_path / "screenshot.png")[:, :, :3]
     # The 3-D canvas is drawn: below the summary, the picture is not blank and shows the status colours.
     canvas = image[image.shape[0] // 3:, : int(image.shape[1] * 0.75)]
     assert canvas.std() > 0.05, "blank canvas"
