@@ -19,7 +19,8 @@ def run(*args: str, check_code: int | None = None) -> subprocess.CompletedProces
 def test_help_states_units() -> None:
     p = run("--help", check_code=0)
     assert "units: m, rad" in p.stdout and "exit codes" in p.stdout
-    for command in ("check", "ik", "tensions", "analyze", "pave", "plot", "synthesize", "check-poses"):
+    for command in ("check", "ik", "tensions", "analyze", "pave", "plot", "synthesize", "check-poses", "trajectory",
+                    "report"):
         h = run(command, "--help", check_code=0).stdout
         assert "units" in h
 
