@@ -326,12 +326,13 @@ def plot_trajectory(result: TrajectoryResult, job: TrajectoryJob, out: str | Pat
     import matplotlib.pyplot as plt
     from matplotlib.patches import Patch
 
+    from .trajectory import status_at
+
     b = result.intervals
-    order = np.argsort(b.lo[:, 0])
-    lo, hi, status = b.lo[order, 0], b.hi[order, 0], b.status[order]
+    lo, hi, status = b.lo[:, 0], b.hi[:, 0], b.status
     t = np.linspace(*result.span, 1201)
     poses = job.path_at(t)
-    at = status[np.clip(np.searchsorted(lo, t, side="right") - 1, 0, len(lo) - 1)]
+    at = status_at(lo, status, t)
     fig = plt.figure(figsize=(13, 7), dpi=120)
     grid = fig.add_gridspec(3, 2, height_ratios=(0.35, 1, 1), width_ratios=(1.5, 1))
     strip = fig.add_subplot(grid[0, 0])

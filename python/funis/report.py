@@ -19,11 +19,13 @@ import numpy as np
 
 from . import _core
 from ._files import output_file, write_bytes_atomically
-from .analysis import INSIDE, OUTSIDE, PENDING, UNDETERMINED, load_boxes
+from .analysis import INSIDE, OUTSIDE, PENDING, STATUS_NAMES, UNDETERMINED, load_boxes
 from .errors import InvalidArgumentError, ResultFileError
 from .plot import COLOURS
 from .report_scene import CellGrid, exit_points, meshes, robot_at, scene_layout, wire_boxes
+from .report_text import pose_text
 from .robot import Robot
+from .trajectory import status_at
 
 #: The result files a report is made of, by kind.
 RESULT_FILES = {"analysis": "result.json", "trajectory": "trajectory.json", "synthesis": "synthesis.json"}
@@ -68,11 +70,6 @@ def _robot(data: dict[str, Any], folder: Path) -> Robot:
     if "variables" in data["inputs"] and solution.is_file():
         return Robot.from_file(solution)
     return Robot(_core.robot_from_json(json.dumps(data["inputs"]["robot"])))
-
-
-def _pose_text(pose: list[float]) -> str:
-    return (f"({', '.join(f'{v:.4g}' for v in pose[:3])}) m, roll–pitch–yaw "
-            f"({', '.join(f'{math.degrees(a):.3g}' for a in pose[3:6])})°")
 
 
 def _centre(region: list[list[float]]) -> list[float]:
@@ -124,10 +121,9 @@ def _trajectory(data: dict[str, Any], robot: Robot, platform: Any) -> tuple[Trac
     start, end = data["span"]
     t = np.linspace(start, end, 600)
     samples = _core.path_poses(path, t.tolist())
-    rows = sorted(data["intervals"])
-    starts = np.array([r[0] for r in rows])
-    codes = {"inside": INSIDE, "outside": OUTSIDE, "undetermined": UNDETERMINED, "pending": PENDING}
-    at = np.array([codes[rows[i][2]] for i in np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(rows) - 1)])
+    codes = {name: code for code, name in STATUS_NAMES.items()}
+    rows = data["intervals"]
+    at = status_at(np.array([r[0] for r in rows]), np.array([codes[r[2]] for r in rows]), t)
     traces = []
     for code, name in ((INSIDE, "inside"), (UNDETERMINED, "undetermined"), (OUTSIDE, "outside"), (PENDING, "pending")):
         keep = at == code
@@ -256,7 +252,7 @@ def _summary_html(kind: str, data: dict[str, Any], notes: list[str], folder: Pat
         if ce:
             at = f"at t = {ce['time']:.6g} s, " if kind == "trajectory" else ""
             rows.append(("counterexample", f"a robot within the tolerances fails {ce['constraint']} {at}at the pose "
-                                           f"{_pose_text(ce['pose'])}" + (f": {ce['culprit']}" if ce.get("culprit") else "")))
+                                           f"{pose_text(ce['pose'])}" + (f": {ce['culprit']}" if ce.get("culprit") else "")))
     rows += [("constraints", ", ".join(data.get("constraints", []))), ("run", f"{data['status'].replace('_', ' ')}, "
                                                                             f"{data['time_s']:.3g} s")]
     rows += [("note", n) for n in notes]

@@ -16,6 +16,12 @@ MARGIN_WHAT = {"cable_length": "chord lengths from their limits",
 
 
 
+def pose_text(pose: list[float]) -> str:
+    """A pose (m, rad) in words: positions in m, angles in degrees."""
+    return (f"x,y,z = {', '.join(f'{v:.4g}' for v in pose[:3])} m; roll,pitch,yaw = "
+            f"{', '.join(f'{math.degrees(a):.3g}' for a in pose[3:6])}°")
+
+
 def report_counterexample(ce: dict[str, Any], robot: Robot | None, console: Console) -> None:
     """The counterexample robot and pose, and how far its parameters lie from the nominal robot's."""
     pose = ce["pose"]

@@ -121,6 +121,14 @@ class TrajectoryJob:
         return _core.evaluate_trajectory_poses(self._native, _poses_array(poses), threads)
 
 
+def status_at(lo: np.ndarray, status: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """The status of the time interval that holds each of ``times``, of intervals given by their
+    starts ``lo`` (s) and status codes, in any order (for pictures)."""
+    order = np.argsort(lo)
+    starts = np.asarray(lo)[order]
+    return np.asarray(status)[order][np.clip(np.searchsorted(starts, times, side="right") - 1, 0, len(starts) - 1)]
+
+
 def _spans(lo: np.ndarray, hi: np.ndarray) -> list[list[float]]:
     """Time intervals joined where they touch, in time order."""
     out: list[list[float]] = []

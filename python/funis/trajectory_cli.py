@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 from pathlib import Path
 from typing import Any
 
@@ -12,13 +11,8 @@ from rich.console import Console
 from ._arguments import count, seconds, threads
 from ._files import json_text, output_lock
 from .progress import progress_bar
-from .report_text import report_counterexample
+from .report_text import pose_text, report_counterexample
 from .trajectory import OUTSIDE, UNDETERMINED, TrajectoryJob, TrajectoryResult, check_trajectory
-
-
-def _pose_text(pose: list[float]) -> str:
-    return (f"x,y,z = {', '.join(f'{v:.4g}' for v in pose[:3])} m; roll,pitch,yaw = "
-            f"{', '.join(f'{math.degrees(a):.3g}' for a in pose[3:])}°")
 
 
 def _times(spans: list[list[float]], shown: int = 4) -> str:
@@ -41,7 +35,7 @@ def _report(result: TrajectoryResult, job: TrajectoryJob, files: list[Path], con
         culprit = f": {w['culprit']}" if w["culprit"] else ""
         console.print(f"  [red]fails {w['constraint']}[/red]{culprit} during [{w['time'][0]:.4g}, "
                       f"{w['time'][1]:.4g}] s, at every pose within the tracking error, for every robot within "
-                      f"the tolerances (commanded pose there: {_pose_text(w['pose'])})")
+                      f"the tolerances (commanded pose there: {pose_text(w['pose'])})")
     if failing:
         console.print(f"  proven failing: {_times(failing)}")
     if open_:
