@@ -45,27 +45,6 @@ struct Sheath {
 }
 
 impl Sheath {
-    /// Upper bound of `max n·x` over the sheath: over each box, at its
-    /// corner on `n`'s side.
-    fn support(&self, n: [f64; 3]) -> f64 {
-        let n_i = IVec3::point(n);
-        let top = |v: &IVec3| {
-            let corner = [0, 1, 2].map(|k| if n[k] >= 0.0 { v[k].hi() } else { v[k].lo() });
-            if corner.iter().all(|x| x.is_finite()) {
-                dot_of_points(corner, n).hi()
-            } else {
-                v.dot(&n_i).hi()
-            }
-        };
-        let top = top(&self.a).max(top(&self.b));
-        (Interval::point(top) + Interval::point(self.radius) * n_i.norm_squared().sqrt()).hi()
-    }
-
-    /// Lower bound of `min n·x` over the sheath.
-    fn floor(&self, n: [f64; 3]) -> f64 {
-        -self.support([-n[0], -n[1], -n[2]])
-    }
-
     fn aabb(&self) -> Aabb {
         let lo = [0, 1, 2].map(|k| (self.a[k].lo().min(self.b[k].lo()) - self.radius).next_down());
         let hi = [0, 1, 2].map(|k| (self.a[k].hi().max(self.b[k].hi()) + self.radius).next_up());
@@ -79,62 +58,78 @@ impl Sheath {
         [0, 1, 2].map(|k| self.b[k].mid() - self.a[k].mid())
     }
 
+    /// The sheath's projection on `n`, computed once for the many sets
+    /// tested along it: within its boxes' extents grown by `r·‖n‖` (its
+    /// support function), `‖n‖` enclosed.
+    fn axis(&self, n: [f64; 3]) -> Axis {
+        let norm = if UNIT.contains(&n) {
+            Interval::ONE
+        } else {
+            IVec3::point(n).norm_squared().sqrt()
+        };
+        let thickness = Interval::point(self.radius) * norm;
+        let (a, b) = (self.a.extent(n), self.b.extent(n));
+        Axis {
+            n,
+            floor: (Interval::point(a.0.min(b.0)) - thickness).lo(),
+            support: (Interval::point(a.1.max(b.1)) + thickness).hi(),
+            norm,
+        }
+    }
+
+    /// The axes x, y, z, d × x, d × y, d × z (the faces of a box and of the
+    /// hull's sides, `d` the chord at the box's centre), shared by every
+    /// tree node and facet a query tests.
+    fn fixed_axes(&self) -> [Axis; 6] {
+        let d = self.direction();
+        std::array::from_fn(|k| self.axis(fixed_direction(d, k)))
+    }
+
     /// A lower bound of the distance from the sheath to the hull of the
     /// float points `points`, proven by their projections on `n` (negative
     /// or −∞ when `n` does not separate them).
-    fn gap(&self, points: &[[f64; 3]], n: [f64; 3]) -> f64 {
-        if n == [0.0; 3] {
-            return f64::NEG_INFINITY;
-        }
-        let n_i = IVec3::point(n);
-        let (lo, hi) = points
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-                let x = dot_of_points(*p, n);
-                (lo.min(x.lo()), hi.max(x.hi()))
-            });
-        let beyond = Interval::point(lo) - Interval::point(self.support(n));
-        let before = Interval::point(self.floor(n)) - Interval::point(hi);
-        let gap = Interval::point(beyond.lo().max(before.lo()));
-        if gap.lo() > 0.0 {
-            (gap / n_i.norm_squared().sqrt()).lo()
-        } else {
-            gap.lo()
-        }
+    fn gap<P: Extent + ?Sized>(&self, points: &P, n: [f64; 3]) -> f64 {
+        gap_along(&self.axis(n), points)
     }
 
     /// Whether the float points `points` all lie strictly beyond the sheath
     /// along one of `axes`.
-    fn separated_from(&self, points: &[[f64; 3]], axes: &[[f64; 3]]) -> bool {
+    fn separated_from<P: Extent + ?Sized>(&self, points: &P, axes: &[[f64; 3]]) -> bool {
         axes.iter().any(|&n| self.gap(points, n) > 0.0)
     }
 
-    /// The fixed axes of the module documentation for a triangle (all but
-    /// the closest points' direction).
-    fn facet_axes(&self, t: [[f64; 3]; 3]) -> [[f64; 3]; 19] {
+    /// The same along axes whose projections are computed.
+    fn separated_along<P: Extent + ?Sized>(points: &P, axes: &[Axis]) -> bool {
+        axes.iter().any(|axis| gap_along(axis, points) > 0.0)
+    }
+
+    /// The axes of the module documentation that depend on a triangle: its
+    /// normal, `d × e_k` and `x × e_k`, `y × e_k`, `z × e_k` (with the
+    /// [`Sheath::fixed_axes`], all but the closest points' direction).
+    fn facet_axes(&self, t: [[f64; 3]; 3]) -> [[f64; 3]; 13] {
         let sub = |p: [f64; 3], q: [f64; 3]| [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
         let edges = [sub(t[1], t[0]), sub(t[2], t[1]), sub(t[0], t[2])];
         let d = self.direction();
-        // No allocation: the 19 axes in a fixed array.
-        let mut axes = [[0.0; 3]; 19];
+        // No allocation: the 13 axes in a fixed array.
+        let mut axes = [[0.0; 3]; 13];
         axes[0] = cross(edges[0], edges[1]);
-        for (k, u) in UNIT.iter().enumerate() {
-            axes[1 + k] = *u;
-            axes[4 + k] = cross(d, *u);
-        }
         for (j, e) in edges.iter().enumerate() {
-            axes[7 + 4 * j] = cross(d, *e);
+            axes[1 + 4 * j] = cross(d, *e);
             for (k, u) in UNIT.iter().enumerate() {
-                axes[8 + 4 * j + k] = cross(*u, *e);
+                axes[2 + 4 * j + k] = cross(*u, *e);
             }
         }
         axes
     }
 
     /// Whether the triangle is separated from the sheath (SAT over the axes
-    /// of the module documentation).
-    fn separated_from_facet(&self, t: [[f64; 3]; 3]) -> bool {
-        if self.separated_from(&t, &self.facet_axes(t)) {
+    /// of the module documentation; `fixed` the [`Sheath::fixed_axes`]).
+    fn separated_from_facet(&self, t: [[f64; 3]; 3], fixed: &[Axis; 6]) -> bool {
+        let axes = self.facet_axes(t);
+        if self.separated_from(&t, &axes[..1])
+            || Self::separated_along(&t, fixed)
+            || self.separated_from(&t, &axes[1..])
+        {
             return true;
         }
         let chord = self.chord_directions(t);
@@ -144,13 +139,16 @@ impl Sheath {
 
     /// A lower bound of the distance from the sheath to the triangle: the
     /// best of the axes of [`Sheath::separated_from_facet`].
-    fn facet_clearance(&self, t: [[f64; 3]; 3]) -> f64 {
+    fn facet_clearance(&self, t: [[f64; 3]; 3], fixed: &[Axis; 6]) -> f64 {
         let chord = self.chord_directions(t);
         let best = self
             .facet_axes(t)
             .iter()
             .chain(&chord)
             .fold(f64::NEG_INFINITY, |best, &n| best.max(self.gap(&t, n)));
+        let best = fixed
+            .iter()
+            .fold(best, |best, axis| best.max(gap_along(axis, &t)));
         if self.may_separate(&chord) {
             best.max(self.gap(&t, self.closest_direction(t)))
         } else {
@@ -231,63 +229,58 @@ impl Sheath {
         })
     }
 
-    /// The corners of a float box and the axes x, y, z, d × x, d × y,
-    /// d × z (the faces of the box and of the hull's sides).
-    fn box_axes(&self, b: &Aabb) -> ([[f64; 3]; 8], [[f64; 3]; 6]) {
-        let corners: [[f64; 3]; 8] = std::array::from_fn(|k| {
-            [0, 1, 2].map(|i| {
-                if k >> i & 1 == 1 {
-                    b.maxs[i]
-                } else {
-                    b.mins[i]
-                }
-            })
-        });
-        let d = self.direction();
-        let mut axes = [[0.0; 3]; 6];
-        for (k, u) in UNIT.iter().enumerate() {
-            axes[k] = *u;
-            axes[3 + k] = cross(d, *u);
-        }
-        (corners, axes)
-    }
-
     /// Whether the float box is separated from the sheath along one of
-    /// [`Sheath::box_axes`]
-    /// (then GJK's direction: a node it separates prunes all its facets at
-    /// once, where each facet would need GJK of its own).
-    fn separated_from_box(&self, b: &Aabb) -> bool {
-        let (corners, axes) = self.box_axes(b);
-        self.separated_from(&corners, &axes)
-            || self.separated_from(&corners, &[self.box_direction(b)])
+    /// `axes` (of [`Sheath::fixed_axes`]), then GJK's direction: a node it
+    /// separates prunes all its facets at once, where each facet would need
+    /// GJK of its own.
+    fn separated_from_box(&self, b: &Aabb, axes: &[Axis]) -> bool {
+        let boxed = float_box(b);
+        Self::separated_along(&boxed, axes) || self.separated_from(&boxed, &[self.box_direction(b)])
     }
 
-    /// A lower bound (≥ 0) of the distance from the sheath to the float box.
-    fn box_clearance(&self, b: &Aabb) -> f64 {
-        let (corners, axes) = self.box_axes(b);
-        axes.iter()
-            .chain(&[self.box_direction(b)])
-            .fold(0.0, |best: f64, &n| best.max(self.gap(&corners, n)))
+    /// A lower bound (≥ 0) of the distance from the sheath to the float box
+    /// (`fixed` the [`Sheath::fixed_axes`]).
+    fn box_clearance(&self, b: &Aabb, fixed: &[Axis; 6]) -> f64 {
+        let boxed = float_box(b);
+        fixed
+            .iter()
+            .fold(self.gap(&boxed, self.box_direction(b)).max(0.0), |best, axis| {
+                best.max(gap_along(axis, &boxed))
+            })
     }
 
     /// The facets of `mesh` whose grown boxes the tree cannot separate from
     /// the sheath (each tree node is tested as a box, so a long, thin sheath
     /// does not keep every facet of its bounding box).
-    fn near_facets<'a>(&'a self, mesh: &'a Mesh) -> impl Iterator<Item = usize> + 'a {
+    /// (`fixed` the [`Sheath::fixed_axes`]; the box test covers x, y, z).
+    fn near_facets<'a>(
+        &'a self,
+        mesh: &'a Mesh,
+        fixed: &'a FixedAxes,
+    ) -> impl Iterator<Item = usize> + 'a {
         let bounds = self.aabb();
         mesh.tree()
             .leaves(move |node| {
                 let b = node.aabb();
                 (0..3).all(|i| b.mins[i] <= bounds.maxs[i] && bounds.mins[i] <= b.maxs[i])
-                    && !self.separated_from_box(&b)
+                    && !self.separated_from_box(&b, &self.fixed(fixed)[3..])
             })
             .map(|k| k as usize)
     }
 
+    /// The [`Sheath::fixed_axes`], computed the first time a node or facet
+    /// needs them (a far mesh never does).
+    fn fixed<'a>(&self, cell: &'a FixedAxes) -> &'a [Axis; 6] {
+        cell.get_or_init(|| self.fixed_axes())
+    }
+
     /// Whether no grown facet of `mesh` meets the sheath.
     fn clear_of_surface(&self, mesh: &Mesh) -> bool {
-        self.near_facets(mesh)
-            .all(|k| self.separated_from_facet(mesh.facet(k)))
+        let fixed = FixedAxes::new();
+        let clear = self
+            .near_facets(mesh, &fixed)
+            .all(|k| self.separated_from_facet(mesh.facet(k), self.fixed(&fixed)));
+        clear
     }
 
     /// A lower bound of the distance from the sheath to the surface of
@@ -295,18 +288,95 @@ impl Sheath {
     /// a node whose box is proven farther than the nearest facet found so
     /// far holds no nearer facet.
     fn clearance(&self, mesh: &Mesh) -> f64 {
+        let fixed = self.fixed_axes();
         mesh.tree()
             .find_best(
                 f64::INFINITY,
-                |node, _| self.box_clearance(&node.aabb()),
-                |k, _| Some(self.facet_clearance(mesh.facet(k as usize))),
+                |node, _| self.box_clearance(&node.aabb(), &fixed),
+                |k, _| Some(self.facet_clearance(mesh.facet(k as usize), &fixed)),
             )
             .map_or(f64::INFINITY, |(_, c)| c)
     }
 }
 
+/// A direction `n` with the sheath's projections on it, `floor ≤ n·x ≤
+/// support` over the sheath, and `‖n‖` enclosed ([`Sheath::axis`]).
+struct Axis {
+    n: [f64; 3],
+    floor: f64,
+    support: f64,
+    norm: Interval,
+}
+
+/// The `k`-th of the [`Sheath::fixed_axes`] for the chord `d`.
+fn fixed_direction(d: [f64; 3], k: usize) -> [f64; 3] {
+    if k < 3 {
+        UNIT[k]
+    } else {
+        cross(d, UNIT[k - 3])
+    }
+}
+
+/// The [`Sheath::fixed_axes`] once computed.
+type FixedAxes = std::cell::OnceCell<[Axis; 6]>;
+
+/// A lower bound of the distance between the sheath of `axis` and the hull
+/// of `points`, proven by their projections on the axis (negative or −∞
+/// when it does not separate them).
+fn gap_along<P: Extent + ?Sized>(axis: &Axis, points: &P) -> f64 {
+    if axis.n == [0.0; 3] {
+        return f64::NEG_INFINITY;
+    }
+    let (lo, hi) = points.extent(axis.n);
+    let beyond = Interval::point(lo) - Interval::point(axis.support);
+    let before = Interval::point(axis.floor) - Interval::point(hi);
+    let gap = Interval::point(beyond.lo().max(before.lo()));
+    if gap.lo() > 0.0 {
+        (gap / axis.norm).lo()
+    } else {
+        gap.lo()
+    }
+}
+
+/// A float box as intervals.
+fn float_box(b: &Aabb) -> IVec3 {
+    IVec3([0, 1, 2].map(|i| Interval::new(b.mins[i], b.maxs[i])))
+}
+
 /// The coordinate axes.
 const UNIT: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+/// Sets whose projections on a float direction are bounded: `(lo, hi)` with
+/// `lo ≤ n·x ≤ hi` for every point `x` of the set, rounding included.
+trait Extent {
+    fn extent(&self, n: [f64; 3]) -> (f64, f64);
+}
+
+/// The hull of float points: their projections' range.
+impl<const N: usize> Extent for [[f64; 3]; N] {
+    fn extent(&self, n: [f64; 3]) -> (f64, f64) {
+        self.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                let x = dot_of_points(*p, n);
+                (lo.min(x.lo()), hi.max(x.hi()))
+            })
+    }
+}
+
+/// A box: its corners on each side of `n` (two dot products, where its
+/// eight corners would take eight).
+impl Extent for IVec3 {
+    fn extent(&self, n: [f64; 3]) -> (f64, f64) {
+        let low = [0, 1, 2].map(|k| if n[k] >= 0.0 { self[k].lo() } else { self[k].hi() });
+        let high = [0, 1, 2].map(|k| if n[k] >= 0.0 { self[k].hi() } else { self[k].lo() });
+        if low.iter().chain(&high).all(|x| x.is_finite()) {
+            (dot_of_points(low, n).lo(), dot_of_points(high, n).hi())
+        } else {
+            let x = self.dot(&IVec3::point(n));
+            (x.lo(), x.hi())
+        }
+    }
+}
 
 /// The hull of two float boxes (their `(lo, hi)` per axis), for GJK.
 struct Hull {
@@ -369,7 +439,7 @@ pub(crate) fn beyond_bounds(v: &IVec3, reach: f64, mesh: &Mesh) -> bool {
 /// Whether the sheath of radius `radius` (m) plus the mesh's margin around
 /// the segments from `a` to `b` is separated from the bounding box of
 /// `mesh` (its tree's root) along one of the box's faces or the sheath's
-/// sides ([`Sheath::box_axes`]; no GJK): then the cable is clear of the
+/// sides ([`Sheath::fixed_axes`]; no GJK): then the cable is clear of the
 /// surface and outside the obstacle, as for [`beyond_bounds`], which it
 /// refines where a diagonal cable's box holds the obstacle's.
 pub(crate) fn beyond_root(a: &IVec3, b: &IVec3, radius: f64, mesh: &Mesh) -> bool {
@@ -378,8 +448,8 @@ pub(crate) fn beyond_root(a: &IVec3, b: &IVec3, radius: f64, mesh: &Mesh) -> boo
         b: *b,
         radius: radius + mesh.margin,
     };
-    let (corners, axes) = sheath.box_axes(&mesh.tree().root_aabb());
-    sheath.separated_from(&corners, &axes)
+    let (root, d) = (float_box(&mesh.tree().root_aabb()), sheath.direction());
+    (0..6).any(|k| gap_along(&sheath.axis(fixed_direction(d, k)), &root) > 0.0)
 }
 
 /// Whether the box lies inside the obstacle beyond its margin.
@@ -433,8 +503,9 @@ pub(crate) fn box_meets(v: &IVec3, mesh: &Mesh) -> Option<bool> {
         b: shrunk,
         radius: 0.0,
     };
+    let fixed = FixedAxes::new();
     let vertex_inside = core
-        .near_facets(mesh)
+        .near_facets(mesh, &fixed)
         .any(|k| mesh.facet(k).iter().any(|p| shrunk.contains(*p)));
     vertex_inside.then_some(true)
 }
@@ -451,8 +522,9 @@ fn crosses(a: &IVec3, b: &IVec3, mesh: &Mesh) -> bool {
         b: IVec3::point(q),
         radius: 0.0,
     };
+    let fixed = FixedAxes::new();
     let mut hits: Vec<f64> = centre
-        .near_facets(mesh)
+        .near_facets(mesh, &fixed)
         .filter_map(|k| segment_triangle(p, q, mesh.facet(k)))
         .collect();
     hits.sort_by(f64::total_cmp);

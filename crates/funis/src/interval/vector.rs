@@ -70,6 +70,7 @@ impl IVec3 {
 /// and of `m`), plus `2⁻¹⁰⁶⁰` for products that underflow; the bounds are
 /// then rounded outward. Where something overflows (or is NaN), the interval
 /// product.
+#[inline]
 #[must_use]
 pub fn dot_of_points(p: [f64; 3], n: [f64; 3]) -> Interval {
     const FOUR_U: f64 = 2.0 * f64::EPSILON; // 2⁻⁵¹
