@@ -1,9 +1,15 @@
 """The interference section of docs/BENCHMARKS.md: criterion's timings of the collision tests
-side by side with the thesis's tables 4.3–4.8 and with coal."""
+side by side with the thesis's tables 4.3–4.8 and with coal; and the table of every criterion bench.
+
+``python -m benchmarks.collision_tables`` rewrites these two sections of docs/BENCHMARKS.md alone,
+from the results of the last `cargo bench -p funis` (run it first); ``benchmarks.run`` includes them.
+"""
 
 from __future__ import annotations
 
+import argparse
 import json
+from datetime import datetime, timezone
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -163,7 +169,7 @@ def collision_section(crit: dict[str, float]) -> list[str]:
             ns = crit.get(f"collision_platform_obstacle_{domain}_{where}_3375")
             if ns is None:
                 continue
-            lines.append(f"| {domain} boxes, obstacle {where} | {ns / 3375 / 1e3:.1f} µs | "
+            lines.append(f"| {domain} boxes, obstacle {where} | {_time(ns / 3375 / 1e3)} | "
                          f"{100 * decisive[f'{domain}_{where}']:.1f} % |")
     lines += ["", "Cable/obstacle (straight cables of 2 mm radius, every tolerance of the thesis's robot: exit "
               "points in 50 mm cubes, attachment points in 25 mm cubes) on the thesis's 6-cable robot, the same "
@@ -177,7 +183,7 @@ def collision_section(crit: dict[str, float]) -> list[str]:
             key = f"cable_{domain}_{where}"
             if ns is None or key not in decisive:
                 continue
-            lines.append(f"| {domain} boxes, obstacle {where} | {ns / 3375 / 1e3:.1f} µs | "
+            lines.append(f"| {domain} boxes, obstacle {where} | {_time(ns / 3375 / 1e3)} | "
                          f"{100 * decisive[key]:.1f} % |")
     for test, text, what in [
         ("cable_cable", "Cable/cable (thesis 4.5; the 15 pairs of the thesis's robot, 2 mm cable radius, every "
@@ -192,7 +198,7 @@ def collision_section(crit: dict[str, float]) -> list[str]:
             ns = crit.get(f"collision_{test}_{domain}_3375")
             key = f"{test}_{domain}"
             if ns is not None and key in decisive:
-                lines.append(f"| {domain} boxes | {ns / 3375 / 1e3:.1f} µs | {100 * decisive[key]:.1f} % |")
+                lines.append(f"| {domain} boxes | {_time(ns / 3375 / 1e3)} | {100 * decisive[key]:.1f} % |")
     lines += build_table(crit)
     lines += thesis_tables(crit, decisive)
     lines += contraction_table(decisive)
@@ -224,3 +230,43 @@ def collision_section(crit: dict[str, float]) -> list[str]:
     lines += ["", "No pose is proven colliding where coal finds the meshes apart: "
               f"{sum(r['wrong_colliding'] for r in rows)} over every pair."]
     return lines + [""]
+
+
+#: Items per iteration of the benches timed in loops (the others: one item).
+PER_ITEM = {"interval_op/add": 2046, "interval_op/mul": 1023, "interval_op/sqr": 1024, "interval_op/sin": 1024,
+            "catenary_forward_1000": 1000, "catenary_inverse_1000": 1000,
+            "wcw_grid_ipanema2_zero_orientation_451": 451, "wcw_grid_ipanema2_caspr_orientation_451": 451,
+            "rotation_box_rotate_6_points": 6, "rotation_box_rotate_natural_6_points": 6}
+
+
+def criterion_section(crit: dict[str, float]) -> list[str]:
+    """Every criterion bench's mean time, and per item where a bench times many (the collision
+    benches: per pose box of their 3 375)."""
+    if not crit:
+        return []
+    lines = ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",
+             "| bench | mean time | per item |", "|---|---|---|"]
+    for name, ns in sorted(crit.items()):
+        n = PER_ITEM.get(name, 3375 if name.endswith("_3375") else None)
+        item = "" if not n else f"{ns / n:.1f} ns each" if ns / n < 1e3 else f"{_time(ns / n / 1e3)} each"
+        shown = f"{ns / 1e6:.2f} ms" if ns > 1e6 else f"{ns / 1e3:.2f} µs"
+        lines.append(f"| `{name}` | {shown} | {item} |")
+    return lines + ["", "Interval operations are measured in loops that also take hulls or sums of the results "
+                    "(the per-operation figure includes that work)."]
+
+
+def main() -> None:
+    from .large_paving import rewrite_section
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--out", default=str(ROOT / "docs" / "BENCHMARKS.md"))
+    args = parser.parse_args()
+    crit = criterion_results()
+    when = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    alone = ["", f"*Regenerated alone on {when} (`python -m benchmarks.collision_tables`), with the criterion "
+             "table; the other sections are from the date at the top.*", ""]
+    rewrite_section(Path(args.out), "## Interference (issue 5", collision_section(crit) + alone)
+    rewrite_section(Path(args.out), "## Criterion micro-benchmarks", criterion_section(crit) + alone)
+
+
+if __name__ == "__main__":
+    main()

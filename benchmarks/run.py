@@ -33,7 +33,7 @@ from pathlib import Path
 
 import funis
 
-from .collision_tables import collision_section, criterion_results
+from .collision_tables import collision_section, criterion_results, criterion_section
 from .distributed_bench import distributed_benchmark
 from .gw_codac import codac_gw, in_child, random_robots_section
 from .large_paving import large_paving_section
@@ -512,21 +512,7 @@ def main() -> None:
     lines += distributed
     lines += large
     lines += report
-    if crit:
-        lines += ["## Criterion micro-benchmarks (`cargo bench -p funis`)", "",
-                  "| bench | mean time | per item |", "|---|---|---|"]
-        per_item = {"interval_op/add": 2046, "interval_op/mul": 1023, "interval_op/sqr": 1024, "interval_op/sin": 1024,
-                    "catenary_forward_1000": 1000, "catenary_inverse_1000": 1000,
-                    "wcw_grid_ipanema2_zero_orientation_451": 451, "wcw_grid_ipanema2_caspr_orientation_451": 451,
-                    "rotation_box_rotate_6_points": 6, "rotation_box_rotate_natural_6_points": 6,
-                    **{f"collision_platform_obstacle_{d}_{w}_3375": 3375 for d in ("small", "large") for w in ("far", "near")}}
-        for name, ns in sorted(crit.items()):
-            n = per_item.get(name)
-            item = f"{ns / n:.1f} ns each" if n else ""
-            shown = f"{ns / 1e6:.2f} ms" if ns > 1e6 else f"{ns / 1e3:.2f} µs"
-            lines.append(f"| `{name}` | {shown} | {item} |")
-        lines += ["", "Interval operations are measured in loops that also take hulls or sums of the results "
-                  "(the per-operation figure includes that work)."]
+    lines += criterion_section(crit)
     lines.append("")
     Path(args.out).write_text("\n".join(lines))
     print(f"wrote {args.out}", file=sys.stderr)
