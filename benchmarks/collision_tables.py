@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import argparse
 import json
-from datetime import datetime, timezone
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -261,12 +260,9 @@ def main() -> None:
     parser.add_argument("--out", default=str(ROOT / "docs" / "BENCHMARKS.md"))
     args = parser.parse_args()
     crit = criterion_results()
-    when = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    alone = ["", f"*Regenerated alone on {when} (`python -m benchmarks.collision_tables`), with the criterion "
-             "table; the other sections are from the date at the top.*", ""]
-    rewrite_section(Path(args.out), "## Interference (issue 5", collision_section(crit) + alone)
-    rewrite_section(Path(args.out), "## Criterion micro-benchmarks", criterion_section(crit) + alone)
-
+    command = "python -m benchmarks.collision_tables"
+    rewrite_section(Path(args.out), "## Interference (issue 5", collision_section(crit), command)
+    rewrite_section(Path(args.out), "## Criterion micro-benchmarks", criterion_section(crit), command)
 
 if __name__ == "__main__":
     main()

@@ -20,6 +20,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from datetime import datetime, timezone
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -115,9 +116,15 @@ def large_paving_section(work: Path, quick: bool) -> list[str]:
     return lines
 
 
-def rewrite_section(path: Path, heading: str, lines: list[str]) -> None:
+def rewrite_section(path: Path, heading: str, lines: list[str], command: str) -> None:
     """Replace the section of ``path`` (a Markdown file) that starts at ``heading`` by ``lines``, or
-    append them; print them."""
+    append them, marked as regenerated alone by ``command`` (its date is not the file's); print
+    them."""
+    when = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    while lines and not lines[-1]:
+        lines = lines[:-1]
+    lines = [*lines, "", f"*Regenerated alone on {when} (`{command}`); the other sections are from the date at "
+             "the top.*", ""]
     text = path.read_text() if path.is_file() else ""
     section = "\n".join(lines)
     pattern = re.compile(re.escape(heading) + r".*?(?=\n## |\Z)", re.S)
@@ -131,7 +138,8 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="0.2 m / 4° only (a smoke run)")
     parser.add_argument("--out", default=str(ROOT / "docs" / "BENCHMARKS.md"))
     args = parser.parse_args()
-    rewrite_section(Path(args.out), HEADING, large_paving_section(ROOT / "target" / "bench-large", args.quick))
+    rewrite_section(Path(args.out), HEADING, large_paving_section(ROOT / "target" / "bench-large", args.quick),
+                    "python -m benchmarks.large_paving")
 
 
 if __name__ == "__main__":

@@ -100,7 +100,8 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="0.2 m / 4° (a smoke run)")
     parser.add_argument("--out", default=str(ROOT / "docs" / "BENCHMARKS.md"))
     args = parser.parse_args()
-    rewrite_section(Path(args.out), HEADING, report_section(ROOT / "target" / "bench-report", args.quick))
+    rewrite_section(Path(args.out), HEADING, report_section(ROOT / "target" / "bench-report", args.quick),
+                    "python -m benchmarks.report_size")
 
 if __name__ == "__main__":
     main()

@@ -242,11 +242,10 @@ impl Sheath {
     /// (`fixed` the [`Sheath::fixed_axes`]).
     fn box_clearance(&self, b: &Aabb, fixed: &[Axis; 6]) -> f64 {
         let boxed = float_box(b);
-        fixed
-            .iter()
-            .fold(self.gap(&boxed, self.box_direction(b)).max(0.0), |best, axis| {
-                best.max(gap_along(axis, &boxed))
-            })
+        fixed.iter().fold(
+            self.gap(&boxed, self.box_direction(b)).max(0.0),
+            |best, axis| best.max(gap_along(axis, &boxed)),
+        )
     }
 
     /// The facets of `mesh` whose grown boxes the tree cannot separate from
@@ -338,9 +337,10 @@ fn gap_along<P: Extent + ?Sized>(axis: &Axis, points: &P) -> f64 {
     }
 }
 
-/// A float box as intervals.
+/// A float box as intervals (an invalid one, as parry marks empty nodes,
+/// as the whole space: nothing is then separated from it).
 fn float_box(b: &Aabb) -> IVec3 {
-    IVec3([0, 1, 2].map(|i| Interval::new(b.mins[i], b.maxs[i])))
+    IVec3([0, 1, 2].map(|i| Interval::try_new(b.mins[i], b.maxs[i]).unwrap_or(Interval::ENTIRE)))
 }
 
 /// The coordinate axes.
@@ -367,8 +367,20 @@ impl<const N: usize> Extent for [[f64; 3]; N] {
 /// eight corners would take eight).
 impl Extent for IVec3 {
     fn extent(&self, n: [f64; 3]) -> (f64, f64) {
-        let low = [0, 1, 2].map(|k| if n[k] >= 0.0 { self[k].lo() } else { self[k].hi() });
-        let high = [0, 1, 2].map(|k| if n[k] >= 0.0 { self[k].hi() } else { self[k].lo() });
+        let low = [0, 1, 2].map(|k| {
+            if n[k] >= 0.0 {
+                self[k].lo()
+            } else {
+                self[k].hi()
+            }
+        });
+        let high = [0, 1, 2].map(|k| {
+            if n[k] >= 0.0 {
+                self[k].hi()
+            } else {
+                self[k].lo()
+            }
+        });
         if low.iter().chain(&high).all(|x| x.is_finite()) {
             (dot_of_points(low, n).lo(), dot_of_points(high, n).hi())
         } else {
@@ -767,6 +779,51 @@ mod tests {
         /// products missed by the boxes' widths — and, when proven free,
         /// every sampled segment of the boxes is clear of the cube by them and
         /// by the clearance reported, which is at least what the plane leaves.
+        /// The projections on a direction: a box's extent holds `n·x` at
+        /// its sampled points and corners, and a sheath's axis holds that of
+        /// its sampled points (a point of the segment between points of its
+        /// boxes, moved by up to its radius in any direction).
+        #[test]
+        fn projections_hold_sampled_points(
+            lo_a in proptest::array::uniform3(-50.0f64..50.0),
+            lo_b in proptest::array::uniform3(-50.0f64..50.0),
+            widths in proptest::array::uniform6(0.0f64..2.0),
+            radius in 0.0f64..0.1,
+            n in proptest::array::uniform3(-3.0f64..3.0),
+            draws in proptest::collection::vec(proptest::array::uniform7(0.0f64..1.0), 30),
+            shift in proptest::collection::vec(proptest::array::uniform3(-1.0f64..1.0), 30),
+            unit_axis in 0usize..4,
+        ) {
+            let n = if unit_axis < 3 { UNIT[unit_axis] } else { n };
+            let boxed = |lo: [f64; 3], w: &[f64]| IVec3(std::array::from_fn(|k| Interval::new(lo[k], lo[k] + w[k])));
+            let sheath = Sheath { a: boxed(lo_a, &widths[..3]), b: boxed(lo_b, &widths[3..]), radius };
+            let (lo, hi) = sheath.a.extent(n);
+            let axis = sheath.axis(n);
+            let pick = |x: Interval, f: f64| x.lo() + f * (x.hi() - x.lo());
+            // n·x in floats, and a bound of its rounding error.
+            let exact = |x: [f64; 3]| x.iter().zip(&n).fold(0.0, |acc, (a, b)| a.mul_add(*b, acc));
+            let slack = |x: [f64; 3]| 1e-12 * (1.0 + x.iter().zip(&n).map(|(a, b)| (a * b).abs()).sum::<f64>());
+            let (mut lowest, mut highest) = (f64::INFINITY, f64::NEG_INFINITY);
+            for k in 0..8 {
+                let corner = [0, 1, 2].map(|i| if k >> i & 1 == 1 { sheath.a[i].hi() } else { sheath.a[i].lo() });
+                let (v, e) = (exact(corner), slack(corner));
+                proptest::prop_assert!(lo <= v + e && v - e <= hi, "corner {corner:?}: {v} not in [{lo}, {hi}]");
+                (lowest, highest) = (lowest.min(v - e), highest.max(v + e));
+            }
+            // Tight: the extent is the corners' range, up to rounding.
+            proptest::prop_assert!(lo >= lowest && hi <= highest, "[{lo}, {hi}] wider than the corners' [{lowest}, {highest}]");
+            for (f, dir) in draws.iter().zip(&shift) {
+                let (p, q) = ([0, 1, 2].map(|k| pick(sheath.a[k], f[k])), [0, 1, 2].map(|k| pick(sheath.b[k], f[3 + k])));
+                let (v, e) = (exact(p), slack(p));
+                proptest::prop_assert!(lo <= v + e && v - e <= hi, "point {p:?}: {v} not in [{lo}, {hi}]");
+                let norm = (dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]).sqrt();
+                let x: [f64; 3] = std::array::from_fn(|k| p[k] + f[6] * (q[k] - p[k]) + 0.999 * radius * dir[k] / norm.max(1.0));
+                let (v, e) = (exact(x), slack(x));
+                proptest::prop_assert!(axis.floor <= v + e && v - e <= axis.support,
+                    "sheath point {x:?}: {v} not in [{}, {}]", axis.floor, axis.support);
+            }
+        }
+
         #[test]
         fn sheaths_along_a_separating_plane(
             normal in proptest::array::uniform3(-1.0f64..1.0),
