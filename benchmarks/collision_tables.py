@@ -264,5 +264,6 @@ def main() -> None:
     rewrite_section(Path(args.out), "## Interference (issue 5", collision_section(crit), command)
     rewrite_section(Path(args.out), "## Criterion micro-benchmarks", criterion_section(crit), command)
 
+
 if __name__ == "__main__":
     main()
