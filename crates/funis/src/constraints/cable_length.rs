@@ -26,6 +26,15 @@ struct CableData {
     max_sq: Interval,
 }
 
+/// `‖OQ + offset‖²` over the box, the natural evaluation of
+/// [`CableLength::squared_length`]'s expression written out (the same
+/// operations in the same order: the same enclosure, without the expression
+/// tree's interpretation on the hot path).
+fn squared_chord(region: &[Interval], offset: &IVec3) -> Interval {
+    let s = |k: usize| (region[k] + offset[k]).sqr();
+    (s(0) + s(1)) + s(2)
+}
+
 impl CableLength {
     /// The GW constraint of `robot` with each cable's `length_min`/`length_max`.
     #[must_use]
@@ -57,6 +66,7 @@ impl CableLength {
         }
     }
 
+    /// The inputs of [`CableLength::squared_length`] (its contraction).
     fn inputs(region: &[Interval], offset: &IVec3) -> [Interval; 6] {
         [
             region[0], region[1], region[2], offset[0], offset[1], offset[2],
@@ -72,10 +82,7 @@ impl CableLength {
         let angles = orientation(region);
         self.cables.iter().map(move |cable| {
             let offset = chord_offset(&angles, &cable.exit_point, &cable.platform_point);
-            (
-                cable,
-                self.squared_length.eval(&Self::inputs(region, &offset)),
-            )
+            (cable, squared_chord(region, &offset))
         })
     }
 }
@@ -115,7 +122,7 @@ impl Constraint for CableLength {
             // a box for a fifth of the cost. It contains the tight one, so a
             // cable it decides would be decided the same way by the tight one.
             let natural = angles.rotate_natural(&cable.platform_point) - cable.exit_point;
-            let sq = self.squared_length.eval(&Self::inputs(region, &natural));
+            let sq = squared_chord(region, &natural);
             if inside(sq) {
                 continue;
             }
@@ -123,10 +130,10 @@ impl Constraint for CableLength {
                 return Verdict::Outside;
             }
             let offset = chord_offset(&angles, &cable.exit_point, &cable.platform_point);
-            let mut inputs = Self::inputs(region, &offset);
-            if inside(self.squared_length.eval(&inputs)) {
+            if inside(squared_chord(region, &offset)) {
                 continue;
             }
+            let mut inputs = Self::inputs(region, &offset);
             all_inside = false;
             match self.squared_length.revise(&mut inputs, loose) {
                 Revision::Empty => return Verdict::Outside,
@@ -175,5 +182,30 @@ impl Constraint for CableLength {
 
     fn functions(&self, region: &[Interval], out: &mut Vec<Interval>) {
         out.extend(self.squared_lengths(region).map(|(_, sq)| sq));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    proptest::proptest! {
+        /// The written-out evaluation is the expression's, bound for bound.
+        #[test]
+        fn squared_chord_is_the_expression(
+            centre in proptest::array::uniform6(-30.0f64..30.0),
+            half in proptest::array::uniform6(0.0f64..3.0),
+        ) {
+            let robot = crate::io::read_robot(
+                &std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/thesis6/robot.toml"),
+            )
+            .unwrap();
+            let gw = CableLength::new(&robot);
+            let x: Vec<Interval> = (0..6).map(|k| Interval::new(centre[k] - half[k], centre[k] + half[k])).collect();
+            let offset = IVec3([x[3], x[4], x[5]]);
+            let direct = squared_chord(&x, &offset);
+            let tree = gw.squared_length.eval(&CableLength::inputs(&x, &offset));
+            proptest::prop_assert_eq!((direct.lo(), direct.hi()), (tree.lo(), tree.hi()));
+        }
     }
 }
