@@ -11,6 +11,8 @@ import argparse
 import json
 from pathlib import Path
 
+from .large_paving import rewrite_section
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -255,7 +257,6 @@ def criterion_section(crit: dict[str, float]) -> list[str]:
 
 
 def main() -> None:
-    from .large_paving import rewrite_section
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", default=str(ROOT / "docs" / "BENCHMARKS.md"))
     args = parser.parse_args()
