@@ -72,7 +72,7 @@ fn a_paving_in_parts_is_the_paving_in_memory() {
     for path in ["thesis6/sew_tolerances.toml", "cogiro/secw.toml"] {
         let (d1, d2) = (folder("memory"), folder("parts"));
         let in_memory = job(path, &d1, u64::MAX);
-        let in_parts = job(path, &d2, 100);
+        let in_parts = job(path, &d2, 20);
         let a = in_memory.run(None, false, &mut |_| true).unwrap();
         let b = in_parts.run(None, false, &mut |_| true).unwrap();
         assert!(a.paving.stored.is_empty());

@@ -277,18 +277,56 @@ pub(crate) fn column_dot(
     natural: &[Interval; 6],
     i: usize,
 ) -> Interval {
-    let n = robot.n_cables();
-    let mut t = [0.0; MAX_COLUMNS];
-    if i > n || n >= MAX_COLUMNS {
-        return certificate_dot(y, natural);
+    match unit_multipliers(robot, i) {
+        Some((t, weight)) => {
+            centred_dot(robot, region, y, natural, &t[..=robot.n_cables()], weight)
+        }
+        None => certificate_dot(y, natural),
     }
+}
+
+/// The multipliers and weight term that make the residual column `i` alone
+/// (`i = n` the weight's unit-mass column), or `None` beyond them.
+fn unit_multipliers(robot: &Robot, i: usize) -> Option<([f64; MAX_COLUMNS], WeightTerm)> {
+    let n = robot.n_cables();
+    if i > n || n >= MAX_COLUMNS {
+        return None;
+    }
+    let mut t = [0.0; MAX_COLUMNS];
     t[i] = 1.0;
     let weight = if i == n {
         WeightTerm::Column
     } else {
         WeightTerm::Absent
     };
-    centred_dot(robot, region, y, natural, &t[..=n], weight)
+    Some((t, weight))
+}
+
+/// The enclosure of `C·c_i(x)` over the box and every tolerance (column `i`
+/// as in [`column_dot`]): `naive`, an enclosure of it (`C` times the natural
+/// column), intersected with the mean-value form, in which the derivative of
+/// every entry is taken after `C` (its cancellations kept, as in
+/// [`centred_residual`]). The columns of a preconditioned matrix `C·[W]`
+/// enclosed so are narrower than `C` times independent entries wherever the
+/// pose or a tolerance moves several entries of a column together.
+pub(crate) fn centred_column(
+    robot: &Robot,
+    region: &[Interval],
+    c: &[[f64; 6]; 6],
+    naive: &[Interval; 6],
+    i: usize,
+) -> [Interval; 6] {
+    let Some((t, weight)) = unit_multipliers(robot, i) else {
+        return *naive;
+    };
+    let t = &t[..=robot.n_cables()];
+    let centred = centred_residual(robot, region, t, &[], weight, &[Interval::ZERO; 6], c);
+    let both: [Interval; 6] = std::array::from_fn(|k| naive[k].intersect(centred[k]));
+    if both.iter().any(|x| x.is_empty()) {
+        *naive
+    } else {
+        both
+    }
 }
 
 /// The enclosure of `y·w(x)`, `w` the weight's wrench and `natural` its
@@ -334,7 +372,8 @@ mod tests {
     use super::*;
     use crate::interval::rotation_matrix_f64;
     use crate::statics::{
-        centred_tensions, pivoted_columns, sloped_tensions, BoxStatics, ResidualOf,
+        centred_tensions, pivoted_columns, sloped_tensions, star_wrench_matrix, BoxStatics,
+        ResidualOf,
     };
     use nalgebra::{DMatrix, DVector};
     use proptest::prelude::*;
@@ -522,6 +561,53 @@ mod tests {
                 for (i, row) in precondition.iter().enumerate() {
                     let cr: f64 = row.iter().zip(r.iter()).map(|(a, b)| a * b).sum();
                     prop_assert!(contains(enclosure[i], cr), "row {i}: {} vs {cr}", enclosure[i]);
+                }
+            }
+        }
+
+        /// `C·c_i(x)` at sampled poses and tolerances lies in the enclosure
+        /// of [`centred_column`], for every star column and the weight's
+        /// unit-mass column (thesis6 and CoGiRo), and that enclosure is no
+        /// wider than `C` times the natural column.
+        #[test]
+        fn centred_columns_hold_sampled_columns(
+            c in prop::array::uniform6(-0.5f64..0.5), h in prop::array::uniform6(0.0f64..1.0),
+            s in prop::array::uniform3(0.0f64..1.0), cogiro: bool,
+            tolerance in prop::array::uniform5(0usize..3),
+        ) {
+            let name = if cogiro { "cogiro" } else { "thesis6" };
+            let robot = robot(name, tolerance);
+            let region = region_of(name, c, h);
+            let precondition: [[f64; 6]; 6] = std::array::from_fn(|i| {
+                std::array::from_fn(|j| ((i * 7 + j * 3) % 5) as f64 - 2.0 + if i == j { 3.0 } else { 0.0 })
+            });
+            let m = robot.n_cables();
+            let mut columns = star_wrench_matrix(&robot, &region);
+            let g = robot.gravity;
+            let qg = orientation(&region).rotate(&robot.platform.centre_of_mass);
+            let moment = icross(&qg, &g);
+            columns.push([g[0], g[1], g[2], moment[0], moment[1], moment[2]]);
+            let enclosures: Vec<[Interval; 6]> = columns
+                .iter()
+                .enumerate()
+                .map(|(i, column)| {
+                    let naive = precondition.map(|row| float_dot(&row, column));
+                    let e = centred_column(&robot, &region, &precondition, &naive, i);
+                    for (a, b) in e.iter().zip(&naive) {
+                        assert!(a.width() <= b.width());
+                    }
+                    e
+                })
+                .collect();
+            let mut u = fractions(&s);
+            for _ in 0..20 {
+                let (_, w, _, unit) = point_statics(&robot, &region, &mut u);
+                for (i, enclosure) in enclosures.iter().enumerate() {
+                    let column: Vec<f64> = if i < m { w.column(i).iter().copied().collect() } else { unit.to_vec() };
+                    for (k, row) in precondition.iter().enumerate() {
+                        let v: f64 = row.iter().zip(&column).map(|(a, b)| a * b).sum();
+                        prop_assert!(contains(enclosure[k], v), "column {i}, row {k}: {} vs {v}", enclosure[k]);
+                    }
                 }
             }
         }

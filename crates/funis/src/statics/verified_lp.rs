@@ -11,8 +11,8 @@
 
 use super::dense_lp::{Problem, Variable};
 use super::{
-    affine_multiplier, centred_residual, enclose_solutions, enclose_solutions_hbr, IMatrix,
-    WeightTerm,
+    affine_multiplier, centred_column, centred_residual, enclose_solutions, enclose_solutions_hbr,
+    IMatrix, WeightTerm,
 };
 use crate::interval::Interval;
 use crate::robot::Robot;
@@ -453,9 +453,6 @@ pub(crate) fn sloped_tensions(
         }
         *out = -r;
     }
-    let preconditioned: Vec<[Interval; 6]> = basic.iter().map(|&i| times_c(&columns[i])).collect();
-    let a_b: Vec<&[Interval]> = preconditioned.iter().map(|col| &col[..]).collect();
-    let a_b = IMatrix::from_columns(6, &a_b);
     let tensions = |d: &[Interval]| {
         let mut t = over_box.clone();
         for (di, &i) in d.iter().zip(basic) {
@@ -463,7 +460,24 @@ pub(crate) fn sloped_tensions(
         }
         t
     };
-    enclose_deciding(&a_b, &minus_r, tensions, decides)
+    // `C` times the natural columns first (cheap), then, if that does not
+    // decide, their mean-value forms ([`centred_column`]), which hold every
+    // `C·W_B(x)` of the box as well.
+    let naive: Vec<[Interval; 6]> = basic.iter().map(|&i| times_c(&columns[i])).collect();
+    let a_b: Vec<&[Interval]> = naive.iter().map(|col| &col[..]).collect();
+    if let Some(t) = enclose_solutions(&IMatrix::from_columns(6, &a_b), &minus_r) {
+        let t = tensions(&t);
+        if decides(&t) {
+            return Some(t);
+        }
+    }
+    let centred: Vec<[Interval; 6]> = naive
+        .iter()
+        .zip(basic)
+        .map(|(column, &i)| centred_column(of.robot, of.region, &c, column, i))
+        .collect();
+    let a_b: Vec<&[Interval]> = centred.iter().map(|col| &col[..]).collect();
+    enclose_deciding(&IMatrix::from_columns(6, &a_b), &minus_r, tensions, decides)
 }
 
 /// Whether every entry of `t` lies strictly within its `limits`.
