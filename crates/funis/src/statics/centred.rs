@@ -28,7 +28,7 @@
 //! with `|T|` times the columns' widths.
 
 use super::{certificate_dot, icross};
-use crate::interval::{float_dot, IVec3, Interval};
+use crate::interval::{float_dot, IVec3, Interval, RotationBox};
 use crate::robot::{orientation, position, Robot};
 
 /// The weight term of a residual.
@@ -131,138 +131,181 @@ pub(crate) fn centred_residual(
     applied: &[Interval; 6],
     c: &[[f64; 6]; 6],
 ) -> [Interval; 6] {
-    let centre: [Interval; 6] = std::array::from_fn(|k| centre_of(region[k]));
-    let (rot, q) = (orientation(region), position(region));
-    let q_hat = position(&centre);
-    // Whether the angles vary at all (a fixed orientation has no angle
-    // terms, and its rotations at the centre are those of the box).
-    let turns = region[3..6].iter().any(|x| offset(*x) != Interval::ZERO);
-    let at_centre;
-    let rot_hat = if turns {
-        at_centre = orientation(&centre);
-        &at_centre
-    } else {
-        &rot
-    };
-    let mut acc = Accumulator {
-        c,
-        sum: [Interval::ZERO; 6],
-    };
-    // The applied wrench (a box: every wrench of it), its centre and offset.
-    for part in [centre_of, offset] {
-        acc.add(
-            IVec3(std::array::from_fn(|k| part(applied[k]))),
-            IVec3(std::array::from_fn(|k| part(applied[k + 3]))),
-            Interval::ONE,
-        );
-    }
-    let mut angles = [Derivative {
-        force: ZERO3,
-        moment: ZERO3,
-    }; 3];
-    // The position's derivatives beyond `−T_sum·e_k` and `−(Σ_i T_i·q_i) × e_k`
-    // (the slopes' terms).
-    let mut positions = [Derivative {
-        force: ZERO3,
-        moment: ZERO3,
-    }; 3];
-    let (mut t_sum, mut qb_sum) = (Interval::ZERO, ZERO3);
-    // Shared by every cable: R·e_k over the box.
-    let rotated_units = [0, 1, 2].map(|k| rot.rotate(&unit(k)));
-    let mut centre_sum = Derivative {
-        force: ZERO3,
-        moment: ZERO3,
-    };
-    for (i, (cable, &t_hat)) in robot.cables.iter().zip(t).enumerate() {
-        let slope = slopes.get(i).copied().unwrap_or([0.0; 6]);
-        if t_hat == 0.0 && slope == [0.0; 6] {
-            continue;
-        }
-        let ti_hat = Interval::point(t_hat);
-        // At the centre (summed over the cables: point values, no
-        // wrapping to avoid).
-        let qb_hat = rot_hat.rotate(&centre3(&cable.platform_point));
-        let aq_hat = centre3(&cable.exit_point) - q_hat;
-        centre_sum.force = centre_sum.force + scaled(aq_hat - qb_hat, ti_hat);
-        centre_sum.moment = centre_sum.moment + scaled(icross(&qb_hat, &aq_hat), ti_hat);
-        // First-order terms, derivatives over the box.
-        let qb = rot.rotate(&cable.platform_point);
-        let aq = cable.exit_point - q;
-        let ti = affine_multiplier(t_hat, &slope, region);
-        if slope != [0.0; 6] {
-            let (force, moment) = (aq - qb, icross(&qb, &aq));
-            for (j, &s) in slope.iter().enumerate() {
-                let d = if j < 3 {
-                    &mut positions[j]
-                } else {
-                    &mut angles[j - 3]
-                };
-                let s = Interval::point(s);
-                d.force = d.force + scaled(force, s);
-                d.moment = d.moment + scaled(moment, s);
-            }
-        }
-        t_sum += ti;
-        qb_sum = qb_sum + scaled(qb, ti);
-        if turns {
-            for (k, a) in angles.iter_mut().enumerate() {
-                let s = rot.derivative_rotate(k, &cable.platform_point);
-                a.force = a.force - scaled(s, ti);
-                a.moment = a.moment + scaled(icross(&s, &aq), ti);
-            }
-        }
-        for (k, re) in rotated_units.iter().enumerate() {
-            let da = offset(cable.exit_point[k]);
-            if da != Interval::ZERO {
-                let e = unit(k);
-                acc.add(scaled(e, ti), scaled(icross(&qb, &e), ti), da);
-            }
-            let db = offset(cable.platform_point[k]);
-            if db != Interval::ZERO {
-                acc.add(-scaled(*re, ti), scaled(icross(re, &aq), ti), db);
-            }
+    Frame::new(region).residual(robot, region, t, slopes, weight, applied, c)
+}
+
+/// What every residual over one pose box shares: the rotations over the box
+/// and at its centre, the position, and `R·e_k` over the box.
+struct Frame {
+    rot: RotationBox,
+    /// At the centre, where the angles vary (else `rot` itself).
+    rot_centre: Option<RotationBox>,
+    q: IVec3,
+    q_hat: IVec3,
+    turns: bool,
+    rotated_units: [IVec3; 3],
+}
+
+impl Frame {
+    fn new(region: &[Interval]) -> Frame {
+        let centre: [Interval; 6] = std::array::from_fn(|k| centre_of(region[k]));
+        let rot = orientation(region);
+        // Whether the angles vary at all (a fixed orientation has no angle
+        // terms, and its rotations at the centre are those of the box).
+        let turns = region[3..6].iter().any(|x| offset(*x) != Interval::ZERO);
+        let rotated_units = [0, 1, 2].map(|k| rot.rotate(&unit(k)));
+        Frame {
+            rot_centre: turns.then(|| orientation(&centre)),
+            rot,
+            q: position(region),
+            q_hat: position(&centre),
+            turns,
+            rotated_units,
         }
     }
-    acc.add(centre_sum.force, centre_sum.moment, Interval::ONE);
-    for (k, d) in positions.iter().enumerate() {
-        let e = unit(k);
-        acc.add(
-            d.force - scaled(e, t_sum),
-            d.moment - icross(&qb_sum, &e),
-            offset(q[k]),
-        );
-    }
-    if weight != WeightTerm::Absent {
-        let p = &robot.platform;
-        let k = match weight {
-            WeightTerm::Column => Interval::point(t.get(robot.n_cables()).copied().unwrap_or(0.0)),
-            _ => p.mass,
+
+    /// [`centred_residual`] with the frame's shared terms.
+    #[allow(clippy::too_many_arguments)]
+    fn residual(
+        &self,
+        robot: &Robot,
+        region: &[Interval],
+        t: &[f64],
+        slopes: &[[f64; 6]],
+        weight: WeightTerm,
+        applied: &[Interval; 6],
+        c: &[[f64; 6]; 6],
+    ) -> [Interval; 6] {
+        let Frame {
+            rot,
+            q,
+            q_hat,
+            turns,
+            rotated_units,
+            ..
+        } = self;
+        let (q, q_hat, turns) = (*q, *q_hat, *turns);
+        let rot_hat = self.rot_centre.as_ref().unwrap_or(rot);
+        let mut acc = Accumulator {
+            c,
+            sum: [Interval::ZERO; 6],
         };
-        let g_hat = centre3(&robot.gravity);
-        let f_hat = scaled(g_hat, Interval::point(k.mid()));
-        let qg_hat = rot_hat.rotate(&centre3(&p.centre_of_mass));
-        acc.add(f_hat, icross(&qg_hat, &f_hat), Interval::ONE);
-        let f = scaled(robot.gravity, k);
-        let qg = rot.rotate(&p.centre_of_mass);
-        if turns {
-            for (j, a) in angles.iter_mut().enumerate() {
-                let s = rot.derivative_rotate(j, &p.centre_of_mass);
-                a.moment = a.moment + icross(&s, &f);
+        // The applied wrench (a box: every wrench of it), its centre and offset.
+        for part in [centre_of, offset] {
+            acc.add(
+                IVec3(std::array::from_fn(|k| part(applied[k]))),
+                IVec3(std::array::from_fn(|k| part(applied[k + 3]))),
+                Interval::ONE,
+            );
+        }
+        let mut angles = [Derivative {
+            force: ZERO3,
+            moment: ZERO3,
+        }; 3];
+        // The position's derivatives beyond `−T_sum·e_k` and `−(Σ_i T_i·q_i) × e_k`
+        // (the slopes' terms).
+        let mut positions = [Derivative {
+            force: ZERO3,
+            moment: ZERO3,
+        }; 3];
+        let (mut t_sum, mut qb_sum) = (Interval::ZERO, ZERO3);
+        let mut centre_sum = Derivative {
+            force: ZERO3,
+            moment: ZERO3,
+        };
+        for (i, (cable, &t_hat)) in robot.cables.iter().zip(t).enumerate() {
+            let slope = slopes.get(i).copied().unwrap_or([0.0; 6]);
+            if t_hat == 0.0 && slope == [0.0; 6] {
+                continue;
+            }
+            let ti_hat = Interval::point(t_hat);
+            // At the centre (summed over the cables: point values, no
+            // wrapping to avoid).
+            let qb_hat = rot_hat.rotate(&centre3(&cable.platform_point));
+            let aq_hat = centre3(&cable.exit_point) - q_hat;
+            centre_sum.force = centre_sum.force + scaled(aq_hat - qb_hat, ti_hat);
+            centre_sum.moment = centre_sum.moment + scaled(icross(&qb_hat, &aq_hat), ti_hat);
+            // First-order terms, derivatives over the box.
+            let qb = rot.rotate(&cable.platform_point);
+            let aq = cable.exit_point - q;
+            let ti = affine_multiplier(t_hat, &slope, region);
+            if slope != [0.0; 6] {
+                let (force, moment) = (aq - qb, icross(&qb, &aq));
+                for (j, &s) in slope.iter().enumerate() {
+                    let d = if j < 3 {
+                        &mut positions[j]
+                    } else {
+                        &mut angles[j - 3]
+                    };
+                    let s = Interval::point(s);
+                    d.force = d.force + scaled(force, s);
+                    d.moment = d.moment + scaled(moment, s);
+                }
+            }
+            t_sum += ti;
+            qb_sum = qb_sum + scaled(qb, ti);
+            if turns {
+                for (k, a) in angles.iter_mut().enumerate() {
+                    let s = rot.derivative_rotate(k, &cable.platform_point);
+                    a.force = a.force - scaled(s, ti);
+                    a.moment = a.moment + scaled(icross(&s, &aq), ti);
+                }
+            }
+            for (k, re) in rotated_units.iter().enumerate() {
+                let da = offset(cable.exit_point[k]);
+                if da != Interval::ZERO {
+                    let e = unit(k);
+                    acc.add(scaled(e, ti), scaled(icross(&qb, &e), ti), da);
+                }
+                let db = offset(cable.platform_point[k]);
+                if db != Interval::ZERO {
+                    acc.add(-scaled(*re, ti), scaled(icross(re, &aq), ti), db);
+                }
             }
         }
-        // d/dk of k·g, then d/dG_j and d/dg_j.
-        acc.add(robot.gravity, icross(&qg, &robot.gravity), offset(k));
-        for (j, re) in rotated_units.iter().enumerate() {
-            let e = unit(j);
-            acc.add(ZERO3, icross(re, &f), offset(p.centre_of_mass[j]));
-            let ke = scaled(e, k);
-            acc.add(ke, icross(&qg, &ke), offset(robot.gravity[j]));
+        acc.add(centre_sum.force, centre_sum.moment, Interval::ONE);
+        for (k, d) in positions.iter().enumerate() {
+            let e = unit(k);
+            acc.add(
+                d.force - scaled(e, t_sum),
+                d.moment - icross(&qb_sum, &e),
+                offset(q[k]),
+            );
         }
+        if weight != WeightTerm::Absent {
+            let p = &robot.platform;
+            let k = match weight {
+                WeightTerm::Column => {
+                    Interval::point(t.get(robot.n_cables()).copied().unwrap_or(0.0))
+                }
+                _ => p.mass,
+            };
+            let g_hat = centre3(&robot.gravity);
+            let f_hat = scaled(g_hat, Interval::point(k.mid()));
+            let qg_hat = rot_hat.rotate(&centre3(&p.centre_of_mass));
+            acc.add(f_hat, icross(&qg_hat, &f_hat), Interval::ONE);
+            let f = scaled(robot.gravity, k);
+            let qg = rot.rotate(&p.centre_of_mass);
+            if turns {
+                for (j, a) in angles.iter_mut().enumerate() {
+                    let s = rot.derivative_rotate(j, &p.centre_of_mass);
+                    a.moment = a.moment + icross(&s, &f);
+                }
+            }
+            // d/dk of k·g, then d/dG_j and d/dg_j.
+            acc.add(robot.gravity, icross(&qg, &robot.gravity), offset(k));
+            for (j, re) in rotated_units.iter().enumerate() {
+                let e = unit(j);
+                acc.add(ZERO3, icross(re, &f), offset(p.centre_of_mass[j]));
+                let ke = scaled(e, k);
+                acc.add(ke, icross(&qg, &ke), offset(robot.gravity[j]));
+            }
+        }
+        for (a, &x) in angles.iter().zip(&region[3..6]) {
+            acc.add(a.force, a.moment, offset(x));
+        }
+        acc.sum
     }
-    for (a, &x) in angles.iter().zip(&region[3..6]) {
-        acc.add(a.force, a.moment, offset(x));
-    }
-    acc.sum
 }
 
 /// The enclosure of `y·c_i(x)` over the box and every tolerance, for
@@ -302,31 +345,39 @@ fn unit_multipliers(robot: &Robot, i: usize) -> Option<([f64; MAX_COLUMNS], Weig
     Some((t, weight))
 }
 
-/// The enclosure of `C·c_i(x)` over the box and every tolerance (column `i`
-/// as in [`column_dot`]): `naive`, an enclosure of it (`C` times the natural
-/// column), intersected with the mean-value form, in which the derivative of
-/// every entry is taken after `C` (its cancellations kept, as in
-/// [`centred_residual`]). The columns of a preconditioned matrix `C·[W]`
-/// enclosed so are narrower than `C` times independent entries wherever the
-/// pose or a tolerance moves several entries of a column together.
-pub(crate) fn centred_column(
+/// The enclosures of `C·c_i(x)` over the box and every tolerance, for each
+/// column `i` of `indices` (as in [`column_dot`]): `naive[k]`, an enclosure
+/// of column `indices[k]` (`C` times the natural column), intersected with
+/// the mean-value form, in which the derivative of every entry is taken
+/// after `C` (its cancellations kept, as in [`centred_residual`]). The
+/// columns of a preconditioned matrix `C·[W]` enclosed so are narrower than
+/// `C` times independent entries wherever the pose or a tolerance moves
+/// several entries of a column together.
+pub(crate) fn centred_columns(
     robot: &Robot,
     region: &[Interval],
     c: &[[f64; 6]; 6],
-    naive: &[Interval; 6],
-    i: usize,
-) -> [Interval; 6] {
-    let Some((t, weight)) = unit_multipliers(robot, i) else {
-        return *naive;
-    };
-    let t = &t[..=robot.n_cables()];
-    let centred = centred_residual(robot, region, t, &[], weight, &[Interval::ZERO; 6], c);
-    let both: [Interval; 6] = std::array::from_fn(|k| naive[k].intersect(centred[k]));
-    if both.iter().any(|x| x.is_empty()) {
-        *naive
-    } else {
-        both
-    }
+    naive: &[[Interval; 6]],
+    indices: &[usize],
+) -> Vec<[Interval; 6]> {
+    let frame = Frame::new(region);
+    naive
+        .iter()
+        .zip(indices)
+        .map(|(naive, &i)| {
+            let Some((t, weight)) = unit_multipliers(robot, i) else {
+                return *naive;
+            };
+            let t = &t[..=robot.n_cables()];
+            let centred = frame.residual(robot, region, t, &[], weight, &[Interval::ZERO; 6], c);
+            let both: [Interval; 6] = std::array::from_fn(|k| naive[k].intersect(centred[k]));
+            if both.iter().any(|x| x.is_empty()) {
+                *naive
+            } else {
+                both
+            }
+        })
+        .collect()
 }
 
 /// The enclosure of `y·w(x)`, `w` the weight's wrench and `natural` its
@@ -566,7 +617,7 @@ mod tests {
         }
 
         /// `C·c_i(x)` at sampled poses and tolerances lies in the enclosure
-        /// of [`centred_column`], for every star column and the weight's
+        /// of [`centred_columns`], for every star column and the weight's
         /// unit-mass column (thesis6 and CoGiRo), and that enclosure is no
         /// wider than `C` times the natural column.
         #[test]
@@ -587,18 +638,15 @@ mod tests {
             let qg = orientation(&region).rotate(&robot.platform.centre_of_mass);
             let moment = icross(&qg, &g);
             columns.push([g[0], g[1], g[2], moment[0], moment[1], moment[2]]);
-            let enclosures: Vec<[Interval; 6]> = columns
-                .iter()
-                .enumerate()
-                .map(|(i, column)| {
-                    let naive = precondition.map(|row| float_dot(&row, column));
-                    let e = centred_column(&robot, &region, &precondition, &naive, i);
-                    for (a, b) in e.iter().zip(&naive) {
-                        assert!(a.width() <= b.width());
-                    }
-                    e
-                })
-                .collect();
+            let naive: Vec<[Interval; 6]> =
+                columns.iter().map(|column| precondition.map(|row| float_dot(&row, column))).collect();
+            let indices: Vec<usize> = (0..columns.len()).collect();
+            let enclosures = centred_columns(&robot, &region, &precondition, &naive, &indices);
+            for (e, n) in enclosures.iter().zip(&naive) {
+                for (a, b) in e.iter().zip(n) {
+                    prop_assert!(a.width() <= b.width());
+                }
+            }
             let mut u = fractions(&s);
             for _ in 0..20 {
                 let (_, w, _, unit) = point_statics(&robot, &region, &mut u);

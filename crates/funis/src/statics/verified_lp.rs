@@ -11,7 +11,7 @@
 
 use super::dense_lp::{Problem, Variable};
 use super::{
-    affine_multiplier, centred_column, centred_residual, enclose_solutions, enclose_solutions_hbr,
+    affine_multiplier, centred_columns, centred_residual, enclose_solutions, enclose_solutions_hbr,
     IMatrix, WeightTerm,
 };
 use crate::interval::Interval;
@@ -461,7 +461,7 @@ pub(crate) fn sloped_tensions(
         t
     };
     // `C` times the natural columns first (cheap), then, if that does not
-    // decide, their mean-value forms ([`centred_column`]), which hold every
+    // decide, their mean-value forms ([`centred_columns`]), which hold every
     // `C·W_B(x)` of the box as well.
     let naive: Vec<[Interval; 6]> = basic.iter().map(|&i| times_c(&columns[i])).collect();
     let a_b: Vec<&[Interval]> = naive.iter().map(|col| &col[..]).collect();
@@ -471,11 +471,7 @@ pub(crate) fn sloped_tensions(
             return Some(t);
         }
     }
-    let centred: Vec<[Interval; 6]> = naive
-        .iter()
-        .zip(basic)
-        .map(|(column, &i)| centred_column(of.robot, of.region, &c, column, i))
-        .collect();
+    let centred = centred_columns(of.robot, of.region, &c, &naive, basic);
     let a_b: Vec<&[Interval]> = centred.iter().map(|col| &col[..]).collect();
     enclose_deciding(&IMatrix::from_columns(6, &a_b), &minus_r, tensions, decides)
 }
