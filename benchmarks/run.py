@@ -36,7 +36,7 @@ import funis
 from .collision_tables import collision_section, criterion_results, criterion_section
 from .distributed_bench import distributed_benchmark
 from .gw_codac import codac_gw, in_child, random_robots_section
-from .large_paving import large_paving_section
+from .large_paving import large_paving_section, rewrite_section
 from .report_size import report_section
 from .sheath_tightness import sheath_tightness_benchmark
 from .synthesis_bench import synthesis_benchmark
@@ -375,8 +375,9 @@ def inverse_model_benchmark() -> list[str]:
         "over the cables); CoGiRo is redundant (8 cables), so its enclosures cover every tension "
         "distribution and the solver samples one. thesis6 has six cables, all taut in these boxes: the "
         "parametric Krawczyk step (`cable/square_newton.rs`) contracts the LP enclosures there (its file "
-        "gives no tension_max, so the LPs alone bound no tension). Sag: the enclosure of the largest "
-        "distance to the chord over its sampled range.",
+        "gives no tension_max, so the LPs alone bound no tension); where that step is not proven over the "
+        "whole box, the model is the hull of its halves' (angles first, up to 6 halvings: the default "
+        "`halvings`). Sag: the enclosure of the largest distance to the chord over its sampled range.",
         "",
         "| box | model | configurations | 1,000 exact solves | ratio | L0 width / sampled | T_B width / sampled "
         "| sag width / sampled |",
@@ -405,7 +406,7 @@ def inverse_model_benchmark() -> list[str]:
         lines.append(f"| {title} | {model_s * 1e3:.1f} ms | {len(model.configurations)} "
                      f"({model.excluded} excluded) | {solve_s * 1e3:.0f} ms | × {solve_s / model_s:.1f} | "
                      f"× {ratio(cfg.unstretched_length, l0):.1f} | × {ratio(cfg.end_tension, tb):.1f} | "
-                     f"× {ratio(cfg.max_sag, sag):.0f} |")
+                     f"× {ratio(cfg.max_sag, sag):.1f} |")
     lines += ["", "### SEW of CoGiRo, segment and catenary cables", "",
               "`examples/cogiro/sew.toml` and `examples/cogiro/sew_catenary.toml` (same region and ε; the catenary "
               "SEW needs an existence proof per box: lengths ≤ length_max and tensions ≤ tension_max hold the "
@@ -423,6 +424,13 @@ def inverse_model_benchmark() -> list[str]:
     return lines
 
 
+# Sections `--section` regenerates alone: their heading and how to make them.
+SECTIONS = {
+    "statics": ("## Statics jobs of the examples", lambda args: statics_jobs_benchmark(args.baseline)),
+    "inverse-model": ("## Inverse model over pose boxes", lambda args: inverse_model_benchmark()),
+}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="coarser cases only (a smoke run)")
@@ -432,7 +440,14 @@ def main() -> None:
     parser.add_argument("--out", default=str(ROOT / "docs" / "BENCHMARKS.md"))
     parser.add_argument("--baseline", metavar="PYTHON",
                         help="another funis install's Python interpreter: the statics jobs are also run with it")
+    parser.add_argument("--section", choices=sorted(SECTIONS),
+                        help="regenerate this section of --out alone (marked with its date), the others unchanged")
     args = parser.parse_args()
+    if args.section:
+        heading, make = SECTIONS[args.section]
+        command = f"python -m benchmarks.run --section {args.section}" + (" --baseline PYTHON" if args.baseline else "")
+        rewrite_section(Path(args.out), heading, make(args), command)
+        return
 
     tmp = ROOT / "target" / "bench-inputs"
     tmp.mkdir(parents=True, exist_ok=True)

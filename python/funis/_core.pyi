@@ -48,6 +48,7 @@ class Robot:
         hi: Sequence[float],
         applied_lo: Sequence[float],
         applied_hi: Sequence[float],
+        halvings: int,
     ) -> dict[str, Any]: ...
     def tension_distribution(
         self, pose: Sequence[float], applied: Sequence[float], method: TensionMethod

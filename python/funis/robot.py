@@ -252,7 +252,8 @@ class Robot:
             self._native.catenary_forward([float(x) for x in lengths], _pose(start), _wrench(wrench)))
 
     def catenary_box_model(self, region: Sequence[Sequence[float]], *,
-                           wrench: Sequence[Sequence[float]] | Sequence[float] | None = None) -> BoxInverseModel:
+                           wrench: Sequence[Sequence[float]] | Sequence[float] | None = None,
+                           halvings: int = 6) -> BoxInverseModel:
         """The weak cable configurations of elastic catenary cables over the pose box ``region``
         (6 ``(lo, hi)`` pairs: m and rad), with enclosures of forces, tensions, lengths to
         command and sags valid for every pose and every parameter value within the tolerances,
@@ -261,6 +262,11 @@ class Robot:
 
         ``wrench`` is the applied wrench beyond the platform's weight (N, N·m about its
         origin, world frame): 6 values, or 6 ``(lo, hi)`` pairs for an uncertain one.
+
+        ``halvings``: where the enclosures of six taut cables are not proven tight over the whole
+        box, it is modelled over halves (the angles first, then the position), up to ``halvings``
+        times (at most ``2**halvings`` sub-boxes); each sub-box's model is valid over it, and the
+        configuration's enclosures are their hull. 0 models the whole box only (faster, looser).
 
         Examples
         --------
@@ -278,8 +284,10 @@ class Robot:
             w = np.stack([w, w], axis=1)
         if w.shape != (6, 2):
             raise InvalidArgumentError(f"a wrench is 6 values or 6 (lo, hi) pairs, got shape {w.shape}")
+        if isinstance(halvings, bool) or not isinstance(halvings, int) or halvings < 0:
+            raise InvalidArgumentError(f"halvings is a count of halvings (0 or more), got {halvings!r}")
         d = self._native.catenary_box_model(box[:, 0].tolist(), box[:, 1].tolist(), w[:, 0].tolist(),
-                                            w[:, 1].tolist())
+                                            w[:, 1].tolist(), halvings)
         configurations = [
             WeakConfiguration(roles=[c["role"] for c in cfg["cables"]],
                               **{k: np.array([c[k] for c in cfg["cables"]], dtype=float)

@@ -3,6 +3,8 @@ eq. 3.6 integrated numerically) and against scipy's fsolve."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import funis
 import numpy as np
 import pytest
@@ -139,3 +141,34 @@ def test_box_model_encloses_the_point_solutions_from_python() -> None:
             assert np.all((box[:, 0] <= value) & (value <= box[:, 1])), (name, value, box)
     with pytest.raises(funis.InvalidArgumentError):
         robot.catenary_box_model(region[:5])
+
+
+def test_box_model_halvings_from_python(tmp_path: Path) -> None:
+    # thesis6 as designed (no tolerances), six taut cables over a 2 cm × 0.2° box: the whole box
+    # alone leaves a cable's tension unbounded; over halves (the default) every enclosure is finite
+    # and holds the point solutions. A halving count that is not a count is refused.
+    text = Path("examples/thesis6/robot.toml").read_text()
+    lines = ["axial_stiffness = 1.15e6" if line.startswith("axial_stiffness") else line
+             for line in text.splitlines() if "_tolerance" not in line]
+    (tmp_path / "robot.toml").write_text("\n".join(lines) + "\n")
+    robot = funis.Robot.from_file(tmp_path / "robot.toml")
+    centre = [0.5, 0.45, -19.4, *np.radians([14.7, -3.9, 0.5])]
+    half = [0.01] * 3 + [np.radians(0.1)] * 3
+    region = [(c - h, c + h) for c, h in zip(centre, half, strict=True)]
+
+    def taut(model: funis.BoxInverseModel) -> funis.WeakConfiguration:
+        return next(c for c in model.configurations if all(r == "taut" for r in c.roles))
+
+    halved, whole = taut(robot.catenary_box_model(region)), taut(robot.catenary_box_model(region, halvings=0))
+    assert np.isfinite(halved.end_tension).all() and not np.isfinite(whole.end_tension).all()
+    assert (np.diff(halved.unstretched_length) <= np.diff(whole.unstretched_length)).all()
+    rng = np.random.default_rng(4)
+    lo, hi = np.array(region).T
+    for _ in range(10):
+        eq = robot.catenary_inverse(rng.uniform(lo, hi))
+        for name, value in (("unstretched_length", eq.unstretched_lengths), ("end_tension", eq.tension_b)):
+            box = getattr(halved, name)
+            assert np.all((box[:, 0] <= value) & (value <= box[:, 1])), (name, value, box)
+    for bad in (-1, 1.5, True):
+        with pytest.raises(funis.InvalidArgumentError):
+            robot.catenary_box_model(region, halvings=bad)

@@ -115,7 +115,9 @@ impl PyRobot {
     /// The inverse geometrico-static model over the pose box `[lo, hi]` (m,
     /// rad) with elastic catenary cables under the weight plus an applied
     /// wrench in `[applied_lo, applied_hi]`: the weak cable configurations
-    /// and their enclosures (intervals as `[lo, hi]`).
+    /// and their enclosures (intervals as `[lo, hi]`), six taut cables'
+    /// modelled over halves of the box up to `halvings` times where the
+    /// whole box does not prove them tight.
     fn catenary_box_model<'py>(
         &self,
         py: Python<'py>,
@@ -123,12 +125,14 @@ impl PyRobot {
         hi: [f64; 6],
         applied_lo: [f64; 6],
         applied_hi: [f64; 6],
+        halvings: usize,
     ) -> PyResult<Bound<'py, PyAny>> {
         let region = core(IntervalBox::from_bounds(&lo, &hi))?;
         let applied = core(IntervalBox::from_bounds(&applied_lo, &applied_hi))?;
         let applied: [Interval; 6] = std::array::from_fn(|k| applied.0[k]);
-        let model =
-            py.detach(|| funis::cable::inverse_model_over_box(&self.0, &region.0, &applied));
+        let model = py.detach(|| {
+            funis::cable::inverse_model_over_box(&self.0, &region.0, &applied, halvings)
+        });
         to_py(py, &core(model)?)
     }
 

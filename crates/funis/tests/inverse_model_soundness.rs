@@ -10,7 +10,7 @@ mod common;
 use common::{example, point_robot, Rng};
 use funis::cable::{
     inverse_geometrico_static, inverse_model_over_box, slack_weight_wrench, BoxInverseModel,
-    CableRole,
+    CableRole, HALVINGS,
 };
 use funis::interval::{IVec3, Interval};
 use funis::io::read_robot;
@@ -61,7 +61,7 @@ impl Seen {
 }
 
 fn check_box(robot: &Robot, region: [Interval; 6], seed: u64) -> (BoxInverseModel, Seen) {
-    let model = inverse_model_over_box(robot, &region, &[Interval::ZERO; 6]).unwrap();
+    let model = inverse_model_over_box(robot, &region, &[Interval::ZERO; 6], HALVINGS).unwrap();
     let empty = vec![[(f64::INFINITY, f64::NEG_INFINITY); 3]; robot.n_cables()];
     let mut seen = Seen {
         configurations: model.configurations.len(),
@@ -234,6 +234,66 @@ fn thesis6_design_boxes_decide_every_role() {
     }
 }
 
+/// thesis6 as designed over a box 5× wider (2 cm × 0.2°, at the WFW job's
+/// centre), where the parametric Krawczyk step is not proven over the whole
+/// box: the model over its halves stays within a small factor of the
+/// sampled ranges (the whole box's: L0 up to × 1100, T_B unbounded).
+#[test]
+fn thesis6_design_wide_box_is_tight_over_its_halves() {
+    let mut robot = read_robot(&example("thesis6/robot.toml")).unwrap();
+    for c in &mut robot.cables {
+        c.exit_point = IVec3(c.exit_point.0.map(|x| Interval::point(x.mid())));
+        c.platform_point = IVec3(c.platform_point.0.map(|x| Interval::point(x.mid())));
+        c.axial_stiffness = Some(Interval::point(1.15e6));
+    }
+    let d = 0.1f64.to_radians();
+    let centre = [
+        0.5,
+        0.45,
+        -19.4,
+        14.7f64.to_radians(),
+        -3.9f64.to_radians(),
+        0.5f64.to_radians(),
+    ];
+    let region = pose_box(centre, [0.01, 0.01, 0.01, d, d, d]);
+    let (model, seen) = check_box(&robot, region, 31);
+    println!("thesis6 design, 2 cm box: {}", seen.report(&model));
+    let whole = inverse_model_over_box(&robot, &region, &[Interval::ZERO; 6], 0).unwrap();
+    let taut = |m: &BoxInverseModel| {
+        m.configurations
+            .iter()
+            .position(|c| (0..6).all(|i| c.is_taut(i)))
+            .unwrap()
+    };
+    let (k, k_whole) = (taut(&model), taut(&whole));
+    let (_, hulls) = &seen.hits[k];
+    // Per cable: T_B, L0 and sag widths over the sampled ranges.
+    let ratios = |c: &[funis::cable::CableEnclosure]| -> Vec<[f64; 3]> {
+        let ratio = |x: Interval, (lo, hi): (f64, f64)| x.width() / (hi - lo);
+        hulls
+            .iter()
+            .zip(c)
+            .map(|(h, e)| {
+                [
+                    ratio(e.end_tension, h[0]),
+                    ratio(e.unstretched_length, h[1]),
+                    ratio(e.max_sag, h[2]),
+                ]
+            })
+            .collect()
+    };
+    let loosest = |r: &[[f64; 3]], j: usize| r.iter().map(|x| x[j]).fold(0.0, f64::max);
+    let halved = ratios(&model.configurations[k].cables);
+    assert!(
+        loosest(&halved, 0) < 3.0 && loosest(&halved, 1) < 3.0 && loosest(&halved, 2) < 8.0,
+        "{halved:?}"
+    );
+    // The whole box alone is much looser: the halves are what the test
+    // checks.
+    let alone = ratios(&whole.configurations[k_whole].cables);
+    assert!(loosest(&alone, 1) > 10.0, "{alone:?}");
+}
+
 /// Six taut cables with every tolerance of the thesis's robot (±25 mm exit
 /// points, ±12.5 mm attachment points, uncertain stiffness) and tensions up
 /// to 2 kN, where the parametric Krawczyk step also contracts: the exact
@@ -288,14 +348,15 @@ fn every_limit_is_used_and_missing_ones_are_named() {
     let cogiro = read_robot(&example("cogiro/robot.toml")).unwrap();
     let d = 0.5f64.to_radians();
     let home = pose_box([0.0, 0.0, 2.0, 0.0, 0.0, 0.0], [0.05, 0.05, 0.05, d, d, d]);
-    let model = inverse_model_over_box(&cogiro, &home, &[Interval::ZERO; 6]).unwrap();
+    let model = inverse_model_over_box(&cogiro, &home, &[Interval::ZERO; 6], HALVINGS).unwrap();
     assert!(model.notes.is_empty(), "{:?}", model.notes);
     assert_eq!(model.roles, vec![CableRole::Taut; 8]);
     let mut unlimited = cogiro.clone();
     for c in &mut unlimited.cables {
         (c.tension_min, c.tension_max) = (None, None);
     }
-    let without = inverse_model_over_box(&unlimited, &home, &[Interval::ZERO; 6]).unwrap();
+    let without =
+        inverse_model_over_box(&unlimited, &home, &[Interval::ZERO; 6], HALVINGS).unwrap();
     assert!(without.configurations.len() > model.configurations.len());
     println!("{:?}", without.notes);
     let unbounded = without

@@ -2,10 +2,21 @@
 //! `weak_configurations`): every weak cable configuration the box may hold,
 //! each with its enclosures from the LPs, those of six taut cables then
 //! contracted by the parametric Krawczyk step (module `square_newton`).
+//!
+//! Where that step is not proven over the whole box (on thesis6, boxes wider
+//! than about 1 cm and 0.05°: the cables' solves fail near the taut limit of
+//! the wide first enclosure of `T*`), the box is halved, one pose coordinate
+//! after the other (the angles first: they move the moment columns most),
+//! up to `halvings` times, and the configuration's model is the hull of its
+//! sub-boxes' models — every pose of the box lies in one of them, so every
+//! equilibrium of the box lies in the hull — intersected with the whole
+//! box's.
 
 use super::box_system::{BoxCable, BoxSystem};
 use super::square_newton;
-use super::weak_configurations::{proven_empty, refine, CableRole, WeakConfiguration, PASSES};
+use super::weak_configurations::{
+    proven_empty, refine, CableEnclosure, CableRole, WeakConfiguration, PASSES,
+};
 use super::CableError;
 use crate::interval::Interval;
 use crate::robot::Robot;
@@ -31,7 +42,10 @@ pub struct BoxInverseModel {
 /// `length_max`, `tension_min` (so that slack and barely taut cables are
 /// left out where it is above their weight) and `tension_max` (or
 /// `breaking_load`). Where a limit is missing, [`BoxInverseModel::notes`]
-/// says which enclosures it leaves unbounded.
+/// says which enclosures it leaves unbounded. A configuration of six taut
+/// cables whose contraction is not proven over the box is modelled over
+/// halves of it, up to `halvings` times (module documentation; at most
+/// `2^halvings` sub-boxes, [`HALVINGS`] a default).
 ///
 /// # Errors
 ///
@@ -41,9 +55,18 @@ pub fn inverse_model_over_box(
     robot: &Robot,
     region: &[Interval],
     applied: &[Interval; 6],
+    halvings: usize,
 ) -> Result<BoxInverseModel, CableError> {
-    box_model(robot, region, applied)
+    box_model(robot, region, applied, halvings)
 }
+
+/// A default of `halvings` for [`inverse_model_over_box`]: one halving of
+/// each pose coordinate (64 sub-boxes at most). On thesis6's 2 cm × 0.2° box
+/// it brings the enclosures from × 8–1100 the sampled range to × 1.3–2.2.
+pub const HALVINGS: usize = 6;
+
+/// The pose coordinates in the order they are halved.
+const HALVING_ORDER: [usize; 6] = [3, 4, 5, 0, 1, 2];
 
 /// What a missing limit leaves unbounded, per cable (1-based in the text):
 /// the cables without `tension_max` (nor `breaking_load`) whose tension the
@@ -70,6 +93,7 @@ fn box_model(
     robot: &Robot,
     region: &[Interval],
     applied: &[Interval; 6],
+    halvings: usize,
 ) -> Result<BoxInverseModel, CableError> {
     let system = BoxSystem::new(robot, region, applied)?;
     let (cables, polytope) = (&system.cables, &system.polytope);
@@ -117,7 +141,16 @@ fn box_model(
         }
         match refine(polytope, cables, &chosen, true, PASSES) {
             Some(mut cables) => {
-                square_newton::tighten(robot, region, applied, &system, &mut cables);
+                let whole = square_newton::tighten(robot, region, applied, &system, &mut cables);
+                if !whole && halvings > 0 && square_newton::applies(robot, &system, &cables) {
+                    match over_halves(robot, region, applied, &chosen, 0, halvings)? {
+                        Some(hull) => intersect(&mut cables, &hull),
+                        None => {
+                            excluded += 1;
+                            continue;
+                        }
+                    }
+                }
                 configurations.push(WeakConfiguration { cables });
             }
             None => excluded += 1,
@@ -129,4 +162,87 @@ fn box_model(
         configurations,
         excluded,
     })
+}
+
+/// The configuration `roles`'s enclosures over the two halves of `region`
+/// along `HALVING_ORDER[depth]`, each tightened and, where that is not
+/// proven, halved again up to `halvings` in all, joined; `None` where no
+/// half holds an equilibrium of the configuration.
+fn over_halves(
+    robot: &Robot,
+    region: &[Interval],
+    applied: &[Interval; 6],
+    roles: &[CableRole],
+    depth: usize,
+    halvings: usize,
+) -> Result<Option<Vec<CableEnclosure>>, CableError> {
+    let k = HALVING_ORDER[depth % HALVING_ORDER.len()];
+    let x = region[k];
+    let middle = x.lo() + 0.5 * (x.hi() - x.lo());
+    let mut hull: Option<Vec<CableEnclosure>> = None;
+    for half in [Interval::new(x.lo(), middle), Interval::new(middle, x.hi())] {
+        let mut sub = region.to_vec();
+        sub[k] = half;
+        let system = BoxSystem::new(robot, &sub, applied)?;
+        if proven_empty(&system.polytope, &system.cables, roles, true) {
+            continue;
+        }
+        let Some(mut cables) = refine(&system.polytope, &system.cables, roles, true, PASSES) else {
+            continue;
+        };
+        let proven = square_newton::tighten(robot, &sub, applied, &system, &mut cables);
+        if !proven && depth + 1 < halvings {
+            match over_halves(robot, &sub, applied, roles, depth + 1, halvings)? {
+                Some(inner) => intersect(&mut cables, &inner),
+                None => continue,
+            }
+        }
+        hull = Some(match hull {
+            None => cables,
+            Some(mut h) => {
+                for (a, b) in h.iter_mut().zip(&cables) {
+                    join(a, b);
+                }
+                h
+            }
+        });
+    }
+    Ok(hull)
+}
+
+/// The pairs of fields of two enclosures of one cable.
+fn fields(e: &mut CableEnclosure) -> [&mut Interval; 7] {
+    [
+        &mut e.chord_length,
+        &mut e.tension_per_span,
+        &mut e.horizontal_force,
+        &mut e.vertical_force,
+        &mut e.end_tension,
+        &mut e.unstretched_length,
+        &mut e.max_sag,
+    ]
+}
+
+/// `a` becomes the hull of `a` and `b` (the same cable over two sub-boxes).
+fn join(a: &mut CableEnclosure, b: &CableEnclosure) {
+    let mut b = b.clone();
+    for (x, y) in fields(a).into_iter().zip(fields(&mut b)) {
+        *x = x.hull(*y);
+    }
+}
+
+/// `cables` within `hull` (two enclosures of the same equilibria), where
+/// their intersection is not empty (it cannot be, but rounding of either is
+/// no reason to lose both).
+fn intersect(cables: &mut [CableEnclosure], hull: &[CableEnclosure]) {
+    for (a, b) in cables.iter_mut().zip(hull) {
+        let mut b = b.clone();
+        let mut both = a.clone();
+        for (x, y) in fields(&mut both).into_iter().zip(fields(&mut b)) {
+            *x = x.intersect(*y);
+        }
+        if fields(&mut both).iter().all(|x| !x.is_empty()) {
+            *a = both;
+        }
+    }
 }

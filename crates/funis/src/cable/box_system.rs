@@ -4,7 +4,7 @@
 //! whose `T*` bounds verified LPs give.
 
 use super::CableError;
-use crate::interval::Interval;
+use crate::interval::{IVec3, Interval};
 use crate::robot::{orientation, position, CableModel, Robot};
 use crate::statics::{star_wrench_matrix, verified_lower_bound, weight_wrench_enclosure};
 use nalgebra::DMatrix;
@@ -167,4 +167,23 @@ impl BoxSystem {
 /// Whether every limit has `lo ≤ hi`.
 pub(crate) fn consistent(limits: &[(f64, f64)]) -> bool {
     limits.iter().all(|l| l.0 <= l.1)
+}
+
+/// `robot` with the vertical shares `s` (N) as point weights at the
+/// attachment points, merged into the platform's weight.
+pub(crate) fn with_shares(robot: &Robot, s: &[f64]) -> Robot {
+    let g = -robot.gravity[2];
+    let masses: Vec<Interval> = s.iter().map(|&x| Interval::point(x) / g).collect();
+    let p = &robot.platform;
+    let total = masses.iter().fold(p.mass, |acc, &m| acc + m);
+    let mut moment = IVec3(p.centre_of_mass.0.map(|x| x * p.mass));
+    for (c, &m) in robot.cables.iter().zip(&masses) {
+        for k in 0..3 {
+            moment[k] += c.platform_point[k] * m;
+        }
+    }
+    let mut out = robot.clone();
+    out.platform.mass = total;
+    out.platform.centre_of_mass = IVec3(moment.0.map(|x| x / total));
+    out
 }

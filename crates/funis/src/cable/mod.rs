@@ -20,6 +20,7 @@ pub enum CableError {
 mod attack_angle;
 mod box_model;
 mod box_system;
+mod cable_krawczyk;
 mod catenary;
 mod enclosure;
 mod geometrico_static;
@@ -32,8 +33,8 @@ mod stability;
 mod weak_configurations;
 
 pub use attack_angle::{attack_angle_bounds, cos_attack_angle};
-pub use box_model::{inverse_model_over_box, BoxInverseModel};
-pub(crate) use box_system::{BoxCable, BoxSystem};
+pub use box_model::{inverse_model_over_box, BoxInverseModel, HALVINGS};
+pub(crate) use box_system::{with_shares, BoxCable, BoxSystem};
 pub use catenary::{CableProperties, Catenary, EndForce};
 pub use enclosure::CatenaryBox;
 pub use geometrico_static::{

@@ -218,7 +218,10 @@ impl Shapes {
 /// not finite.
 #[must_use]
 fn shapes(robot: &Robot, region: &[Interval]) -> Option<Shapes> {
-    let model = crate::cable::inverse_model_over_box(robot, region, &[Interval::ZERO; 6]).ok()?;
+    // No halvings: the paver halves the box itself where this one decides
+    // nothing.
+    let model =
+        crate::cable::inverse_model_over_box(robot, region, &[Interval::ZERO; 6], 0).ok()?;
     if model.configurations.is_empty() {
         return None;
     }

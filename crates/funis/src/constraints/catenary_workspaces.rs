@@ -24,7 +24,10 @@
 //!   most C as `H → ∞`, never reaches it: `L0 < length_max`. With the
 //!   vertical forces `s_i` then bounded over `[T*]`, six pivoted cables are
 //!   solved for in interval arithmetic (the others fixed at the middle of
-//!   their enclosure): if the enclosure of the solutions lies within `[T*]`,
+//!   their enclosure), preconditioned by `C ≈ mid(W_B)⁻¹` with the columns
+//!   `C·c_i` in their mean-value forms, both directly and as `T̂_B + d` with
+//!   `d` from the centred residual at the midpoints (the two enclosures
+//!   intersected): if the enclosure of the solutions lies within `[T*]`,
 //!   the map `T* ↦ solution(s(T*))` sends `[T*]` into itself and Brouwer's
 //!   theorem gives an equilibrium at every pose, parameter value and wrench
 //!   of the box; its tensions at B are enclosed and checked against the
@@ -32,11 +35,16 @@
 //!
 //! Both tests are sufficient only. Fewer than six cables are never inside.
 
-use crate::cable::{enclose_cable, proven_empty, BoxCable, BoxSystem, CableEnclosure, CableRole};
-use crate::interval::Interval;
+use crate::cable::{
+    enclose_cable, proven_empty, with_shares, BoxCable, BoxSystem, CableEnclosure, CableRole,
+};
+use crate::interval::{float_dot, Interval};
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
-use crate::statics::{centred_solution, enclose_solutions_hbr, pivoted_columns, IMatrix};
+use crate::statics::{
+    centred_columns, centred_residual, centred_solution, enclose_solutions_hbr, pivoted_columns,
+    IMatrix, WeightTerm,
+};
 use nalgebra::DMatrix;
 
 /// The catenary SEW or WFW constraint (see the module documentation).
@@ -90,7 +98,9 @@ impl CatenaryWorkspace {
         if m < 6 {
             return false;
         }
-        let Some(cables) = candidate(&system).and_then(|t| taut_equilibrium(&system, t)) else {
+        let Some(cables) = candidate(&system)
+            .and_then(|t| taut_equilibrium(&self.robot, region, &self.wrench, &system, t))
+        else {
             return false;
         };
         cables.iter().zip(&system.cables).all(|(e, c)| {
@@ -170,12 +180,28 @@ const INFLATIONS: usize = 4;
 
 /// The existence proof of the module documentation from the candidate
 /// enclosure `t` of every `T*`: the enclosures of an equilibrium that exists
-/// at every pose, parameter value and wrench of the box, or `None`.
-fn taut_equilibrium(system: &BoxSystem, mut t: Vec<Interval>) -> Option<Vec<CableEnclosure>> {
+/// at every pose, parameter value and wrench of the box, or `None`. The
+/// pivoted system is solved preconditioned by `C ≈ mid(W_B)⁻¹`, its columns
+/// `C·c_i` by their mean-value forms (`crate::statics::centred_columns`),
+/// which keep the correlations of each column's entries under the pose.
+fn taut_equilibrium(
+    robot: &Robot,
+    region: &[Interval],
+    applied: &[Interval; 6],
+    system: &BoxSystem,
+    mut t: Vec<Interval>,
+) -> Option<Vec<CableEnclosure>> {
     let m = system.cables.len();
     let mid = DMatrix::from_fn(6, m, |k, i| system.columns[i][k].mid());
     let order = pivoted_columns(&mid);
     let (basic, nonbasic) = order.split_at(6);
+    let inverse = DMatrix::from_fn(6, 6, |k, j| mid[(k, basic[j])]).try_inverse()?;
+    let c: [[f64; 6]; 6] = std::array::from_fn(|k| std::array::from_fn(|j| inverse[(k, j)]));
+    let times_c = |v: &[Interval; 6]| times_rows(&c, v);
+    let naive: Vec<[Interval; 6]> = basic.iter().map(|&i| times_c(&system.columns[i])).collect();
+    let preconditioned = centred_columns(robot, region, &c, &naive, basic);
+    let a_b: Vec<&[Interval]> = preconditioned.iter().map(|col| &col[..]).collect();
+    let a_b = IMatrix::from_columns(6, &a_b);
     for x in &mut t {
         *x = inflate(*x)?;
     }
@@ -193,8 +219,18 @@ fn taut_equilibrium(system: &BoxSystem, mut t: Vec<Interval>) -> Option<Vec<Cabl
         for &j in nonbasic {
             subtract(&mut rhs, &system.columns[j], t[j]);
         }
-        let a_b: Vec<&[Interval]> = basic.iter().map(|&i| &system.columns[i][..]).collect();
-        let solutions = enclose_solutions_hbr(&IMatrix::from_columns(6, &a_b), &rhs)?;
+        let rhs: [Interval; 6] = std::array::from_fn(|k| rhs[k]);
+        let direct = enclose_solutions_hbr(&a_b, &times_c(&rhs));
+        let of = (robot, region, applied);
+        let centred = centred_solutions(of, system, &t, &bounds, &c, basic, &a_b);
+        let solutions: Vec<Interval> = match (direct, centred) {
+            (Some(x), Some(y)) => x.iter().zip(&y).map(|(a, b)| a.intersect(*b)).collect(),
+            (Some(x), None) | (None, Some(x)) => x,
+            (None, None) => return None,
+        };
+        if solutions.iter().any(|x| x.is_empty()) {
+            return None;
+        }
         if solutions.iter().zip(basic).all(|(x, &i)| x.subset(t[i])) {
             let mut out: Vec<CableEnclosure> = Vec::with_capacity(m);
             for (i, c) in system.cables.iter().enumerate() {
@@ -212,6 +248,62 @@ fn taut_equilibrium(system: &BoxSystem, mut t: Vec<Interval>) -> Option<Vec<Cabl
         }
     }
     None
+}
+
+/// The basic `T*` of the existence proof by the centred form: with `T̂` the
+/// midpoints of `t` and `ŝ` those of the vertical forces' ranges `bounds`,
+/// every solution is `T̂_B + d`, `W_B·d = −r`, where the residual
+/// `r = Σ T̂_i·c_i + Σ s_i·n_i + w_weight + w_applied` is enclosed by the
+/// mean-value form of `crate::statics` at `ŝ` (the shares as point weights
+/// at the attachment points, merged into the platform's weight) plus
+/// `C·Σ (s_i − ŝ_i)·n_i`; `of` is the robot, the pose box and the applied
+/// wrench box, `a_b` is `C·[W_B]`. `None` where the system may be singular.
+fn centred_solutions(
+    (robot, region, applied): (&Robot, &[Interval], &[Interval; 6]),
+    system: &BoxSystem,
+    t: &[Interval],
+    bounds: &[(Interval, Interval)],
+    c: &[[f64; 6]; 6],
+    basic: &[usize],
+    a_b: &IMatrix,
+) -> Option<Vec<Interval>> {
+    let m = system.cables.len();
+    let t_hat: Vec<f64> = t.iter().map(|x| x.mid()).collect();
+    let s_hat: Vec<f64> = bounds.iter().map(|(s, _)| s.mid()).collect();
+    let mut spread = [Interval::ZERO; 6];
+    for (i, (s, _)) in bounds.iter().enumerate() {
+        subtract(
+            &mut spread,
+            &system.columns[m + i],
+            -(*s - Interval::point(s_hat[i])),
+        );
+    }
+    let r = centred_residual(
+        &with_shares(robot, &s_hat),
+        region,
+        &t_hat,
+        &[],
+        WeightTerm::Weight,
+        applied,
+        c,
+    );
+    let minus_r: Vec<Interval> = times_rows(c, &spread)
+        .iter()
+        .zip(&r)
+        .map(|(a, b)| -(*a + *b))
+        .collect();
+    let d = enclose_solutions_hbr(a_b, &minus_r)?;
+    Some(
+        d.iter()
+            .zip(basic)
+            .map(|(di, &i)| Interval::point(t_hat[i]) + *di)
+            .collect(),
+    )
+}
+
+/// `C·v` for the float rows `c`.
+fn times_rows(c: &[[f64; 6]; 6], v: &[Interval; 6]) -> [Interval; 6] {
+    c.map(|row| float_dot(&row, v))
 }
 
 /// `rhs −= column·x`.
@@ -255,4 +347,90 @@ fn vertical_force(c: &BoxCable, t: Interval) -> Option<(Interval, Interval)> {
         }
     }
     Some((s, weight))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cable::inverse_geometrico_static;
+    use crate::interval::IVec3;
+    use crate::io::read_robot;
+
+    /// The centred step of the existence proof holds the exact equilibria:
+    /// at poses sampled in boxes of thesis6 as designed (six cables, all
+    /// basic), the exact catenary solution's `T*` lies in its enclosure
+    /// whenever its `T*` and vertical shares lie in the step's inputs.
+    #[test]
+    fn centred_solutions_hold_the_exact_equilibria() {
+        let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/thesis6/robot.toml");
+        let mut robot = read_robot(&path).unwrap();
+        let point = |v: &IVec3| IVec3(v.0.map(|x| Interval::point(x.mid())));
+        for c in &mut robot.cables {
+            c.exit_point = point(&c.exit_point);
+            c.platform_point = point(&c.platform_point);
+            c.axial_stiffness = Some(Interval::point(1.15e6));
+            c.tension_max = Some(Interval::point(2000.0));
+        }
+        let centre = [-1.128, 0.046, -21.998, 0.011, 0.126, -0.003];
+        let applied = [Interval::ZERO; 6];
+        let mut checked = 0;
+        for half in [0.002, 0.01, 0.05] {
+            let region: Vec<Interval> = (0..6)
+                .map(|k| {
+                    let h = if k < 3 { half } else { half / 10.0 };
+                    Interval::new(centre[k] - h, centre[k] + h)
+                })
+                .collect();
+            let system = BoxSystem::new(&robot, &region, &applied).unwrap();
+            let t = candidate(&system).unwrap();
+            let bounds: Vec<(Interval, Interval)> = system
+                .cables
+                .iter()
+                .zip(&t)
+                .map(|(c, &ti)| vertical_force(c, ti).unwrap())
+                .collect();
+            let mid = DMatrix::from_fn(6, 6, |k, i| system.columns[i][k].mid());
+            let inverse = mid.try_inverse().unwrap();
+            let c: [[f64; 6]; 6] =
+                std::array::from_fn(|k| std::array::from_fn(|j| inverse[(k, j)]));
+            let basic: Vec<usize> = (0..6).collect();
+            let naive: Vec<[Interval; 6]> =
+                (0..6).map(|i| times_rows(&c, &system.columns[i])).collect();
+            let a_b: Vec<[Interval; 6]> = centred_columns(&robot, &region, &c, &naive, &basic);
+            let a_b: Vec<&[Interval]> = a_b.iter().map(|col| &col[..]).collect();
+            let a_b = IMatrix::from_columns(6, &a_b);
+            let of = (&robot, &region[..], &applied);
+            let Some(enclosure) = centred_solutions(of, &system, &t, &bounds, &c, &basic, &a_b)
+            else {
+                continue;
+            };
+            for k in 0..30 {
+                let f = |j: usize| ((k * 7 + j * 3) % 11) as f64 / 10.0;
+                let pose: [f64; 6] = std::array::from_fn(|j| {
+                    region[j].lo() + f(j) * (region[j].hi() - region[j].lo())
+                });
+                let state = inverse_geometrico_static(&robot, pose, [0.0; 6]).unwrap();
+                let at: Vec<Interval> = pose.iter().map(|&x| Interval::point(x)).collect();
+                let here = BoxSystem::new(&robot, &at, &applied).unwrap();
+                for i in 0..6 {
+                    let force = state.cables[i].catenary.force;
+                    let (span, rise) = (here.cables[i].span.mid(), here.cables[i].rise.mid());
+                    let t_star = force.horizontal / span;
+                    let s = force.vertical - t_star * rise;
+                    if !(t[i].contains(t_star) && bounds[i].0.contains(s)) {
+                        continue;
+                    }
+                    let slack = 1e-9 * t_star;
+                    assert!(
+                        enclosure[i].lo() - slack <= t_star && t_star <= enclosure[i].hi() + slack,
+                        "cable {i} at {pose:?}: {t_star} outside {}",
+                        enclosure[i]
+                    );
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 100, "{checked} checks");
+    }
 }
