@@ -128,7 +128,8 @@ def rewrite_section(path: Path, heading: str, lines: list[str], command: str) ->
     text = path.read_text() if path.is_file() else ""
     section = "\n".join(lines)
     pattern = re.compile(re.escape(heading) + r".*?(?=\n## |\Z)", re.S)
-    text = pattern.sub(lambda _: section.rstrip("\n"), text) if pattern.search(text) else text.rstrip("\n") + "\n\n" + section
+    # The next heading stays one blank line below the section.
+    text = pattern.sub(lambda _: section.rstrip("\n") + "\n", text) if pattern.search(text) else text.rstrip("\n") + "\n\n" + section
     path.write_text(text.rstrip("\n") + "\n")
     print(section)
 
