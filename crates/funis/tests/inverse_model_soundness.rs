@@ -199,14 +199,22 @@ fn check_boxes(robot: &Robot, name: &str, centres: &[[f64; 6]], half: [f64; 6], 
     }
 }
 
-/// thesis6 as designed (no tolerances, tensions up to 2 kN): what the model
-/// gives when only the pose is uncertain.
-#[test]
-fn thesis6_design_boxes_decide_every_role() {
+/// thesis6 without the tolerances of its exit and attachment points.
+fn thesis6_as_designed() -> Robot {
     let mut robot = read_robot(&example("thesis6/robot.toml")).unwrap();
     for c in &mut robot.cables {
         c.exit_point = IVec3(c.exit_point.0.map(|x| Interval::point(x.mid())));
         c.platform_point = IVec3(c.platform_point.0.map(|x| Interval::point(x.mid())));
+    }
+    robot
+}
+
+/// thesis6 as designed (no tolerances, tensions up to 2 kN): what the model
+/// gives when only the pose is uncertain.
+#[test]
+fn thesis6_design_boxes_decide_every_role() {
+    let mut robot = thesis6_as_designed();
+    for c in &mut robot.cables {
         c.tension_max = Some(Interval::point(2000.0));
     }
     let d = 0.02f64.to_radians();
@@ -240,10 +248,8 @@ fn thesis6_design_boxes_decide_every_role() {
 /// sampled ranges (the whole box's: L0 up to × 1100, T_B unbounded).
 #[test]
 fn thesis6_design_wide_box_is_tight_over_its_halves() {
-    let mut robot = read_robot(&example("thesis6/robot.toml")).unwrap();
+    let mut robot = thesis6_as_designed();
     for c in &mut robot.cables {
-        c.exit_point = IVec3(c.exit_point.0.map(|x| Interval::point(x.mid())));
-        c.platform_point = IVec3(c.platform_point.0.map(|x| Interval::point(x.mid())));
         c.axial_stiffness = Some(Interval::point(1.15e6));
     }
     let d = 0.1f64.to_radians();

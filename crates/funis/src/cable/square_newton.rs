@@ -47,9 +47,7 @@ use super::inverse_geometrico_static;
 use super::weak_configurations::{enclose_cable, CableEnclosure, CableRole};
 use crate::interval::{float_dot, interval_dot, Interval};
 use crate::robot::Robot;
-use crate::statics::{
-    centred_columns, centred_residual, enclose_solutions_hbr, IMatrix, WeightTerm,
-};
+use crate::statics::{centred_columns, enclose_solutions_hbr, BoxFrame, IMatrix, WeightTerm};
 use nalgebra::Matrix6;
 
 /// Krawczyk steps of the platform's system before giving up on further
@@ -221,6 +219,7 @@ fn contract(
             .collect();
         (0..6).map(|r| interval_dot(&c[r], &rest)).collect()
     };
+    let frame = BoxFrame::new(region);
     for _ in 0..STEPS {
         // Each cable over its T*, which shrinks to what its equations allow;
         // its solutions are the next steps' start (every solution for a T*
@@ -240,9 +239,8 @@ fn contract(
             .map(|i| solved(&system.cables[i], Interval::point(centre[i]), starts[i]))
             .collect::<Option<_>>()?;
         let s_hat: Vec<f64> = at_centre.iter().map(|sol| sol.s.mid()).collect();
-        let centred = centred_residual(
+        let centred = frame.centred_residual(
             &with_shares(robot, &s_hat),
-            region,
             &centre,
             &[],
             WeightTerm::Weight,

@@ -42,8 +42,8 @@ use crate::interval::{float_dot, Interval};
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
-    centred_columns, centred_residual, centred_solution, enclose_solutions_hbr, pivoted_columns,
-    IMatrix, WeightTerm,
+    centred_columns, centred_solution, enclose_solutions_hbr, pivoted_columns, BoxFrame, IMatrix,
+    WeightTerm,
 };
 use nalgebra::DMatrix;
 
@@ -202,6 +202,7 @@ fn taut_equilibrium(
     let preconditioned = centred_columns(robot, region, &c, &naive, basic);
     let a_b: Vec<&[Interval]> = preconditioned.iter().map(|col| &col[..]).collect();
     let a_b = IMatrix::from_columns(6, &a_b);
+    let frame = BoxFrame::new(region);
     for x in &mut t {
         *x = inflate(*x)?;
     }
@@ -221,7 +222,7 @@ fn taut_equilibrium(
         }
         let rhs: [Interval; 6] = std::array::from_fn(|k| rhs[k]);
         let direct = enclose_solutions_hbr(&a_b, &times_c(&rhs));
-        let of = (robot, region, applied);
+        let of = (robot, &frame, applied);
         let centred = centred_solutions(of, system, &t, &bounds, &c, basic, &a_b);
         let solutions: Vec<Interval> = match (direct, centred) {
             (Some(x), Some(y)) => x.iter().zip(&y).map(|(a, b)| a.intersect(*b)).collect(),
@@ -259,7 +260,7 @@ fn taut_equilibrium(
 /// `C·Σ (s_i − ŝ_i)·n_i`; `of` is the robot, the pose box and the applied
 /// wrench box, `a_b` is `C·[W_B]`. `None` where the system may be singular.
 fn centred_solutions(
-    (robot, region, applied): (&Robot, &[Interval], &[Interval; 6]),
+    (robot, frame, applied): (&Robot, &BoxFrame, &[Interval; 6]),
     system: &BoxSystem,
     t: &[Interval],
     bounds: &[(Interval, Interval)],
@@ -278,9 +279,8 @@ fn centred_solutions(
             -(*s - Interval::point(s_hat[i])),
         );
     }
-    let r = centred_residual(
+    let r = frame.centred_residual(
         &with_shares(robot, &s_hat),
-        region,
         &t_hat,
         &[],
         WeightTerm::Weight,
@@ -400,7 +400,8 @@ mod tests {
             let a_b: Vec<[Interval; 6]> = centred_columns(&robot, &region, &c, &naive, &basic);
             let a_b: Vec<&[Interval]> = a_b.iter().map(|col| &col[..]).collect();
             let a_b = IMatrix::from_columns(6, &a_b);
-            let of = (&robot, &region[..], &applied);
+            let frame = BoxFrame::new(&region);
+            let of = (&robot, &frame, &applied);
             let Some(enclosure) = centred_solutions(of, &system, &t, &bounds, &c, &basic, &a_b)
             else {
                 continue;

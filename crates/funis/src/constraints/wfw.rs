@@ -13,7 +13,7 @@
 //! * **centred check of the whole wrench box** (first, six cables): from the
 //!   unique tensions `T̂` at the centre of the box, the correction `d` that balances
 //!   every pose, parameter value and wrench of the box is enclosed from the
-//!   mean-value form of the residual (`crate::statics::centred_residual`,
+//!   mean-value form of the residual (`crate::statics::BoxFrame::centred_residual`,
 //!   derivatives in the pose and every tolerance); `T̂ + [d]` within the
 //!   narrowest limits proves the box inside. Where it is too wide, the same
 //!   check runs per vertex of `W`;

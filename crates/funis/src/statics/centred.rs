@@ -112,31 +112,11 @@ fn unit(k: usize) -> IVec3 {
     e
 }
 
-/// The mean-value enclosure of `C·(Σ_i T_i(x)·c_i(x) + weight(x) + w)` over
-/// the pose box `region` (its first six entries), every tolerance of `robot`
-/// and every wrench `w` of the box `applied` (module documentation), for a
-/// float preconditioner `C` (rows). `t` has one multiplier per cable, plus one
-/// for the weight's column with [`WeightTerm::Column`] (that one constant).
-/// The cables' multipliers are affine in the pose, `T_i(x) = t_i +
-/// slopes_i·(x − x̂)` (x̂ the box's centre; `slopes` empty: constant): the
-/// derivative of `T_i·c_i` in the pose coordinate `j` is then
-/// `slopes_ij·[c_i] + [T_i]·[∂c_i/∂x_j]`, summed over the cables before it is
-/// enclosed like the others.
-pub(crate) fn centred_residual(
-    robot: &Robot,
-    region: &[Interval],
-    t: &[f64],
-    slopes: &[[f64; 6]],
-    weight: WeightTerm,
-    applied: &[Interval; 6],
-    c: &[[f64; 6]; 6],
-) -> [Interval; 6] {
-    Frame::new(region).residual(robot, region, t, slopes, weight, applied, c)
-}
-
-/// What every residual over one pose box shares: the rotations over the box
-/// and at its centre, the position, and `R·e_k` over the box.
-struct Frame {
+/// A pose box (its first six entries) with what every residual over it
+/// shares: the rotations over the box and at its centre, the position, and
+/// `R·e_k` over the box (built once for several residuals of one box).
+pub(crate) struct BoxFrame {
+    region: [Interval; 6],
     rot: RotationBox,
     /// At the centre, where the angles vary (else `rot` itself).
     rot_centre: Option<RotationBox>,
@@ -146,15 +126,16 @@ struct Frame {
     rotated_units: [IVec3; 3],
 }
 
-impl Frame {
-    fn new(region: &[Interval]) -> Frame {
+impl BoxFrame {
+    pub(crate) fn new(region: &[Interval]) -> BoxFrame {
         let centre: [Interval; 6] = std::array::from_fn(|k| centre_of(region[k]));
         let rot = orientation(region);
         // Whether the angles vary at all (a fixed orientation has no angle
         // terms, and its rotations at the centre are those of the box).
         let turns = region[3..6].iter().any(|x| offset(*x) != Interval::ZERO);
         let rotated_units = [0, 1, 2].map(|k| rot.rotate(&unit(k)));
-        Frame {
+        BoxFrame {
+            region: std::array::from_fn(|k| region[k]),
             rot_centre: turns.then(|| orientation(&centre)),
             rot,
             q: position(region),
@@ -164,19 +145,27 @@ impl Frame {
         }
     }
 
-    /// [`centred_residual`] with the frame's shared terms.
-    #[allow(clippy::too_many_arguments)]
-    fn residual(
+    /// The mean-value enclosure of `C·(Σ_i T_i(x)·c_i(x) + weight(x) + w)` over
+    /// the frame's pose box, every tolerance of `robot`
+    /// and every wrench `w` of the box `applied` (module documentation), for a
+    /// float preconditioner `C` (rows). `t` has one multiplier per cable, plus one
+    /// for the weight's column with [`WeightTerm::Column`] (that one constant).
+    /// The cables' multipliers are affine in the pose, `T_i(x) = t_i +
+    /// slopes_i·(x − x̂)` (x̂ the box's centre; `slopes` empty: constant): the
+    /// derivative of `T_i·c_i` in the pose coordinate `j` is then
+    /// `slopes_ij·[c_i] + [T_i]·[∂c_i/∂x_j]`, summed over the cables before it is
+    /// enclosed like the others.
+    pub(crate) fn centred_residual(
         &self,
         robot: &Robot,
-        region: &[Interval],
         t: &[f64],
         slopes: &[[f64; 6]],
         weight: WeightTerm,
         applied: &[Interval; 6],
         c: &[[f64; 6]; 6],
     ) -> [Interval; 6] {
-        let Frame {
+        let BoxFrame {
+            region,
             rot,
             q,
             q_hat,
@@ -349,7 +338,7 @@ fn unit_multipliers(robot: &Robot, i: usize) -> Option<([f64; MAX_COLUMNS], Weig
 /// column `i` of `indices` (as in [`column_dot`]): `naive[k]`, an enclosure
 /// of column `indices[k]` (`C` times the natural column), intersected with
 /// the mean-value form, in which the derivative of every entry is taken
-/// after `C` (its cancellations kept, as in [`centred_residual`]). The
+/// after `C` (its cancellations kept, as in [`BoxFrame::centred_residual`]). The
 /// columns of a preconditioned matrix `C·[W]` enclosed so are narrower than
 /// `C` times independent entries wherever the pose or a tolerance moves
 /// several entries of a column together.
@@ -360,7 +349,7 @@ pub(crate) fn centred_columns(
     naive: &[[Interval; 6]],
     indices: &[usize],
 ) -> Vec<[Interval; 6]> {
-    let frame = Frame::new(region);
+    let frame = BoxFrame::new(region);
     naive
         .iter()
         .zip(indices)
@@ -369,7 +358,7 @@ pub(crate) fn centred_columns(
                 return *naive;
             };
             let t = &t[..=robot.n_cables()];
-            let centred = frame.residual(robot, region, t, &[], weight, &[Interval::ZERO; 6], c);
+            let centred = frame.centred_residual(robot, t, &[], weight, &[Interval::ZERO; 6], c);
             let both: [Interval; 6] = std::array::from_fn(|k| naive[k].intersect(centred[k]));
             if both.iter().any(|x| x.is_empty()) {
                 *naive
@@ -408,7 +397,8 @@ fn centred_dot(
     for (ck, &yk) in c[0].iter_mut().zip(y) {
         *ck = yk;
     }
-    let centred = centred_residual(robot, region, t, &[], weight, &[Interval::ZERO; 6], &c)[0];
+    let frame = BoxFrame::new(region);
+    let centred = frame.centred_residual(robot, t, &[], weight, &[Interval::ZERO; 6], &c)[0];
     let natural = certificate_dot(y, natural);
     let both = natural.intersect(centred);
     if both.is_empty() {
@@ -594,7 +584,7 @@ mod tests {
             let slopes: Vec<[f64; 6]> = (0..m)
                 .map(|i| std::array::from_fn(|j| if sloped { slope[(i + j) % 6] } else { 0.0 }))
                 .collect();
-            let enclosure = centred_residual(&robot, &region, t, &slopes, weight, &applied, &precondition);
+            let enclosure = BoxFrame::new(&region).centred_residual(&robot, t, &slopes, weight, &applied, &precondition);
             let mut u = fractions(&s);
             for _ in 0..20 {
                 let (pose, w, weight_wrench, column) = point_statics(&robot, &region, &mut u);

@@ -11,7 +11,7 @@
 
 use super::dense_lp::{Problem, Variable};
 use super::{
-    affine_multiplier, centred_columns, centred_residual, enclose_solutions, enclose_solutions_hbr,
+    affine_multiplier, centred_columns, enclose_solutions, enclose_solutions_hbr, BoxFrame,
     IMatrix, WeightTerm,
 };
 use crate::interval::Interval;
@@ -361,7 +361,7 @@ pub(crate) struct ResidualOf<'a> {
 /// parameter value `x` (and applied wrench `w`), `T = T̂ + d` with `d_N = 0`
 /// and `W_B(x)·d_B = −r(x)` balances the platform, `r(x) = W(x)·T̂ − b(x)`
 /// the residual. With the float `C ≈ mid(W_B)⁻¹`, `[C·r]` is the mean-value
-/// enclosure of [`centred_residual`] intersected with `C` times the natural
+/// enclosure of [`BoxFrame::centred_residual`] intersected with `C` times the natural
 /// `Σ_i T̂_i·[c_i] − [b]`, and `[d_B]` encloses the solutions of
 /// `(C·[W_B])·d_B = −[C·r]`. Returns `[T]` (one entry per column, `T̂_N` as
 /// points), or `None` if some `W_B` of the box may be singular; the tighter
@@ -394,7 +394,7 @@ pub(crate) fn centred_tensions(
 /// first), so that they follow the kernel of `W` across the box instead of
 /// one value for all of it: for every `x`, `T_B(x) = T̂_B + slopes_B·(x − x̂)
 /// + d_B(x)` with `W_B(x)·d_B = −r(x)`, `r(x) = W(x)·T(x) − b(x)` enclosed by
-/// the mean-value form with the slopes' derivatives ([`centred_residual`]).
+/// the mean-value form with the slopes' derivatives ([`BoxFrame::centred_residual`]).
 /// The returned `[T_N]` are `T̂_N + slopes_N·(X − x̂)`.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn sloped_tensions(
@@ -433,9 +433,8 @@ pub(crate) fn sloped_tensions(
                 .fold(-rhs[k], |acc, (col, &t)| acc + col[k] * t)
         })
         .collect();
-    let centred = centred_residual(
+    let centred = BoxFrame::new(of.region).centred_residual(
         of.robot,
-        of.region,
         t_hat,
         slopes,
         of.weight,
