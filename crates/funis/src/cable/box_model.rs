@@ -3,9 +3,9 @@
 //! each with its enclosures from the LPs, those of six taut cables then
 //! contracted by the parametric Krawczyk step (module `square_newton`).
 //!
-//! Where that step is not proven over the whole box (on thesis6, boxes wider
-//! than about 1 cm and 0.05°: the cables' solves fail near the taut limit of
-//! the wide first enclosure of `T*`), the box is halved, one pose coordinate
+//! Where that step is not proven over the whole box (on thesis6 as designed,
+//! boxes wider than about 1 cm × 0.1°: the cables' solves fail near the taut
+//! limit of the wide first enclosure of `T*`), the box is halved, one pose coordinate
 //! after the other (the angles first: they move the moment columns most),
 //! up to `halvings` times, and the configuration's model is the hull of its
 //! sub-boxes' models — every pose of the box lies in one of them, so every
@@ -62,7 +62,9 @@ pub fn inverse_model_over_box(
 
 /// A default of `halvings` for [`inverse_model_over_box`]: one halving of
 /// each pose coordinate (64 sub-boxes at most). On thesis6's 2 cm × 0.2° box
-/// it brings the enclosures from × 8–1100 the sampled range to × 1.3–2.2.
+/// (as designed) it brings the enclosures, per cable, to L0 × 1.3–2.5, T_B
+/// × 1.4–1.8 and sag × 1.9–4.5 the sampled ranges (the whole box alone: L0
+/// up to × 1100, a T_B unbounded).
 pub const HALVINGS: usize = 6;
 
 /// The pose coordinates in the order they are halved.
@@ -210,7 +212,7 @@ fn over_halves(
     Ok(hull)
 }
 
-/// The pairs of fields of two enclosures of one cable.
+/// The interval fields of one cable's enclosure (all but its role).
 fn fields(e: &mut CableEnclosure) -> [&mut Interval; 7] {
     [
         &mut e.chord_length,

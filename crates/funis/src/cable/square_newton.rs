@@ -24,19 +24,23 @@
 //!   centred form of `crate::statics` (the vertical shares `ŝ_i` are point
 //!   weights at the attachment points, so the platform's weight and theirs
 //!   form one weight of mass `M + Σŝ_i/g` at their barycentre) and the
-//!   Jacobian `c_i + (∂s_i/∂T*_i)·n_i` enclosed over the box. Every
+//!   Jacobian `C·c_i + (∂s_i/∂T*_i)·C·n_i` enclosed over the box, `C·c_i`
+//!   by its mean-value form (`crate::statics::centred_columns`), the term
+//!   in `∂s/∂T*` only where every `T*` of the box has its cable solution
+//!   (else each share anywhere in its enclosure, `J = C·c_i`). Every
 //!   equilibrium of the configuration in the LP box `X` lies in `K(X) ∩ X`,
 //!   so the box contracts to about the true range of the tensions, where
 //!   the LPs, which take every entry of the columns as independent, lose
 //!   the correlations of the pose (×7–13 on thesis6's boxes).
 //!
 //! The contracted `T*`, then `(s, L0)` per cable, give `H = T*·D`,
-//! `F_z = T*·Δz + s`, the tension at B and the sag ([`max_sag`], where the
-//! tangent turns by at most π/2 so that the distance to the chord's line is
-//! the distance to the segment);
+//! `F_z = T*·Δz + s`, the tension at B and the sag (joined over pieces of
+//! `T*`, where the tangent turns by at most π/2 so that the distance to the
+//! chord's line is the distance to the segment: module `cable_krawczyk`);
 //! each is intersected with the LP model's enclosure. Where a step cannot be
 //! proven (a cable's solution not proven unique, a singular Jacobian, an
-//! empty intersection) the LP enclosures stay as they are.
+//! empty intersection) the LP enclosures stay as they are, and [`tighten`]
+//! says so (the model over the box may then halve it: module `box_model`).
 
 use super::box_system::{with_shares, BoxCable, BoxSystem};
 use super::cable_krawczyk::{
