@@ -208,8 +208,6 @@ def cmd_ik(args: argparse.Namespace) -> int:
                                        "use it with --cable-model catenary")
         if args.plot:
             raise InvalidArgumentError("--plot draws the cables at one pose: use it with --pose")
-        if args.halvings < 0:
-            raise InvalidArgumentError(f"--halvings {args.halvings}: give 0 or more")
         model = robot.catenary_box_model(_parse_region(args.region, args.deg), wrench=wrench,
                                          halvings=args.halvings)
         _print_box_model(robot, model, args.json)
@@ -400,7 +398,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--halvings", type=int, default=6, metavar="N",
                    help="with --region: where six taut cables' enclosures are not proven tight over the whole "
                         "box, model it over halves, one pose coordinate after another, up to N times (at most "
-                        "2^N sub-boxes; 0: the whole box only; default 6)")
+                        "2^N sub-boxes; 0: the whole box only; at most 12; default 6)")
     p.add_argument("--cable-model", choices=["segment", "elastic", "catenary"],
                    help="default: the robot file's cable_model. segment: chords only; elastic: massless cables "
                         "stretched by the tensions holding the platform (uses axial_stiffness); catenary: heavy "

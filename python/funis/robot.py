@@ -13,6 +13,9 @@ from . import _core
 from ._names import CableModel, TensionMethod
 from .errors import InvalidArgumentError
 
+# The most halvings `Robot.catenary_box_model` accepts: 2¹² sub-boxes of up to ~10 ms each.
+MAX_HALVINGS = 12
+
 
 @dataclass(frozen=True)
 class InverseKinematics:
@@ -265,8 +268,9 @@ class Robot:
 
         ``halvings``: where the enclosures of six taut cables are not proven tight over the whole
         box, it is modelled over halves (the angles first, then the position), up to ``halvings``
-        times (at most ``2**halvings`` sub-boxes); each sub-box's model is valid over it, and the
-        configuration's enclosures are their hull. 0 models the whole box only (faster, looser).
+        times (at most ``2**halvings`` sub-boxes, ``halvings`` ≤ 12); each sub-box's model is valid
+        over it, and the configuration's enclosures are their hull. 0 models the whole box only
+        (faster, looser).
 
         Examples
         --------
@@ -284,8 +288,9 @@ class Robot:
             w = np.stack([w, w], axis=1)
         if w.shape != (6, 2):
             raise InvalidArgumentError(f"a wrench is 6 values or 6 (lo, hi) pairs, got shape {w.shape}")
-        if isinstance(halvings, bool) or not isinstance(halvings, int) or halvings < 0:
-            raise InvalidArgumentError(f"halvings is a count of halvings (0 or more), got {halvings!r}")
+        if isinstance(halvings, bool) or not isinstance(halvings, int) or not 0 <= halvings <= MAX_HALVINGS:
+            raise InvalidArgumentError(f"halvings is a count of halvings from 0 to {MAX_HALVINGS} (at most "
+                                       f"{2 ** MAX_HALVINGS:,} sub-boxes), got {halvings!r}")
         d = self._native.catenary_box_model(box[:, 0].tolist(), box[:, 1].tolist(), w[:, 0].tolist(),
                                             w[:, 1].tolist(), halvings)
         configurations = [

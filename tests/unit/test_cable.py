@@ -169,6 +169,6 @@ def test_box_model_halvings_from_python(tmp_path: Path) -> None:
         for name, value in (("unstretched_length", eq.unstretched_lengths), ("end_tension", eq.tension_b)):
             box = getattr(halved, name)
             assert np.all((box[:, 0] <= value) & (value <= box[:, 1])), (name, value, box)
-    for bad in (-1, 1.5, True):
+    for bad in (-1, 13, 1.5, True):
         with pytest.raises(funis.InvalidArgumentError):
             robot.catenary_box_model(region, halvings=bad)
