@@ -161,6 +161,11 @@ impl WrenchFeasible {
         weight: &[Interval; 6],
         wide: &[(f64, f64)],
     ) -> bool {
+        // A cable whose widest limits are empty (its weight or tension_min
+        // above its tension_max everywhere in the box) balances nothing.
+        if wide.iter().any(|&(lo, hi)| lo > hi) {
+            return false;
+        }
         (0..6).all(|k| {
             let mut reach = -weight[k];
             for (c, &(lo, hi)) in columns.iter().zip(wide) {
