@@ -6,7 +6,9 @@
 use super::CableError;
 use crate::interval::{IVec3, Interval};
 use crate::robot::{orientation, position, CableModel, Robot};
-use crate::statics::{star_wrench_matrix, verified_lower_bound, weight_wrench_enclosure};
+use crate::statics::{
+    star_wrench_matrix, verified_lower_bound, weight_wrench_enclosure, BoxFrame, WeightTerm,
+};
 use nalgebra::DMatrix;
 
 /// One cable's data over the box.
@@ -169,9 +171,31 @@ pub(crate) fn consistent(limits: &[(f64, f64)]) -> bool {
     limits.iter().all(|l| l.0 <= l.1)
 }
 
+/// The mean-value enclosure over `frame`'s box of `C·(Σ_i t_i·c_i + Σ_i
+/// ŝ_i·n_i + w_weight + w_applied)` (`crate::statics::BoxFrame::centred_residual`),
+/// the vertical shares `ŝ` (N) taken as point weights at the attachment
+/// points, merged into the platform's weight.
+pub(crate) fn shares_residual(
+    frame: &BoxFrame,
+    robot: &Robot,
+    s_hat: &[f64],
+    t: &[f64],
+    applied: &[Interval; 6],
+    c: &[[f64; 6]; 6],
+) -> [Interval; 6] {
+    frame.centred_residual(
+        &with_shares(robot, s_hat),
+        t,
+        &[],
+        WeightTerm::Weight,
+        applied,
+        c,
+    )
+}
+
 /// `robot` with the vertical shares `s` (N) as point weights at the
 /// attachment points, merged into the platform's weight.
-pub(crate) fn with_shares(robot: &Robot, s: &[f64]) -> Robot {
+fn with_shares(robot: &Robot, s: &[f64]) -> Robot {
     let g = -robot.gravity[2];
     let masses: Vec<Interval> = s.iter().map(|&x| Interval::point(x) / g).collect();
     let p = &robot.platform;

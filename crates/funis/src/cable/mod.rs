@@ -34,7 +34,7 @@ mod weak_configurations;
 
 pub use attack_angle::{attack_angle_bounds, cos_attack_angle};
 pub use box_model::{inverse_model_over_box, BoxInverseModel, HALVINGS};
-pub(crate) use box_system::{with_shares, BoxCable, BoxSystem};
+pub(crate) use box_system::{shares_residual, BoxCable, BoxSystem};
 pub use catenary::{CableProperties, Catenary, EndForce};
 pub use enclosure::CatenaryBox;
 pub use geometrico_static::{

@@ -42,16 +42,16 @@
 //! empty intersection) the LP enclosures stay as they are, and [`tighten`]
 //! says so (the model over the box may then halve it: module `box_model`).
 
-use super::box_system::{with_shares, BoxCable, BoxSystem};
+use super::box_system::{shares_residual, BoxCable, BoxSystem};
 use super::cable_krawczyk::{
     by_pieces, catenaries, end_tension_and_sag, krawczyk_preconditioned, solve_pieces, solved,
     CableSolution,
 };
 use super::inverse_geometrico_static;
 use super::weak_configurations::{enclose_cable, CableEnclosure, CableRole};
-use crate::interval::{float_dot, interval_dot, Interval};
+use crate::interval::{interval_dot, Interval};
 use crate::robot::Robot;
-use crate::statics::{centred_columns, enclose_solutions_hbr, BoxFrame, IMatrix, WeightTerm};
+use crate::statics::{centred_columns, enclose_solutions_hbr, times_rows, BoxFrame, IMatrix};
 use nalgebra::Matrix6;
 
 /// Krawczyk steps of the platform's system before giving up on further
@@ -204,14 +204,10 @@ fn contract(
     let rows: [[f64; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|j| c[r][j]));
     // C·c_i by its mean-value form (the pose moves a column's entries
     // together: `crate::statics::centred_columns`), C·n_i naturally.
-    let naive: Vec<[Interval; 6]> = (0..m)
-        .map(|i| rows.map(|row| float_dot(&row, &columns[i])))
-        .collect();
+    let naive: Vec<[Interval; 6]> = (0..m).map(|i| times_rows(&rows, &columns[i])).collect();
     let indices: Vec<usize> = (0..m).collect();
     let star = centred_columns(robot, region, &rows, &naive, &indices);
-    let share_columns: Vec<[Interval; 6]> = (0..m)
-        .map(|i| rows.map(|row| float_dot(&row, &shares[i])))
-        .collect();
+    let share_columns: Vec<[Interval; 6]> = (0..m).map(|i| times_rows(&rows, &shares[i])).collect();
     // C·Σ_i (S_i − ŝ_i)·n_i for the shares' enclosures S_i.
     let spread = |s: &[Interval], s_hat: &[f64]| -> Vec<Interval> {
         let rest: Vec<Interval> = (0..6)
@@ -243,14 +239,7 @@ fn contract(
             .map(|i| solved(&system.cables[i], Interval::point(centre[i]), starts[i]))
             .collect::<Option<_>>()?;
         let s_hat: Vec<f64> = at_centre.iter().map(|sol| sol.s.mid()).collect();
-        let centred = frame.centred_residual(
-            &with_shares(robot, &s_hat),
-            &centre,
-            &[],
-            WeightTerm::Weight,
-            applied,
-            &rows,
-        );
+        let centred = shares_residual(&frame, robot, &s_hat, &centre, applied, &rows);
         // Linear in T* with each share anywhere in its enclosure over the
         // box (`[0, w·L0]` where the cable's solve failed): J = [c_i].
         let shares_over: Vec<Interval> = (0..m)

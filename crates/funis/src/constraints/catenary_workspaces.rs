@@ -36,14 +36,14 @@
 //! Both tests are sufficient only. Fewer than six cables are never inside.
 
 use crate::cable::{
-    enclose_cable, proven_empty, with_shares, BoxCable, BoxSystem, CableEnclosure, CableRole,
+    enclose_cable, proven_empty, shares_residual, BoxCable, BoxSystem, CableEnclosure, CableRole,
 };
-use crate::interval::{float_dot, Interval};
+use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
-    centred_columns, centred_solution, enclose_solutions_hbr, pivoted_columns, BoxFrame, IMatrix,
-    WeightTerm,
+    centred_columns, centred_solution, enclose_solutions_hbr, pivoted_columns, times_rows,
+    BoxFrame, IMatrix,
 };
 use nalgebra::DMatrix;
 
@@ -279,14 +279,7 @@ fn centred_solutions(
             -(*s - Interval::point(s_hat[i])),
         );
     }
-    let r = frame.centred_residual(
-        &with_shares(robot, &s_hat),
-        &t_hat,
-        &[],
-        WeightTerm::Weight,
-        applied,
-        c,
-    );
+    let r = shares_residual(frame, robot, &s_hat, &t_hat, applied, c);
     let minus_r: Vec<Interval> = times_rows(c, &spread)
         .iter()
         .zip(&r)
@@ -299,11 +292,6 @@ fn centred_solutions(
             .map(|(di, &i)| Interval::point(t_hat[i]) + *di)
             .collect(),
     )
-}
-
-/// `C·v` for the float rows `c`.
-fn times_rows(c: &[[f64; 6]; 6], v: &[Interval; 6]) -> [Interval; 6] {
-    c.map(|row| float_dot(&row, v))
 }
 
 /// `rhs −= column·x`.

@@ -334,6 +334,12 @@ fn unit_multipliers(robot: &Robot, i: usize) -> Option<([f64; MAX_COLUMNS], Weig
     Some((t, weight))
 }
 
+/// `C·v` for the float rows `c`, each row's dot product enclosed in one
+/// rounding-aware pass (`crate::interval::float_dot`).
+pub(crate) fn times_rows(c: &[[f64; 6]; 6], v: &[Interval; 6]) -> [Interval; 6] {
+    c.map(|row| float_dot(&row, v))
+}
+
 /// The enclosures of `C·c_i(x)` over the box and every tolerance, for each
 /// column `i` of `indices` (as in [`column_dot`]): `naive[k]`, an enclosure
 /// of column `indices[k]` (`C` times the natural column), intersected with
@@ -628,8 +634,7 @@ mod tests {
             let qg = orientation(&region).rotate(&robot.platform.centre_of_mass);
             let moment = icross(&qg, &g);
             columns.push([g[0], g[1], g[2], moment[0], moment[1], moment[2]]);
-            let naive: Vec<[Interval; 6]> =
-                columns.iter().map(|column| precondition.map(|row| float_dot(&row, column))).collect();
+            let naive: Vec<[Interval; 6]> = columns.iter().map(|column| times_rows(&precondition, column)).collect();
             let indices: Vec<usize> = (0..columns.len()).collect();
             let enclosures = centred_columns(&robot, &region, &precondition, &naive, &indices);
             for (e, n) in enclosures.iter().zip(&naive) {

@@ -17,7 +17,7 @@ mod verified_lp;
 mod wrench_matrix;
 
 pub(crate) use centred::{
-    affine_multiplier, centred_columns, column_dot, weight_dot, BoxFrame, WeightTerm,
+    affine_multiplier, centred_columns, column_dot, times_rows, weight_dot, BoxFrame, WeightTerm,
 };
 pub(crate) use kernel_guess::{kernel_guess, KernelGuess};
 pub(crate) use linear_systems::GUIDE_EPS;
