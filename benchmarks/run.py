@@ -428,15 +428,25 @@ def inverse_model_benchmark() -> list[str]:
 SECTIONS = {
     "statics": ("## Statics jobs of the examples", lambda args: statics_jobs_benchmark(args.baseline)),
     "inverse-model": ("## Inverse model over pose boxes", lambda args: inverse_model_benchmark()),
+    "generated": ("### Generated robots, the same ε on every dimension (m and rad)",
+                  lambda args: random_robots_section(bench_inputs(), [1, 2, 3, 4], [0.4, 0.2], args.codac_budget)),
 }
+
+
+def bench_inputs() -> Path:
+    """The folder of the files the benchmark writes for its runs."""
+    folder = ROOT / "target" / "bench-inputs"
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="coarser cases only (a smoke run)")
     parser.add_argument("--budget", type=float, default=300.0, help="time budget per funis case (s)")
-    parser.add_argument("--codac-budget", type=float, default=120.0,
-                        help="wall-time budget of each Codac run on the generated robots (s)")
+    parser.add_argument("--codac-budget", type=float, default=1500.0,
+                        help="wall-time budget of each Codac run on the generated robots (s; at ε = 0.2 Codac "
+                             "takes 90–780 s on this machine)")
     parser.add_argument("--out", default=str(ROOT / "docs" / "BENCHMARKS.md"))
     parser.add_argument("--baseline", metavar="PYTHON",
                         help="another funis install's Python interpreter: the statics jobs are also run with it")
@@ -445,12 +455,13 @@ def main() -> None:
     args = parser.parse_args()
     if args.section:
         heading, make = SECTIONS[args.section]
-        command = f"python -m benchmarks.run --section {args.section}" + (" --baseline PYTHON" if args.baseline else "")
+        command = (f"python -m benchmarks.run --section {args.section}"
+                   + (" --baseline PYTHON" if args.baseline else "")
+                   + (f" --codac-budget {args.codac_budget:g}" if args.section == "generated" else ""))
         rewrite_section(Path(args.out), heading, make(args), command)
         return
 
-    tmp = ROOT / "target" / "bench-inputs"
-    tmp.mkdir(parents=True, exist_ok=True)
+    tmp = bench_inputs()
     cases = [  # (title, lmin, lmax, eps_pos, eps_deg)
         ("example limits 19.5–28.72 m, ε = 50 mm / 2°", 19.5, 28.72, 0.05, 2.0),
         ("limits 21–27 m (crossing the domain), ε = 0.4 m / 8°", 21.0, 27.0, 0.4, 8.0),
