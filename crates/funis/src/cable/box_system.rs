@@ -7,7 +7,7 @@ use super::CableError;
 use crate::interval::{IVec3, Interval};
 use crate::robot::{orientation, position, CableModel, Robot};
 use crate::statics::{
-    star_wrench_matrix, verified_lower_bound, weight_wrench_enclosure, BoxFrame, WeightTerm,
+    star_column, verified_lower_bound, weight_wrench_enclosure, BoxFrame, WeightTerm,
 };
 use nalgebra::DMatrix;
 
@@ -64,7 +64,9 @@ impl Polytope {
     }
 }
 
-fn box_cables(robot: &Robot, region: &[Interval]) -> Result<Vec<BoxCable>, CableError> {
+/// Each cable's data over the box, `qb[i]` its attachment point rotated
+/// over the box and `q` the position box.
+fn box_cables(robot: &Robot, q: IVec3, qb: &[IVec3]) -> Result<Vec<BoxCable>, CableError> {
     let gv = robot.gravity;
     let along_z = gv[0].lo() == 0.0 && gv[0].hi() == 0.0 && gv[1].lo() == 0.0 && gv[1].hi() == 0.0;
     if !along_z || gv[2].hi() >= 0.0 {
@@ -73,13 +75,12 @@ fn box_cables(robot: &Robot, region: &[Interval]) -> Result<Vec<BoxCable>, Cable
         )));
     }
     let g = -gv[2];
-    let rotations = orientation(region);
-    let q = position(region);
     Ok(robot
         .cables
         .iter()
-        .map(|c| {
-            let d = q + rotations.rotate(&c.platform_point) - c.exit_point;
+        .zip(qb)
+        .map(|(c, qb)| {
+            let d = q + *qb - c.exit_point;
             let span = (d[0].sqr() + d[1].sqr()).sqrt();
             let max_tension = c
                 .tension_max
@@ -126,14 +127,25 @@ impl BoxSystem {
                 region.len()
             )));
         }
-        let cables = box_cables(robot, region)?;
-        let m = cables.len();
-        let star = star_wrench_matrix(robot, region);
+        // Each attachment point rotated once, for the chords, the star
+        // columns (as `star_wrench_matrix` makes them) and the shares'.
         let rotations = orientation(region);
+        let q = position(region);
+        let qbs: Vec<IVec3> = robot
+            .cables
+            .iter()
+            .map(|c| rotations.rotate(&c.platform_point))
+            .collect();
+        let cables = box_cables(robot, q, &qbs)?;
+        let m = cables.len();
         let weight = weight_wrench_enclosure(robot, region);
-        let mut columns = star;
-        for c in &robot.cables {
-            let qb = rotations.rotate(&c.platform_point);
+        let mut columns: Vec<[Interval; 6]> = robot
+            .cables
+            .iter()
+            .zip(&qbs)
+            .map(|(c, qb)| star_column(&c.exit_point, q, qb))
+            .collect();
+        for qb in &qbs {
             columns.push([
                 Interval::ZERO,
                 Interval::ZERO,

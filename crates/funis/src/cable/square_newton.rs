@@ -206,7 +206,8 @@ fn contract(
     // together: `crate::statics::centred_columns`), C·n_i naturally.
     let naive: Vec<[Interval; 6]> = (0..m).map(|i| times_rows(&rows, &columns[i])).collect();
     let indices: Vec<usize> = (0..m).collect();
-    let star = centred_columns(robot, region, &rows, &naive, &indices);
+    let frame = BoxFrame::new(region);
+    let star = centred_columns(robot, &frame, &rows, &naive, &indices);
     let share_columns: Vec<[Interval; 6]> = (0..m).map(|i| times_rows(&rows, &shares[i])).collect();
     // C·Σ_i (S_i − ŝ_i)·n_i for the shares' enclosures S_i.
     let spread = |s: &[Interval], s_hat: &[f64]| -> Vec<Interval> {
@@ -219,7 +220,6 @@ fn contract(
             .collect();
         (0..6).map(|r| interval_dot(&c[r], &rest)).collect()
     };
-    let frame = BoxFrame::new(region);
     for _ in 0..STEPS {
         // Each cable over its T*, which shrinks to what its equations allow;
         // its solutions are the next steps' start (every solution for a T*

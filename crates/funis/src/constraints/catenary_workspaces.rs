@@ -42,8 +42,8 @@ use crate::interval::Interval;
 use crate::robot::Robot;
 use crate::solver::{Constraint, Verdict};
 use crate::statics::{
-    centred_columns, centred_solution, enclose_solutions_hbr, pivoted_columns, times_rows,
-    BoxFrame, IMatrix,
+    centred_columns, centred_solution, pivoted_columns, times_rows, BoxFrame, IMatrix,
+    PreparedMatrix,
 };
 use nalgebra::DMatrix;
 
@@ -81,25 +81,31 @@ impl CatenaryWorkspace {
         }
     }
 
-    fn outside(&self, region: &[Interval]) -> bool {
+    /// `system` is the box's with the whole wrench box, reused where the
+    /// wrench is a point (its centre).
+    fn outside(&self, region: &[Interval], system: &BoxSystem) -> bool {
         let centre = self.wrench.map(|w| Interval::point(w.mid()));
-        let Ok(system) = BoxSystem::new(&self.robot, region, &centre) else {
-            return false;
+        let own;
+        let system = if centre == self.wrench {
+            system
+        } else {
+            let Ok(s) = BoxSystem::new(&self.robot, region, &centre) else {
+                return false;
+            };
+            own = s;
+            &own
         };
         let open = vec![CableRole::Undetermined; system.cables.len()];
         proven_empty(&system.polytope, &system.cables, &open, self.tension_floor)
     }
 
-    fn inside(&self, region: &[Interval]) -> bool {
-        let Ok(system) = BoxSystem::new(&self.robot, region, &self.wrench) else {
-            return false;
-        };
+    fn inside(&self, region: &[Interval], system: &BoxSystem) -> bool {
         let m = system.cables.len();
         if m < 6 {
             return false;
         }
-        let Some(cables) = candidate(&system)
-            .and_then(|t| taut_equilibrium(&self.robot, region, &self.wrench, &system, t))
+        let Some(cables) = candidate(system)
+            .and_then(|t| taut_equilibrium(&self.robot, region, &self.wrench, system, t))
         else {
             return false;
         };
@@ -124,10 +130,13 @@ impl Constraint for CatenaryWorkspace {
     }
 
     fn evaluate(&self, region: &mut [Interval]) -> Verdict {
+        let Ok(system) = BoxSystem::new(&self.robot, region, &self.wrench) else {
+            return Verdict::Undetermined;
+        };
         // The existence proof is the cheaper test.
-        if self.inside(region) {
+        if self.inside(region, &system) {
             Verdict::Inside
-        } else if self.outside(region) {
+        } else if self.outside(region, &system) {
             Verdict::Outside
         } else {
             Verdict::Undetermined
@@ -199,10 +208,11 @@ fn taut_equilibrium(
     let c: [[f64; 6]; 6] = std::array::from_fn(|k| std::array::from_fn(|j| inverse[(k, j)]));
     let times_c = |v: &[Interval; 6]| times_rows(&c, v);
     let naive: Vec<[Interval; 6]> = basic.iter().map(|&i| times_c(&system.columns[i])).collect();
-    let preconditioned = centred_columns(robot, region, &c, &naive, basic);
+    let frame = BoxFrame::new(region);
+    let preconditioned = centred_columns(robot, &frame, &c, &naive, basic);
     let a_b: Vec<&[Interval]> = preconditioned.iter().map(|col| &col[..]).collect();
     let a_b = IMatrix::from_columns(6, &a_b);
-    let frame = BoxFrame::new(region);
+    let a_b = PreparedMatrix::new(&a_b)?;
     for x in &mut t {
         *x = inflate(*x)?;
     }
@@ -221,7 +231,7 @@ fn taut_equilibrium(
             subtract(&mut rhs, &system.columns[j], t[j]);
         }
         let rhs: [Interval; 6] = std::array::from_fn(|k| rhs[k]);
-        let direct = enclose_solutions_hbr(&a_b, &times_c(&rhs));
+        let direct = a_b.solutions_hbr(&times_c(&rhs));
         let of = (robot, &frame, applied);
         let centred = centred_solutions(of, system, &t, &bounds, &c, basic, &a_b);
         let solutions: Vec<Interval> = match (direct, centred) {
@@ -266,7 +276,7 @@ fn centred_solutions(
     bounds: &[(Interval, Interval)],
     c: &[[f64; 6]; 6],
     basic: &[usize],
-    a_b: &IMatrix,
+    a_b: &PreparedMatrix<'_>,
 ) -> Option<Vec<Interval>> {
     let m = system.cables.len();
     let t_hat: Vec<f64> = t.iter().map(|x| x.mid()).collect();
@@ -285,7 +295,7 @@ fn centred_solutions(
         .zip(&r)
         .map(|(a, b)| -(*a + *b))
         .collect();
-    let d = enclose_solutions_hbr(a_b, &minus_r)?;
+    let d = a_b.solutions_hbr(&minus_r)?;
     Some(
         d.iter()
             .zip(basic)
@@ -385,10 +395,13 @@ mod tests {
             let basic: Vec<usize> = (0..6).collect();
             let naive: Vec<[Interval; 6]> =
                 (0..6).map(|i| times_rows(&c, &system.columns[i])).collect();
-            let a_b: Vec<[Interval; 6]> = centred_columns(&robot, &region, &c, &naive, &basic);
+            let frame = BoxFrame::new(&region);
+            let a_b: Vec<[Interval; 6]> = centred_columns(&robot, &frame, &c, &naive, &basic);
             let a_b: Vec<&[Interval]> = a_b.iter().map(|col| &col[..]).collect();
             let a_b = IMatrix::from_columns(6, &a_b);
-            let frame = BoxFrame::new(&region);
+            let Some(a_b) = PreparedMatrix::new(&a_b) else {
+                continue;
+            };
             let of = (&robot, &frame, &applied);
             let Some(enclosure) = centred_solutions(of, &system, &t, &bounds, &c, &basic, &a_b)
             else {

@@ -13,4 +13,4 @@ pub use arithmetic::{down, up, Interval};
 pub use boxes::{BoxError, IntervalBox};
 pub use named::{apply_named, OPERATIONS};
 pub use rotation::{rotate_box, rotation_matrix, rotation_matrix_f64, RotationBox};
-pub use vector::{dot_of_points, float_dot, interval_dot, IMat3, IVec3};
+pub use vector::{dot_of_points, float_dot, interval_dot, FloatDots, IMat3, IVec3};

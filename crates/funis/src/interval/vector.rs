@@ -97,14 +97,28 @@ pub fn dot_of_points(p: [f64; 3], n: [f64; 3]) -> Interval {
 /// is unbounded or something overflows, the interval dot product.
 #[must_use]
 pub fn float_dot(c: &[f64], x: &[Interval]) -> Interval {
-    const UNDERFLOW: f64 = f64::MIN_POSITIVE / 274_877_906_944.0; // 2⁻¹⁰⁶⁰, exact
     if x.iter().any(|v| v.is_empty()) {
         return Interval::EMPTY;
     }
+    dot_of_mid_radius(c, x.iter().map(|&xk| mid_radius(xk)), x)
+}
+
+/// `x`'s float midpoint and radius as [`float_dot`] takes them.
+fn mid_radius(x: Interval) -> (f64, f64) {
+    let m = 0.5 * x.lo() + 0.5 * x.hi();
+    (m, (x.hi() - m).max(m - x.lo()))
+}
+
+/// [`float_dot`] of `c` and the non-empty `x`, whose midpoints and radii
+/// are `parts`.
+fn dot_of_mid_radius(
+    c: &[f64],
+    parts: impl Iterator<Item = (f64, f64)>,
+    x: &[Interval],
+) -> Interval {
+    const UNDERFLOW: f64 = f64::MIN_POSITIVE / 274_877_906_944.0; // 2⁻¹⁰⁶⁰, exact
     let (mut s, mut a, mut r) = (0.0, 0.0, 0.0);
-    for (&ck, xk) in c.iter().zip(x) {
-        let m = 0.5 * xk.lo() + 0.5 * xk.hi();
-        let rho = (xk.hi() - m).max(m - xk.lo());
+    for (&ck, (m, rho)) in c.iter().zip(parts) {
         let p = ck * m;
         s += p;
         a += p.abs();
@@ -116,6 +130,35 @@ pub fn float_dot(c: &[f64], x: &[Interval]) -> Interval {
         Interval::from_bounds_unchecked(down(s - radius), up(s + radius))
     } else {
         interval_dot(c, x)
+    }
+}
+
+/// One interval vector prepared for several [`float_dot`]s with it (the
+/// rows of a preconditioner): its midpoints and radii taken once.
+pub struct FloatDots<const N: usize> {
+    x: [Interval; N],
+    parts: [(f64, f64); N],
+    empty: bool,
+}
+
+impl<const N: usize> FloatDots<N> {
+    /// `x` prepared.
+    #[must_use]
+    pub fn new(x: &[Interval; N]) -> FloatDots<N> {
+        FloatDots {
+            x: *x,
+            parts: x.map(mid_radius),
+            empty: x.iter().any(|v| v.is_empty()),
+        }
+    }
+
+    /// `float_dot(c, x)`, the same interval.
+    #[must_use]
+    pub fn dot(&self, c: &[f64; N]) -> Interval {
+        if self.empty {
+            return Interval::EMPTY;
+        }
+        dot_of_mid_radius(c, self.parts.iter().copied(), &self.x)
     }
 }
 
@@ -286,6 +329,10 @@ mod tests {
                 })
                 .collect();
             let d = float_dot(&c, &x);
+            let c6: [f64; 6] = std::array::from_fn(|k| c[k]);
+            let x6: [Interval; 6] = std::array::from_fn(|k| x[k]);
+            let e = FloatDots::new(&x6).dot(&c6);
+            prop_assert!(e.lo().to_bits() == d.lo().to_bits() && e.hi().to_bits() == d.hi().to_bits(), "{e} vs {d}");
             let inner = |k: usize| (x[k].lo() + t[k] * (x[k].hi() - x[k].lo())).clamp(x[k].lo(), x[k].hi());
             let corner_point = |k: usize| if corner >> k & 1 == 1 { x[k].hi() } else { x[k].lo() };
             for p in [(0..6).map(inner).collect::<Vec<f64>>(), (0..6).map(corner_point).collect()] {

@@ -27,9 +27,10 @@
 //! width scales with the residual's, small where the naive system's scales
 //! with `|T|` times the columns' widths.
 
-use super::{certificate_dot, icross};
-use crate::interval::{float_dot, IVec3, Interval, RotationBox};
+use super::icross;
+use crate::interval::{FloatDots, IVec3, Interval, RotationBox};
 use crate::robot::{orientation, position, Robot};
+use std::cell::RefCell;
 
 /// The weight term of a residual.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -82,17 +83,19 @@ struct Accumulator<'a> {
 impl Accumulator<'_> {
     /// Adds `C·[force; moment]·k`.
     fn add(&mut self, force: IVec3, moment: IVec3, k: Interval) {
-        if k == Interval::ZERO {
-            return;
-        }
         let g = [
             force[0], force[1], force[2], moment[0], moment[1], moment[2],
         ];
+        // A zero term adds nothing (exactly).
+        if k == Interval::ZERO || g.iter().all(|x| *x == Interval::ZERO) {
+            return;
+        }
+        let g = FloatDots::new(&g);
         for (row, out) in self.c.iter().zip(&mut self.sum) {
             if row.iter().all(|&x| x == 0.0) {
                 continue;
             }
-            *out += float_dot(row, &g) * k;
+            *out += g.dot(row) * k;
         }
     }
 }
@@ -124,6 +127,19 @@ pub(crate) struct BoxFrame {
     q_hat: IVec3,
     turns: bool,
     rotated_units: [IVec3; 3],
+    /// The platform points rotated so far ([`BoxFrame::rotated`]), by point:
+    /// a box's residuals and columns rotate the same attachment points.
+    rotated: RefCell<Vec<(IVec3, Rotated)>>,
+}
+
+/// What a frame's rotations make of a platform point `b` (an attachment
+/// point or the centre of mass): `R·b` over the box, `R̂·b̂` at its centre
+/// and, where the angles vary, `(∂R/∂θ_k)·b` over the box.
+#[derive(Clone, Copy)]
+struct Rotated {
+    over: IVec3,
+    centre: IVec3,
+    derivatives: [IVec3; 3],
 }
 
 impl BoxFrame {
@@ -142,7 +158,28 @@ impl BoxFrame {
             q_hat: position(&centre),
             turns,
             rotated_units,
+            rotated: RefCell::new(Vec::new()),
         }
+    }
+
+    /// The rotations of the platform point `b` ([`Rotated`]), computed once
+    /// per point and frame.
+    fn rotated(&self, b: &IVec3) -> Rotated {
+        if let Some((_, r)) = self.rotated.borrow().iter().find(|(k, _)| k == b) {
+            return *r;
+        }
+        let rot_hat = self.rot_centre.as_ref().unwrap_or(&self.rot);
+        let r = Rotated {
+            over: self.rot.rotate(b),
+            centre: rot_hat.rotate(&centre3(b)),
+            derivatives: if self.turns {
+                std::array::from_fn(|k| self.rot.derivative_rotate(k, b))
+            } else {
+                [ZERO3; 3]
+            },
+        };
+        self.rotated.borrow_mut().push((*b, r));
+        r
     }
 
     /// The mean-value enclosure of `C·(Σ_i T_i(x)·c_i(x) + weight(x) + w)` over
@@ -166,7 +203,6 @@ impl BoxFrame {
     ) -> [Interval; 6] {
         let BoxFrame {
             region,
-            rot,
             q,
             q_hat,
             turns,
@@ -174,7 +210,6 @@ impl BoxFrame {
             ..
         } = self;
         let (q, q_hat, turns) = (*q, *q_hat, *turns);
-        let rot_hat = self.rot_centre.as_ref().unwrap_or(rot);
         let mut acc = Accumulator {
             c,
             sum: [Interval::ZERO; 6],
@@ -210,12 +245,13 @@ impl BoxFrame {
             let ti_hat = Interval::point(t_hat);
             // At the centre (summed over the cables: point values, no
             // wrapping to avoid).
-            let qb_hat = rot_hat.rotate(&centre3(&cable.platform_point));
+            let rotated = self.rotated(&cable.platform_point);
+            let qb_hat = rotated.centre;
             let aq_hat = centre3(&cable.exit_point) - q_hat;
             centre_sum.force = centre_sum.force + scaled(aq_hat - qb_hat, ti_hat);
             centre_sum.moment = centre_sum.moment + scaled(icross(&qb_hat, &aq_hat), ti_hat);
             // First-order terms, derivatives over the box.
-            let qb = rot.rotate(&cable.platform_point);
+            let qb = rotated.over;
             let aq = cable.exit_point - q;
             let ti = affine_multiplier(t_hat, &slope, region);
             if slope != [0.0; 6] {
@@ -235,7 +271,7 @@ impl BoxFrame {
             qb_sum = qb_sum + scaled(qb, ti);
             if turns {
                 for (k, a) in angles.iter_mut().enumerate() {
-                    let s = rot.derivative_rotate(k, &cable.platform_point);
+                    let s = rotated.derivatives[k];
                     a.force = a.force - scaled(s, ti);
                     a.moment = a.moment + scaled(icross(&s, &aq), ti);
                 }
@@ -271,13 +307,14 @@ impl BoxFrame {
             };
             let g_hat = centre3(&robot.gravity);
             let f_hat = scaled(g_hat, Interval::point(k.mid()));
-            let qg_hat = rot_hat.rotate(&centre3(&p.centre_of_mass));
+            let centre_of_mass = self.rotated(&p.centre_of_mass);
+            let qg_hat = centre_of_mass.centre;
             acc.add(f_hat, icross(&qg_hat, &f_hat), Interval::ONE);
             let f = scaled(robot.gravity, k);
-            let qg = rot.rotate(&p.centre_of_mass);
+            let qg = centre_of_mass.over;
             if turns {
                 for (j, a) in angles.iter_mut().enumerate() {
-                    let s = rot.derivative_rotate(j, &p.centre_of_mass);
+                    let s = centre_of_mass.derivatives[j];
                     a.moment = a.moment + icross(&s, &f);
                 }
             }
@@ -297,130 +334,13 @@ impl BoxFrame {
     }
 }
 
-/// The enclosure of `y·c_i(x)` over the box and every tolerance, for
-/// column `i` of the star matrix (`i = n` the weight's unit-mass column of
-/// SECW), `natural` its natural enclosure: the natural `y·[c_i]`
-/// intersected with the mean-value form (for the interval checks of Farkas
-/// vectors).
-pub(crate) fn column_dot(
-    robot: &Robot,
-    region: &[Interval],
-    y: &[f64],
-    natural: &[Interval; 6],
-    i: usize,
-) -> Interval {
-    match unit_multipliers(robot, i) {
-        Some((t, weight)) => {
-            centred_dot(robot, region, y, natural, &t[..=robot.n_cables()], weight)
-        }
-        None => certificate_dot(y, natural),
-    }
-}
-
-/// The multipliers and weight term that make the residual column `i` alone
-/// (`i = n` the weight's unit-mass column), or `None` beyond them.
-fn unit_multipliers(robot: &Robot, i: usize) -> Option<([f64; MAX_COLUMNS], WeightTerm)> {
-    let n = robot.n_cables();
-    if i > n || n >= MAX_COLUMNS {
-        return None;
-    }
-    let mut t = [0.0; MAX_COLUMNS];
-    t[i] = 1.0;
-    let weight = if i == n {
-        WeightTerm::Column
-    } else {
-        WeightTerm::Absent
-    };
-    Some((t, weight))
-}
-
-/// `C·v` for the float rows `c`, each row's dot product enclosed in one
-/// rounding-aware pass (`crate::interval::float_dot`).
-pub(crate) fn times_rows(c: &[[f64; 6]; 6], v: &[Interval; 6]) -> [Interval; 6] {
-    c.map(|row| float_dot(&row, v))
-}
-
-/// The enclosures of `C·c_i(x)` over the box and every tolerance, for each
-/// column `i` of `indices` (as in [`column_dot`]): `naive[k]`, an enclosure
-/// of column `indices[k]` (`C` times the natural column), intersected with
-/// the mean-value form, in which the derivative of every entry is taken
-/// after `C` (its cancellations kept, as in [`BoxFrame::centred_residual`]). The
-/// columns of a preconditioned matrix `C·[W]` enclosed so are narrower than
-/// `C` times independent entries wherever the pose or a tolerance moves
-/// several entries of a column together.
-pub(crate) fn centred_columns(
-    robot: &Robot,
-    region: &[Interval],
-    c: &[[f64; 6]; 6],
-    naive: &[[Interval; 6]],
-    indices: &[usize],
-) -> Vec<[Interval; 6]> {
-    let frame = BoxFrame::new(region);
-    naive
-        .iter()
-        .zip(indices)
-        .map(|(naive, &i)| {
-            let Some((t, weight)) = unit_multipliers(robot, i) else {
-                return *naive;
-            };
-            let t = &t[..=robot.n_cables()];
-            let centred = frame.centred_residual(robot, t, &[], weight, &[Interval::ZERO; 6], c);
-            let both: [Interval; 6] = std::array::from_fn(|k| naive[k].intersect(centred[k]));
-            if both.iter().any(|x| x.is_empty()) {
-                *naive
-            } else {
-                both
-            }
-        })
-        .collect()
-}
-
-/// The enclosure of `y·w(x)`, `w` the weight's wrench and `natural` its
-/// natural enclosure, by both forms intersected.
-pub(crate) fn weight_dot(
-    robot: &Robot,
-    region: &[Interval],
-    y: &[f64],
-    natural: &[Interval; 6],
-) -> Interval {
-    let t = [0.0; MAX_COLUMNS];
-    let n = robot.n_cables().min(MAX_COLUMNS);
-    centred_dot(robot, region, y, natural, &t[..n], WeightTerm::Weight)
-}
-
-/// Columns [`column_dot`] and [`weight_dot`] handle without allocating.
-const MAX_COLUMNS: usize = 32;
-
-fn centred_dot(
-    robot: &Robot,
-    region: &[Interval],
-    y: &[f64],
-    natural: &[Interval; 6],
-    t: &[f64],
-    weight: WeightTerm,
-) -> Interval {
-    let mut c = [[0.0; 6]; 6];
-    for (ck, &yk) in c[0].iter_mut().zip(y) {
-        *ck = yk;
-    }
-    let frame = BoxFrame::new(region);
-    let centred = frame.centred_residual(robot, t, &[], weight, &[Interval::ZERO; 6], &c)[0];
-    let natural = certificate_dot(y, natural);
-    let both = natural.intersect(centred);
-    if both.is_empty() {
-        natural
-    } else {
-        both
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::interval::rotation_matrix_f64;
     use crate::statics::{
-        centred_tensions, pivoted_columns, sloped_tensions, star_wrench_matrix, BoxStatics,
-        ResidualOf,
+        centred_columns, centred_tensions, pivoted_columns, sloped_tensions, star_wrench_matrix,
+        times_rows, BoxStatics, ResidualOf,
     };
     use nalgebra::{DMatrix, DVector};
     use proptest::prelude::*;
@@ -636,7 +556,7 @@ mod tests {
             columns.push([g[0], g[1], g[2], moment[0], moment[1], moment[2]]);
             let naive: Vec<[Interval; 6]> = columns.iter().map(|column| times_rows(&precondition, column)).collect();
             let indices: Vec<usize> = (0..columns.len()).collect();
-            let enclosures = centred_columns(&robot, &region, &precondition, &naive, &indices);
+            let enclosures = centred_columns(&robot, &BoxFrame::new(&region), &precondition, &naive, &indices);
             for (e, n) in enclosures.iter().zip(&naive) {
                 for (a, b) in e.iter().zip(n) {
                     prop_assert!(a.width() <= b.width());

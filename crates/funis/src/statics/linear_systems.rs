@@ -143,69 +143,82 @@ fn float_times_vec(c: &DMatrix<f64>, v: &[Interval]) -> Vec<Interval> {
         .collect()
 }
 
-/// The Hansen–Bliek–Rohn enclosure of `M·x = r` (Neumaier 1999): with the
-/// comparison matrix `⟨M⟩` an M-matrix (checked: it is a Z-matrix and
-/// `⟨M⟩·1 > 0` in interval arithmetic), `Q = ⟨M⟩⁻¹ ≥ 0`, `u = Q·|r|`,
-/// `d_i = Q_ii`, `α_i = ⟨M⟩_ii − 1/d_i`, `β_i = u_i/d_i − |r_i|`, every solution
-/// has `x_i ∈ (r_i + [−β_i, β_i]) / (M_ii + [−α_i, α_i])`. `Q` is enclosed by
-/// solving `⟨M⟩·q_j = e_j` with the residual bound; `α` and `β` are taken at
-/// their upper bounds, which only widens the result.
-fn hansen_bliek_rohn(m: &IMatrix, r: &[Interval]) -> Option<Vec<Interval>> {
-    let n = m.rows;
-    let comparison = IMatrix::new(
-        n,
-        n,
-        (0..n * n)
-            .map(|k| {
-                let v = m.get(k / n, k % n);
-                Interval::point(if k / n == k % n { v.mig() } else { -v.mag() })
-            })
-            .collect(),
-    );
-    let row_sums = comparison.mul_vec(&vec![Interval::ONE; n]);
-    if row_sums.iter().any(|s| s.lo() <= 0.0) {
-        return None;
-    }
-    let mut q = vec![Interval::ZERO; n * n];
-    for j in 0..n {
-        let e: Vec<Interval> = (0..n)
-            .map(|i| {
-                if i == j {
-                    Interval::ONE
-                } else {
-                    Interval::ZERO
-                }
-            })
-            .collect();
-        let column = residual_bound_enclosure(&comparison, &e)?;
-        for i in 0..n {
-            // ⟨M⟩ is an M-matrix: its inverse is entrywise non-negative.
-            q[i * n + j] = column[i].max(Interval::ZERO);
-        }
-    }
-    let q = IMatrix::new(n, n, q);
-    let magnitudes: Vec<Interval> = r.iter().map(|x| Interval::point(x.mag())).collect();
-    let u = q.mul_vec(&magnitudes);
-    let mut x = Vec::with_capacity(n);
-    for i in 0..n {
-        let d = q.get(i, i);
-        if d.lo() <= 0.0 {
-            return None;
-        }
-        let alpha = (comparison.get(i, i) - Interval::ONE / d).hi().max(0.0);
-        let beta = (u[i] / d - magnitudes[i]).hi().max(0.0);
-        let denominator = m.get(i, i) + Interval::new(-alpha, alpha);
-        if denominator.contains(0.0) {
-            return None;
-        }
-        x.push((r[i] + Interval::new(-beta, beta)) / denominator);
-    }
-    Some(x)
+/// What the Hansen–Bliek–Rohn enclosure of `M·x = r` (Neumaier 1999)
+/// takes from `M` alone: the comparison matrix `⟨M⟩`, an M-matrix (checked:
+/// it is a Z-matrix and `⟨M⟩·1 > 0` in interval arithmetic), and `Q =
+/// ⟨M⟩⁻¹ ≥ 0`, enclosed by solving `⟨M⟩·q_j = e_j` with the residual bound.
+struct HbrFactors {
+    comparison: IMatrix,
+    q: IMatrix,
 }
 
-/// The residual-bound enclosure alone (no tightening), for [`hansen_bliek_rohn`].
-fn residual_bound_enclosure(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
-    enclose(a, b, Tightening::None)
+impl HbrFactors {
+    fn new(m: &IMatrix) -> Option<HbrFactors> {
+        let n = m.rows;
+        let comparison = IMatrix::new(
+            n,
+            n,
+            (0..n * n)
+                .map(|k| {
+                    let v = m.get(k / n, k % n);
+                    Interval::point(if k / n == k % n { v.mig() } else { -v.mag() })
+                })
+                .collect(),
+        );
+        let row_sums = comparison.mul_vec(&vec![Interval::ONE; n]);
+        if row_sums.iter().any(|s| s.lo() <= 0.0) {
+            return None;
+        }
+        let prepared = PreparedMatrix::new(&comparison)?;
+        let mut q = vec![Interval::ZERO; n * n];
+        for j in 0..n {
+            let e: Vec<Interval> = (0..n)
+                .map(|i| {
+                    if i == j {
+                        Interval::ONE
+                    } else {
+                        Interval::ZERO
+                    }
+                })
+                .collect();
+            let column = prepared.enclose(&e, Tightening::None)?;
+            for i in 0..n {
+                // ⟨M⟩ is an M-matrix: its inverse is entrywise non-negative.
+                q[i * n + j] = column[i].max(Interval::ZERO);
+            }
+        }
+        Some(HbrFactors {
+            comparison,
+            q: IMatrix::new(n, n, q),
+        })
+    }
+
+    /// The enclosure of the solutions of `M·x = r`: with `u = Q·|r|`, `d_i =
+    /// Q_ii`, `α_i = ⟨M⟩_ii − 1/d_i`, `β_i = u_i/d_i − |r_i|`, every solution
+    /// has `x_i ∈ (r_i + [−β_i, β_i]) / (M_ii + [−α_i, α_i])`; `α` and `β` are
+    /// taken at their upper bounds, which only widens the result.
+    fn solve(&self, m: &IMatrix, r: &[Interval]) -> Option<Vec<Interval>> {
+        let n = m.rows;
+        let magnitudes: Vec<Interval> = r.iter().map(|x| Interval::point(x.mag())).collect();
+        let u = self.q.mul_vec(&magnitudes);
+        let mut x = Vec::with_capacity(n);
+        for i in 0..n {
+            let d = self.q.get(i, i);
+            if d.lo() <= 0.0 {
+                return None;
+            }
+            let alpha = (self.comparison.get(i, i) - Interval::ONE / d)
+                .hi()
+                .max(0.0);
+            let beta = (u[i] / d - magnitudes[i]).hi().max(0.0);
+            let denominator = m.get(i, i) + Interval::new(-alpha, alpha);
+            if denominator.contains(0.0) {
+                return None;
+            }
+            x.push((r[i] + Interval::new(-beta, beta)) / denominator);
+        }
+        Some(x)
+    }
 }
 
 /// `‖I − M‖∞` for a square interval matrix `M` (an upper bound, as the upper
@@ -233,7 +246,7 @@ const GAUSS_SEIDEL_SWEEPS: usize = 3;
 /// documentation).
 #[must_use]
 pub fn enclose_solutions(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
-    enclose(a, b, Tightening::GaussSeidel)
+    PreparedMatrix::new(a)?.solutions(b)
 }
 
 /// [`enclose_solutions`] intersected with the Hansen–Bliek–Rohn enclosure of
@@ -241,7 +254,7 @@ pub fn enclose_solutions(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
 /// systems, about seven times the work (it encloses `⟨M⟩⁻¹` column by column).
 #[must_use]
 pub fn enclose_solutions_hbr(a: &IMatrix, b: &[Interval]) -> Option<Vec<Interval>> {
-    enclose(a, b, Tightening::HansenBliekRohn)
+    PreparedMatrix::new(a)?.solutions_hbr(b)
 }
 
 /// What follows the residual bound.
@@ -252,72 +265,117 @@ enum Tightening {
     HansenBliekRohn,
 }
 
-fn enclose(a: &IMatrix, b: &[Interval], tightening: Tightening) -> Option<Vec<Interval>> {
-    let n = a.rows;
-    if a.cols != n || b.len() != n || a.data.iter().chain(b).any(|x| !x.is_bounded()) {
-        return None;
-    }
-    let c = a.mid().try_inverse()?;
-    if c.iter().any(|v| !v.is_finite()) {
-        return None;
-    }
-    let b_mid: Vec<f64> = b.iter().map(|x| x.mid()).collect();
-    let x_tilde: Vec<f64> = (0..n)
-        .map(|i| (0..n).map(|k| c[(i, k)] * b_mid[k]).sum())
-        .collect();
-    let xt: Vec<Interval> = x_tilde.iter().map(|&v| Interval::point(v)).collect();
-    let ca = float_times(&c, a);
-    let norm = identity_residual_norm(&ca);
-    if norm.hi() >= 1.0 {
-        return None;
-    }
-    let ax = a.mul_vec(&xt);
-    let residual: Vec<Interval> = b.iter().zip(&ax).map(|(bi, axi)| *bi - *axi).collect();
-    let r = float_times_vec(&c, &residual);
-    let r_norm = r
-        .iter()
-        .fold(Interval::ZERO, |acc, x| acc.max(Interval::point(x.mag())));
-    let radius = (r_norm / (Interval::ONE - norm)).hi();
-    let mut x: Vec<Interval> = x_tilde
-        .iter()
-        .map(|&v| {
-            Interval::new(
-                (Interval::point(v) - Interval::point(radius)).lo(),
-                (Interval::point(v) + Interval::point(radius)).hi(),
-            )
+/// A square interval matrix `[A]` prepared for the right-hand sides of
+/// [`enclose_solutions`] and [`enclose_solutions_hbr`] (the same enclosures):
+/// `C ≈ mid([A])⁻¹`, `C·[A]` with `‖I − C·[A]‖∞ < 1` proven (every `A`
+/// regular) and, once asked for, the Hansen–Bliek–Rohn factors of `C·[A]`;
+/// for callers that solve several systems with one matrix.
+pub struct PreparedMatrix<'a> {
+    a: &'a IMatrix,
+    c: DMatrix<f64>,
+    ca: IMatrix,
+    norm: Interval,
+    hbr: std::cell::OnceCell<Option<HbrFactors>>,
+}
+
+impl PreparedMatrix<'_> {
+    /// `None` if `a` is not square, has an unbounded entry, or the
+    /// regularity of every matrix of it could not be proven.
+    #[must_use]
+    pub fn new(a: &IMatrix) -> Option<PreparedMatrix<'_>> {
+        if a.cols != a.rows || a.data.iter().any(|x| !x.is_bounded()) {
+            return None;
+        }
+        let c = a.mid().try_inverse()?;
+        if c.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        let ca = float_times(&c, a);
+        let norm = identity_residual_norm(&ca);
+        if norm.hi() >= 1.0 {
+            return None;
+        }
+        Some(PreparedMatrix {
+            a,
+            c,
+            ca,
+            norm,
+            hbr: std::cell::OnceCell::new(),
         })
-        .collect();
-    if tightening == Tightening::None {
-        return Some(x);
     }
-    let cb = float_times_vec(&c, b);
-    if tightening == Tightening::HansenBliekRohn {
-        if let Some(h) = hansen_bliek_rohn(&ca, &cb) {
-            for (xi, hi) in x.iter_mut().zip(h) {
-                *xi = xi.intersect(hi);
-                if xi.is_empty() {
+
+    /// [`enclose_solutions`] for the right-hand side `b`.
+    #[must_use]
+    pub fn solutions(&self, b: &[Interval]) -> Option<Vec<Interval>> {
+        self.enclose(b, Tightening::GaussSeidel)
+    }
+
+    /// [`enclose_solutions_hbr`] for the right-hand side `b`.
+    #[must_use]
+    pub fn solutions_hbr(&self, b: &[Interval]) -> Option<Vec<Interval>> {
+        self.enclose(b, Tightening::HansenBliekRohn)
+    }
+
+    fn enclose(&self, b: &[Interval], tightening: Tightening) -> Option<Vec<Interval>> {
+        let PreparedMatrix { a, c, ca, norm, .. } = self;
+        let n = a.rows;
+        if b.len() != n || b.iter().any(|x| !x.is_bounded()) {
+            return None;
+        }
+        let b_mid: Vec<f64> = b.iter().map(|x| x.mid()).collect();
+        let x_tilde: Vec<f64> = (0..n)
+            .map(|i| (0..n).map(|k| c[(i, k)] * b_mid[k]).sum())
+            .collect();
+        let xt: Vec<Interval> = x_tilde.iter().map(|&v| Interval::point(v)).collect();
+        let ax = a.mul_vec(&xt);
+        let residual: Vec<Interval> = b.iter().zip(&ax).map(|(bi, axi)| *bi - *axi).collect();
+        let r = float_times_vec(c, &residual);
+        let r_norm = r
+            .iter()
+            .fold(Interval::ZERO, |acc, x| acc.max(Interval::point(x.mag())));
+        let radius = (r_norm / (Interval::ONE - *norm)).hi();
+        let mut x: Vec<Interval> = x_tilde
+            .iter()
+            .map(|&v| {
+                Interval::new(
+                    (Interval::point(v) - Interval::point(radius)).lo(),
+                    (Interval::point(v) + Interval::point(radius)).hi(),
+                )
+            })
+            .collect();
+        if tightening == Tightening::None {
+            return Some(x);
+        }
+        let cb = float_times_vec(c, b);
+        if tightening == Tightening::HansenBliekRohn {
+            let factors = self.hbr.get_or_init(|| HbrFactors::new(ca));
+            if let Some(h) = factors.as_ref().and_then(|f| f.solve(ca, &cb)) {
+                for (xi, hi) in x.iter_mut().zip(h) {
+                    *xi = xi.intersect(hi);
+                    if xi.is_empty() {
+                        return None;
+                    }
+                }
+            }
+        }
+        for _ in 0..GAUSS_SEIDEL_SWEEPS {
+            for i in 0..n {
+                let diag = ca.get(i, i);
+                if diag.contains(0.0) {
+                    continue;
+                }
+                let others = (0..n)
+                    .filter(|&j| j != i)
+                    .fold(Interval::ZERO, |acc, j| acc + ca.get(i, j) * x[j]);
+                x[i] = x[i].intersect((cb[i] - others) / diag);
+                if x[i].is_empty() {
+                    // Impossible for a sound enclosure of a non-empty solution set.
                     return None;
                 }
             }
         }
+        Some(x)
     }
-    for _ in 0..GAUSS_SEIDEL_SWEEPS {
-        for i in 0..n {
-            let diag = ca.get(i, i);
-            if diag.contains(0.0) {
-                continue;
-            }
-            let others = (0..n)
-                .filter(|&j| j != i)
-                .fold(Interval::ZERO, |acc, j| acc + ca.get(i, j) * x[j]);
-            x[i] = x[i].intersect((cb[i] - others) / diag);
-            if x[i].is_empty() {
-                // Impossible for a sound enclosure of a non-empty solution set.
-                return None;
-            }
-        }
-    }
-    Some(x)
 }
 
 /// Interval Gaussian elimination on the preconditioned system
@@ -461,7 +519,7 @@ mod tests {
         ) {
             let n = 4;
             let (a, b) = random_system(n, &entries, &rhs, radius);
-            let x = hansen_bliek_rohn(&a, &b).expect("an H-matrix");
+            let x = HbrFactors::new(&a).and_then(|f| f.solve(&a, &b)).expect("an H-matrix");
             let sol = sampled_solution(&a, &b, &t);
             for i in 0..n {
                 let slack = 1e-12 * (1.0 + sol[i].abs());

@@ -5,6 +5,7 @@
 //! them are in `crate::constraints`.
 
 mod centred;
+mod centred_dots;
 mod dense_lp;
 mod guarded_lp;
 mod kernel_guess;
@@ -16,14 +17,13 @@ mod tension_distribution;
 mod verified_lp;
 mod wrench_matrix;
 
-pub(crate) use centred::{
-    affine_multiplier, centred_columns, column_dot, times_rows, weight_dot, BoxFrame, WeightTerm,
-};
+pub(crate) use centred::{affine_multiplier, BoxFrame, WeightTerm};
+pub(crate) use centred_dots::{centred_columns, column_dot, times_rows, weight_dot};
 pub(crate) use kernel_guess::{kernel_guess, KernelGuess};
 pub(crate) use linear_systems::GUIDE_EPS;
 pub use linear_systems::{
     bounded_svd, enclose_solutions, enclose_solutions_hbr, gauss_elimination, has_full_column_rank,
-    pseudo_inverse, IMatrix,
+    pseudo_inverse, IMatrix, PreparedMatrix,
 };
 pub(crate) use margins::tension_margin;
 pub(crate) use sloped_guess::{
@@ -41,7 +41,7 @@ pub(crate) use verified_lp::{
     verify_interior, verify_interior_within, widest_margin_solution, ResidualOf,
 };
 pub(crate) use wrench_matrix::{
-    certificate_dot, column_length, icross, nominal_star_matrix, BoxStatics,
+    certificate_dot, column_length, icross, nominal_star_matrix, star_column, BoxStatics,
 };
 pub use wrench_matrix::{
     is_point_mass, nominal_weight_wrench, star_wrench_matrix, weight_wrench,

@@ -11,8 +11,8 @@
 
 use super::dense_lp::{Problem, Variable};
 use super::{
-    affine_multiplier, centred_columns, enclose_solutions, enclose_solutions_hbr, BoxFrame,
-    IMatrix, WeightTerm,
+    affine_multiplier, centred_columns, enclose_solutions, BoxFrame, IMatrix, PreparedMatrix,
+    WeightTerm,
 };
 use crate::interval::Interval;
 use crate::robot::Robot;
@@ -333,13 +333,14 @@ fn enclose_deciding(
     tensions: impl Fn(&[Interval]) -> Vec<Interval>,
     decides: impl Fn(&[Interval]) -> bool,
 ) -> Option<Vec<Interval>> {
-    let cheap = enclose_solutions(a, b);
+    let a = PreparedMatrix::new(a)?;
+    let cheap = a.solutions(b);
     if let Some(t) = cheap.as_deref().map(&tensions) {
         if decides(&t) {
             return Some(t);
         }
     }
-    let x = match (cheap, enclose_solutions_hbr(a, b)) {
+    let x = match (cheap, a.solutions_hbr(b)) {
         (Some(x), Some(y)) => x.iter().zip(&y).map(|(u, v)| u.intersect(*v)).collect(),
         (Some(x), None) | (None, Some(x)) => x,
         (None, None) => return None,
@@ -433,14 +434,8 @@ pub(crate) fn sloped_tensions(
                 .fold(-rhs[k], |acc, (col, &t)| acc + col[k] * t)
         })
         .collect();
-    let centred = BoxFrame::new(of.region).centred_residual(
-        of.robot,
-        t_hat,
-        slopes,
-        of.weight,
-        &of.applied,
-        &c,
-    );
+    let frame = BoxFrame::new(of.region);
+    let centred = frame.centred_residual(of.robot, t_hat, slopes, of.weight, &of.applied, &c);
     let mut minus_r = [Interval::ZERO; 6];
     for (out, (a, b)) in minus_r
         .iter_mut()
@@ -470,7 +465,7 @@ pub(crate) fn sloped_tensions(
             return Some(t);
         }
     }
-    let centred = centred_columns(of.robot, of.region, &c, &naive, basic);
+    let centred = centred_columns(of.robot, &frame, &c, &naive, basic);
     let a_b: Vec<&[Interval]> = centred.iter().map(|col| &col[..]).collect();
     enclose_deciding(&IMatrix::from_columns(6, &a_b), &minus_r, tensions, decides)
 }

@@ -116,16 +116,20 @@ pub fn star_wrench_matrix(robot: &Robot, region: &[Interval]) -> Vec<[Interval; 
     robot
         .cables
         .iter()
-        .map(|c| {
-            let qb = rotations.rotate(&c.platform_point);
-            let aq = c.exit_point - q;
-            let force = aq - qb;
-            let moment = icross(&qb, &aq);
-            [
-                force[0], force[1], force[2], moment[0], moment[1], moment[2],
-            ]
-        })
+        .map(|c| star_column(&c.exit_point, q, &rotations.rotate(&c.platform_point)))
         .collect()
+}
+
+/// The star column `[A − Q − QB; QB × (A − Q)]` of a cable of exit point
+/// `a`, for the position box `q` and the rotated attachment point `qb`
+/// (a column of [`star_wrench_matrix`]).
+pub(crate) fn star_column(a: &IVec3, q: IVec3, qb: &IVec3) -> [Interval; 6] {
+    let aq = *a - q;
+    let force = aq - *qb;
+    let moment = icross(qb, &aq);
+    [
+        force[0], force[1], force[2], moment[0], moment[1], moment[2],
+    ]
 }
 
 /// The star wrench matrix (as [`star_wrench_matrix`]) at a float pose, every
