@@ -410,18 +410,28 @@ def inverse_model_benchmark() -> list[str]:
     lines += ["", "### SEW of CoGiRo, segment and catenary cables", "",
               "`examples/cogiro/sew.toml` and `examples/cogiro/sew_catenary.toml` (same region and ε; the catenary "
               "SEW needs an existence proof per box: lengths ≤ length_max and tensions ≤ tension_max hold the "
-              "platform at every pose and parameter value).", "",
-              "| job | verdict | time | boxes evaluated | inside volume |", "|---|---|---|---|---|"]
-    times = {}
-    for name in ("cogiro/sew", "cogiro/sew_catenary"):
-        a = funis.analyze(ROOT / "examples" / f"{name}.toml")
+              f"platform at every pose and parameter value). Each job run {SEW_RUNS} times, the two alternating "
+              "(this machine's speed drifts by up to × 2 within minutes): the fastest run, and the range.", "",
+              "| job | verdict | time: fastest [range] | boxes evaluated | inside volume |", "|---|---|---|---|---|"]
+    names = ("cogiro/sew", "cogiro/sew_catenary")
+    runs: dict[str, list] = {name: [] for name in names}
+    for _ in range(SEW_RUNS):
+        for name in names:
+            runs[name].append(funis.analyze(ROOT / "examples" / f"{name}.toml"))
+    times = {name: [a.time_s for a in runs[name]] for name in names}
+    for name in names:
+        a, t = runs[name][0], times[name]
         v = a.volumes
-        times[name] = a.time_s
-        lines.append(f"| `{name}.toml` | {a.verdict} | {a.time_s:.2f} s | {a.counts['evaluated']:,} | "
-                     f"{100 * v['inside'] / (v['total'] or 1.0):.2f} % |")
-    lines += ["", f"Ratio catenary / segment: × {times['cogiro/sew_catenary'] / max(times['cogiro/sew'], 1e-9):.0f} "
-              "in time.", ""]
+        lines.append(f"| `{name}.toml` | {a.verdict} | {min(t):.3f} s [{min(t):.3f}–{max(t):.3f}] | "
+                     f"{a.counts['evaluated']:,} | {100 * v['inside'] / (v['total'] or 1.0):.2f} % |")
+    fastest = {name: max(min(times[name]), 1e-9) for name in names}
+    lines += ["", f"Ratio catenary / segment: × {fastest['cogiro/sew_catenary'] / fastest['cogiro/sew']:.1f} in time "
+              "(fastest runs).", ""]
     return lines
+
+
+#: Runs of each CoGiRo SEW job in the inverse-model section.
+SEW_RUNS = 7
 
 
 # Sections `--section` regenerates alone: their heading and how to make them.
