@@ -438,6 +438,7 @@ SEW_RUNS = 7
 SECTIONS = {
     "statics": ("## Statics jobs of the examples", lambda args: statics_jobs_benchmark(args.baseline)),
     "inverse-model": ("## Inverse model over pose boxes", lambda args: inverse_model_benchmark()),
+    "distributed": ("## Distributed runs on Dask (issue 17)", lambda args: distributed_benchmark(0.05)),
     "generated": ("### Generated robots, the same ε on every dimension (m and rad)",
                   lambda args: random_robots_section(bench_inputs(), [1, 2, 3, 4], [0.4, 0.2], args.codac_budget)),
 }
