@@ -46,9 +46,10 @@ use crate::statics::{
     centred_tensions, certificate_dot, column_dot, farkas_vector, has_full_column_rank,
     interior_solution, is_point_mass, some_outside, square_solution, strictly_within,
     strongly_feasible, tension_margin, verify_centred_within, verify_interior, weight_dot,
-    BoxStatics, IMatrix, ResidualOf, WeightTerm,
+    BoxFrame, BoxStatics, IMatrix, ResidualOf, WeightTerm,
 };
 use nalgebra::DMatrix;
+use std::cell::OnceCell;
 
 /// SEW over pose boxes (see the module documentation).
 pub struct StaticEquilibrium {
@@ -233,12 +234,14 @@ impl Constraint for StaticEquilibrium {
         if let Some(y) = farkas_vector(&mid, &rhs_mid, true) {
             // Each dot product naturally, then by its centred form where
             // that is not enough.
+            let frame = OnceCell::new();
+            let frame = || frame.get_or_init(|| BoxFrame::new(region));
             let dual_ok = columns.iter().enumerate().all(|(i, c)| {
                 certificate_dot(&y, c).lo() >= 0.0
-                    || column_dot(&self.robot, region, &y, c, i).lo() >= 0.0
+                    || column_dot(&self.robot, frame(), &y, c, i).lo() >= 0.0
             });
             // y·b with b = −w_weight.
-            if dual_ok && weight_dot(&self.robot, region, &y, &weight).lo() > 0.0 {
+            if dual_ok && weight_dot(&self.robot, frame(), &y, &weight).lo() > 0.0 {
                 return Verdict::Outside;
             }
         }

@@ -57,10 +57,11 @@ use crate::statics::{
     certificate_dot, column_dot, farkas_vector, farkas_vector_over, fits_at_corners, fitting_poses,
     has_full_column_rank, icross, interior_solution, is_point_mass, kernel_guess,
     nominal_star_matrix, sloped_check, star_wrench_matrix, strongly_feasible,
-    verify_centred_within, verify_interior, weight_wrench, IMatrix, KernelGuess, PointSystem,
-    ResidualOf, SlopedScale, WeightTerm, BASIS_WEIGHTS, MAX_FITTED_COORDINATES,
+    verify_centred_within, verify_interior, weight_wrench, BoxFrame, IMatrix, KernelGuess,
+    PointSystem, ResidualOf, SlopedScale, WeightTerm, BASIS_WEIGHTS, MAX_FITTED_COORDINATES,
 };
 use nalgebra::DMatrix;
+use std::cell::OnceCell;
 
 /// The smallest multiplier (of at most 1) with which the midpoints' positive
 /// kernel vector rules out the search for a Farkas vector (an LP answer
@@ -120,8 +121,13 @@ impl WrenchClosure {
     /// Whether every column has `y·c_i > 0` over the box: naturally, then by
     /// its centred form where that is not enough.
     fn separates(&self, region: &[Interval], columns: &[[Interval; 6]], y: &[f64]) -> bool {
+        // One frame (the box's rotations) for every centred form needed.
+        let frame = OnceCell::new();
         columns.iter().enumerate().all(|(i, c)| {
-            certificate_dot(y, c).lo() > 0.0 || column_dot(&self.robot, region, y, c, i).lo() > 0.0
+            certificate_dot(y, c).lo() > 0.0 || {
+                let frame = frame.get_or_init(|| BoxFrame::new(region));
+                column_dot(&self.robot, frame, y, c, i).lo() > 0.0
+            }
         })
     }
 

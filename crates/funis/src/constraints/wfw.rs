@@ -63,10 +63,11 @@ use crate::statics::{
     bounded_farkas, centred_solution, centred_tensions, certificate_dot, column_dot, column_length,
     first_unproven_vertex, fitting_poses, is_point_mass, newton_guess, nominal_star_matrix,
     nominal_weight_wrench, pseudo_inverse, sloped_check, square_solution, tension_margin,
-    verify_centred_within, verify_interior_within, weight_dot, BoxStatics, PointSystem, ResidualOf,
-    SlopedScale, WeightTerm, BASIS_WEIGHTS, GUIDE_EPS,
+    verify_centred_within, verify_interior_within, weight_dot, BoxFrame, BoxStatics, PointSystem,
+    ResidualOf, SlopedScale, WeightTerm, BASIS_WEIGHTS, GUIDE_EPS,
 };
 use nalgebra::DMatrix;
+use std::cell::OnceCell;
 
 /// The largest margin (N/m of star tension) a sloped guess seeks: beyond,
 /// no check gains.
@@ -588,6 +589,8 @@ impl Constraint for WrenchFeasible {
         // y·b for that y (a local search from two starts, the centre of W
         // and the vertex above; a few LPs instead of one per vertex).
         let centre: [f64; 6] = std::array::from_fn(|k| self.wrench[k].mid());
+        // One frame (the box's rotations) for every centred dot product.
+        let frame = OnceCell::new();
         for start in [vertex, centre] {
             let mut vertex = start;
             for _ in 0..4 {
@@ -598,12 +601,13 @@ impl Constraint for WrenchFeasible {
                 // y·b − Σ max over T_i ∈ [lo, hi] of z_i·T_i, over the box,
                 // with b = −w_weight − w and each dot product enclosed by
                 // the natural and the centred forms.
+                let frame = frame.get_or_init(|| BoxFrame::new(region));
                 let zs: Vec<Interval> = columns
                     .iter()
                     .enumerate()
-                    .map(|(i, c)| column_dot(&self.robot, region, &y, c, i))
+                    .map(|(i, c)| column_dot(&self.robot, frame, &y, c, i))
                     .collect();
-                let y_weight = weight_dot(&self.robot, region, &y, weight);
+                let y_weight = weight_dot(&self.robot, frame, &y, weight);
                 let gap_at = |vertex: &[f64; 6]| {
                     let mut gap = -y_weight - certificate_dot(&y, &vertex.map(Interval::point));
                     for (&z, &(lo, hi)) in zs.iter().zip(&wide) {

@@ -14,19 +14,17 @@ use crate::robot::Robot;
 /// The enclosure of `y·c_i(x)` over the box and every tolerance, for
 /// column `i` of the star matrix (`i = n` the weight's unit-mass column of
 /// SECW), `natural` its natural enclosure: the natural `y·[c_i]`
-/// intersected with the mean-value form (for the interval checks of Farkas
-/// vectors).
+/// intersected with the mean-value form over `frame`'s box (for the
+/// interval checks of Farkas vectors).
 pub(crate) fn column_dot(
     robot: &Robot,
-    region: &[Interval],
+    frame: &BoxFrame,
     y: &[f64],
     natural: &[Interval; 6],
     i: usize,
 ) -> Interval {
     match unit_multipliers(robot, i) {
-        Some((t, weight)) => {
-            centred_dot(robot, region, y, natural, &t[..=robot.n_cables()], weight)
-        }
+        Some((t, weight)) => centred_dot(robot, frame, y, natural, &t[..=robot.n_cables()], weight),
         None => certificate_dot(y, natural),
     }
 }
@@ -90,16 +88,16 @@ pub(crate) fn centred_columns(
 }
 
 /// The enclosure of `y·w(x)`, `w` the weight's wrench and `natural` its
-/// natural enclosure, by both forms intersected.
+/// natural enclosure, by both forms intersected (over `frame`'s box).
 pub(crate) fn weight_dot(
     robot: &Robot,
-    region: &[Interval],
+    frame: &BoxFrame,
     y: &[f64],
     natural: &[Interval; 6],
 ) -> Interval {
     let t = [0.0; MAX_COLUMNS];
     let n = robot.n_cables().min(MAX_COLUMNS);
-    centred_dot(robot, region, y, natural, &t[..n], WeightTerm::Weight)
+    centred_dot(robot, frame, y, natural, &t[..n], WeightTerm::Weight)
 }
 
 /// Columns [`column_dot`] and [`weight_dot`] handle without allocating.
@@ -107,7 +105,7 @@ const MAX_COLUMNS: usize = 32;
 
 fn centred_dot(
     robot: &Robot,
-    region: &[Interval],
+    frame: &BoxFrame,
     y: &[f64],
     natural: &[Interval; 6],
     t: &[f64],
@@ -117,7 +115,6 @@ fn centred_dot(
     for (ck, &yk) in c[0].iter_mut().zip(y) {
         *ck = yk;
     }
-    let frame = BoxFrame::new(region);
     let centred = frame.centred_residual(robot, t, &[], weight, &[Interval::ZERO; 6], &c)[0];
     let natural = certificate_dot(y, natural);
     let both = natural.intersect(centred);
