@@ -67,8 +67,9 @@ class DaskEvaluator:
     yet, and the pending boxes of the next batches (at most ``ahead`` in flight), without waiting for
     the latter; each worker evaluates a chunk and descendants of its boxes, ``expand`` evaluations per
     box in all, and the core keeps what comes back (at most ``max_kept`` outcomes) until its paver
-    takes those boxes. So the workers stay busy while the client applies outcomes, and one round trip
-    serves several batches. An outcome depends on its box alone: this changes the cost, never the
+    takes those boxes; before each batch it takes the answers already in (:meth:`finished`), so that
+    more boxes are sent as soon as workers are free. So the workers stay busy while the client
+    applies outcomes, and one round trip serves several batches. An outcome depends on its box alone: this changes the cost, never the
     result. Chunks of a batch the paver waits for go ahead of those sent for later batches (Dask
     priorities). The boxes of the batch in hand go in ``chunks_per_worker`` chunks per worker, those
     sent ahead in chunks of 32 boxes (at least as many); the number of workers is read again every
@@ -149,6 +150,11 @@ class DaskEvaluator:
             The cluster has had no worker for ``no_worker_timeout_s`` (the run would never end).
         """
         return self._gathered(self._submitted.pop(submission))
+
+    def finished(self) -> list[int]:
+        """The submissions whose chunks are all answered (:meth:`wait` would not wait), without
+        waiting."""
+        return [n for n, futures in self._submitted.items() if all(f.done() for f in futures)]
 
     def _gathered(self, futures: list[Any]) -> list[bytes]:
         """The results of ``futures``, in order, once they are all done (see :meth:`wait`)."""

@@ -9,7 +9,6 @@ import json
 import os
 import signal
 import subprocess
-import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -73,6 +72,34 @@ def test_chunks_and_expansion_change_the_cost_not_the_paving(client: Any, tmp_pa
             assert (ev.kept_hits > 0) == (expand > 1)
 
 
+class _RecordingEvaluator(DaskEvaluator):
+    """Lets the oldest submission finish before the dispatcher asks what is finished (so that answers
+    are taken early on every batch, whatever this machine's speed), checks that what
+    :meth:`finished` lists is answered, and records it."""
+
+    def __init__(self, client: Any, **settings: Any) -> None:
+        super().__init__(client, **settings)
+        self.taken: list[int] = []
+
+    def finished(self) -> list[int]:
+        from dask.distributed import wait
+
+        if self._submitted:
+            wait(next(iter(self._submitted.values())))
+        done = super().finished()
+        assert all(f.done() for n in done for f in self._submitted[n])
+        self.taken += done
+        return done
+
+
+def test_answers_already_in_are_taken_without_waiting(client: Any, tmp_path: Path) -> None:
+    job = _job("ipanema2/wcw.toml", tmp_path / "a", margins=False, counterexamples=0, eps_position=0.2)
+    ev = _RecordingEvaluator(client, expand=4, ahead=256)
+    native = funis._core.run_analysis(job._native, None, False, 1, None, ev)
+    _same(funis.analyze(job, threads=2), funis.Analysis._from_native(native))
+    assert ev.taken
+
+
 def test_a_paving_on_a_cluster_is_the_local_one(client: Any) -> None:
     args = (EXAMPLES / "thesis6/robot.toml", "cable_length",
             [(-4, 4), (-4, 4), (-26, -16), (0, 0.2), (-0.1, 0.1), (0, 0.1)], [0.5, 0.1])
@@ -100,27 +127,30 @@ def test_a_synthesis_on_a_cluster_is_the_local_one(client: Any, tmp_path: Path) 
     assert local.volumes["solution"] > 0
 
 
+class _KillingEvaluator(DaskEvaluator):
+    """Kills a worker process (SIGKILL) the first time the run waits for tasks once ``after`` tasks were
+    sent: mid-run, with tasks in flight, whatever this machine's speed."""
+
+    def __init__(self, client: Any, pid: int, after: int, **settings: Any) -> None:
+        super().__init__(client, **settings)
+        self._pid, self._after, self.killed = pid, after, False
+
+    def _gathered(self, futures: list[Any]) -> list[bytes]:
+        if not self.killed and self.tasks >= self._after:
+            os.kill(self._pid, signal.SIGKILL)
+            self.killed = True
+        return super()._gathered(futures)
+
+
 def test_a_worker_killed_mid_run_changes_nothing(tmp_path: Path) -> None:
     job = _job("ipanema2/wcw.toml", tmp_path / "local", margins=False, counterexamples=0, eps_position=0.2)
     local = funis.analyze(job, threads=2)
     with cluster(workers=2) as c:
         pids: dict[str, int] = c.run(os.getpid)
-        ev = DaskEvaluator(c, chunks_per_worker=2, expand=4)
-        killed: list[float] = []
-
-        def kill_one() -> None:
-            while ev.tasks < 6:    # the run is under way
-                time.sleep(0.02)
-            os.kill(next(iter(pids.values())), signal.SIGKILL)
-            killed.append(time.monotonic())
-
-        killer = threading.Thread(target=kill_one, daemon=True)
-        killer.start()
+        ev = _KillingEvaluator(c, next(iter(pids.values())), 6, chunks_per_worker=2, expand=4)
         native = funis._core.run_analysis(job.with_settings(output_dir=tmp_path / "dask")._native, None, False, 1,
                                           None, ev)
-        ended = time.monotonic()
-        killer.join(5)
-        assert killed and killed[0] < ended, "the worker was killed before the run ended"
+        assert ev.killed, "the run ended before the worker was killed"
         assert set(c.run(os.getpid).values()) != set(pids.values())    # the nanny started another one
     _same(local, funis.Analysis._from_native(native))
 
@@ -130,21 +160,9 @@ def test_a_worker_killed_mid_synthesis_changes_nothing(tmp_path: Path) -> None:
     local = funis.synthesize(job.with_settings(output_dir=tmp_path / "local"), threads=1)
     with cluster(workers=2) as c:
         pids: dict[str, int] = c.run(os.getpid)
-        ev = DaskEvaluator(c)
-        killed: list[float] = []
-
-        def kill_one() -> None:
-            while ev.tasks < 9:    # the second batch of design boxes is under way
-                time.sleep(0.005)
-            os.kill(next(iter(pids.values())), signal.SIGKILL)
-            killed.append(time.monotonic())
-
-        killer = threading.Thread(target=kill_one, daemon=True)
-        killer.start()
+        ev = _KillingEvaluator(c, next(iter(pids.values())), 9)    # in the second batch of design boxes
         native = funis._core.run_synthesis(job.with_settings(output_dir=tmp_path / "dask")._native, evaluate=ev)
-        ended = time.monotonic()
-        killer.join(5)
-        assert killed and killed[0] < ended, "the worker was killed before the run ended"
+        assert ev.killed, "the run ended before the worker was killed"
     for a, b in zip(native.boxes(), (local.boxes.lo, local.boxes.hi, local.boxes.status, local.boxes.constraint),
                     strict=True):
         assert np.array_equal(a, b)
@@ -242,6 +260,9 @@ class _FailingCluster:
     def submit(self, payload: bytes, chunks: list[bytes], expand: int, urgent: bool) -> int:
         self.submitted[len(self.submitted)] = (payload, chunks)
         return len(self.submitted) - 1
+
+    def finished(self) -> list[int]:
+        return []
 
     def wait(self, submission: int) -> list[bytes]:
         self.waits += 1

@@ -15,8 +15,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 
 /// The Python evaluator as the dispatcher's transport: its methods
-/// `submit(payload, chunks, expand, urgent) -> int`, `wait(int) -> [bytes]`
-/// and `chunks() -> int`.
+/// `submit(payload, chunks, expand, urgent) -> int`, `wait(int) -> [bytes]`,
+/// `finished() -> [int]` and `chunks() -> int`.
 struct PyTransport<'a> {
     evaluator: &'a Py<PyAny>,
     payload: &'a Py<PyBytes>,
@@ -43,6 +43,13 @@ impl Transport for PyTransport<'_> {
             self.evaluator
                 .call_method1(py, "wait", (submission,))?
                 .extract(py)
+        })
+        .map_err(|e| e.to_string())
+    }
+
+    fn finished(&mut self) -> Result<Vec<u64>, String> {
+        Python::attach(|py| -> PyResult<Vec<u64>> {
+            self.evaluator.call_method0(py, "finished")?.extract(py)
         })
         .map_err(|e| e.to_string())
     }

@@ -18,7 +18,8 @@ use std::collections::HashMap;
 
 /// A cluster in this process: a worker built from the payload evaluates
 /// each submission when it is waited for, its chunks (a random number of
-/// them) in a random order.
+/// them) in a random order; a random part of the submissions says it is
+/// finished whenever asked, so answers are taken early at random points.
 struct Cluster {
     worker: Worker,
     rng: Rng,
@@ -55,6 +56,15 @@ impl Transport for Cluster {
             answers[k] = self.worker.evaluate(&chunks[k], expand)?;
         }
         Ok(answers)
+    }
+
+    fn finished(&mut self) -> Result<Vec<u64>, String> {
+        let mut submitted: Vec<u64> = self.submitted.keys().copied().collect();
+        submitted.sort_unstable();
+        Ok(submitted
+            .into_iter()
+            .filter(|_| self.rng.index(3) == 0)
+            .collect())
     }
 
     fn chunks(&mut self) -> Result<usize, String> {

@@ -37,6 +37,14 @@ pub trait Transport {
     /// Why they could not be had (a worker error, a lost connection).
     fn wait(&mut self, submission: u64) -> Result<Vec<Vec<u8>>, String>;
 
+    /// The submissions whose answers are all in (whose [`Transport::wait`]
+    /// would not wait), without waiting.
+    ///
+    /// # Errors
+    ///
+    /// Why the cluster could not say (a lost connection).
+    fn finished(&mut self) -> Result<Vec<u64>, String>;
+
     /// How many chunks to split a submission into (e.g. one per worker).
     ///
     /// # Errors
@@ -51,14 +59,22 @@ const AHEAD_CHUNK: usize = 32;
 /// A box as a key: the bits of its bounds, its proven constraints and next
 /// dimension.
 fn key(b: &PendingBox) -> Vec<u64> {
-    let mut k: Vec<u64> = b
-        .region
-        .0
-        .iter()
-        .flat_map(|x| [x.lo().to_bits(), x.hi().to_bits()])
-        .collect();
-    k.extend([b.proven, u64::from(b.next_dim)]);
+    let mut k = Vec::new();
+    key_into(b, &mut k);
     k
+}
+
+/// [`key`] written into `k` (cleared first), to look boxes up without
+/// allocating.
+fn key_into(b: &PendingBox, k: &mut Vec<u64>) {
+    k.clear();
+    k.extend(
+        b.region
+            .0
+            .iter()
+            .flat_map(|x| [x.lo().to_bits(), x.hi().to_bits()]),
+    );
+    k.extend([b.proven, u64::from(b.next_dim)]);
 }
 
 /// Sends the paver's batches to the workers and keeps what they answer
@@ -74,7 +90,8 @@ pub struct Dispatcher {
     in_flight: HashMap<Vec<u64>, u64>,
     /// Per submission in flight, the keys of its chunks' boxes.
     submissions: HashMap<u64, Vec<Vec<Vec<u64>>>>,
-    /// Submissions waited for so far (the paver's waits for the cluster).
+    /// Submissions waited for so far (the paver's waits for the cluster; not
+    /// those taken when already finished).
     pub round_trips: u64,
     /// Boxes sent to the workers so far.
     pub sent: u64,
@@ -115,6 +132,14 @@ impl Dispatcher {
         upcoming: &mut dyn Iterator<Item = &PendingBox>,
         transport: &mut dyn Transport,
     ) -> Result<Vec<Outcome>, String> {
+        // Answers already in are taken now, so that the boxes they hold stop
+        // counting as in flight and more are sent ahead: the workers would
+        // otherwise run dry while the paver takes batches from what is kept.
+        for s in transport.finished()? {
+            if self.submissions.contains_key(&s) {
+                self.receive(s, transport)?;
+            }
+        }
         let keys: Vec<Vec<u64>> = batch.iter().map(key).collect();
         let mut waits = Vec::new();
         let mut missing = Vec::new();
@@ -140,6 +165,7 @@ impl Dispatcher {
         waits.dedup();
         for s in waits {
             self.receive(s, transport)?;
+            self.round_trips += 1;
         }
         keys.iter()
             .enumerate()
@@ -162,16 +188,17 @@ impl Dispatcher {
     ) -> Vec<PendingBox> {
         let mut found = Vec::new();
         let mut visits = 8 * room;
-        let mut level: Vec<PendingBox> = upcoming.take(room).cloned().collect();
+        let mut k = Vec::new();
+        let mut level: Vec<&PendingBox> = upcoming.take(room).collect();
         while !level.is_empty() && found.len() < room && visits > 0 {
             let mut next = Vec::new();
             for b in level {
                 visits = visits.saturating_sub(1);
-                let k = key(&b);
-                if let Some(o) = self.kept.get(&k) {
-                    next.extend(o.halves().into_iter().flatten().cloned());
-                } else if !self.in_flight.contains_key(&k) {
-                    found.push(b);
+                key_into(b, &mut k);
+                if let Some(o) = self.kept.get(k.as_slice()) {
+                    next.extend(o.halves().into_iter().flatten());
+                } else if !self.in_flight.contains_key(k.as_slice()) {
+                    found.push(b.clone());
                     if found.len() == room {
                         break;
                     }
@@ -224,7 +251,6 @@ impl Dispatcher {
             .remove(&submission)
             .ok_or_else(|| format!("submission {submission} is not in flight"))?;
         let answers = transport.wait(submission)?;
-        self.round_trips += 1;
         if answers.len() != chunks.len() {
             return Err(format!(
                 "{} answers for {} chunks",
