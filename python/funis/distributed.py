@@ -66,15 +66,16 @@ class DaskEvaluator:
     The core (``analysis/dispatcher.rs``) sends the boxes of a batch whose outcomes it does not have
     yet, and the pending boxes of the next batches (at most ``ahead`` in flight), without waiting for
     the latter; each worker evaluates a chunk and descendants of its boxes, ``expand`` evaluations per
-    box in all, and the core keeps what comes back (at most ``max_kept`` outcomes) until its paver
-    takes those boxes; before each batch it takes the answers already in (:meth:`finished`), so that
-    more boxes are sent as soon as workers are free. So the workers stay busy while the client
-    applies outcomes, and one round trip serves several batches. An outcome depends on its box alone: this changes the cost, never the
-    result. Chunks of a batch the paver waits for go ahead of those sent for later batches (Dask
-    priorities). The boxes of the batch in hand go in ``chunks_per_worker`` chunks per worker, those
-    sent ahead in chunks of 32 boxes (at least as many); the number of workers is read again every
-    few seconds, so workers that join or leave mid-run are used or skipped; a cluster left without
-    any worker for ``no_worker_timeout_s`` stops the run with an error instead of waiting for ever.
+    box in all, and the core keeps what comes back (at most ``max_kept`` outcomes) until its paver takes
+    those boxes; before each batch it takes the answers already in (:meth:`finished`), so that more
+    boxes are sent as soon as workers are free. So the workers stay busy while the client applies
+    outcomes, and one round trip serves several batches. An outcome depends on its box alone: this
+    changes the cost, never the result. Chunks of a batch the paver waits for go ahead of those sent for
+    later batches (Dask priorities). The boxes of the batch in hand go in ``chunks_per_worker`` chunks
+    per worker, those sent ahead in chunks of 32 boxes (at least as many); the number of workers is read
+    again every few seconds, so workers that join or leave mid-run are used or skipped; a cluster left
+    without any worker for ``no_worker_timeout_s`` stops the run with an error instead of waiting for
+    ever.
     After a run, ``round_trips`` (waits for the cluster), ``sent`` (boxes sent) and ``kept_hits``
     (boxes of batches already answered) say what it cost.
     """

@@ -135,9 +135,11 @@ impl Dispatcher {
         // Answers already in are taken now, so that the boxes they hold stop
         // counting as in flight and more are sent ahead: the workers would
         // otherwise run dry while the paver takes batches from what is kept.
-        for s in transport.finished()? {
-            if self.submissions.contains_key(&s) {
-                self.receive(s, transport)?;
+        if !self.submissions.is_empty() {
+            for s in transport.finished()? {
+                if self.submissions.contains_key(&s) {
+                    self.receive(s, transport)?;
+                }
             }
         }
         let keys: Vec<Vec<u64>> = batch.iter().map(key).collect();
