@@ -72,7 +72,7 @@ class DaskEvaluator:
     outcomes, and one round trip serves several batches. An outcome depends on its box alone: this
     changes the cost, never the result. Chunks of a batch the paver waits for go ahead of those sent for
     later batches (Dask priorities). The boxes of the batch in hand go in ``chunks_per_worker`` chunks
-    per worker, those sent ahead in chunks of 32 boxes (at least as many); the number of workers is read
+    per worker, those sent ahead in chunks of 96 boxes (at least as many); the number of workers is read
     again every few seconds, so workers that join or leave mid-run are used or skipped; a cluster left
     without any worker for ``no_worker_timeout_s`` stops the run with an error instead of waiting for
     ever.

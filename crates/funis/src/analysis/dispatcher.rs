@@ -54,7 +54,7 @@ pub trait Transport {
 }
 
 /// Boxes per chunk sent for later batches.
-const AHEAD_CHUNK: usize = 32;
+const AHEAD_CHUNK: usize = 96;
 
 /// A box as a key: the bits of its bounds, its proven constraints and next
 /// dimension.
