@@ -433,12 +433,15 @@ def inverse_model_benchmark() -> list[str]:
 #: Runs of each CoGiRo SEW job in the inverse-model section.
 SEW_RUNS = 7
 
+#: Position ε (m) of the distributed section's job: IPAnema 2's WCW near a minute on one thread.
+DISTRIBUTED_EPS = 0.04
+
 
 # Sections `--section` regenerates alone: their heading and how to make them.
 SECTIONS = {
     "statics": ("## Statics jobs of the examples", lambda args: statics_jobs_benchmark(args.baseline)),
     "inverse-model": ("## Inverse model over pose boxes", lambda args: inverse_model_benchmark()),
-    "distributed": ("## Distributed runs on Dask (issue 17)", lambda args: distributed_benchmark(0.04)),
+    "distributed": ("## Distributed runs on Dask (issue 17)", lambda args: distributed_benchmark(DISTRIBUTED_EPS)),
     "generated": ("### Generated robots, the same ε on every dimension (m and rad)",
                   lambda args: random_robots_section(bench_inputs(), [1, 2, 3, 4], [0.4, 0.2], args.codac_budget)),
 }
@@ -501,7 +504,7 @@ def main() -> None:
     print("case: synthesis", file=sys.stderr)
     synthesis = synthesis_benchmark()
     print("case: distributed runs", file=sys.stderr)
-    distributed = distributed_benchmark(0.1 if args.quick else 0.04)
+    distributed = distributed_benchmark(0.1 if args.quick else DISTRIBUTED_EPS)
     print("case: pavings larger than memory", file=sys.stderr)
     large = large_paving_section(ROOT / "target" / "bench-large", args.quick)
     print("case: a report of a large paving", file=sys.stderr)
